@@ -1,0 +1,54 @@
+"""The one way through: config -> design -> plant + sensors + transport + recorders -> loop -> verdict.
+
+The CLI and the tests both call `run_scenario`; nothing here knows about argparse or printing.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Sequence
+
+from hilbench.config.schema import BenchConfig
+from hilbench.design.design import Design, design_from_config
+from hilbench.io.emulated import EmulatedTransport
+from hilbench.loop.bench import Bench, Progress, RunOutcome
+from hilbench.mcu import EmulatedMcu, make_firmware
+from hilbench.plants import make_plant
+from hilbench.record.base import MemoryRecorder, Recorder, RunInfo
+from hilbench.scenario.verdict import Verdict, evaluate
+
+DEFAULT_CONTROLLER = "python"
+
+
+@dataclass(frozen=True)
+class RunResult:
+    verdict: Verdict
+    outcome: RunOutcome
+    memory: MemoryRecorder
+    design: Design
+
+
+def run_info(config: BenchConfig, design: Design, controller: str, transport: str) -> RunInfo:
+    sections = {f.name: dataclasses.asdict(getattr(config, f.name)) for f in dataclasses.fields(config)
+                if f.name not in ("name", "source")}
+    return RunInfo(config_name=config.name, config_source=config.source, design_hash=design.design_hash,
+                   controller=controller, transport=transport, seed=config.plant.seed, config=sections)
+
+
+def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, duration_s: float | None = None,
+                 recorders: Sequence[Recorder] = (), progress: Progress | None = None,
+                 design: Design | None = None) -> RunResult:
+    """Run the scenario in lockstep against the emulated MCU running `controller`."""
+    design = design or design_from_config(config)
+    firmware = make_firmware(controller, config, design)
+    mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
+    transport = EmulatedTransport(mcu)
+    plant = make_plant(config)
+    memory = MemoryRecorder()
+    bench = Bench(config, plant, transport, [memory, *recorders],
+                  run_info(config, design, controller, transport.name), progress=progress)
+    outcome = bench.run(duration_s)
+    verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
+                       outcome.status, outcome.reason)
+    return RunResult(verdict=verdict, outcome=outcome, memory=memory, design=design)

@@ -1,0 +1,126 @@
+"""Command line: `hilbench run | design`. It only wires: parse arguments, call assemble/design, print.
+
+Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a fault,
+2 bad usage, configuration or design input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Sequence
+
+from hilbench.errors import ConfigError, DesignError, HilbenchError
+
+EXIT_PASS, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+
+
+def _add_config_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("config", nargs="?", help="bench TOML file (default: the packaged type1_dc.toml)")
+    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                        help="override one config value, e.g. --set controller.horizon=15 (repeatable)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="hilbench", description="Hardware-in-the-loop bench for the embedded MPC lab.")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run the scenario against the emulated MCU and print the verdict")
+    _add_config_arguments(run)
+    run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration)")
+    run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: python (the oracle)")
+    run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
+    run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
+
+    design = sub.add_parser("design", help="design the observer and the MPC and print a summary")
+    _add_config_arguments(design)
+    design.add_argument("--out", metavar="PATH", help="write the design arrays to an .npz file")
+    return parser
+
+
+class _ProgressLine:
+    """Shows progress on stderr once a run has taken more than a second."""
+
+    def __init__(self) -> None:
+        self.started = time.perf_counter()
+        self.last = 0.0
+        self.tty = sys.stderr.isatty()
+        self.shown = False
+
+    def __call__(self, t_s: float, duration_s: float) -> None:
+        now = time.perf_counter()
+        if now - self.started < 1.0 or now - self.last < (0.25 if self.tty else 2.0):
+            return
+        self.last = now
+        self.shown = True
+        end = "\r" if self.tty else "\n"
+        print(f"  t = {t_s:6.2f} / {duration_s:.2f} s ({100 * t_s / duration_s:3.0f} %)", end=end, file=sys.stderr,
+              flush=True)
+
+    def done(self) -> None:
+        if self.shown and self.tty:
+            print(file=sys.stderr)
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from hilbench.assemble import DEFAULT_CONTROLLER, run_scenario
+    from hilbench.config import load_config
+    from hilbench.record import write_csv
+
+    config = load_config(args.config, args.overrides)
+    if args.duration is not None and args.duration <= 0:
+        raise ConfigError(f"--duration: expected seconds > 0, got {args.duration}")
+    controller = args.controller or DEFAULT_CONTROLLER
+    progress = _ProgressLine()
+    print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
+    result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress)
+    progress.done()
+    print(result.verdict.report())
+    if args.json:
+        result.verdict.write_json(args.json)
+        print(f"verdict written to {args.json}")
+    if args.csv:
+        write_csv(args.csv, result.memory.columns("plant"))
+        print(f"signals written to {args.csv}")
+    return EXIT_PASS if result.verdict.passed else EXIT_FAIL
+
+
+def _cmd_design(args: argparse.Namespace) -> int:
+    from hilbench.config import load_config
+    from hilbench.design import design_from_config
+
+    config = load_config(args.config, args.overrides)
+    design = design_from_config(config)
+    print(f"hilbench design: {config.name} ({config.source})")
+    print(design.summary())
+    if args.out:
+        try:
+            design.save_npz(args.out)
+        except OSError as exc:
+            raise HilbenchError(f"{args.out}: cannot write design ({exc.strerror})") from exc
+        print(f"design arrays written to {args.out}")
+    return EXIT_PASS
+
+
+COMMANDS = {"run": _cmd_run, "design": _cmd_design}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return COMMANDS[args.command](args)
+    except (ConfigError, DesignError) as exc:
+        print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except HilbenchError as exc:
+        print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_FAIL
+    except KeyboardInterrupt:
+        print(f"hilbench {args.command}: interrupted", file=sys.stderr)
+        return EXIT_FAIL
+
+
+if __name__ == "__main__":
+    sys.exit(main())

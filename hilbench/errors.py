@@ -1,0 +1,27 @@
+"""The one exception root of hilbench and its few subclasses.
+
+Every message names the file, key, port or channel it is about, so the CLI can print it as is
+and exit 2 (bad input) or 1 (a run that ended in a fault) without a traceback.
+"""
+
+from __future__ import annotations
+
+
+class HilbenchError(Exception):
+    """Root of every error hilbench raises on purpose."""
+
+
+class ConfigError(HilbenchError):
+    """A configuration file, key or override is missing, malformed or impossible."""
+
+
+class DesignError(HilbenchError):
+    """The controller or observer cannot be designed from the configuration."""
+
+
+class TransportError(HilbenchError):
+    """A rig transport (emulated MCU, serial, Modbus, CAN) failed during a run."""
+
+
+class FirmwareError(HilbenchError):
+    """The MCU firmware could not be built, loaded or run."""

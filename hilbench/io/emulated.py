@@ -1,0 +1,34 @@
+"""I/O layer: the in-process transport to the emulated MCU, in lockstep with the bench.
+
+Every send is answered at once, at the same virtual instant: this is the default rig and the
+twin the real transports are tested against.
+"""
+
+from __future__ import annotations
+
+from hilbench.io.base import ActuatorFrame, SensorFrame, Transport
+from hilbench.mcu.emulated import EmulatedMcu
+
+
+class EmulatedTransport(Transport):
+    name = "emulated MCU"
+
+    def __init__(self, mcu: EmulatedMcu) -> None:
+        super().__init__()
+        self.mcu = mcu
+        self._reply: ActuatorFrame | None = None
+        mcu.power_on()
+
+    def _send(self, frame: SensorFrame) -> None:
+        out = self.mcu.exchange(frame.t_s, frame.encoder_edges, frame.pot_volts, frame.pa12_high)
+        self._reply = ActuatorFrame(out.dac_volts, out.pa12_pulled_low, out.telemetry)
+
+    def _recv(self, timeout_s: float | None) -> ActuatorFrame:
+        assert self._reply is not None
+        return self._reply
+
+    def _console(self, line: str) -> str:
+        return self.mcu.console(line)
+
+    def _close(self) -> None:
+        self.mcu.close()

@@ -1,0 +1,148 @@
+"""Loop layer: the bench loop that ties plant, sensors, transport and recorders together.
+
+One plant tick: sample the sensors from the plant state, exchange one frame with the MCU, read
+the armature voltage back from its DAC, record, step the plant. The MCU runs its own task at
+its own rate behind the transport. The run starts on the PA12 falling edge (the MCU pulls it on
+`MPC start`; the plant restarts from its initial conditions there) and ends after the scenario's
+duration, when the MCU releases PA12, on Ctrl-C or on a fault; whatever ends it, the MCU is told
+`MPC stop` (DAC to 0 V, trigger released), the buffers are flushed and the recorders closed.
+"""
+
+from __future__ import annotations
+
+import gc
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+from hilbench.config.schema import BenchConfig
+from hilbench.errors import HilbenchError, TransportError
+from hilbench.io.base import SensorFrame, Transport
+from hilbench.loop.clock import Clock, VirtualClock, wall_seconds
+from hilbench.plants.base import Plant
+from hilbench.record.base import BlockBuffer, Recorder, RunInfo
+from hilbench.scenario.reference import StepReference
+from hilbench.sensors.signals import SensorSuite
+
+Progress = Callable[[float, float], None]
+BLOCK_SECONDS = 0.1   # recorders get a block of samples ten times per simulated second
+
+
+@dataclass(frozen=True)
+class RunOutcome:
+    status: str         # completed, aborted (Ctrl-C, trigger released) or fault
+    reason: str
+    wall_seconds: float
+    end_t_s: float
+
+
+class Bench:
+    """A configured bench, ready to run the scenario once."""
+
+    def __init__(self, config: BenchConfig, plant: Plant, transport: Transport, recorders: Sequence[Recorder],
+                 info: RunInfo, clock: Clock | None = None, progress: Progress | None = None) -> None:
+        self.config = config
+        self.plant = plant
+        self.transport = transport
+        self.recorders = list(recorders)
+        self.info = info
+        self.clock = clock or VirtualClock()
+        self.progress = progress
+        self.sensors = SensorSuite(config.sensors, config.robot, seed=config.plant.seed)
+        self.reference = StepReference(config.scenario.v_ref)
+
+    def _event(self, t_s: float, kind: str, message: str) -> None:
+        for recorder in self.recorders:
+            recorder.event(t_s, kind, message)
+
+    def run(self, duration_s: float | None = None) -> RunOutcome:
+        duration_s = self.config.scenario.duration if duration_s is None else duration_s
+        dt = self.config.plant.dt
+        steps = int(round(duration_s / dt))
+        block = max(1, int(round(BLOCK_SECONDS / dt)))
+        plant_buf = BlockBuffer("plant", self.recorders, block)
+        mcu_buf = BlockBuffer("mcu", self.recorders, max(1, int(round(BLOCK_SECONDS / self.config.controller.T))))
+        for recorder in self.recorders:
+            recorder.open(self.info)
+        status, reason, t = "completed", "", 0.0
+        started = wall_seconds()
+        gc_was_enabled = gc.isenabled()
+        gc.disable()   # a collection pause inside a tick is an overrun on a real-time rig
+        try:
+            state = self.plant.reset(self.config.plant.seed)
+            answer = self.transport.console("MPC start")
+            self._event(0.0, "start", f"MPC start -> {answer.strip()}")
+            state = self._wait_for_trigger(state)
+            self.clock.start()
+            status, reason, t = self._loop(state, steps, dt, plant_buf, mcu_buf)
+        except KeyboardInterrupt:
+            status, reason = "aborted", "interrupted (Ctrl-C)"
+        except HilbenchError as exc:
+            status, reason = "fault", str(exc)
+        finally:
+            if gc_was_enabled:
+                gc.enable()
+            self._shut_down(t, plant_buf, mcu_buf, status, reason)
+        return RunOutcome(status, reason, wall_seconds() - started, t)
+
+    def _wait_for_trigger(self, state: tuple[float, ...]) -> tuple[float, ...]:
+        """Exchange idle frames at t = 0 until the MCU pulls PA12 low, then restart the plant."""
+        for _ in range(1000):
+            reply = self.transport.exchange(self._frame(0.0, state, mcu_pulls_low=False))
+            if reply.pa12_pulled_low:
+                self._event(0.0, "trigger", "PA12 falling edge: plant restarted from its initial conditions")
+                return self.plant.reset(self.config.plant.seed)
+        raise TransportError(f"{self.transport.name}: the MCU did not pull PA12 low after `MPC start`")
+
+    def _frame(self, t: float, state: tuple[float, ...], mcu_pulls_low: bool) -> SensorFrame:
+        s = self.sensors
+        return SensorFrame(t, s.encoder.edges(state[2]), s.potentiometer.volts(state[3]),
+                           s.trigger.level_high(mcu_pulls_low))
+
+    def _loop(self, state: tuple[float, ...], steps: int, dt: float, plant_buf: BlockBuffer,
+              mcu_buf: BlockBuffer) -> tuple[str, str, float]:
+        transport, plant, clock = self.transport, self.plant, self.clock
+        encoder, pot, trigger = self.sensors.encoder, self.sensors.potentiometer, self.sensors.trigger
+        motor, v_ref = self.sensors.motor, self.reference.at
+        mcu_low = True
+        report_every = max(1, steps // 100)
+        t = 0.0
+        for i in range(steps + 1):
+            t = i * dt
+            clock.wait_until(t)
+            edges = encoder.edges(state[2])
+            pot_volts = pot.volts(state[3])
+            pa12_high = trigger.level_high(mcu_low)
+            reply = transport.exchange(SensorFrame(t, edges, pot_volts, pa12_high))
+            u = motor.armature_volts(reply.dac_volts)
+            plant_buf.append((t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high)))
+            tm = reply.telemetry
+            if tm is not None:
+                mcu_buf.append((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
+                                tm.phi_rad, tm.theta_rad, *tm.mu))
+            mcu_low = reply.pa12_pulled_low
+            if not mcu_low:
+                self._event(t, "trigger", "PA12 released by the MCU: run stopped")
+                return "aborted", "the MCU released PA12 (MPC stopped)", t
+            if i < steps:
+                state = plant.step(t, dt, u)
+            if self.progress is not None and i % report_every == 0:
+                self.progress(t, steps * dt)
+        return "completed", "", t
+
+    def _shut_down(self, t: float, plant_buf: BlockBuffer, mcu_buf: BlockBuffer, status: str, reason: str) -> None:
+        """Safe outputs, trigger released, everything written, whatever ended the run."""
+        try:
+            answer = self.transport.console("MPC stop")
+            self._event(t, "stop", f"MPC stop -> {answer.strip()}")
+        except (HilbenchError, OSError) as exc:
+            self._event(t, "fault", f"could not stop the MCU: {exc}")
+        self.sensors.trigger.bench_pulls_low = False
+        if status != "completed":
+            self._event(t, status, reason)
+        plant_buf.flush()
+        mcu_buf.flush()
+        for recorder in self.recorders:
+            recorder.close(status)
+        self.transport.close()
+        self.plant.close()
+

@@ -1,0 +1,36 @@
+"""Loop layer: clocks. Deadlines are absolute (t0 + k dt), never sums of sleeps.
+
+VirtualClock is the lockstep clock: simulated time runs as fast as the computer allows.
+A wall clock for real-time rigs plugs in behind the same interface.
+"""
+
+from __future__ import annotations
+
+import time
+from abc import ABC, abstractmethod
+
+
+class Clock(ABC):
+    """start() at the trigger, then wait_until(t_s) before each tick; returns the lateness [s]."""
+
+    realtime = False
+
+    @abstractmethod
+    def start(self) -> None: ...
+
+    @abstractmethod
+    def wait_until(self, t_s: float) -> float: ...
+
+
+class VirtualClock(Clock):
+    """Lockstep: no waiting, no lateness; the run is deterministic."""
+
+    def start(self) -> None:
+        pass
+
+    def wait_until(self, t_s: float) -> float:
+        return 0.0
+
+
+def wall_seconds() -> float:
+    return time.perf_counter()

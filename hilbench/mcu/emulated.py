@@ -1,0 +1,66 @@
+"""MCU layer: a software MCU that sees the world only through its emulated peripherals.
+
+The bench hands it the wires' signals each plant tick; it latches them into the registers,
+fires the task timer's callback when the timer is due (deadlines from the arming time, never
+accumulated), and reports the DAC output and whether it pulls PA12 low.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from hilbench.config.schema import SensorsConfig
+from hilbench.mcu.firmware import Firmware, Telemetry
+from hilbench.mcu.peripherals import PeripheralModel, Registers
+
+
+@dataclass(frozen=True, slots=True)
+class McuOutputs:
+    dac_volts: float
+    pa12_pulled_low: bool
+    telemetry: Telemetry | None   # set on the plant ticks where the MPC task ran
+
+
+class EmulatedMcu:
+    """Peripherals + firmware + the task timer, driven by the bench's (virtual) time."""
+
+    def __init__(self, firmware: Firmware, sensors: SensorsConfig, task_period_s: float) -> None:
+        self.firmware = firmware
+        self.peripherals = PeripheralModel(sensors)
+        self.task_period_s = task_period_s
+        self.regs = Registers()
+        self.now_s = 0.0
+        self._armed_at_s: float | None = None
+        self._ticks = 0
+
+    def power_on(self) -> None:
+        self.regs = Registers()
+        self.firmware.power_on(self.regs)
+        self._sync_timer()
+
+    def console(self, line: str) -> str:
+        out = self.firmware.console(line)
+        self._sync_timer()
+        return out
+
+    def exchange(self, t_s: float, encoder_edges: int, pot_volts: float, pa12_high: bool) -> McuOutputs:
+        self.now_s = t_s
+        self.peripherals.latch(self.regs, encoder_edges, pot_volts, pa12_high)
+        telemetry = None
+        if self._armed_at_s is not None:
+            due = self._armed_at_s + (self._ticks + 1) * self.task_period_s
+            if t_s >= due - 1e-9 * self.task_period_s:
+                self._ticks += 1
+                telemetry = self.firmware.tick()
+                self._sync_timer()
+        return McuOutputs(self.peripherals.dac_volts(self.regs), bool(self.regs.pa12_odr_low), telemetry)
+
+    def _sync_timer(self) -> None:
+        """Arm the timer when the firmware enables it, disarm when it stops it."""
+        if self.regs.task_timer_en and self._armed_at_s is None:
+            self._armed_at_s, self._ticks = self.now_s, 0
+        elif not self.regs.task_timer_en:
+            self._armed_at_s = None
+
+    def close(self) -> None:
+        self.firmware.close()

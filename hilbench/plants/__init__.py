@@ -1,0 +1,18 @@
+"""Plants layer: the Plant interface and its backends, chosen by `[plant] kind`."""
+
+from __future__ import annotations
+
+from hilbench.config.schema import BenchConfig
+from hilbench.plants.base import Plant, PlantError, PlantOutputs
+
+
+def make_plant(config: BenchConfig) -> Plant:
+    """The plant named by `[plant] kind` (backends import lazily: an FMU costs nothing until chosen)."""
+    if config.plant.kind == "native":
+        from hilbench.plants.native import NativeRobotPlant
+
+        return NativeRobotPlant(config.robot, config.scenario)
+    raise AssertionError(f"plant.kind {config.plant.kind!r} passed validation but has no backend")
+
+
+__all__ = ["Plant", "PlantError", "PlantOutputs", "make_plant"]

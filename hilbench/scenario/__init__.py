@@ -1,0 +1,6 @@
+"""Scenario layer: references (eq. 18), acceptance checks and the verdict."""
+
+from hilbench.scenario.reference import StepReference
+from hilbench.scenario.verdict import METRIC_NAMES, Check, Verdict, evaluate
+
+__all__ = ["METRIC_NAMES", "Check", "StepReference", "Verdict", "evaluate"]
