@@ -7,7 +7,9 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Mapping, Sequence
+
+import numpy as np
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design, design_from_config
@@ -36,19 +38,57 @@ def run_info(config: BenchConfig, design: Design, controller: str, transport: st
                    controller=controller, transport=transport, seed=config.plant.seed, config=sections)
 
 
+class _CloseAfterVerdict(Recorder):
+    """Passes a recorder everything but holds its `close` back until the verdict is recorded.
+
+    The loop closes its recorders when it ends, but the verdict is evaluated after the loop;
+    `run_scenario` records it and then closes the real recorder with the loop's status.
+    """
+
+    def __init__(self, inner: Recorder) -> None:
+        self.inner = inner
+        self.status: str | None = None
+
+    def open(self, info: RunInfo) -> None:
+        self.inner.open(info)
+
+    def record_block(self, stream: str, columns: Mapping[str, np.ndarray]) -> None:
+        self.inner.record_block(stream, columns)
+
+    def event(self, t_s: float, kind: str, message: str) -> None:
+        self.inner.event(t_s, kind, message)
+
+    def close(self, status: str) -> None:
+        if self.status is None:
+            self.status = status
+
+    def _record_block(self, stream: str, columns: Mapping[str, np.ndarray]) -> None:   # pragma: no cover
+        self.inner.record_block(stream, columns)
+
+
 def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, duration_s: float | None = None,
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
                  design: Design | None = None) -> RunResult:
-    """Run the scenario in lockstep against the emulated MCU running `controller`."""
-    design = design or design_from_config(config)
-    firmware = make_firmware(controller, config, design)
-    mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
-    transport = EmulatedTransport(mcu)
-    plant = make_plant(config)
-    memory = MemoryRecorder()
-    bench = Bench(config, plant, transport, [memory, *recorders],
-                  run_info(config, design, controller, transport.name), progress=progress)
-    outcome = bench.run(duration_s)
-    verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
-                       outcome.status, outcome.reason)
+    """Run the scenario in lockstep against the emulated MCU running `controller`.
+
+    `recorders` see the whole run, then the verdict, and are closed last, whatever ends the run.
+    """
+    held = [_CloseAfterVerdict(r) for r in recorders]
+    try:
+        design = design or design_from_config(config)
+        firmware = make_firmware(controller, config, design)
+        mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
+        transport = EmulatedTransport(mcu)
+        plant = make_plant(config)
+        memory = MemoryRecorder()
+        bench = Bench(config, plant, transport, [memory, *held],
+                      run_info(config, design, controller, transport.name), progress=progress)
+        outcome = bench.run(duration_s)
+        verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
+                           outcome.status, outcome.reason)
+        for h in held:
+            h.inner.verdict(outcome.end_t_s, verdict.to_dict())
+    finally:
+        for h in held:
+            h.inner.close(h.status or "fault")
     return RunResult(verdict=verdict, outcome=outcome, memory=memory, design=design)

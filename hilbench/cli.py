@@ -1,4 +1,4 @@
-"""Command line: `hilbench run | design`. It only wires: parse arguments, call assemble/design, print.
+"""Command line: `hilbench run | replay | design`. It only wires: parse arguments, call assemble/design, print.
 
 Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a fault,
 2 bad usage, configuration or design input.
@@ -7,12 +7,14 @@ Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a f
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 import time
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Sequence
+from typing import Iterator, Sequence
 
-from hilbench.errors import ConfigError, DesignError, HilbenchError
+from hilbench.errors import ConfigError, DesignError, HilbenchError, RecordingError
 
 EXIT_PASS, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
 
@@ -33,6 +35,27 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: python (the oracle)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
+    log = run.add_mutually_exclusive_group()
+    log.add_argument("--log", metavar="PATH", help="rerun recording to write (default: runs/<time>-<config>.rrd)")
+    log.add_argument("--no-log", action="store_true", help="do not write a rerun recording")
+    run.add_argument("--force", action="store_true", help="overwrite the --log file if it exists")
+    run.add_argument("--view", action="store_true",
+                     help="show the run live in the rerun viewer (native with a display, else web on 127.0.0.1)")
+
+    replay = sub.add_parser("replay", help="summarise a recording, re-check its verdict, export or re-drive it")
+    replay.add_argument("log", metavar="LOG.rrd", help="a recording written by `hilbench run`")
+    replay.add_argument("--view", action="store_true", help="open it in the rerun viewer (bound to 127.0.0.1)")
+    replay.add_argument("--csv", metavar="PATH", help="export the plant signals as CSV (as `run --csv`)")
+    replay.add_argument("--mat", metavar="PATH", help="export a ControlDesk-like MAT capture (X time, Y signals)")
+    replay.add_argument("--png", metavar="PATH", help="draw the state plots (like the handout's Figure 1)")
+    replay.add_argument("--json", metavar="PATH", help="write the re-evaluated verdict as JSON")
+    replay.add_argument("--redrive", action="store_true",
+                        help="feed the recorded sensor stream to the current controller, compare its commands")
+    replay.add_argument("--controller", default=None, help="firmware for --redrive (default: the recorded one)")
+    replay.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                        help="for --redrive: override a value of the recorded config (repeatable)")
+    replay.add_argument("--tolerance", type=float, default=1e-6, metavar="VOLTS",
+                        help="--redrive fails when a command differs by more than this (default 1e-6 V)")
 
     design = sub.add_parser("design", help="design the observer and the MPC and print a summary")
     _add_config_arguments(design)
@@ -64,6 +87,39 @@ class _ProgressLine:
             print(file=sys.stderr)
 
 
+@contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """SIGTERM stops a run like Ctrl-C (the loop ends cleanly, the recording is closed as aborted)."""
+
+    def handler(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt(f"signal {signum}")
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _recorders(args: argparse.Namespace, config_name: str) -> tuple[list, object, object]:
+    """The rerun recorder (and viewer) `run` asked for; nothing is imported with --no-log."""
+    if args.no_log and not args.view:
+        return [], None, None
+    from hilbench.record.rerun_recorder import RerunRecorder, Viewer, default_log_path
+
+    path = Path(args.log) if args.log else default_log_path(config_name)
+    if args.no_log:
+        raise ConfigError("--view needs a recording; drop --no-log")
+    recorder = RerunRecorder(path, overwrite=args.force)   # refuses an existing file before anything runs
+    viewer = None
+    if args.view:
+        viewer = Viewer.start()
+        recorder.viewer = viewer
+        where = viewer.web_url if viewer.web_url else f"native viewer ({viewer.url})"
+        print(f"viewer: {where}")
+    return [recorder], recorder, viewer
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.assemble import DEFAULT_CONTROLLER, run_scenario
     from hilbench.config import load_config
@@ -74,17 +130,96 @@ def _cmd_run(args: argparse.Namespace) -> int:
         raise ConfigError(f"--duration: expected seconds > 0, got {args.duration}")
     controller = args.controller or DEFAULT_CONTROLLER
     progress = _ProgressLine()
+    recorders, recorder, viewer = _recorders(args, config.name)
     print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
-    result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress)
+    if recorder is not None:
+        print(f"recording: {recorder.path}", flush=True)
+    try:
+        with _sigterm_as_interrupt():
+            result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress,
+                                  recorders=recorders)
+    except BaseException:
+        if viewer is not None:
+            viewer.stop()
+        raise
     progress.done()
     print(result.verdict.report())
+    if recorder is not None:
+        print(f"recording written to {recorder.path} ({result.outcome.status}); "
+              f"check it with `hilbench replay {recorder.path}`")
     if args.json:
         result.verdict.write_json(args.json)
         print(f"verdict written to {args.json}")
     if args.csv:
         write_csv(args.csv, result.memory.columns("plant"))
         print(f"signals written to {args.csv}")
+    if viewer is not None:
+        _keep_viewer(viewer)
     return EXIT_PASS if result.verdict.passed else EXIT_FAIL
+
+
+def _keep_viewer(viewer: object) -> None:
+    """A web viewer lives in our process tree: serve until Ctrl-C. A native one stays open by itself."""
+    if getattr(viewer, "mode", "") != "web":
+        return
+    print(f"viewer still serving at {getattr(viewer, 'web_url')}; press Ctrl-C to stop it", flush=True)
+    try:
+        with _sigterm_as_interrupt():
+            getattr(viewer, "process").wait()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        getattr(viewer, "stop")()
+
+
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from hilbench.record import replay
+
+    recording = replay.read_recording(args.log)
+    print(replay.summary(recording))
+    code = EXIT_PASS
+    if recording.config is None:
+        print(f"verdict: cannot re-evaluate ({recording.config_error})")
+        code = EXIT_FAIL
+    else:
+        verdict = replay.reevaluate(recording)
+        print(verdict.report())
+        if recording.recorded_verdict is None:
+            print("recorded verdict: none (the run did not finish); re-evaluated from the recorded signals")
+        elif replay.same_verdict(recording.recorded_verdict, verdict):
+            print(f"recorded verdict: {recording.recorded_verdict.get('verdict', '?').upper()}, the same")
+        else:
+            print(f"recorded verdict: {str(recording.recorded_verdict.get('verdict', '?')).upper()}, DIFFERENT "
+                  f"from the re-evaluated one")
+            code = EXIT_FAIL
+        if not verdict.passed:
+            code = EXIT_FAIL
+        if args.json:
+            verdict.write_json(args.json)
+            print(f"verdict written to {args.json}")
+    if args.csv:
+        replay.export_csv(recording, args.csv)
+        print(f"signals written to {args.csv}")
+    if args.mat:
+        name = replay.export_mat(recording, args.mat)
+        print(f"ControlDesk-like capture written to {args.mat} (variable {name}: X time, Y signals)")
+    if args.png:
+        replay.export_png(recording, args.png)
+        print(f"state plots written to {args.png}")
+    if args.redrive:
+        result = replay.redrive(recording, controller=args.controller, overrides=args.overrides)
+        print(result.report())
+        worst = max(result.max_dac_diff_volts, result.max_u_next_diff_volts)
+        if worst > args.tolerance or result.ticks != result.recorded_ticks:
+            print(f"redrive: FAIL (difference {worst:.3g} V > tolerance {args.tolerance:g} V or tick count differs)")
+            code = EXIT_FAIL
+        else:
+            print(f"redrive: PASS (within {args.tolerance:g} V)")
+    if args.view:
+        viewer = replay.view(recording.path)
+        print(f"viewer: {viewer.web_url or 'native viewer'}", flush=True)
+        _keep_viewer(viewer)
+    return code
 
 
 def _cmd_design(args: argparse.Namespace) -> int:
@@ -104,14 +239,14 @@ def _cmd_design(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
-COMMANDS = {"run": _cmd_run, "design": _cmd_design}
+COMMANDS = {"run": _cmd_run, "replay": _cmd_replay, "design": _cmd_design}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return COMMANDS[args.command](args)
-    except (ConfigError, DesignError) as exc:
+    except (ConfigError, DesignError, RecordingError) as exc:
         print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except HilbenchError as exc:

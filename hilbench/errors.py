@@ -25,3 +25,7 @@ class TransportError(HilbenchError):
 
 class FirmwareError(HilbenchError):
     """The MCU firmware could not be built, loaded or run."""
+
+
+class RecordingError(HilbenchError):
+    """A recording cannot be written, read or exported (path, format, truncation)."""

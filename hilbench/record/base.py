@@ -56,6 +56,10 @@ class Recorder(ABC):
     def event(self, t_s: float, kind: str, message: str) -> None:
         self._event(Event(t_s, kind, message))
 
+    def verdict(self, t_s: float, verdict: Mapping[str, object]) -> None:
+        """The run's verdict (`Verdict.to_dict()`), known only after the loop, before `close`."""
+        self._verdict(t_s, verdict)
+
     def close(self, status: str) -> None:
         """status: completed, aborted (Ctrl-C, stop) or fault. Safe to call twice."""
         self._close(status)
@@ -69,8 +73,24 @@ class Recorder(ABC):
     def _event(self, event: Event) -> None:
         pass
 
+    def _verdict(self, t_s: float, verdict: Mapping[str, object]) -> None:
+        self._event(Event(t_s, "verdict", verdict_summary(verdict)))
+
     def _close(self, status: str) -> None:
         pass
+
+
+def verdict_summary(verdict: Mapping[str, object]) -> str:
+    """One line: PASS/FAIL, the failed checks, the run status."""
+    checks = verdict.get("checks", [])
+    failed = [str(c.get("name")) for c in checks if isinstance(c, Mapping) and not c.get("passed")]
+    head = "PASS" if verdict.get("verdict") == "pass" else "FAIL"
+    text = f"{head}: {len(checks) - len(failed)}/{len(checks)} checks passed" if isinstance(checks, list) else head
+    if failed:
+        text += f" (failed: {', '.join(failed)})"
+    if verdict.get("status") not in (None, "completed"):
+        text += f"; run {verdict.get('status')}: {verdict.get('reason', '')}"
+    return text
 
 
 class MemoryRecorder(Recorder):
