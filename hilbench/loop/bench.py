@@ -49,6 +49,7 @@ class Bench:
         self.progress = progress
         self.sensors = SensorSuite(config.sensors, config.robot, seed=config.plant.seed)
         self.reference = StepReference(config.scenario.v_ref)
+        self.t_s = 0.0
 
     def _event(self, t_s: float, kind: str, message: str) -> None:
         for recorder in self.recorders:
@@ -75,9 +76,9 @@ class Bench:
             self.clock.start()
             status, reason, t = self._loop(state, steps, dt, plant_buf, mcu_buf)
         except KeyboardInterrupt:
-            status, reason = "aborted", "interrupted (Ctrl-C)"
+            status, reason, t = "aborted", "interrupted (Ctrl-C)", self.t_s
         except HilbenchError as exc:
-            status, reason = "fault", str(exc)
+            status, reason, t = "fault", str(exc), self.t_s
         finally:
             if gc_was_enabled:
                 gc.enable()
@@ -107,7 +108,7 @@ class Bench:
         report_every = max(1, steps // 100)
         t = 0.0
         for i in range(steps + 1):
-            t = i * dt
+            t = self.t_s = i * dt   # kept on self: an interrupt's stop event is stamped where it landed
             clock.wait_until(t)
             edges = encoder.edges(state[2])
             pot_volts = pot.volts(state[3])

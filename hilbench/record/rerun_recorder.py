@@ -25,6 +25,7 @@ import subprocess
 import sys
 import time
 import uuid
+from collections import deque
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
@@ -266,6 +267,7 @@ class RerunRecorder(Recorder):
         self._task_T = 0.0
         self._last_send = 0.0
         self._queue: dict[str, list[Mapping[str, np.ndarray]]] = {}
+        self._outbox: deque[tuple[str, list[Any], np.ndarray, str | None]] = deque()
         self._labelled: set[str] = set()
         # Observer check: mcu rows wait until the plant row at t + T (what mu_{k+1|k} predicts) arrives.
         self._pending_mcu: list[Mapping[str, np.ndarray]] = []
@@ -323,8 +325,13 @@ class RerunRecorder(Recorder):
         call, so a lockstep run faster than real time sends thousands of rows per call, and a
         real-time run sends a few hundred rows a few times a second, and a killed run loses at
         most the last interval.
+
+        Interrupt-safe: the window's sends go into an outbox first and leave it one by one after
+        they went out, so a Ctrl-C (KeyboardInterrupt) landing mid-send loses nothing; `close`
+        sends what is left. (At worst one column is sent twice; the reader drops duplicates.)
         """
-        queue, self._queue = self._queue, {}
+        queue = self._queue
+        items: list[tuple[str, list[Any], np.ndarray, str | None]] = []
         for stream in ("plant", *sorted(set(queue) - {"plant"})):
             blocks = queue.get(stream)
             if not blocks:
@@ -339,9 +346,9 @@ class RerunRecorder(Recorder):
             indexes = [rr.TimeColumn("sim_time", duration=t), rr.TimeColumn("step", sequence=step)]
             for column, values in columns.items():
                 if column != "t":
-                    self._send(_entity(stream, column), indexes, values, label(column))
+                    items.append((_entity(stream, column), indexes, values, label(column)))
             if stream == "plant":
-                self._send_limits(t, step)
+                items.extend(self._limit_items(t, step))
                 old = self._plant_tail
                 self._plant_tail = {k: np.concatenate([old[k], v]) if k in old else v
                                     for k, v in columns.items() if k == "t" or k in STATE_UNITS}
@@ -350,9 +357,17 @@ class RerunRecorder(Recorder):
                 self._pending_mcu.append({k: v for k, v in columns.items()
                                           if k == "t" or k.startswith(ESTIMATE_PREFIX)})
             self.blocks_sent += len(blocks)
-        self._resolve_estimates(final=False)
+        items.extend(self._resolve_estimates(final=False))
         self._trim_plant_tail()
+        self._outbox.extend(items)
+        self._queue = {}
+        self._drain()
         self._rec.flush()   # a few times a second: a killed run keeps what was sent
+
+    def _drain(self) -> None:
+        while self._outbox:
+            self._send(*self._outbox[0])
+            self._outbox.popleft()
 
     def _event(self, event: Event) -> None:
         if self._rec is None or self._closed:
@@ -378,8 +393,10 @@ class RerunRecorder(Recorder):
         if self._closed or self._rec is None:
             self._closed = True
             return
+        self._drain()            # what an interrupted send left
         self._send_queued()
-        self._resolve_estimates(final=True)
+        self._outbox.extend(self._resolve_estimates(final=True))
+        self._drain()
         rr, rec = self._rr, self._rec
         rec.log(ENTITY_STATUS, rr.AnyValues(status=status, closed_unix_s=time.time()), static=True)
         self._closed = True
@@ -402,12 +419,12 @@ class RerunRecorder(Recorder):
         rr = self._rr
         return [rr.TimeColumn("sim_time", duration=t), rr.TimeColumn("step", sequence=step)]
 
-    def _send_limits(self, t: np.ndarray, step: np.ndarray) -> None:
-        """The +-12 V bounds as lines: two points per block are enough for a straight line."""
+    def _limit_items(self, t: np.ndarray, step: np.ndarray) -> list[tuple[str, list[Any], np.ndarray, None]]:
+        """The +-12 V bounds as lines: two points per window are enough for a straight line."""
         u_min, u_max = _limits(self._info)
         ends = np.array([0, t.size - 1]) if t.size > 1 else np.array([0])
-        for name, value in (("u_min_volts", u_min), ("u_max_volts", u_max)):
-            self._send(f"limits/{name}", self._indexes(t[ends], step[ends]), np.full(ends.size, value), None)
+        return [(f"limits/{name}", self._indexes(t[ends], step[ends]), np.full(ends.size, value), None)
+                for name, value in (("u_min_volts", u_min), ("u_max_volts", u_max))]
 
     def _trim_plant_tail(self) -> None:
         """Keep the plant rows a pending or future tick can still need (the mcu stream may lag)."""
@@ -422,13 +439,14 @@ class RerunRecorder(Recorder):
         keep[:-TAIL_MAX_ROWS] = False   # no telemetry at all (a transport without it): stay bounded
         self._plant_tail = {k: v[keep] for k, v in tail.items()}
 
-    def _resolve_estimates(self, final: bool) -> None:
-        """Send mu_{k+1|k} - state(t_k + T) for the mcu rows whose target plant row has arrived."""
+    def _resolve_estimates(self, final: bool) -> list[tuple[str, list[Any], np.ndarray, str]]:
+        """mu_{k+1|k} - state(t_k + T) for the mcu rows whose target plant row has arrived."""
         tail = self._plant_tail
+        items: list[tuple[str, list[Any], np.ndarray, str]] = []
         if not self._pending_mcu or "t" not in tail or tail["t"].size == 0:
             if final:
                 self._pending_mcu = []
-            return
+            return items
         pending = {k: np.concatenate([b[k] for b in self._pending_mcu]) for k in self._pending_mcu[0]}
         target = np.rint((pending["t"] + self._task_T) / self._dt).astype(np.int64)
         plant_steps = np.rint(tail["t"] / self._dt).astype(np.int64)
@@ -445,10 +463,11 @@ class RerunRecorder(Recorder):
                 if column == "t" or state not in tail:
                     continue
                 err = pending[column][ready][found] - tail[state][idx[found]]
-                self._send(f"estimation_error/{state}", indexes, err,
-                           f"{state} error μ − {state} [{STATE_UNITS.get(state, '-')}]")
+                items.append((f"estimation_error/{state}", indexes, err,
+                              f"{state} error μ − {state} [{STATE_UNITS.get(state, '-')}]"))
         keep = ~ready
         self._pending_mcu = [] if final or not np.any(keep) else [{k: v[keep] for k, v in pending.items()}]
+        return items
 
 
 def _hilbench_version() -> str:

@@ -1,0 +1,99 @@
+"""Crash safety: Ctrl-C and SIGTERM leave a complete recording marked aborted; SIGKILL a readable prefix.
+
+Each test starts a long run in a subprocess, waits until the recording has grown (the recorder
+flushes a few times a second), signals it, and reads the file back.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import pytest
+
+from hilbench.cli import EXIT_FAIL
+from hilbench.record import replay
+
+LONG_RUN_S = "3000"        # far longer than any test waits: the signal always lands mid-run
+GROWN_BYTES = 300_000      # a few flushed sends
+
+
+def start_run(tmp_path: Path) -> tuple[subprocess.Popen[str], Path]:
+    log = tmp_path / "long.rrd"
+    proc = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--duration", LONG_RUN_S, "--log", str(log)],
+                            cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if proc.poll() is not None:
+            out, err = proc.communicate()
+            pytest.fail(f"run ended early ({proc.returncode}): {out}{err}")
+        if log.exists() and log.stat().st_size > GROWN_BYTES:
+            return proc, log
+        time.sleep(0.05)
+    proc.kill()
+    proc.communicate()
+    pytest.fail("the recording did not grow")
+
+
+def finish(proc: subprocess.Popen[str]) -> tuple[int, str, str]:
+    try:
+        out, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        out, err = proc.communicate()
+        pytest.fail("the run did not stop after the signal")
+    return proc.returncode, out, err
+
+
+def assert_complete_and_aborted(log: Path) -> replay.Recording:
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")   # a footer-less file would warn here
+        rec = replay.read_recording(log)
+    assert rec.status == "aborted" and not rec.truncated, rec.truncation
+    assert "interrupted" in rec.reason()
+    kinds = [e.kind for e in rec.events]
+    assert {"start", "stop", "aborted"} <= set(kinds) and kinds[-1] == "verdict"
+    plant, mcu = rec.streams["plant"], rec.streams["mcu"]
+    assert plant["t"].size > 1000 and all(v.size == plant["t"].size for v in plant.values())
+    assert rec.recorded_verdict is not None and rec.recorded_verdict["status"] == "aborted"
+    assert replay.same_verdict(rec.recorded_verdict, replay.reevaluate(rec))
+    assert mcu["t"].size > 100
+    return rec
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_path, sig):
+    proc, log = start_run(tmp_path)
+    os.kill(proc.pid, sig)
+    code, out, err = finish(proc)
+    assert code == EXIT_FAIL, out + err
+    assert "Traceback" not in err
+    assert "verdict: FAIL (run aborted: interrupted (Ctrl-C))" in out
+    assert "(aborted)" in out
+    assert_complete_and_aborted(log)
+    replayed = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True,
+                              text=True, timeout=120)
+    assert replayed.returncode == EXIT_FAIL and "status: aborted" in replayed.stdout
+    assert "recorded verdict: FAIL, the same" in replayed.stdout
+
+
+def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
+    proc, log = start_run(tmp_path)
+    time.sleep(0.3)
+    os.kill(proc.pid, signal.SIGKILL)
+    finish(proc)
+    rec = replay.read_recording(log)
+    assert rec.truncated and rec.status == "truncated"
+    assert "never closed" in rec.truncation
+    plant = rec.streams["plant"]
+    assert plant["t"].size > 1000 and all(v.size == plant["t"].size for v in plant.values())
+    verdict = replay.reevaluate(rec)
+    assert not verdict.passed and verdict.status == "aborted" and "truncated" in verdict.reason
+    out = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == EXIT_FAIL and "TRUNCATED" in out.stdout and "Traceback" not in out.stderr

@@ -1,0 +1,165 @@
+"""The rerun recorder: what goes into a recording, the layout, refusal to overwrite, lazy import."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hilbench.assemble import run_info, run_scenario
+from hilbench.config import load_config
+from hilbench.design import design_from_config
+from hilbench.errors import RecordingError
+from hilbench.record import replay
+from hilbench.record.rerun_recorder import RerunRecorder, Viewer, build_blueprint, default_log_path, label
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config()
+
+
+@pytest.fixture(scope="module")
+def info(config):
+    return run_info(config, design_from_config(config), "python", "emulated MCU")
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory, config):
+    """One 3 s run recorded to rerun, with the live result to compare against."""
+    path = tmp_path_factory.mktemp("rec") / "run.rrd"
+    result = run_scenario(config, duration_s=3.0, recorders=[RerunRecorder(path)])
+    return path, result, replay.read_recording(path)
+
+
+def test_recording_holds_every_column_of_both_streams_bit_exact(recorded):
+    _, result, rec = recorded
+    for stream in ("plant", "mcu"):
+        live = result.memory.columns(stream)
+        assert list(rec.streams[stream]) == list(live)
+        for name, values in live.items():
+            assert np.array_equal(rec.streams[stream][name], values), (stream, name)
+
+
+def test_static_run_info_rebuilds_the_config(recorded, config):
+    _, result, rec = recorded
+    assert rec.info["design_hash"] == result.design.design_hash
+    assert rec.info["controller"] == "python"
+    assert rec.config is not None
+    assert rec.config.controller == config.controller and rec.config.robot == config.robot
+    assert rec.config.observer == config.observer and rec.config.scenario == config.scenario
+    assert design_from_config(rec.config).design_hash == result.design.design_hash
+
+
+def test_events_status_and_verdict_are_recorded(recorded):
+    _, result, rec = recorded
+    kinds = [e.kind for e in rec.events]
+    assert kinds[:2] == ["start", "trigger"] and "stop" in kinds and kinds[-1] == "verdict"
+    assert rec.status == "completed" and not rec.truncated
+    assert rec.recorded_verdict == json.loads(json.dumps(result.verdict.to_dict(), default=float))
+
+
+def test_estimation_error_compares_the_prediction_with_the_state_one_period_later(recorded):
+    _, result, rec = recorded
+    err = rec.extra["estimation_error"]
+    mcu, plant = result.memory.columns("mcu"), result.memory.columns("plant")
+    assert set(err) == {"t", "v", "omega", "x", "theta", "current"}
+    # every tick but the last (its t + T is past the end of the run) has its error
+    assert np.array_equal(err["t"], mcu["t"][:-1])
+    steps = np.rint((mcu["t"][:-1] + 0.01) / 0.001).astype(int)
+    assert np.allclose(err["theta"], mcu["mu_theta"][:-1] - plant["theta"][steps], rtol=0, atol=1e-15)
+    settled = err["t"] > 1.0
+    assert np.sqrt(np.mean(err["x"][settled] ** 2)) < 1e-3   # the observer tracks the cart to < 1 mm
+
+
+def test_new_loop_columns_flow_into_the_recording(tmp_path, info):
+    """A column the recorder has never heard of (e.g. loop lateness) is recorded like any other."""
+    path = tmp_path / "extra.rrd"
+    rec = RerunRecorder(path)
+    rec.open(info)
+    t = np.arange(0, 200) * 0.001
+    lateness = np.linspace(0, 1e-4, t.size)
+    rec.record_block("plant", {"t": t, "theta": np.sin(t), "loop_lateness_s": lateness})
+    rec.record_block("mcu", {"t": t[::10], "compute_s": np.full(20, 1e-3)})
+    rec.event(0.1, "fault", "something")
+    rec.close("fault")
+    back = replay.read_recording(path)
+    assert np.array_equal(back.streams["plant"]["loop_lateness_s"], lateness)
+    assert np.array_equal(back.streams["plant"]["t"], t)
+    assert back.status == "fault" and back.events[-1].message == "something"
+
+
+def test_blueprint_names_panels_with_units_and_places_new_columns():
+    streams = {"plant": ("t", "theta", "v", "v_ref", "u_volts", "loop_lateness_s", "mystery"),
+               "mcu": ("t", "compute_s", "qp_iterations", "mu_theta", "overruns")}
+    grid = build_blueprint(None, streams).root_container
+    panels = {v.name: list(v.contents) for v in grid.contents if hasattr(v, "contents")}
+    assert panels["Pendulum angle θ [rad]"] == ["/plant/theta"]
+    assert panels["Cart velocity v vs reference v* [m/s]"] == ["/plant/v", "/plant/v_ref"]
+    volts = next(n for n in panels if n.startswith("Armature voltage u [V]"))
+    assert "-12" in volts and panels[volts] == ["/plant/u_volts", "/limits/u_min_volts", "/limits/u_max_volts"]
+    assert panels["Timing: MPC compute time [s]"] == ["/mcu/compute_s", "/mcu/overruns", "/plant/loop_lateness_s"]
+    assert panels["Estimation error μ(k+1|k) − state(t+T) [state units]"] == ["/estimation_error/theta"]
+    assert panels["Other signals"] == ["/plant/mystery"]
+    assert label("theta") == "θ [rad]" and label("loop_lateness_s") == "loop_lateness_s [s]"
+
+
+def test_refuses_to_overwrite_a_recording_unless_asked(tmp_path):
+    path = tmp_path / "old.rrd"
+    path.write_bytes(b"precious")
+    with pytest.raises(RecordingError, match="already exists"):
+        RerunRecorder(path)
+    assert path.read_bytes() == b"precious"
+    RerunRecorder(path, overwrite=True)   # allowed; nothing is written until open
+
+
+def test_unwritable_recording_path_is_a_clear_error(tmp_path, info):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    rec = RerunRecorder(blocker / "sub" / "run.rrd")
+    with pytest.raises(RecordingError, match="cannot write the recording"):
+        rec.open(info)
+    rec.close("fault")   # safe after a failed open
+
+
+def test_default_log_path_is_timestamped_and_never_reuses_a_name(tmp_path):
+    first = default_log_path("type1 dc", tmp_path, now=0.0)
+    assert first.name == "19700101T000000Z-type1_dc.rrd"
+    first.write_bytes(b"")
+    assert default_log_path("type1 dc", tmp_path, now=0.0).name == "19700101T000000Z-type1_dc-2.rrd"
+
+
+def test_rerun_is_not_imported_without_a_recording():
+    code = ("import sys; from hilbench.cli import main; rc = main(['run', '--no-log', '--duration', '0.2']); "
+            "print('RERUN', 'rerun' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert "RERUN False" in out.stdout, out.stdout + out.stderr
+
+
+def test_viewer_always_binds_loopback_and_picks_mode_from_display():
+    assert Viewer.mode_for_display({"DISPLAY": ":0"}) == "native"
+    assert Viewer.mode_for_display({}) == "web"
+    for mode in ("native", "web"):
+        cmd = Viewer.command(mode, 1234, 5678 if mode == "web" else None, ["x.rrd"])
+        assert cmd[cmd.index("--bind") + 1] == "127.0.0.1"
+    web = Viewer.command("web", 1234, 5678)
+    assert "--serve-web" in web and web[web.index("--web-viewer-port") + 1] == "5678"
+
+
+def test_web_viewer_serves_a_recording_on_loopback_and_stops(recorded):
+    path, _, _ = recorded
+    viewer = replay.view(path, mode="web")
+    try:
+        assert viewer.web_url.startswith("http://127.0.0.1:")
+        listening = Path("/proc/net/tcp").read_text()
+        port_hex = f"{viewer.web_port:04X}"
+        rows = [line.split() for line in listening.splitlines()[1:]]
+        local = [r[1] for r in rows if r[1].endswith(":" + port_hex) and r[3] == "0A"]
+        assert local and all(addr.startswith("0100007F") for addr in local)   # 127.0.0.1 only
+    finally:
+        viewer.stop()
+    assert viewer.process.poll() is not None
