@@ -274,6 +274,7 @@ class RerunRecorder(Recorder):
         self._plant_tail: dict[str, np.ndarray] = {}
         self._last_mcu_t = -np.inf
         self.blocks_sent = 0
+        self.sends = 0
 
     # -- Recorder hooks -------------------------------------------------------------------------
     def _open(self, info: RunInfo) -> None:
@@ -289,6 +290,7 @@ class RerunRecorder(Recorder):
                 pass   # fail here, with the path in the message, rather than inside rerun's writer thread
         except OSError as exc:
             raise RecordingError(f"{self.path}: cannot write the recording ({exc.strerror})") from exc
+        self._scalars_descriptor = rr.Scalars.descriptor_scalars()
         rec = rr.RecordingStream(APPLICATION_ID, recording_id=str(uuid.uuid4()), send_properties=True)
         sinks = [rr.FileSink(str(self.path))]
         if self.viewer is not None:
@@ -361,6 +363,7 @@ class RerunRecorder(Recorder):
         self._trim_plant_tail()
         self._outbox.extend(items)
         self._queue = {}
+        self.sends += 1
         self._drain()
         self._rec.flush()   # a few times a second: a killed run keeps what was sent
 
@@ -413,7 +416,9 @@ class RerunRecorder(Recorder):
         if name is not None and entity not in self._labelled:
             rec.log(entity, rr.SeriesLines(names=name), static=True)
             self._labelled.add(entity)
-        rec.send_columns(entity, indexes=indexes, columns=rr.Scalars.columns(scalars=values))
+        # One ComponentColumn from a ScalarBatch: what Scalars.columns() builds, minus a quarter of its cost.
+        rec.send_columns(entity, indexes=indexes,
+                         columns=[rr.ComponentColumn(self._scalars_descriptor, rr.components.ScalarBatch(values))])
 
     def _indexes(self, t: np.ndarray, step: np.ndarray) -> list[Any]:
         rr = self._rr
