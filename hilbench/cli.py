@@ -12,9 +12,13 @@ import sys
 import time
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator, Sequence
+from typing import TYPE_CHECKING, Iterator, Sequence
 
 from hilbench.errors import ConfigError, DesignError, HilbenchError, RecordingError
+
+if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.record.base import Recorder
+    from hilbench.record.rerun_recorder import RerunRecorder, Viewer
 
 EXIT_PASS, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
 
@@ -101,7 +105,8 @@ def _sigterm_as_interrupt() -> Iterator[None]:
         signal.signal(signal.SIGTERM, previous)
 
 
-def _recorders(args: argparse.Namespace, config_name: str) -> tuple[list, object, object]:
+def _recorders(args: argparse.Namespace,
+               config_name: str) -> tuple[list[Recorder], RerunRecorder | None, Viewer | None]:
     """The rerun recorder (and viewer) `run` asked for; nothing is imported with --no-log."""
     if args.no_log and not args.view:
         return [], None, None
@@ -138,38 +143,38 @@ def _cmd_run(args: argparse.Namespace) -> int:
         with _sigterm_as_interrupt():
             result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress,
                                   recorders=recorders)
-    except BaseException:
+        progress.done()
+        print(result.verdict.report())
+        if recorder is not None:
+            print(f"recording written to {recorder.path} ({result.outcome.status}); "
+                  f"check it with `hilbench replay {recorder.path}`")
+        if args.json:
+            result.verdict.write_json(args.json)
+            print(f"verdict written to {args.json}")
+        if args.csv:
+            write_csv(args.csv, result.memory.columns("plant"))
+            print(f"signals written to {args.csv}")
         if viewer is not None:
+            _keep_viewer(viewer)
+    finally:
+        # A web viewer is ours to end; a native window stays open for the user to close.
+        if viewer is not None and viewer.mode == "web":
             viewer.stop()
-        raise
-    progress.done()
-    print(result.verdict.report())
-    if recorder is not None:
-        print(f"recording written to {recorder.path} ({result.outcome.status}); "
-              f"check it with `hilbench replay {recorder.path}`")
-    if args.json:
-        result.verdict.write_json(args.json)
-        print(f"verdict written to {args.json}")
-    if args.csv:
-        write_csv(args.csv, result.memory.columns("plant"))
-        print(f"signals written to {args.csv}")
-    if viewer is not None:
-        _keep_viewer(viewer)
     return EXIT_PASS if result.verdict.passed else EXIT_FAIL
 
 
-def _keep_viewer(viewer: object) -> None:
+def _keep_viewer(viewer: Viewer) -> None:
     """A web viewer lives in our process tree: serve until Ctrl-C. A native one stays open by itself."""
-    if getattr(viewer, "mode", "") != "web":
+    if viewer.mode != "web":
         return
-    print(f"viewer still serving at {getattr(viewer, 'web_url')}; press Ctrl-C to stop it", flush=True)
     try:
         with _sigterm_as_interrupt():
-            getattr(viewer, "process").wait()
+            print(f"viewer still serving at {viewer.web_url}; press Ctrl-C to stop it", flush=True)
+            viewer.process.wait()
     except KeyboardInterrupt:
         pass
     finally:
-        getattr(viewer, "stop")()
+        viewer.stop()
 
 
 def _cmd_replay(args: argparse.Namespace) -> int:

@@ -163,3 +163,39 @@ def test_web_viewer_serves_a_recording_on_loopback_and_stops(recorded):
     finally:
         viewer.stop()
     assert viewer.process.poll() is not None
+
+
+def test_run_view_streams_live_to_a_loopback_web_viewer_and_stops_it_on_ctrl_c(tmp_path):
+    import os
+    import signal
+    import time
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    proc = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--duration", "0.5", "--view",
+                             "--log", str(tmp_path / "live.rrd")], cwd=tmp_path, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    lines = []
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline:
+            line = proc.stdout.readline()
+            if not line:
+                break
+            lines.append(line)
+            if "press Ctrl-C" in line:
+                break
+        text = "".join(lines)
+        assert "viewer: http://127.0.0.1:" in text and "viewer still serving at http://127.0.0.1:" in text, text
+        port = int(text.split("viewer: http://127.0.0.1:")[1].split("/")[0])
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 1 and "Traceback" not in err   # 0.5 s cannot settle: verdict fails
+    import socket
+
+    with socket.socket() as probe:   # the viewer we started is gone with its port
+        assert probe.connect_ex(("127.0.0.1", port)) != 0
+    assert replay.read_recording(tmp_path / "live.rrd").status == "completed"
