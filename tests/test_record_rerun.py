@@ -102,6 +102,7 @@ def test_blueprint_names_panels_with_units_and_places_new_columns():
     assert panels["Cart velocity v vs reference v* [m/s]"] == ["/plant/v", "/plant/v_ref"]
     volts = next(n for n in panels if n.startswith("Armature voltage u [V]"))
     assert "-12" in volts and panels[volts] == ["/plant/u_volts", "/limits/u_min_volts", "/limits/u_max_volts"]
+    assert "Pendulum rate ω [rad/s]" in panels   # every state has a panel
     assert panels["Timing: MPC compute time [s]"] == ["/mcu/compute_s", "/mcu/overruns", "/plant/loop_lateness_s"]
     assert panels["Estimation error μ(k+1|k) − state(t+T) [state units]"] == ["/estimation_error/theta"]
     assert panels["Other signals"] == ["/plant/mystery"]

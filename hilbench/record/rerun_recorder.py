@@ -123,10 +123,11 @@ def build_blueprint(info: RunInfo | None, streams: Mapping[str, Sequence[str]] =
               if TIMING_PATTERN.search(c)]
     views = [
         panel("Pendulum angle θ [rad]", ["plant/theta", "mcu/theta_meas"]),
+        panel("Pendulum rate ω [rad/s]", ["plant/omega"]),
         panel("Cart velocity v vs reference v* [m/s]", ["plant/v", "plant/v_ref"]),
         panel("Cart position x [m]", ["plant/x"]),
         panel(f"Armature voltage u [V] (limits {u_min:g} / {u_max:g} V)",
-              ["plant/u_volts", "limits/u_min_volts", "limits/u_max_volts"],
+              ["plant/u_volts", "mcu/u_next_volts", "limits/u_min_volts", "limits/u_max_volts"],
               rrb.ScalarAxis(range=(1.15 * u_min, 1.15 * u_max))),
         panel("Motor current i [A]", ["plant/current"]),
         panel("Estimation error μ(k+1|k) − state(t+T) [state units]",
@@ -143,7 +144,7 @@ def build_blueprint(info: RunInfo | None, streams: Mapping[str, Sequence[str]] =
     views.append(rrb.TextLogView(name="Events", origin=f"/{ENTITY_EVENTS}"))
     title = f"hilbench: {info.config_name}" if info is not None else "hilbench"
     return rrb.Blueprint(rrb.Grid(*views, grid_columns=3, name=title),
-                         rrb.TimePanel(timeline="sim_time", expanded=True), collapse_panels=True)
+                         rrb.TimePanel(timeline="sim_time", state="collapsed"), collapse_panels=True)
 
 
 def _limits(info: RunInfo | None) -> tuple[float, float]:
