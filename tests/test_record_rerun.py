@@ -76,6 +76,18 @@ def test_estimation_error_compares_the_prediction_with_the_state_one_period_late
     assert np.sqrt(np.mean(err["x"][settled] ** 2)) < 1e-3   # the observer tracks the cart to < 1 mm
 
 
+def test_converter_codes_are_recorded_as_the_mcu_quantises_them(recorded, config):
+    _, result, rec = recorded
+    from hilbench.mcu.peripherals import PeripheralModel, Registers
+
+    codes, plant = rec.extra["codes"], result.memory.columns("plant")
+    model, regs = PeripheralModel(config.sensors), Registers()
+    for i in (0, 500, 1500, 2999):
+        model.latch(regs, int(plant["encoder_count"][i]), float(plant["pot_volts"][i]), True)
+        assert codes["adc_code"][i] == regs.adc_dr
+    assert np.allclose(codes["dac_code"] / 4095 * 3.3, plant["dac_volts"], atol=1e-12)
+
+
 def test_new_loop_columns_flow_into_the_recording(tmp_path, info):
     """A column the recorder has never heard of (e.g. loop lateness) is recorded like any other."""
     path = tmp_path / "extra.rrd"

@@ -28,6 +28,7 @@ from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError, RecordingError
 from hilbench.record.base import STREAMS, Event
 from hilbench.record.rerun_recorder import (
+    DERIVED,
     ENTITY_EVENTS,
     ENTITY_INFO,
     ENTITY_STATUS,
@@ -202,7 +203,7 @@ def read_recording(path: str | Path) -> Recording:
         order = {}
     streams = {name: _stream(name, series, dt, order.get(name, STREAMS.get(name, ()))) for name in
                sorted(set(STREAMS) | set(order) | {e.split("/", 1)[0] for e in series if "/" in e})
-               if name not in ("limits", "estimation_error")}
+               if name + "/" not in DERIVED}
     truncation = []
     if status not in CLOSED_STATUSES:
         truncation.append("the run never closed it (killed?)")
@@ -216,6 +217,7 @@ def read_recording(path: str | Path) -> Recording:
                           events=[e for _, e in sorted(events, key=lambda p: p[0])], recorded_verdict=verdict,
                           chunks=len(chunks))
     recording.extra["estimation_error"] = _stream("estimation_error", series, dt, ())
+    recording.extra["codes"] = _stream("codes", series, dt, ())
     recording.config, recording.config_error = _rebuild_config(path, info)
     return recording
 

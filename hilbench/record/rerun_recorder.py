@@ -44,6 +44,7 @@ ENTITY_EVENTS = "events"
 ENTITY_INFO = "run/info"
 ENTITY_STATUS = "run/status"
 ENTITY_VERDICT = "run/verdict"
+DERIVED = ("limits/", "estimation_error/", "codes/")   # entities the recorder adds, not loop columns
 TAIL_MAX_ROWS = 10_000            # plant rows kept for the estimation error, at most
 ESTIMATE_PREFIX = "mu_"          # mcu columns mu_<state> are the observer's mu_{k+1|k} of plant column <state>
 
@@ -112,7 +113,7 @@ def build_blueprint(info: RunInfo | None, streams: Mapping[str, Sequence[str]] =
     placed: set[str] = {"plant/t", "mcu/t"}
 
     def panel(name: str, entities: Sequence[str], axis: Any = None) -> Any:
-        present = [f"/{e}" for e in entities if e in available or e.startswith(("limits/", "estimation_error/"))]
+        present = [f"/{e}" for e in entities if e in available or e.startswith(DERIVED)]
         placed.update(entities)
         return rrb.TimeSeriesView(name=name, origin="/", contents=present or [f"/{entities[0]}"], axis_y=axis)
 
@@ -135,7 +136,8 @@ def build_blueprint(info: RunInfo | None, streams: Mapping[str, Sequence[str]] =
         panel("Timing: MPC compute time [s]", timing or ["mcu/compute_s"]),
         panel("Timing: QP iterations [-]", ["mcu/qp_iterations", "mcu/qp_converged"]),
         panel("Sensor and actuator signals [V]", ["plant/pot_volts", "plant/dac_volts", "plant/pa12_high"]),
-        panel("Encoder [edges]", ["plant/encoder_count"]),
+        panel("Raw codes: encoder [edges], ADC and DAC [codes]",
+              ["plant/encoder_count", "codes/adc_code", "codes/dac_code"]),
     ]
     placed.update(_entity("mcu", c) for c in mcu if c.startswith(ESTIMATE_PREFIX))
     other = sorted(available - placed)
@@ -352,6 +354,7 @@ class RerunRecorder(Recorder):
                     items.append((_entity(stream, column), indexes, values, label(column)))
             if stream == "plant":
                 items.extend(self._limit_items(t, step))
+                items.extend(self._code_items(columns, indexes))
                 old = self._plant_tail
                 self._plant_tail = {k: np.concatenate([old[k], v]) if k in old else v
                                     for k, v in columns.items() if k == "t" or k in STATE_UNITS}
@@ -424,6 +427,21 @@ class RerunRecorder(Recorder):
     def _indexes(self, t: np.ndarray, step: np.ndarray) -> list[Any]:
         rr = self._rr
         return [rr.TimeColumn("sim_time", duration=t), rr.TimeColumn("step", sequence=step)]
+
+    def _code_items(self, columns: Mapping[str, np.ndarray], indexes: list[Any]) -> list[tuple[str, list[Any],
+                                                                                               np.ndarray, str]]:
+        """The converter codes the MCU sees (ADC) and writes (DAC), as its peripherals quantise them."""
+        sensors = self._info.config.get("sensors", {}) if self._info is not None else {}
+        if not isinstance(sensors, Mapping):
+            return []
+        vref = float(sensors.get("vref_volts", 3.3))
+        items = []
+        for column, bits_key, name in (("pot_volts", "adc_bits", "adc_code"), ("dac_volts", "dac_bits", "dac_code")):
+            if column in columns:
+                full = (1 << int(sensors.get(bits_key, 12))) - 1
+                code = np.clip(np.rint(columns[column] / vref * full), 0, full)
+                items.append((f"codes/{name}", indexes, code, f"{name.replace('_', ' ')} [0..{full}]"))
+        return items
 
     def _limit_items(self, t: np.ndarray, step: np.ndarray) -> list[tuple[str, list[Any], np.ndarray, None]]:
         """The +-12 V bounds as lines: two points per window are enough for a straight line."""
