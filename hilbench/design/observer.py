@@ -26,15 +26,25 @@ def zoh(A: np.ndarray, B: np.ndarray, T: float) -> tuple[np.ndarray, np.ndarray]
 
 
 def discretise_process_noise(A: np.ndarray, G: np.ndarray, Qn: np.ndarray, T: float) -> np.ndarray:
-    """Qd = int_0^T e^{A s} G Qn G' e^{A' s} ds by Van Loan's block exponential."""
+    """Qd = int_0^T e^{A s} G Qn G' e^{A' s} ds by Van Loan's block exponential.
+
+    Van Loan's block holds e^{-A h}, which overflows when the electrical pole times the step is
+    large, so it is evaluated over a short step h = T / 2^m (|A| h <= 1) and doubled m times with
+    Qd(2h) = Qd(h) + e^{A h} Qd(h) e^{A' h}: exact, and finite for any T.
+    """
     n = A.shape[0]
+    doublings = max(0, int(np.ceil(np.log2(max(np.linalg.norm(A, 1) * T, 1.0)))))
+    h = T / 2**doublings
     block = np.zeros((2 * n, 2 * n))
     block[:n, :n] = -A
     block[:n, n:] = G @ Qn @ G.T
     block[n:, n:] = A.T
-    phi = scipy.linalg.expm(block * T)
-    Ad = phi[n:, n:].T
-    Qd = Ad @ phi[:n, n:]
+    phi = scipy.linalg.expm(block * h)
+    Ah = phi[n:, n:].T
+    Qd = Ah @ phi[:n, n:]
+    for _ in range(doublings):
+        Qd = Qd + Ah @ Qd @ Ah.T
+        Ah = Ah @ Ah
     return 0.5 * (Qd + Qd.T)
 
 
