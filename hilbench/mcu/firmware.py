@@ -31,7 +31,7 @@ class Telemetry:
     """What the firmware reports about one task tick (the lab prints the compute time)."""
 
     tick: int                 # task ticks since MPC start (1 = first)
-    compute_s: float          # time the tick took, as the firmware measured it
+    compute_s: float          # CPU time the tick took, as the firmware measured it
     qp_iterations: int
     qp_converged: bool
     u_next_volts: float       # u1, stored for the next tick
@@ -138,7 +138,9 @@ class PythonFirmware(Firmware):
         return f"unknown command: {line.strip()}\n"
 
     def tick(self) -> Telemetry:
-        started = time.perf_counter()
+        # Thread CPU time, like the MCU's cycle counter it stands for: on a shared machine a
+        # preempted tick must not look like a slow controller.
+        started = time.thread_time()
         regs, k, d = self.regs, self.k, self.design
         self.tick_count += 1
         # 1. Emit the stored control action; the observer uses what the DAC really outputs.
@@ -168,7 +170,7 @@ class PythonFirmware(Firmware):
             u1 = float(np.clip(-(self.qp.H_inv[0] @ g), d.u_min, d.u_max))
             iterations, converged = 0, True
         self.u0 = u1
-        return Telemetry(tick=self.tick_count, compute_s=time.perf_counter() - started,
+        return Telemetry(tick=self.tick_count, compute_s=time.thread_time() - started,
                          qp_iterations=iterations, qp_converged=converged, u_next_volts=u1,
                          phi_rad=phi, theta_rad=theta, mu=tuple(self.mu))
 
