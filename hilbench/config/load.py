@@ -13,7 +13,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Iterable
 
-from hilbench.config.schema import SECTIONS, BenchConfig, Matrix
+from hilbench.config.schema import PLANT_SIGNALS, SECTIONS, BenchConfig, Matrix
 from hilbench.errors import ConfigError
 
 DEFAULT_CONFIG_NAME = "type1_dc.toml"
@@ -58,7 +58,12 @@ def apply_override(raw: dict[str, Any], item: str, where: str) -> None:
     table = raw.setdefault(section, {})
     if not isinstance(table, dict):
         raise ConfigError(f"{where}: [{section}] must be a table")
-    table[name.strip()] = value
+    *tables, leaf = name.strip().split(".")   # plant.parameters.mc=1.2 sets a key of a sub-table
+    for sub in tables:
+        table = table.setdefault(sub, {})
+        if not isinstance(table, dict):
+            raise ConfigError(f"--set {item!r}: {section}.{sub} is not a table")
+    table[leaf] = value
 
 
 def parse_config(raw: dict[str, Any], where: str, default_name: str = "bench") -> BenchConfig:
@@ -119,6 +124,8 @@ def _convert(value: Any, kind: str, at: str) -> Any:
         return value
     if kind == "matrix":
         return _matrix(value, at)
+    if kind in ("strmap", "valuemap"):
+        return _mapping(value, kind, at)
     if kind == "steps":
         steps = _matrix(value, at, allow_diagonal=False)
         if any(len(row) != 2 for row in steps) or not steps:
@@ -128,6 +135,21 @@ def _convert(value: Any, kind: str, at: str) -> Any:
             raise ConfigError(f"{at}: step times must be >= 0 and increasing, got {times}")
         return steps
     raise AssertionError(f"unknown config kind {kind}")
+
+
+def _mapping(value: Any, kind: str, at: str) -> tuple[tuple[str, Any], ...]:
+    """A TOML table of names to strings (strmap) or to numbers and booleans (valuemap), in file order."""
+    if not isinstance(value, dict):
+        raise ConfigError(f"{at}: expected a table of name = value, got {value!r}")
+    pairs = []
+    for name, item in value.items():
+        if kind == "strmap" and (not isinstance(item, str) or not item):
+            raise ConfigError(f"{at}.{name}: expected a variable name (a string), got {item!r}")
+        if kind == "valuemap" and (not isinstance(item, (bool, int, float))
+                                   or (isinstance(item, float) and not math.isfinite(item))):
+            raise ConfigError(f"{at}.{name}: expected a finite number or true/false, got {item!r}")
+        pairs.append((name, item))
+    return tuple(pairs)
 
 
 def _matrix(value: Any, at: str, allow_diagonal: bool = True) -> Matrix:
@@ -168,6 +190,12 @@ def _check_cross_fields(config: BenchConfig, where: str) -> None:
         raise ConfigError(f"{where}: observer.Qo: expected 5x5 or a diagonal of 5, got {_shape(config.observer.Qo)}")
     if config.observer.Ro is not None and _shape(config.observer.Ro) != (2, 2):
         raise ConfigError(f"{where}: observer.Ro: expected 2x2 or a diagonal of 2")
+    for signal, _ in p.map:
+        if signal not in PLANT_SIGNALS:
+            raise ConfigError(f"{where}: plant.map.{signal}: unknown bench signal; expected one of "
+                              f"{', '.join(PLANT_SIGNALS)}")
+    if p.kind == "fmu" and p.path is None:
+        raise ConfigError(f"{where}: plant.path: expected the .fmu file (relative to the config file) for kind = \"fmu\"")
     if config.scenario.v_ref[0][0] != 0.0:
         raise ConfigError(f"{where}: scenario.v_ref: the first step must start at t = 0")
 

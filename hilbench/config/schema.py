@@ -100,13 +100,41 @@ class SensorsConfig:
                                   "white noise added to the potentiometer voltage [V rms]")
 
 
+PLANT_KINDS = ("native", "fmu")
+# The bench's plant signals: the input first, then the outputs in the Plant's (state) order.
+PLANT_SIGNALS = ("u_volts", "v", "omega", "x", "theta", "current")
+StrMap = tuple[tuple[str, str], ...]
+ValueMap = tuple[tuple[str, float | int | bool], ...]
+
+
 @dataclass(frozen=True)
 class PlantConfig:
-    """How the plant is simulated."""
+    """How the plant is simulated: the native integrator, or an FMI 2.0/3.0 co-simulation FMU."""
 
-    kind: str = spec("native", "str", lambda s: s in ("native",), "\"native\"", "plant backend")
-    dt: float = spec(0.001, "float", _positive, "a step in s > 0", "plant integration step [s]")
+    kind: str = spec("native", "str", lambda s: s in PLANT_KINDS, " or ".join(f'"{k}"' for k in PLANT_KINDS),
+                     "plant backend")
+    dt: float = spec(0.001, "float", _positive, "a step in s > 0", "plant integration step [s] (the FMU's communication step)")
     seed: int = spec(0, "int", None, "", "seed of every random source of a run (sensor noise)")
+    path: str | None = spec(None, "str?", lambda s: bool(s), "a file name", "kind = fmu: the .fmu file, relative to the config file")
+    build_from: str | None = spec(None, "str?", lambda s: bool(s), "a folder name",
+                                  "kind = fmu: FMU source folder (fmus/<name>), relative to the config file; the run "
+                                  "builds `path` from it when `path` is missing or older than its sources")
+    fmi_version: int = spec(2, "int", lambda n: n in (2, 3), "2 or 3", "kind = fmu: FMI version built from build_from")
+    map: StrMap = spec((), "strmap", None, "",
+                       "kind = fmu: bench signal -> FMU variable name; a signal not named maps to the FMU variable "
+                       "of the same name")
+    robot_parameters: bool = spec(True, "bool", None, "",
+                                  "kind = fmu: set the FMU parameters named like [robot]'s symbols and scenario "
+                                  "theta0, x0 from this config (false for an FMU that has other parameters)")
+    parameters: ValueMap = spec((), "valuemap", None, "",
+                                "kind = fmu: start values of FMU variables, set before initialisation (after "
+                                "robot_parameters, so they win); --set plant.parameters.NAME=VALUE")
+
+    @property
+    def variable_map(self) -> dict[str, str]:
+        """Every bench signal -> the FMU variable it is bound to."""
+        named = dict(self.map)
+        return {signal: named.get(signal, signal) for signal in PLANT_SIGNALS}
 
 
 @dataclass(frozen=True)

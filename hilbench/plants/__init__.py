@@ -12,6 +12,10 @@ def make_plant(config: BenchConfig) -> Plant:
         from hilbench.plants.native import NativeRobotPlant
 
         return NativeRobotPlant(config.robot, config.scenario)
+    if config.plant.kind == "fmu":
+        from hilbench.plants.fmu import FmuPlant   # imports fmpy only now
+
+        return FmuPlant(config)
     raise AssertionError(f"plant.kind {config.plant.kind!r} passed validation but has no backend")
 
 
