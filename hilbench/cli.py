@@ -1,4 +1,4 @@
-"""Command line: `hilbench run | design`. It only wires: parse arguments, call assemble/design, print.
+"""Command line: `hilbench run | design | fmu build | fmu info`. It only wires: parse arguments, call assemble/design, print.
 
 Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a fault,
 2 bad usage, configuration or design input.
@@ -37,6 +37,15 @@ def build_parser() -> argparse.ArgumentParser:
     design = sub.add_parser("design", help="design the observer and the MPC and print a summary")
     _add_config_arguments(design)
     design.add_argument("--out", metavar="PATH", help="write the design arrays to an .npz file")
+
+    fmu = sub.add_parser("fmu", help="build the reference robot FMU, or describe any FMU")
+    fmu_sub = fmu.add_subparsers(dest="fmu_command", required=True)
+    build = fmu_sub.add_parser("build", help="compile an FMU source folder (default fmus/type1_dc) with gcc")
+    build.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="FMI version (default 2)")
+    build.add_argument("--source", metavar="DIR", help="FMU source folder (default: fmus/type1_dc of this checkout)")
+    build.add_argument("--out", metavar="PATH", help="the .fmu to write (default: build/fmu/<name>_fmi<N>.fmu)")
+    info = fmu_sub.add_parser("info", help="print an FMU's variables, causality, units, FMI version, platforms")
+    info.add_argument("path", help="the .fmu file (or an unzipped FMU folder)")
     return parser
 
 
@@ -104,7 +113,21 @@ def _cmd_design(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
-COMMANDS = {"run": _cmd_run, "design": _cmd_design}
+def _cmd_fmu(args: argparse.Namespace) -> int:
+    if args.fmu_command == "info":
+        from hilbench.fmu.info import describe
+
+        print(describe(args.path).report())
+        return EXIT_PASS
+    from hilbench.fmu.build import build_fmu, reference_source_dir
+
+    source = Path(args.source) if args.source else reference_source_dir()
+    out = Path(args.out) if args.out else Path("build") / "fmu" / f"{source.name}_fmi{args.fmi}.fmu"
+    print(f"hilbench fmu build: FMI {args.fmi}.0 co-simulation FMU {build_fmu(source, args.fmi, out)} from {source}")
+    return EXIT_PASS
+
+
+COMMANDS = {"run": _cmd_run, "design": _cmd_design, "fmu": _cmd_fmu}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Sequence
 from xml.etree import ElementTree
 
-from hilbench.errors import HilbenchError
+from hilbench.errors import ConfigError
 
 FMI_VERSIONS = (2, 3)
 BINARY_DIRS = {2: "linux64", 3: "x86_64-linux"}   # fmpy.platform, fmpy.platform_tuple on x86_64 Linux
@@ -28,8 +28,8 @@ CFLAGS = ("-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-Wall",
           "-ffp-contract=off", "-fno-fast-math")
 
 
-class FmuBuildError(HilbenchError):
-    """An FMU could not be built from its sources (missing files, compiler errors)."""
+class FmuBuildError(ConfigError):
+    """An FMU could not be built from its sources (missing files, compiler errors): bad input, exit 2."""
 
 
 def reference_source_dir() -> Path:
@@ -67,7 +67,7 @@ def _sources(source_dir: Path, fmi_version: int) -> tuple[Path, list[Path], list
     c_files = sorted(p for p in src.glob("*.c") if not p.name.startswith(other))
     if not any(p.name.startswith(f"fmi{fmi_version}_") for p in c_files):
         raise FmuBuildError(f"{src}: no fmi{fmi_version}_*.c wrapper")
-    shipped = sorted(p for p in src.iterdir() if p.is_file() and p.suffix in (".c", ".h"))
+    shipped = c_files + sorted(src.glob("*.h"))   # sources/: what this version compiles, not the other wrapper
     return md, c_files, shipped
 
 

@@ -189,7 +189,7 @@ class FmuPlant(Plant):
 
     def _fail(self, what: str, t_s: float, exc: Exception) -> PlantError:
         self._failed = True
-        return PlantError(f"{self.path}: {what} at t = {t_s:.4f} s: {exc}{self._fmu_says()}")
+        return PlantError(f"{self.path}: {what} at t = {t_s:.4f} s: {str(exc).rstrip('.')}{self._fmu_says()}")
 
     # --- Plant ---------------------------------------------------------------------------------
 

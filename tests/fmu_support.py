@@ -1,0 +1,42 @@
+"""Helpers of the FMU tests (tests/test_fmu*.py): build the reference FMU, bend copies of it.
+
+Not a test module. Every FMU is built from fmus/type1_dc into a pytest tmp dir; nothing is
+written into the checkout.
+"""
+
+from __future__ import annotations
+
+import zipfile
+from pathlib import Path
+from typing import Callable, Sequence
+
+from hilbench.config import load_config
+from hilbench.config.schema import BenchConfig
+from hilbench.fmu.build import build_fmu, reference_source_dir
+
+REPO = Path(__file__).resolve().parents[1]
+FMU_CONFIGS = {2: REPO / "configs" / "type1_dc_fmu.toml", 3: REPO / "configs" / "type1_dc_fmu3.toml"}
+
+
+def build(out_dir: Path, fmi: int, defines: Sequence[str] = (), name: str | None = None) -> Path:
+    """The reference robot as an FMI `fmi` FMU in out_dir."""
+    return build_fmu(reference_source_dir(), fmi, out_dir / (name or f"type1_dc_fmi{fmi}.fmu"), defines=defines)
+
+
+def fmu_config(fmu_path: Path, fmi: int, *overrides: str) -> BenchConfig:
+    """configs/type1_dc_fmu(3).toml pointed at an FMU that is already built (no build_from)."""
+    return load_config(FMU_CONFIGS[fmi], [f"plant.path={fmu_path}", "plant.build_from=none", *overrides])
+
+
+def edit_fmu(src: Path, dst: Path, model_description: Callable[[str], str] = lambda s: s,
+             keep: Callable[[str], bool] = lambda name: True, rename: Callable[[str], str] = lambda name: name) -> Path:
+    """A copy of an FMU with its modelDescription.xml rewritten and members dropped or renamed."""
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w") as zout:
+        for name in zin.namelist():
+            if not keep(name):
+                continue
+            data = zin.read(name)
+            if name == "modelDescription.xml":
+                data = model_description(data.decode("utf-8")).encode("utf-8")
+            zout.writestr(rename(name), data)
+    return dst
