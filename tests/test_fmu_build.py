@@ -106,7 +106,7 @@ def test_build_errors_name_the_folder_and_quote_the_compiler(tmp_path):
     (src / "src" / "fmi2_type1_dc.c").write_text("this is not C\n")
     with pytest.raises(FmuBuildError, match="compiling FMI 2.0 FMU failed:\n.*error"):
         build_fmu(src, 2, tmp_path / "x.fmu")
-    assert not (tmp_path / "x.fmu").exists() and not (tmp_path / "x.fmu.partial").exists()
+    assert list(tmp_path.glob("*.fmu*")) == []   # nothing half-written left behind
     with pytest.raises(FmuBuildError, match="expected 2 or 3"):
         build_fmu(reference_source_dir(), 4, tmp_path / "x.fmu")
     assert issubclass(FmuBuildError, ConfigError)   # bad input: exit 2

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import os
 import tempfile
+import zipfile
 
 import pytest
 
-from fmu_support import FMU_CONFIGS, build, edit_fmu, fmu_config
+from fmu_support import FMU_CONFIGS, REPO, build, edit_fmu, fmu_config
 from hilbench import cli
 from hilbench.assemble import run_scenario
 from hilbench.config import load_config
@@ -252,3 +253,44 @@ def test_error_status_mid_run_is_exit_1_with_the_fmu_message(faulty, capsys):
     out = capsys.readouterr().out
     assert code == 1
     assert "run fault" in out and "injected fault at step 50" in out
+
+
+def test_an_unzipped_fmu_folder_is_used_in_place(fmus, tmp_path):
+    folder = tmp_path / "unzipped"
+    zipfile.ZipFile(fmus[3]).extractall(folder)
+    plant = FmuPlant(fmu_config(folder, 3))
+    try:
+        config = fmu_config(folder, 3)
+        assert steps(plant, 20) == steps(NativeRobotPlant(config.robot, config.scenario), 20)
+    finally:
+        plant.close()
+    assert (folder / "modelDescription.xml").is_file()   # not deleted: it is the user's
+
+
+def test_changing_fmi_version_rebuilds_the_fmu_at_the_same_path(tmp_path):
+    target = tmp_path / "robot.fmu"
+    for version in (2, 3, 2):
+        config = load_config(FMU_CONFIGS[2], [f"plant.path={target}", f"plant.fmi_version={version}",
+                                              f"plant.build_from={REPO / 'fmus' / 'type1_dc'}"])
+        plant = FmuPlant(config)
+        try:
+            assert plant.info.major == version
+        finally:
+            plant.close()
+
+
+def test_refuses_an_fmu_that_does_not_export_every_function(tmp_path):
+    """fmpy binds every FMI function at load time: a missing one is a refusal, not a traceback."""
+    import re
+    import shutil
+
+    from hilbench.fmu.build import build_fmu, reference_source_dir
+
+    src = tmp_path / "src"
+    shutil.copytree(reference_source_dir(), src)
+    c = src / "src" / "fmi2_type1_dc.c"
+    code, n = re.subn(r"fmi2Status fmi2CancelStep\(fmi2Component c\) \{[^\n]*\}\n", "", c.read_text())
+    assert n == 1
+    c.write_text(code)
+    fmu = build_fmu(src, 2, tmp_path / "partial.fmu")
+    _refused(fmu_config(fmu, 2), "cannot instantiate the FMU: .*fmi2CancelStep")

@@ -101,19 +101,25 @@ def build_fmu(source_dir: str | Path, fmi_version: int, out_path: str | Path,
         if proc.returncode != 0:
             raise FmuBuildError(f"{source_dir}: compiling FMI {fmi_version}.0 FMU failed:\n{proc.stderr.strip()}")
         out_path.parent.mkdir(parents=True, exist_ok=True)
-        partial = out_path.with_name(out_path.name + ".partial")
-        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
-            zf.write(md, "modelDescription.xml")
-            zf.write(so, f"binaries/{BINARY_DIRS[fmi_version]}/{identifier}.so")
-            for p in shipped:
-                zf.write(p, f"sources/{p.name}")
-        os.replace(partial, out_path)
+        # A uniquely named partial file in the target folder: two runs building at once never
+        # see each other's half-written zip, and os.replace is atomic within a file system.
+        fd, partial = tempfile.mkstemp(prefix=f".{out_path.name}.", suffix=".partial", dir=out_path.parent)
+        try:
+            with os.fdopen(fd, "wb") as raw, zipfile.ZipFile(raw, "w", zipfile.ZIP_DEFLATED) as zf:
+                zf.write(md, "modelDescription.xml")
+                zf.write(so, f"binaries/{BINARY_DIRS[fmi_version]}/{identifier}.so")
+                for p in shipped:
+                    zf.write(p, f"sources/{p.name}")
+            os.replace(partial, out_path)
+        except BaseException:
+            Path(partial).unlink(missing_ok=True)
+            raise
     return out_path
 
 
-def ensure_built(fmu_path: Path, source_dir: Path, fmi_version: int) -> bool:
-    """Build `fmu_path` from `source_dir` if it is missing or stale; True if it was built."""
-    if not needs_build(fmu_path, source_dir):
+def ensure_built(fmu_path: Path, source_dir: Path, fmi_version: int, force: bool = False) -> bool:
+    """Build `fmu_path` from `source_dir` if it is missing or stale (or `force`); True if it was built."""
+    if not force and not needs_build(fmu_path, source_dir):
         return False
     build_fmu(source_dir, fmi_version, fmu_path)
     return True

@@ -111,6 +111,13 @@ def _typed(var: FmuVariable, value: Any, at: str) -> Any:
     raise ConfigError(f"{at}: {var.name} is {var.type}; start values of that type are not supported")
 
 
+def _setter_type(fmi_type: str, fmi: int) -> str:
+    """The suffix of fmpy's setter for a variable type: setReal, setInteger, setFloat64, setInt64..."""
+    if fmi_type == "Enumeration":
+        return "Integer" if fmi < 3 else "Int64"
+    return fmi_type
+
+
 class FmuPlant(Plant):
     """A co-simulation FMU stepped at plant.dt; outputs in the Plant's state order."""
 
@@ -119,6 +126,10 @@ class FmuPlant(Plant):
         if source is not None:
             ensure_built(self.path, source, config.plant.fmi_version)
         self.info = describe(self.path)
+        if source is not None and self.info.major != config.plant.fmi_version:
+            # plant.fmi_version changed but plant.path did not: the FMU there is of the other version.
+            ensure_built(self.path, source, config.plant.fmi_version, force=True)
+            self.info = describe(self.path)
         self._starts = check_fmu(self.info, config)
         self.fmi = self.info.major
         vmap = config.plant.variable_map
@@ -131,11 +142,17 @@ class FmuPlant(Plant):
         self._fmu: Any = None
         self._initialised = False
         self._failed = False
-        self._unzipdir = tempfile.mkdtemp(prefix="hilbench-fmu-")
+        # An unzipped FMU folder is used in place; a .fmu is extracted to a folder of our own.
+        self._owned_dir = not self.path.is_dir()
+        self._unzipdir = tempfile.mkdtemp(prefix="hilbench-fmu-") if self._owned_dir else str(self.path)
         try:
-            import fmpy
+            if self._owned_dir:
+                import fmpy
 
-            fmpy.extract(str(self.path), self._unzipdir)
+                try:
+                    fmpy.extract(str(self.path), self._unzipdir)
+                except Exception as exc:
+                    raise ConfigError(f"{self.path}: cannot extract the FMU ({exc})") from exc
             self._instantiate()
         except BaseException:
             self.close()
@@ -200,7 +217,7 @@ class FmuPlant(Plant):
                 fmu.reset()
                 self._initialised = False
             for var, value in self._starts:
-                setter = getattr(fmu, "set" + ("Integer" if var.type == "Enumeration" else var.type))
+                setter = getattr(fmu, "set" + _setter_type(var.type, self.fmi))
                 setter([var.value_reference], [value])
             if self.fmi >= 3:
                 fmu.enterInitializationMode(startTime=0.0)
@@ -258,6 +275,6 @@ class FmuPlant(Plant):
                     fmu.freeLibrary()    # instantiation failed: nothing to free but the library
             except Exception:
                 pass
-        if getattr(self, "_unzipdir", None):
+        if getattr(self, "_unzipdir", None) and self._owned_dir:
             shutil.rmtree(self._unzipdir, ignore_errors=True)
-            self._unzipdir = ""
+        self._unzipdir = ""
