@@ -46,6 +46,9 @@ def build_parser() -> argparse.ArgumentParser:
     build.add_argument("--out", metavar="PATH", help="the .fmu to write (default: build/fmu/<name>_fmi<N>.fmu)")
     info = fmu_sub.add_parser("info", help="print an FMU's variables, causality, units, FMI version, platforms")
     info.add_argument("path", help="the .fmu file (or an unzipped FMU folder)")
+    info.add_argument("--config", help="check it as the plant of this bench TOML (default: the packaged type1_dc.toml)")
+    info.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                      help="override one config value for the check, e.g. --set plant.map.theta=phi")
     return parser
 
 
@@ -115,9 +118,19 @@ def _cmd_design(args: argparse.Namespace) -> int:
 
 def _cmd_fmu(args: argparse.Namespace) -> int:
     if args.fmu_command == "info":
+        from hilbench.config import load_config
         from hilbench.fmu.info import describe
+        from hilbench.plants.fmu import check_fmu
 
-        print(describe(args.path).report())
+        info = describe(args.path)
+        print(info.report())
+        # Would `[plant] kind = "fmu"` with the default map and the robot's parameters accept it?
+        config = load_config(args.config, [*args.overrides, "plant.kind=fmu", f"plant.path={Path(args.path).resolve()}"])
+        try:
+            check_fmu(info, config)
+            print(f"\n  as the bench plant: accepted ({config.name} config, plant.map and start values checked)")
+        except ConfigError as exc:
+            print(f"\n  as the bench plant: refused: {str(exc).removeprefix(f'{info.path}: ')}")
         return EXIT_PASS
     from hilbench.fmu.build import build_fmu, reference_source_dir
 

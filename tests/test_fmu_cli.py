@@ -34,11 +34,14 @@ def test_fmu_info_lists_variables_causality_units_version_platforms(tmp_path, ca
     assert f"FMI version      {fmi}.0" in out
     assert "type1_dc (co-simulation)" in out
     assert ("linux64" if fmi == 2 else "x86_64-linux") in out and "(present)" in out
-    lines = {line.split()[0]: line.split() for line in out.splitlines()[9:] if line.strip()}
+    lines = {line.split()[0]: line.split() for line in out.splitlines()[9:] if len(line.split()) > 5}
     assert lines["u_volts"][1:3] == ["input", "continuous"] and lines["u_volts"][4] == "V"
     assert lines["theta"][1] == "output" and lines["theta"][4] == "rad"
     assert lines["L"][1:3] == ["parameter", "fixed"] and lines["L"][4] == "H"
     assert "N.m/A" in out and "Ohm" in out
+    assert "as the bench plant: accepted" in out
+    assert cli.main(["fmu", "info", str(fmu), "--set", "plant.map.theta=phi"]) == 0
+    assert "as the bench plant: refused: plant.map.theta: the FMU has no variable 'phi'" in capsys.readouterr().out
 
 
 def test_fmu_info_shows_a_missing_binary_and_refuses_a_broken_fmu(tmp_path, capsys):
@@ -47,6 +50,7 @@ def test_fmu_info_shows_a_missing_binary_and_refuses_a_broken_fmu(tmp_path, caps
     assert cli.main(["fmu", "info", str(stripped)]) == 0
     out = capsys.readouterr().out
     assert "binaries/linux64/type1_dc.so (MISSING)" in out and "none (no binaries/)" in out
+    assert "as the bench plant: refused: no binary for this platform" in out
     undeclared = edit_fmu(fmu, tmp_path / "units.fmu",
                           model_description=lambda md: md.replace('<Unit name="Ohm">', '<Unit name="ohm">'))
     assert cli.main(["fmu", "info", str(undeclared)]) == 2
