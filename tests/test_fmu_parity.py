@@ -4,7 +4,8 @@ The FMU integrates with the native plant's method in the same order of operation
 tolerance is tight: open loop, 3 s of a random piecewise-constant voltage (the pendulum falls and
 spins, so differences would grow, not shrink), max |FMU - native| <= 1e-9 in every state (in SI
 units); closed loop over the whole default scenario, 1e-9 on the plant signals and the same
-armature voltages (1e-6 V). On this machine both are measured at exactly 0 (bitwise equal): gcc with
+armature voltages (1e-6 V); random robots and initial conditions (hypothesis), 1e-9 relative
+to the largest state. On this machine both are measured at exactly 0 (bitwise equal): gcc with
 -ffp-contract=off and the same libm as Python's math module.
 """
 
@@ -91,3 +92,32 @@ def test_closed_loop_passes_and_matches_the_native_run(fmus, native_run, fmi):
     for name in STATES:
         assert np.abs(got[name] - want[name]).max() <= TOLERANCE, name
     assert np.abs(got["u_volts"] - want["u_volts"]).max() <= 1e-6   # the MCU commanded the same voltages
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_same_equations_for_any_robot(fmus, fmi):
+    """Random robots and initial conditions, set through the config: the FMU stays the native plant."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    positive = st.floats(min_value=0.05, max_value=5.0)
+
+    @settings(max_examples=12, deadline=None, derandomize=True)
+    @given(mc=positive, mp=positive, l=st.floats(0.05, 1.0), dc=st.floats(0.0, 2.0), R=st.floats(0.2, 10.0),
+           L=st.floats(1e-4, 0.1), N=st.floats(1.0, 50.0), theta0=st.floats(-1.2, 1.2), x0=st.floats(-1.0, 1.0),
+           u=st.floats(-12.0, 12.0))
+    def check(mc, mp, l, dc, R, L, N, theta0, x0, u):
+        config = fmu_config(fmus[fmi], fmi, f"robot.mc={mc!r}", f"robot.mp={mp!r}", f"robot.l={l!r}",
+                            f"robot.dc={dc!r}", f"robot.R={R!r}", f"robot.L={L!r}", f"robot.N={N!r}",
+                            f"scenario.theta0={theta0!r}", f"scenario.x0={x0!r}")
+        inputs = np.full(300, u)
+        plant = FmuPlant(config)
+        try:
+            got = trajectory(plant, inputs, config.plant.dt)
+        finally:
+            plant.close()
+        want = trajectory(NativeRobotPlant(config.robot, config.scenario), inputs, config.plant.dt)
+        assert got[0, 2] == x0 and got[0, 3] == theta0
+        assert np.abs(got - want).max() <= TOLERANCE * (1.0 + np.abs(want).max())
+
+    check()
