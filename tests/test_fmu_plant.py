@@ -124,13 +124,13 @@ def test_close_is_idempotent_and_removes_the_unzipped_fmu(fmus, fmi):
     assert hilbench_temp_dirs() - before == set()
 
 
-def test_an_invalid_start_value_is_refused_by_the_fmu_with_its_message(fmus):
-    plant = FmuPlant(fmu_config(fmus[2], 2, "plant.parameters.substeps=0"))
-    try:
-        with pytest.raises(PlantError, match="fmi2ExitInitializationMode.*the FMU says: .*substeps must be >= 1"):
-            plant.reset(0)
-    finally:
-        plant.close()
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_an_invalid_start_value_is_refused_by_the_fmu_with_its_message(fmus, fmi):
+    """Only the FMU knows substeps must be >= 1: a trial initialisation refuses it before the run."""
+    _refused(fmu_config(fmus[fmi], fmi, "plant.parameters.substeps=0"),
+             f"the FMU refused its start values: initialisation failed at t = 0.0000 s: "
+             f"fmi{fmi}ExitInitializationMode failed with status 3 .error.; the FMU says: "
+             f"fmi{fmi}ExitInitializationMode: substeps must be >= 1")
 
 
 # --- refusals: one clear message, before anything runs ----------------------------------------

@@ -154,6 +154,13 @@ class FmuPlant(Plant):
                 except Exception as exc:
                     raise ConfigError(f"{self.path}: cannot extract the FMU ({exc})") from exc
             self._instantiate()
+            # A trial initialisation: start values the FMU itself rejects are bad input, found
+            # before the run starts (exit 2), not a fault at the trigger.
+            try:
+                self._reset(None)
+            except PlantError as exc:
+                raise ConfigError(f"{self.path}: the FMU refused its start values: "
+                                  f"{str(exc).removeprefix(f'{self.path}: ')}") from exc
         except BaseException:
             self.close()
             raise
