@@ -212,3 +212,17 @@ def test_run_view_streams_live_to_a_loopback_web_viewer_and_stops_it_on_ctrl_c(t
     with socket.socket() as probe:   # the viewer we started is gone with its port
         assert probe.connect_ex(("127.0.0.1", port)) != 0
     assert replay.read_recording(tmp_path / "live.rrd").status == "completed"
+
+
+def test_recorded_config_round_trips_through_parse_config_for_every_section(tmp_path):
+    """Every key of the config, maps (the FMU plant's) included, comes back as it went in."""
+    from hilbench.config import parse_config
+    from hilbench.record.rerun_recorder import config_json
+
+    config = load_config(overrides=["plant.map={theta=\"phi\"}", "plant.parameters={k=2.0, on=true}",
+                                    "robot.J=0.01", "observer.Ro=[1e-6, 2e-6]"])
+    info = run_info(config, design_from_config(config), "python", "emulated MCU")
+    back = parse_config(json.loads(config_json(info)), "recorded")
+    for section in ("robot", "controller", "observer", "sensors", "plant", "scenario", "verdict"):
+        assert getattr(back, section) == getattr(config, section), section
+    assert dict(back.plant.map) == {"theta": "phi"}

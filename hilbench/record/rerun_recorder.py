@@ -93,10 +93,24 @@ def config_json(info: RunInfo) -> str:
     Keys whose value is None (defaults such as robot.J and observer.Ro) are left out: the parser
     fills them in again, and TOML has no null.
     """
+    import dataclasses
+
+    from hilbench.config.schema import SECTIONS
+
     raw: dict[str, object] = {"name": info.config_name}
     for section, values in info.config.items():
-        if isinstance(values, Mapping):
-            raw[section] = {k: v for k, v in values.items() if v is not None}
+        if not isinstance(values, Mapping):
+            continue
+        kinds = {f.name: str(f.metadata.get("kind", "")) for f in dataclasses.fields(SECTIONS[section])} \
+            if section in SECTIONS else {}
+        table: dict[str, object] = {}
+        for key, value in values.items():
+            if value is None:
+                continue
+            if kinds.get(key, "").rstrip("?").endswith("map"):
+                value = {str(k): v for k, v in value}   # name = value pairs go back to a TOML table
+            table[key] = value
+        raw[section] = table
     return json.dumps(raw)
 
 
