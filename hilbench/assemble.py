@@ -74,6 +74,7 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
     `recorders` see the whole run, then the verdict, and are closed last, whatever ends the run.
     """
     held = [_CloseAfterVerdict(r) for r in recorders]
+    failure: BaseException | None = None
     try:
         design = design or design_from_config(config)
         firmware = make_firmware(controller, config, design)
@@ -88,7 +89,16 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
                            outcome.status, outcome.reason)
         for h in held:
             h.inner.verdict(outcome.end_t_s, verdict.to_dict())
+    except BaseException as exc:
+        failure = exc
+        raise
     finally:
+        # Whatever escaped the loop (a bug, a Ctrl-C after it) must not leave a recording that says
+        # "completed": the bench closed with the status it had when the exception went through.
         for h in held:
-            h.inner.close(h.status or "fault")
+            status = h.status or "fault"
+            if failure is not None:
+                status = "aborted" if isinstance(failure, KeyboardInterrupt) else "fault"
+                h.inner.event(0.0, status, f"{type(failure).__name__}: {failure}")
+            h.inner.close(status)
     return RunResult(verdict=verdict, outcome=outcome, memory=memory, design=design)

@@ -297,6 +297,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"hilbench {args.command}: interrupted", file=sys.stderr)
         return EXIT_FAIL
+    except BrokenPipeError:
+        # `hilbench replay LOG | head`: the reader left; say nothing more (stdout is gone).
+        sys.stdout = None  # type: ignore[assignment]
+        return EXIT_PASS
 
 
 if __name__ == "__main__":

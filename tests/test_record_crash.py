@@ -25,8 +25,11 @@ GROWN_BYTES = 300_000      # a few flushed sends
 
 def start_run(tmp_path: Path) -> tuple[subprocess.Popen[str], Path]:
     log = tmp_path / "long.rrd"
+    # SIGINT back to its default in the child: a runner started in the background (SIGINT ignored)
+    # would otherwise pass that on, and Python installs no Ctrl-C handler for an ignored SIGINT.
     proc = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--duration", LONG_RUN_S, "--log", str(log)],
-                            cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
         if proc.poll() is not None:

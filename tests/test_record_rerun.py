@@ -226,3 +226,19 @@ def test_recorded_config_round_trips_through_parse_config_for_every_section(tmp_
     for section in ("robot", "controller", "observer", "sensors", "plant", "scenario", "verdict"):
         assert getattr(back, section) == getattr(config, section), section
     assert dict(back.plant.map) == {"theta": "phi"}
+
+
+def test_an_exception_escaping_the_run_closes_the_recording_as_a_fault(tmp_path, config, monkeypatch):
+    """A bug inside the loop must not leave a recording that claims to be complete."""
+    from hilbench.loop import bench as bench_module
+
+    def broken_loop(self, *args, **kwargs):
+        raise ZeroDivisionError("a bug in the loop")
+
+    monkeypatch.setattr(bench_module.Bench, "_loop", broken_loop)
+    path = tmp_path / "bug.rrd"
+    with pytest.raises(ZeroDivisionError):
+        run_scenario(config, duration_s=0.5, recorders=[RerunRecorder(path)])
+    rec = replay.read_recording(path)
+    assert rec.status == "fault" and not rec.truncated
+    assert any(e.kind == "fault" and "ZeroDivisionError" in e.message for e in rec.events)
