@@ -271,11 +271,11 @@ class RerunRecorder(Recorder):
         self.path = Path(path)
         self.viewer = viewer
         self.send_interval_s = send_interval_s
+        if self.path.is_dir():
+            raise RecordingError(f"{self.path}: is a directory, expected an .rrd file path")
         if self.path.exists() and not overwrite:
             raise RecordingError(f"{self.path}: a recording already exists there (use --force to overwrite, "
                                  f"or --log to choose another path)")
-        if self.path.exists() and self.path.is_dir():
-            raise RecordingError(f"{self.path}: is a directory, expected an .rrd file path")
         self._rr: Any = None
         self._rec: Any = None
         self._info: RunInfo | None = None
