@@ -228,7 +228,10 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         result = replay.redrive(recording, controller=args.controller, overrides=args.overrides)
         print(result.report())
         worst = max(result.max_dac_diff_volts, result.max_u_next_diff_volts)
-        if worst > args.tolerance or result.ticks != result.recorded_ticks:
+        if result.plant_rows == 0:
+            print("redrive: FAIL (the recording holds no sensor frames to redrive)")
+            code = EXIT_FAIL
+        elif worst > args.tolerance or result.ticks != result.recorded_ticks:
             print(f"redrive: FAIL (difference {worst:.3g} V > tolerance {args.tolerance:g} V or tick count differs)")
             code = EXIT_FAIL
         else:
