@@ -242,3 +242,22 @@ def test_an_exception_escaping_the_run_closes_the_recording_as_a_fault(tmp_path,
     rec = replay.read_recording(path)
     assert rec.status == "fault" and not rec.truncated
     assert any(e.kind == "fault" and "ZeroDivisionError" in e.message for e in rec.events)
+
+
+def test_limit_lines_span_the_whole_run(recorded):
+    import rerun.chunk as rc
+
+    path, result, _ = recorded
+    t_end = float(result.memory.columns("plant")["t"][-1])
+    times = {}
+    for chunk in rc.RrdReader(path).stream():
+        if chunk.entity_path.startswith("/limits/") and not chunk.is_static:
+            rb = chunk.to_record_batch()
+            steps = rb.column("step").to_numpy(zero_copy_only=False)
+            values = rb.column("Scalars:scalars").flatten().to_numpy(zero_copy_only=False)
+            times.setdefault(chunk.entity_path, []).extend(zip(steps * 0.001, values))
+    assert set(times) == {"/limits/u_min_volts", "/limits/u_max_volts"}
+    for entity, points in times.items():
+        ts = [p[0] for p in points]
+        assert min(ts) == 0.0 and max(ts) == pytest.approx(t_end)
+        assert {p[1] for p in points} == ({-12.0} if "min" in entity else {12.0})

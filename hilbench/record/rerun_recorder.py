@@ -39,7 +39,8 @@ if TYPE_CHECKING:   # pragma: no cover
 
 APPLICATION_ID = "hilbench"
 RERUN_VERSION_PIN = "0.41"
-SEND_INTERVAL_S = 0.2           # wall seconds between sends (and flushes): a killed run loses at most this
+SEND_INTERVAL_S = 0.25          # wall seconds between sends (and flushes): a killed run loses at most this
+LIMITS_INTERVAL_S = 1.0         # the constant +-12 V lines need a point only now and then (and at the end)
 ENTITY_EVENTS = "events"
 ENTITY_INFO = "run/info"
 ENTITY_STATUS = "run/status"
@@ -283,6 +284,8 @@ class RerunRecorder(Recorder):
         self._dt = 0.0
         self._task_T = 0.0
         self._last_send = 0.0
+        self._last_limits = -np.inf
+        self._limits_t_end = self._plant_t_end = -np.inf
         self._queue: dict[str, list[Mapping[str, np.ndarray]]] = {}
         self._outbox: deque[tuple[str, list[Any], np.ndarray, str | None]] = deque()
         self._labelled: set[str] = set()
@@ -367,7 +370,11 @@ class RerunRecorder(Recorder):
                 if column != "t":
                     items.append((_entity(stream, column), indexes, values, label(column)))
             if stream == "plant":
-                items.extend(self._limit_items(t, step))
+                self._plant_t_end = float(t[-1])
+                now = time.perf_counter()
+                if now - self._last_limits >= LIMITS_INTERVAL_S:
+                    self._last_limits, self._limits_t_end = now, float(t[-1])
+                    items.extend(self._limit_items(t, step))
                 items.extend(self._code_items(columns, indexes))
                 old = self._plant_tail
                 self._plant_tail = {k: np.concatenate([old[k], v]) if k in old else v
@@ -416,6 +423,9 @@ class RerunRecorder(Recorder):
             return
         self._drain()            # what an interrupted send left
         self._send_queued()
+        if self._plant_t_end > self._limits_t_end:   # the limit lines run to the end of the run
+            t_end = np.array([self._plant_t_end])
+            self._outbox.extend(self._limit_items(t_end, np.rint(t_end / self._dt).astype(np.int64)))
         self._outbox.extend(self._resolve_estimates(final=True))
         self._drain()
         rr, rec = self._rr, self._rec
