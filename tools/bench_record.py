@@ -13,6 +13,9 @@ as a fraction of the loop period (plant.dt = 1 ms; the aim is under 5 %):
     on its own) and set against that interval. The same figure against the 100 ms block period
     is the worst case (a recorder that sent every block).
 
+  * paced: a real run's blocks handed to the recorder at wall-clock pace for a few seconds,
+    the share of wall time spent inside the recorder (the real-time loop's cost, measured).
+
 Then the replay read speed: `read_recording` of the recorded file, rows per second and MB/s.
 
 Usage: .venv/bin/python tools/bench_record.py [--duration S] [--repeats N]
@@ -80,10 +83,37 @@ def one_run(config, duration_s: float, path: Path | None, send_interval_s: float
     return wall, cpu, (timed.seconds if timed else 0.0), steps, sends
 
 
+def paced(config, seconds: float, path: Path) -> tuple[float, int]:
+    """A real-time run's pattern: the loop's 100 ms blocks handed over at wall-clock pace.
+
+    The blocks are a real run's, replayed against the wall clock (deadlines from the start, as
+    the loop keeps them); returns the fraction of wall time spent inside the recorder, and sends.
+    """
+    memory = run_scenario(config, duration_s=seconds).memory
+    plant, mcu = memory.blocks["plant"], memory.blocks["mcu"]
+    from hilbench.assemble import run_info
+    from hilbench.design import design_from_config
+
+    recorder = RerunRecorder(path, overwrite=True)
+    timed = Timed(recorder)
+    timed.open(run_info(config, design_from_config(config), "python", "paced"))
+    started = time.perf_counter()
+    for k, (p_block, m_block) in enumerate(zip(plant, mcu)):
+        delay = started + k * 0.1 - time.perf_counter()
+        if delay > 0:
+            time.sleep(delay)
+        timed.record_block("plant", p_block)
+        timed.record_block("mcu", m_block)
+    wall = time.perf_counter() - started
+    timed.close("completed")
+    return timed.seconds / wall, recorder.sends
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per run (default 10)")
     parser.add_argument("--repeats", type=int, default=5, help="pairs of runs (default 5)")
+    parser.add_argument("--paced", type=float, default=5.0, help="seconds of the wall-clock-paced run (default 5)")
     args = parser.parse_args()
     config = load_config()
     dt = config.plant.dt
@@ -101,6 +131,7 @@ def main() -> None:
             inloop_r.append(inside / steps / dt)
             del sends
             per_send.append(inside_rt / (steps * dt / 0.1))   # both streams' sends of one 100 ms block
+        paced_fraction, paced_sends = paced(config, args.paced, path)
         one_run(config, args.duration, path)
         size = path.stat().st_size
         reads = []
@@ -124,6 +155,8 @@ def main() -> None:
           f"(min {min(per_send) * 1e3:.2f}, max {max(per_send) * 1e3:.2f}); every {SEND_INTERVAL_S:g} s "
           f"(the recorder's interval) that is {100 * send_s / SEND_INTERVAL_S:.2f} % of the period, "
           f"every 0.1 s block (worst case) {100 * send_s / 0.1:.2f} %")
+    print(f"  paced at real time for {args.paced:g} s ({paced_sends} sends): {100 * paced_fraction:.2f} % of "
+          f"wall time inside the recorder")
     read_s = statistics.median(reads)
     print(f"replay read: {size / 1e6:.1f} MB, {plant_rows} plant rows, {rows} samples in {read_s:.3f} s "
           f"(median of 3): {rows / read_s / 1e6:.2f} M samples/s, {size / read_s / 1e6:.1f} MB/s, "

@@ -390,7 +390,9 @@ class RerunRecorder(Recorder):
         self._queue = {}
         self.sends += 1
         self._drain()
-        self._rec.flush()   # a few times a second: a killed run keeps what was sent
+        # Start a flush a few times a second, so a killed run keeps what was sent, but do not wait
+        # for it: waiting made the loop pay for rerun's encoding and the file write.
+        self._rec.flush(timeout_sec=0.0)
 
     def _drain(self) -> None:
         while self._outbox:
