@@ -1,9 +1,10 @@
 """Record layer: the rerun recorder, a ControlDesk-like plotter layout, and the viewer launcher.
 
 The loop hands every recorder whole column blocks (`record_block`), ten per simulated second;
-this backend sends each column of a block with one `send_columns` call on the timelines
-`sim_time` (duration, seconds) and `step` (plant step index): per-sample `log` calls cost about
-45 us each and would eat a third of the 1 kHz period. It is generic over the column names: every
+this backend queues them and, every `SEND_INTERVAL_S` of wall time, sends each column with one
+`send_columns` call on the timelines `sim_time` (duration, seconds) and `step` (plant step
+index): per-sample `log` calls cost about 45 us each and would eat a third of the 1 kHz period,
+and a send costs about the same for 100 rows or 10,000. It is generic over the column names: every
 column of `STREAMS` (and any extra column a block carries) becomes the entity `/<stream>/<column>`,
 so new loop columns flow into the recording without touching this module; the layout places the
 ones it knows and shows the rest in an "Other signals" panel.
@@ -11,7 +12,9 @@ ones it knows and shows the rest in an "Other signals" panel.
 What else goes in: events as text logs on `/events`, the run's static facts (`RunInfo`, with the
 config as JSON so `hilbench replay` can rebuild it with `parse_config`) on `/run/info`, the status
 the run closed with on `/run/status` (written last: a file without it was killed), the verdict
-on `/run/verdict`. rerun is imported lazily here, only when a recording is actually made.
+on `/run/verdict`; derived signals the layout needs: `/estimation_error/<state>` (the observer's
+mu(k+1|k) against the plant state one period later), `/codes/adc_code|dac_code`, `/limits/*`.
+rerun is imported lazily here, only when a recording is actually made.
 """
 
 from __future__ import annotations
@@ -27,15 +30,12 @@ import time
 import uuid
 from collections import deque
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
 from hilbench.errors import RecordingError
 from hilbench.record.base import STREAMS, Event, Recorder, RunInfo
-
-if TYPE_CHECKING:   # pragma: no cover
-    import rerun as rr
 
 APPLICATION_ID = "hilbench"
 RERUN_VERSION_PIN = "0.41"
