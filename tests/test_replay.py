@@ -193,3 +193,27 @@ def test_frame_scanner_keeps_only_whole_frames(tmp_path):
     path.write_bytes(frames + struct.pack("<QQ", 2, 100) + b"c" * 10)
     prefix, cut = replay.salvage_frames(path)
     assert prefix == frames and cut == 26
+
+
+def test_a_recording_cut_anywhere_is_read_or_refused_cleanly(log, tmp_path):
+    """Wherever a kill cuts the file: a truncated recording with its run info, or one clear error."""
+    from hilbench.errors import RecordingError
+
+    data = log.read_bytes()
+    rng = np.random.default_rng(7)
+    cuts = sorted({*rng.integers(12, len(data), size=14).tolist(), 13, 200, 5_000, 150_000})
+    read = 0
+    for cut in cuts:
+        path = tmp_path / f"cut{cut}.rrd"
+        path.write_bytes(data[:cut])
+        try:
+            rec = replay.read_recording(path)
+        except RecordingError as exc:
+            assert str(exc).startswith(str(path)), exc
+            assert cut < 200_000, f"cut at {cut} of {len(data)} bytes lost the run info: {exc}"
+            continue
+        read += 1
+        assert rec.truncated and rec.info["config_name"] == "type1_dc"
+        plant = rec.streams["plant"]
+        assert all(v.size == plant["t"].size for v in plant.values())
+    assert read >= len(cuts) - 4

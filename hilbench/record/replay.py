@@ -195,6 +195,9 @@ def read_recording(path: str | Path) -> Recording:
             if values.size == steps.size:
                 series.setdefault(entity, []).append((steps, values))
     if not info:
+        if footer_missing or salvage_note:
+            raise RecordingError(f"{path}: truncated before it says what produced it (no {ENTITY_INFO}; "
+                                 f"the run was killed as it started?)")
         raise RecordingError(f"{path}: a rerun recording, but not one hilbench wrote (no {ENTITY_INFO} static data)")
     dt = float(info.get("plant_dt_s", 0.001))
     try:

@@ -329,6 +329,9 @@ class RerunRecorder(Recorder):
         for name, label_text in (("u_min_volts", "u_min bound [V]"), ("u_max_volts", "u_max bound [V]")):
             rec.log(f"limits/{name}", rr.SeriesLines(names=label_text, colors=[200, 60, 60], widths=1.0),
                     static=True)
+        # Write the static facts out now, ahead of any data: the batcher orders the chunks of one
+        # flush as it likes, and a run killed before its first flush must still say what it was.
+        rec.flush()
         self._last_send = time.perf_counter()
 
     def _record_block(self, stream: str, columns: Mapping[str, np.ndarray]) -> None:
