@@ -106,16 +106,23 @@ class _ProgressLine:
 
 @contextmanager
 def _sigterm_as_interrupt() -> Iterator[None]:
-    """SIGTERM stops a run like Ctrl-C (the loop ends cleanly, the recording is closed as aborted)."""
+    """SIGTERM stops a run like Ctrl-C (the loop ends cleanly, the recording is closed as aborted).
 
-    def handler(signum: int, frame: object) -> None:
-        raise KeyboardInterrupt(f"signal {signum}")
+    Both raise KeyboardInterrupt, but not inside the recorders' `uninterrupted` sections (a block
+    half delivered, a file half closed): there it is raised when the section ends. An ignored
+    SIGINT (a background job) stays ignored. The previous handlers come back afterwards.
+    """
+    from hilbench.record.base import interrupt_handler
 
-    previous = signal.signal(signal.SIGTERM, handler)
+    previous = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+    signal.signal(signal.SIGTERM, interrupt_handler)
+    if previous[signal.SIGINT] is signal.default_int_handler:
+        signal.signal(signal.SIGINT, interrupt_handler)
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 def _recorders(args: argparse.Namespace,

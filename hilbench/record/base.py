@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import csv
 from abc import ABC, abstractmethod
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Iterator, Mapping, Sequence
 
 import numpy as np
 
@@ -135,6 +136,34 @@ def write_csv(path: str | Path, columns: Mapping[str, np.ndarray]) -> None:
         raise HilbenchError(f"{path}: cannot write CSV ({exc.strerror})") from exc
 
 
+class _Interrupts:
+    depth = 0
+    pending: int | None = None
+
+
+@contextmanager
+def uninterrupted() -> Iterator[None]:
+    """A section a Ctrl-C or SIGTERM must not cut (a block half delivered to the recorders, a file
+    half closed). With `interrupt_handler` installed, a signal arriving inside is raised as
+    KeyboardInterrupt when the outermost section ends; without it, this changes nothing."""
+    _Interrupts.depth += 1
+    try:
+        yield
+    finally:
+        _Interrupts.depth -= 1
+        if _Interrupts.depth == 0 and _Interrupts.pending is not None:
+            _Interrupts.pending = None
+            raise KeyboardInterrupt("interrupted")
+
+
+def interrupt_handler(signum: int, frame: object) -> None:
+    """SIGINT/SIGTERM handler: KeyboardInterrupt now, or at the end of an `uninterrupted` section."""
+    if _Interrupts.depth:
+        _Interrupts.pending = signum
+        return
+    raise KeyboardInterrupt(f"signal {signum}")
+
+
 class BlockBuffer:
     """Rows appended one at a time, handed to the recorders as column blocks."""
 
@@ -154,5 +183,6 @@ class BlockBuffer:
         table = np.array(self.rows, dtype=float)
         self.rows = []
         columns = {name: table[:, i] for i, name in enumerate(self.names)}
-        for recorder in self.recorders:
-            recorder.record_block(self.stream, columns)
+        with uninterrupted():   # every recorder gets the block, or none does
+            for recorder in self.recorders:
+                recorder.record_block(self.stream, columns)

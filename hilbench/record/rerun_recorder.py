@@ -35,7 +35,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from hilbench.errors import RecordingError
-from hilbench.record.base import STREAMS, Event, Recorder, RunInfo
+from hilbench.record.base import STREAMS, Event, Recorder, RunInfo, uninterrupted
 
 APPLICATION_ID = "hilbench"
 RERUN_VERSION_PIN = "0.41"
@@ -423,6 +423,10 @@ class RerunRecorder(Recorder):
                       static=True)
 
     def _close(self, status: str) -> None:
+        with uninterrupted():   # a second Ctrl-C must not cut the end status and footer off
+            self._finish(status)
+
+    def _finish(self, status: str) -> None:
         if self._closed or self._rec is None:
             self._closed = True
             return
