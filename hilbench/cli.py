@@ -37,6 +37,7 @@ def build_parser() -> argparse.ArgumentParser:
     design = sub.add_parser("design", help="design the observer and the MPC and print a summary")
     _add_config_arguments(design)
     design.add_argument("--out", metavar="PATH", help="write the design arrays to an .npz file")
+    design.add_argument("--header", metavar="PATH", help="write the firmware's C header (mpc_params.h)")
     return parser
 
 
@@ -101,6 +102,10 @@ def _cmd_design(args: argparse.Namespace) -> int:
         except OSError as exc:
             raise HilbenchError(f"{args.out}: cannot write design ({exc.strerror})") from exc
         print(f"design arrays written to {args.out}")
+    if args.header:
+        from hilbench.design.header import write_header
+        write_header(config, design, args.header)
+        print(f"firmware header written to {args.header}")
     return EXIT_PASS
 
 

@@ -1,7 +1,8 @@
 """MCU layer: the device under test in software: peripherals, task timer and firmware backends.
 
-Backends: `python` (the lab's MPC task in Python, the oracle). The C firmware's host build
-plugs in behind the same `Firmware` interface.
+Backends: `c` (the C firmware of firmware/, built for the host and loaded with ctypes: the
+default) and `python` (the lab's MPC task in Python, the oracle), behind one `Firmware` interface.
+The C backend is imported only when chosen.
 """
 
 from __future__ import annotations
@@ -13,13 +14,16 @@ from hilbench.mcu.emulated import EmulatedMcu, McuOutputs
 from hilbench.mcu.firmware import Firmware, PythonFirmware, Telemetry
 from hilbench.mcu.peripherals import Registers
 
-CONTROLLERS = ("python",)
+CONTROLLERS = ("c", "python")
 
 
 def make_firmware(name: str, config: BenchConfig, design: Design) -> Firmware:
     """The firmware backend called `name`."""
     if name == "python":
         return PythonFirmware(config, design)
+    if name == "c":
+        from hilbench.mcu.c_firmware import CFirmware
+        return CFirmware(config, design)
     raise ConfigError(f"--controller {name!r}: unknown controller; known: {', '.join(CONTROLLERS)}")
 
 

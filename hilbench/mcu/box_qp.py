@@ -10,7 +10,8 @@ runs too (firmware/core/box_qp.c), so the Python controller is its oracle:
    leaves the box, stop at the first bound it hits and fix it; else, if a fixed bound's
    multiplier has the wrong sign, free the worst one; else the KKT conditions hold.
 
-Every iterate is inside the box, so capping the iterations still returns a feasible u.
+Every iterate is inside the box, so capping the iterations still returns a feasible u; a
+non-finite g returns 0 clipped to the box, not converged.
 """
 
 from __future__ import annotations
@@ -42,8 +43,11 @@ class BoxQP:
 
     def solve(self, g: np.ndarray, warm_status: np.ndarray | None = None) -> QPResult:
         H, lo, hi = self.H, self.lo, self.hi
+        n = lo.size
+        if not np.all(np.isfinite(g)):
+            # A diverged observer: NaN would pass every bound test below; answer a feasible 0.
+            return QPResult(np.clip(np.zeros(n), lo, hi), np.zeros(n, dtype=int), 0, False)
         u = -self.H_inv @ g
-        n = u.size
         if np.all(u >= lo) and np.all(u <= hi):
             # Strictly convex: an unconstrained minimiser inside the box is the answer.
             return QPResult(u, np.zeros(n, dtype=int), 0, True)

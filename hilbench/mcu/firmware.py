@@ -74,7 +74,12 @@ class FirmwareConstants:
         self.dac_mid_code = self.volts_to_dac(0.0)
 
     def theta_rad(self, adc_code: int) -> float:
-        """Potentiometer ADC code -> pendulum angle: 0..full scale <-> -range..+range."""
+        """Potentiometer ADC code -> pendulum angle: 0..full scale <-> -range..+range.
+
+        A code outside 0..full scale (a right-aligned conversion cannot produce one) saturates,
+        as in the C firmware.
+        """
+        adc_code = min(max(adc_code, 0), self.pot_full_scale)
         return (2.0 * adc_code / self.pot_full_scale - 1.0) * self.pot_range_rad
 
     def volts_to_dac(self, u_volts: float) -> int:
@@ -146,7 +151,7 @@ class PythonFirmware(Firmware):
         regs.dac_dhr = code
         u0 = k.dac_to_volts(code)
         # 2. Read the sensors: unwrap the counter (it wraps every 2^bits edges) and scale.
-        cnt = regs.tim_cnt
+        cnt = regs.tim_cnt % k.counter_modulus   # the register is that wide (the C firmware masks it)
         if self.last_cnt is None:
             self.last_cnt = cnt   # position origin at MPC start
         half = k.counter_modulus // 2

@@ -1,0 +1,92 @@
+# The MCU firmware: one source, three builds.
+#
+#   make host            shared library the bench's emulated MCU loads (hilbench/mcu/c_firmware.py)
+#   make arm             STM32F446 ELF; prints flash/RAM use and fails if it does not fit
+#   make test            C unit tests on the host
+#   make test-sanitize   the same under AddressSanitizer + UBSan
+#   make all             all of the above
+#
+# The design header is generated, never written by hand: by default from CONFIG with
+# `hilbench design --header` (rewritten only when its text changes); pass PARAMS=path to build
+# from a header generated elsewhere (the host loader does, with the config's overrides).
+
+PYTHON ?= $(firstword $(wildcard ../.venv/bin/python) python3)
+CONFIG ?= ../hilbench/config/defaults/type1_dc.toml
+BUILD ?= build
+PARAMS ?= $(BUILD)/gen/mpc_params.h
+
+CC ?= cc
+ARM_PREFIX ?= arm-none-eabi-
+ARM_CC := $(ARM_PREFIX)gcc
+ARM_SIZE := $(ARM_PREFIX)size
+FLASH_BYTES := 524288
+RAM_BYTES := 131072
+
+CORE_SRC := core/box_qp.c core/mpc_core.c core/mpc_params.c
+APP_SRC := app/mpc_app.c
+HOST_SRC := ports/host/hil_host.c
+STM32_SRC := ports/stm32f446/startup.c ports/stm32f446/port_stm32f446.c ports/stm32f446/main.c
+HEADERS := $(wildcard core/*.h app/*.h ports/host/*.h ports/stm32f446/*.h) $(PARAMS)
+INCLUDES := -Icore -Iapp -I$(dir $(PARAMS))
+
+WARN := -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wmissing-prototypes -Wstrict-prototypes
+HOST_CFLAGS := -std=c11 -O2 -fPIC $(WARN) $(INCLUDES) -Iports/host
+SAN_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
+	$(WARN) $(INCLUDES) -Iports/host
+ARM_CFLAGS := -std=gnu11 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -g \
+	-ffunction-sections -fdata-sections -fno-math-errno $(WARN) $(INCLUDES) -Iports/stm32f446
+ARM_LDFLAGS := -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
+	-Wl,-T,ports/stm32f446/linker.ld -Wl,-Map,$(BUILD)/arm/firmware.map
+
+HOST_LIB := $(BUILD)/host/libhilfw.so
+ARM_ELF := $(BUILD)/arm/firmware.elf
+TEST_BIN := $(BUILD)/test/test_firmware
+SAN_BIN := $(BUILD)/test/test_firmware_san
+
+.PHONY: all host arm test test-sanitize params clean FORCE
+
+all: host arm test test-sanitize
+
+params: $(PARAMS)
+
+ifeq ($(origin PARAMS),file)
+# Regenerated on every build from the config (the writer leaves the file alone if unchanged).
+$(PARAMS): FORCE
+	$(PYTHON) -m hilbench design $(CONFIG) --header $@ >/dev/null
+endif
+
+host: $(HOST_LIB)
+
+$(HOST_LIB): $(CORE_SRC) $(APP_SRC) $(HOST_SRC) $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(HOST_CFLAGS) -shared -fvisibility=hidden -o $@.tmp $(CORE_SRC) $(APP_SRC) $(HOST_SRC) -lm
+	@mv $@.tmp $@
+
+$(TEST_BIN): tests/test_firmware.c $(CORE_SRC) $(APP_SRC) $(HOST_SRC) $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(HOST_CFLAGS) -o $@ tests/test_firmware.c $(CORE_SRC) $(APP_SRC) $(HOST_SRC) -lm
+
+$(SAN_BIN): tests/test_firmware.c $(CORE_SRC) $(APP_SRC) $(HOST_SRC) $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(SAN_CFLAGS) -o $@ tests/test_firmware.c $(CORE_SRC) $(APP_SRC) $(HOST_SRC) -lm
+
+test: $(TEST_BIN)
+	$(TEST_BIN)
+
+test-sanitize: $(SAN_BIN)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 $(SAN_BIN)
+
+arm: $(ARM_ELF)
+	@$(ARM_SIZE) $(ARM_ELF)
+	@$(ARM_SIZE) $(ARM_ELF) | awk -v flash=$(FLASH_BYTES) -v ram=$(RAM_BYTES) 'NR == 2 { \
+		f = $$1 + $$2; r = $$2 + $$3; \
+		printf "STM32F446 flash: %d of %d bytes (%.1f %%), RAM: %d of %d bytes (%.1f %%, incl. 8 KB stack)\n", \
+			f, flash, 100 * f / flash, r, ram, 100 * r / ram; \
+		if (f > flash || r > ram) { print "error: the firmware does not fit the STM32F446"; exit 1 } }'
+
+$(ARM_ELF): $(CORE_SRC) $(APP_SRC) $(STM32_SRC) $(HEADERS) ports/stm32f446/linker.ld
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_CFLAGS) $(ARM_LDFLAGS) -o $@ $(CORE_SRC) $(APP_SRC) $(STM32_SRC) -lm
+
+clean:
+	rm -rf $(BUILD)

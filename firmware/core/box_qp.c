@@ -1,0 +1,194 @@
+/* Portable MPC core: the box-QP active-set solver (see box_qp.h). Mirrors hilbench/mcu/box_qp.py. */
+#include "box_qp.h"
+
+#include <math.h>
+#include <stddef.h>
+
+/* In-place Cholesky of the m x m matrix a (row-major, stride m): lower factor L with a = L L'.
+ * Returns 0 on success, -1 if a is not positive definite in float32. */
+static int cholesky(float *a, int m)
+{
+    for (int j = 0; j < m; ++j) {
+        float d = a[j * m + j];
+        for (int k = 0; k < j; ++k) {
+            d -= a[j * m + k] * a[j * m + k];
+        }
+        if (!(d > 0.0f)) {
+            return -1;
+        }
+        d = sqrtf(d);
+        a[j * m + j] = d;
+        for (int i = j + 1; i < m; ++i) {
+            float s = a[i * m + j];
+            for (int k = 0; k < j; ++k) {
+                s -= a[i * m + k] * a[j * m + k];
+            }
+            a[i * m + j] = s / d;
+        }
+    }
+    return 0;
+}
+
+/* Solve L L' x = b in place (b becomes x). */
+static void cholesky_solve(const float *l, int m, float *b)
+{
+    for (int i = 0; i < m; ++i) {
+        float s = b[i];
+        for (int k = 0; k < i; ++k) {
+            s -= l[i * m + k] * b[k];
+        }
+        b[i] = s / l[i * m + i];
+    }
+    for (int i = m - 1; i >= 0; --i) {
+        float s = b[i];
+        for (int k = i + 1; k < m; ++k) {
+            s -= l[k * m + i] * b[k];
+        }
+        b[i] = s / l[i * m + i];
+    }
+}
+
+box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *u, int8_t *status)
+{
+    const int n = qp->n;
+    const float *H = qp->H, *lo = qp->lo, *hi = qp->hi;
+    float *m_ff = qp->work;             /* n x n: H_FF, then its Cholesky factor */
+    float *target = m_ff + n * n;       /* n: minimiser over the free variables */
+    float *step = target + n;           /* n */
+    float *mult = step + n;             /* n: multipliers of the fixed bounds */
+    int16_t *idx = qp->iwork;           /* n: indices of the free variables */
+    box_qp_result_t result = {0, 1};
+
+    /* 1. Unconstrained minimiser. */
+    int inside = 1, finite = 1;
+    float g_max = 0.0f;
+    for (int i = 0; i < n; ++i) {
+        float s = 0.0f;
+        for (int j = 0; j < n; ++j) {
+            s += qp->H_inv[i * n + j] * g[j];
+        }
+        u[i] = -s;
+        if (!(u[i] >= lo[i] && u[i] <= hi[i])) {
+            inside = 0;
+        }
+        finite = finite && fabsf(g[i]) <= 3.0e38f;   /* false for NaN and infinities */
+        g_max = fmaxf(g_max, fabsf(g[i]));
+    }
+    if (inside || !finite) {
+        inside = inside && finite;
+        for (int i = 0; i < n; ++i) {
+            status[i] = BOX_QP_FREE;
+            if (!inside) {
+                u[i] = fminf(fmaxf(0.0f, lo[i]), hi[i]);   /* non-finite g: a defined, feasible answer */
+            }
+        }
+        result.converged = inside;
+        return result;
+    }
+    /* 2. Clip, fix the clipped bounds and the warm start's bounds. */
+    for (int i = 0; i < n; ++i) {
+        int8_t s = u[i] < lo[i] ? BOX_QP_AT_LOWER : (u[i] > hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE);
+        if (warm != NULL && warm[i] != BOX_QP_FREE) {
+            s = warm[i];
+        }
+        status[i] = s;
+        u[i] = fminf(fmaxf(u[i], lo[i]), hi[i]);
+        if (s == BOX_QP_AT_LOWER) {
+            u[i] = lo[i];
+        } else if (s == BOX_QP_AT_UPPER) {
+            u[i] = hi[i];
+        }
+    }
+    const float tol = qp->tol * (1.0f + g_max);
+    /* 3. Active-set iterations. */
+    for (int it = 1; it <= qp->max_iter; ++it) {
+        int nf = 0;
+        for (int i = 0; i < n; ++i) {
+            if (status[i] == BOX_QP_FREE) {
+                idx[nf++] = (int16_t)i;
+            }
+        }
+        if (nf > 0) {
+            for (int a = 0; a < nf; ++a) {
+                const int i = idx[a];
+                float rhs = g[i];
+                for (int k = 0; k < n; ++k) {
+                    if (status[k] != BOX_QP_FREE) {
+                        rhs += H[i * n + k] * u[k];
+                    }
+                }
+                target[a] = -rhs;
+                for (int b = 0; b < nf; ++b) {
+                    m_ff[a * nf + b] = H[i * n + idx[b]];
+                }
+            }
+            if (cholesky(m_ff, nf) != 0) {
+                result.iterations = it;
+                result.converged = 0;   /* H_FF lost definiteness in float32: keep the feasible u */
+                return result;
+            }
+            cholesky_solve(m_ff, nf, target);
+            float alpha = 1.0f;
+            int block = -1, block_a = -1;
+            for (int a = 0; a < nf; ++a) {
+                const int i = idx[a];
+                step[a] = target[a] - u[i];
+                float r;
+                if (step[a] < 0.0f && u[i] + step[a] < lo[i]) {
+                    r = (lo[i] - u[i]) / step[a];
+                } else if (step[a] > 0.0f && u[i] + step[a] > hi[i]) {
+                    r = (hi[i] - u[i]) / step[a];
+                } else {
+                    continue;
+                }
+                if (r < alpha) {
+                    alpha = r;
+                    block = i;
+                    block_a = a;
+                }
+            }
+            for (int a = 0; a < nf; ++a) {
+                u[idx[a]] += alpha * step[a];
+            }
+            if (block >= 0) {
+                status[block] = step[block_a] < 0.0f ? BOX_QP_AT_LOWER : BOX_QP_AT_UPPER;
+                u[block] = status[block] == BOX_QP_AT_LOWER ? lo[block] : hi[block];
+                continue;
+            }
+        }
+        /* KKT: at a lower bound the gradient must point up (>= 0), at an upper bound down. */
+        int worst = 0;
+        for (int i = 0; i < n; ++i) {
+            float m = 0.0f;
+            if (status[i] != BOX_QP_FREE) {
+                float grad = g[i];
+                for (int k = 0; k < n; ++k) {
+                    grad += H[i * n + k] * u[k];
+                }
+                m = status[i] == BOX_QP_AT_LOWER ? grad : -grad;
+            }
+            mult[i] = m;
+            if (m < mult[worst]) {
+                worst = i;
+            }
+        }
+        if (mult[worst] >= -tol) {
+            result.iterations = it;
+            return result;
+        }
+        status[worst] = BOX_QP_FREE;
+    }
+    result.iterations = qp->max_iter;
+    result.converged = 0;
+    return result;
+}
+
+void box_qp_shift_status(int n, const int8_t *status, int8_t *warm)
+{
+    for (int i = 0; i + 1 < n; ++i) {
+        warm[i] = status[i + 1];
+    }
+    if (n > 0) {
+        warm[n - 1] = status[n - 1];
+    }
+}

@@ -1,0 +1,50 @@
+/* Portable MPC core: observer (eq. 8), reference preview, g = Gamma k (eq. 17) and the QP.
+ *
+ * No HAL, no allocation, float32 as on the Cortex-M4F. Sizes and matrices come from the
+ * generated mpc_params.h (`hilbench design --header`), never typed in by hand.
+ */
+#ifndef MPC_CORE_H
+#define MPC_CORE_H
+
+#include <stdint.h>
+
+#include "box_qp.h"
+#include "mpc_params.h"
+
+#if MPC_N_INEQ != 0
+/* The design expresses the armature-voltage limits as bounds on the decision vector (the
+ * handout's recommendation), so this core solves a box QP. A design with general inequalities
+ * Lineq u <= mineq (MPC_N_INEQ rows) needs the general active-set step in box_qp.c. */
+#error "mpc_params.h has MPC_N_INEQ > 0: general inequalities are not supported by this core's box-QP solver"
+#endif
+
+typedef struct {
+    float mu[MPC_NX];                 /* mu_{k+1|k} after mpc_observer_step */
+    float k[MPC_NK];                  /* [z1; z*_1 .. z*_{N+1}] */
+    float g[MPC_N_CONTROL];
+    float u[MPC_N_CONTROL];           /* QP solution u_1 .. u_N */
+    int8_t status[MPC_N_CONTROL];     /* its active set */
+    int8_t warm[MPC_N_CONTROL];
+    float lo[MPC_N_CONTROL], hi[MPC_N_CONTROL];
+    float qp_work[BOX_QP_WORK_FLOATS(MPC_N_CONTROL)];
+    int16_t qp_iwork[BOX_QP_WORK_INTS(MPC_N_CONTROL)];
+    box_qp_t qp;
+} mpc_core_t;
+
+/* Zero the estimate and the warm start; bind the QP to the design's H and bounds. */
+void mpc_core_reset(mpc_core_t *c);
+
+/* Eq. 8: mu <- Aobs mu + Bobs u0 + Lo y, y = [phi, theta]. */
+void mpc_observer_step(mpc_core_t *c, float u0, const float y[MPC_NY]);
+
+/* v* at task tick `tick` (0 before the first step). */
+float mpc_reference(int32_t tick);
+
+/* k = [mu; u0; z*] for the tick `tick` (z*_i from v* at ticks tick .. tick + N + 1), then g = Gamma k. */
+void mpc_compute_g(mpc_core_t *c, float u0, int32_t tick);
+
+/* Solve the QP for c->g (constrained: warm-started box QP; else the unconstrained u_1 clipped).
+ * Returns u_1 and fills iterations / converged. */
+float mpc_solve(mpc_core_t *c, int *iterations, int *converged);
+
+#endif /* MPC_CORE_H */

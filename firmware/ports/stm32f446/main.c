@@ -1,0 +1,35 @@
+/* STM32F446 port: the firmware's entry point. TIM6 fires at 100 Hz and runs the MPC task in
+ * its interrupt (like the lab's osTimer callback); lines typed on USART2 are handled here, in
+ * thread mode, with the task interrupt masked so a command never interleaves with a tick. */
+#include "mpc_app.h"
+#include "port.h"
+#include "port_stm32f446.h"
+
+static mpc_app_t app;
+
+
+void TIM6_DAC_IRQHandler(void)
+{
+    if (stm32_task_tick_pending() && app.running) {
+        (void)mpc_app_tick(&app);
+    }
+}
+
+int main(void)
+{
+    char reply[96];
+    stm32_port_init();
+    mpc_app_init(&app, 0);
+    port_serial_write(0, "hilbench MPC firmware " MPC_DESIGN_HASH "\n", sizeof("hilbench MPC firmware " MPC_DESIGN_HASH "\n") - 1u);
+    for (;;) {
+        const char *line = stm32_take_line();
+        if (line != 0) {
+            stm32_task_irq_mask(1);
+            const uint32_t n = mpc_app_console(&app, line, reply, sizeof reply);
+            stm32_task_irq_mask(0);
+            stm32_line_done();
+            port_serial_write(0, reply, n);
+        }
+        __asm volatile("wfi");
+    }
+}

@@ -1,0 +1,229 @@
+"""Design layer: the C header the MCU firmware builds from (`hilbench design --header PATH`).
+
+The lab's automation tip: nothing is copied from the design into C by hand. `render_header`
+turns a `Design` (and the sensor constants of its config) into `mpc_params.h`: the sizes as
+macros (MPC_N_CONTROL, MPC_N_INEQ, ...), the potentiometer module's full-scale enum, and the
+matrices as `const float` arrays, each rounded once from the float64 design to float32 and
+printed with 9 significant digits so the C compiler reads back exactly that float32.
+
+The arrays are defined only in the one translation unit that defines MPC_PARAMS_IMPLEMENTATION
+(firmware/core/mpc_params.c); everywhere else the header declares them `extern`.
+
+The design hash is in the header, the firmware reports it, and the host loader refuses a
+library built from another design (hilbench/mcu/c_firmware.py).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+
+from hilbench.config.schema import BenchConfig
+from hilbench.design.design import Design
+from hilbench.errors import DesignError, HilbenchError
+
+F446_FLASH_BYTES = 512 * 1024
+F446_RAM_BYTES = 128 * 1024
+# What the firmware needs besides the generated matrices (code, vectors, stack, buffers), measured
+# from the ARM build with N = 20 and rounded up; the header refuses designs that cannot fit.
+FIRMWARE_FLASH_OVERHEAD_BYTES = 24 * 1024
+FIRMWARE_RAM_OVERHEAD_BYTES = 12 * 1024
+
+HASH_PATTERN = re.compile(r'^#define MPC_DESIGN_HASH "([0-9a-f]+)"', re.MULTILINE)
+
+
+def _f32(value: float) -> str:
+    """A float32 literal that the C compiler reads back bit-exactly (parenthesised if negative)."""
+    v = float(np.float32(value))
+    if not math.isfinite(v):
+        raise DesignError(f"firmware header: a design value is not finite ({value!r})")
+    text = f"{v:.9g}"
+    if "e" not in text and "." not in text:
+        text += ".0"
+    return f"({text}f)" if text.startswith("-") else text + "f"
+
+
+def _array(name: str, values: np.ndarray, per_line: int = 6) -> list[str]:
+    values = np.atleast_1d(np.asarray(values, dtype=float))
+    dims = "".join(f"[{n}]" for n in values.shape)
+    flat = [_f32(v) for v in values.ravel()]
+    rows = values.shape[-1] if values.ndim > 1 else per_line
+    body = ["    {" + ", ".join(flat[i:i + rows]) + "}," if values.ndim > 1 else
+            "    " + ", ".join(flat[i:i + rows]) + "," for i in range(0, len(flat), rows)]
+    return [f"const float {name}{dims} = {{", *body, "};"]
+
+
+def reference_ticks(steps: tuple[tuple[float, ...], ...], T: float) -> list[tuple[int, float]]:
+    """The reference steps as (first task tick, value): the firmware previews v* in whole ticks.
+
+    The oracle evaluates v*(tick * T) with a 1e-9 s tolerance; the first tick whose time reaches
+    a step's start is ceil(t / T) with the same tolerance, so integer ticks give the same values
+    without float32 time (which would drift after a few thousand ticks).
+    """
+    out = []
+    for t_s, value in steps:
+        out.append((max(0, math.ceil((float(t_s) - 1e-9) / T - 1e-9)), float(value)))
+    return out
+
+
+def position_state(design: Design) -> tuple[int, float] | None:
+    """(index, r) of the state the observer and the MPC are translation invariant in, if any.
+
+    The cart position x is a pure integrator (Ad e_x = e_x) measured as phi = x / r
+    (Cm e_x = [1/r, 0]) that no cost term sees (Gamma's column for mu_x is zero). Then shifting
+    x by s and phi by s / r changes nothing but mu_x, exactly: the firmware uses that to keep
+    phi and mu_x near 0 in float32 (it re-bases them every few hundred counts), where a 10 m run
+    would otherwise cost 3e-5 rad of resolution in the innovation phi - mu_x / r. None if the
+    design lacks that structure (the firmware then works in absolute coordinates).
+    """
+    nx = design.nx
+    for j in range(nx):
+        col = design.Ad[:, j]
+        e = np.zeros(nx)
+        e[j] = 1.0
+        cm = design.Cm[:, j]
+        if not np.allclose(col, e, rtol=0.0, atol=1e-12) or abs(cm[0]) < 1e-12 or np.any(np.abs(cm[1:]) > 1e-12):
+            continue
+        gamma_scale = max(1.0, float(np.max(np.abs(design.Gamma))))
+        if np.max(np.abs(design.Gamma[:, j])) > 1e-12 * gamma_scale:
+            continue
+        if abs(float(design.Nx.ravel()[j])) > 1e-12:
+            continue
+        return j, 1.0 / float(cm[0])
+    return None
+
+
+def memory_estimate(design: Design) -> dict[str, int]:
+    """Bytes the firmware needs on the F446: const matrices in flash, QP workspace in RAM."""
+    n = design.N
+    flash = 4 * (design.Gamma.size + 2 * design.H.size + design.Ad.size + design.Bd.size + design.Lo.size
+                 + design.Nx.size + 8) + FIRMWARE_FLASH_OVERHEAD_BYTES
+    ram = 4 * (n * n + 8 * n + design.Gamma.shape[1] + 4 * design.nx) + FIRMWARE_RAM_OVERHEAD_BYTES
+    return {"flash": flash, "ram": ram}
+
+
+def render_header(config: BenchConfig, design: Design) -> str:
+    """The text of mpc_params.h for this design and its config's sensors."""
+    if design.design_hash != _config_hash(config):
+        raise DesignError("firmware header: the design was not made from this config (design hash differs)")
+    mem = memory_estimate(design)
+    if mem["flash"] > F446_FLASH_BYTES or mem["ram"] > F446_RAM_BYTES:
+        raise DesignError(
+            f"controller.horizon = {design.N}: the firmware would need about {mem['flash'] // 1024} KB flash and "
+            f"{mem['ram'] // 1024} KB RAM, the STM32F446 has {F446_FLASH_BYTES // 1024} KB and "
+            f"{F446_RAM_BYTES // 1024} KB; shorten the horizon")
+    s, c = config.sensors, config.controller
+    nx, nz, ny = design.nx, design.nz, design.Cm.shape[0]
+    N = design.N
+    Aobs = design.Ad - design.Lo @ design.Cm
+    Bobs = (design.Bd - design.Lo @ design.Dm).ravel()
+    H_inv = np.linalg.inv(design.H)
+    steps = reference_ticks(config.scenario.v_ref, design.T)
+    rebase = position_state(design)
+    lines = [
+        "/* mpc_params.h: GENERATED by `hilbench design --header`. Do not edit: the firmware build",
+        f" * regenerates it from the config. Config: {config.name} ({config.source}). */",
+        "#ifndef MPC_PARAMS_H",
+        "#define MPC_PARAMS_H",
+        "",
+        f'#define MPC_DESIGN_HASH "{design.design_hash}"',
+        "",
+        "/* Sizes (the lab's src/MPC.h enum values). The input limits are plain bounds on the",
+        " * decision vector (the handout's recommendation), so there are no general inequalities. */",
+        f"#define MPC_N_CONTROL {N}        /* control horizon: decision variables u_1..u_N */",
+        "#define MPC_N_INEQ 0              /* general inequalities Lineq u <= mineq */",
+        f"#define MPC_NX {nx}               /* plant states [v, omega, x, theta, I] */",
+        "#define MPC_NU 1                  /* inputs: armature voltage */",
+        f"#define MPC_NY {ny}               /* measured outputs [phi, theta] */",
+        f"#define MPC_NZ {nz}               /* augmented state [x; u_prev] */",
+        "#define MPC_NK (MPC_NZ * (MPC_N_CONTROL + 2))   /* k = [z1; z*_1 .. z*_{N+1}] */",
+        f"#define MPC_CONSTRAINED {1 if c.constrained else 0}",
+        f"#define MPC_QP_MAX_ITER {c.qp_max_iter}",
+        f"#define MPC_T_S {_f32(design.T)}",
+        f"#define MPC_U_MIN {_f32(design.u_min)}",
+        f"#define MPC_U_MAX {_f32(design.u_max)}",
+        "",
+        "/* Sensors and actuator. */",
+        f"#define MPC_ENCODER_COUNTS_PER_REV {s.encoder_counts_per_rev}",
+        f"#define MPC_ENCODER_COUNTER_BITS {s.encoder_counter_bits}",
+        f"#define MPC_RAD_PER_COUNT {_f32(2 * math.pi / s.encoder_counts_per_rev)}",
+        f"#define MPC_ADC_BITS {s.adc_bits}",
+        f"#define MPC_POT_RANGE_RAD {_f32(math.radians(s.pot_range_deg))}",
+        f"#define MPC_DAC_BITS {s.dac_bits}",
+        f"#define MPC_MOTOR_VOLTS_MIN {_f32(s.motor_volts_min)}",
+        f"#define MPC_MOTOR_VOLTS_MAX {_f32(s.motor_volts_max)}",
+        "",
+        "/* Translation invariance in the cart position (position_state in design/header.py): the",
+        " * firmware keeps phi and mu_x local, re-based every MPC_REBASE_COUNTS encoder counts. */",
+        f"#define MPC_REBASE_STATE {rebase[0] if rebase else -1}",
+        f"#define MPC_REBASE_X_PER_RAD {_f32(rebase[1] if rebase else 0.0)}",
+        "#define MPC_REBASE_COUNTS 512",
+        "",
+        "/* The potentiometer module's full scale in LSBs, as the lab's header has it. */",
+        f"enum {{ POT_FULL_SCALE = {(1 << s.adc_bits) - 1} }};",
+        "",
+        "/* Reference steps of v* [m/s]: from task tick MPC_REF_TICK[i] on, the value MPC_REF_VALUE[i]. */",
+        f"#define MPC_N_REF_STEPS {len(steps)}",
+        "",
+        "#include <stdint.h>",
+        "",
+        "extern const int32_t MPC_REF_TICK[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1];",
+        "extern const float MPC_REF_VALUE[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1];",
+        "extern const float MPC_AOBS[MPC_NX][MPC_NX];      /* Ad - Lo Cm (eq. 8) */",
+        "extern const float MPC_BOBS[MPC_NX];              /* Bd - Lo Dm */",
+        "extern const float MPC_LO[MPC_NX][MPC_NY];        /* predictor gain */",
+        "extern const float MPC_NXV[MPC_NX];               /* Nx: steady state per unit v* */",
+        "extern const float MPC_NUV;                       /* Nu: steady input per unit v* */",
+        "extern const float MPC_GAMMA[MPC_N_CONTROL][MPC_NK];  /* g = Gamma k (eq. 17) */",
+        "extern const float MPC_H[MPC_N_CONTROL][MPC_N_CONTROL];",
+        "extern const float MPC_H_INV[MPC_N_CONTROL][MPC_N_CONTROL];",
+        "",
+        "#ifdef MPC_PARAMS_IMPLEMENTATION",
+        "const int32_t MPC_REF_TICK[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1] = {"
+        + ", ".join(str(k) for k, _ in steps) + (" 0" if not steps else "") + "};",
+        "const float MPC_REF_VALUE[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1] = {"
+        + ", ".join(_f32(v) for _, v in steps) + (" 0.0f" if not steps else "") + "};",
+        *_array("MPC_AOBS", Aobs),
+        *_array("MPC_BOBS", Bobs),
+        *_array("MPC_LO", design.Lo),
+        *_array("MPC_NXV", design.Nx.ravel()),
+        f"const float MPC_NUV = {_f32(float(design.Nu[0, 0]))};",
+        *_array("MPC_GAMMA", design.Gamma),
+        *_array("MPC_H", design.H),
+        *_array("MPC_H_INV", H_inv),
+        "#endif /* MPC_PARAMS_IMPLEMENTATION */",
+        "",
+        "#endif /* MPC_PARAMS_H */",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def _config_hash(config: BenchConfig) -> str:
+    from hilbench.design.design import design_hash
+    return design_hash(config)
+
+
+def write_header(config: BenchConfig, design: Design, path: str | Path) -> Path:
+    """Write mpc_params.h to `path` (parents created); returns the path."""
+    path = Path(path)
+    text = render_header(config, design)
+    try:
+        if path.is_file() and path.read_text() == text:
+            return path   # unchanged: keep the mtime, so make does not rebuild
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(text)
+        tmp.replace(path)   # never leave a half-written header for make to pick up
+    except OSError as exc:
+        raise HilbenchError(f"{path}: cannot write the firmware header ({exc.strerror})") from exc
+    return path
+
+
+def header_hash(path: str | Path) -> str | None:
+    """The MPC_DESIGN_HASH a header was generated with, or None if it has none."""
+    match = HASH_PATTERN.search(Path(path).read_text())
+    return match.group(1) if match else None

@@ -1,0 +1,214 @@
+"""MCU layer: the C firmware's host port (firmware/ports/host) behind the `Firmware` interface.
+
+The same C sources the STM32F446 runs are built as a shared library and loaded with ctypes.
+The emulated MCU owns a `Registers` dataclass; before every console line and task tick this
+backend copies its inputs (tim_cnt, adc_dr, pa12_idr) into the C port's register struct, and
+afterwards copies the outputs (dac_dhr, pa12_odr_low, task_timer_en) back, so the C code sees
+exactly what the timer interrupt would see on the MCU. Telemetry comes from the C side.
+
+The library is built on first use, never by a manual step: the header is generated from the
+config's design (`mpc_params.h`, design/header.py) and `make -C firmware host` builds it into
+`build/firmware/<design hash>/` (git-ignored); make rebuilds it when a C source changed. A
+header or library whose design hash differs from the config's design is refused.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import fcntl
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+from hilbench.config.schema import BenchConfig
+from hilbench.design.design import Design
+from hilbench.design.header import header_hash, write_header
+from hilbench.errors import FirmwareError
+from hilbench.mcu.firmware import Firmware, Telemetry
+from hilbench.mcu.peripherals import Registers
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+FIRMWARE_DIR = REPO_ROOT / "firmware"
+BUILD_ROOT_ENV = "HILBENCH_FIRMWARE_BUILD"
+LIBRARY_NAME = "libhilfw.so"
+U32_MAX = 0xFFFFFFFF
+
+
+def default_build_root() -> Path:
+    """Where host libraries are cached, one directory per design hash (git-ignored `build/`)."""
+    override = os.environ.get(BUILD_ROOT_ENV)
+    return Path(override) if override else REPO_ROOT / "build" / "firmware"
+
+
+class _Regs(ctypes.Structure):
+    """hil_regs_t of firmware/ports/host/hil_host.h (same field names as `Registers`)."""
+
+    _fields_ = [("tim_cnt", ctypes.c_uint32), ("adc_dr", ctypes.c_uint32), ("dac_dhr", ctypes.c_uint32),
+                ("pa12_idr", ctypes.c_uint32), ("pa12_odr_low", ctypes.c_uint32), ("task_timer_en", ctypes.c_uint32)]
+
+
+def _telemetry_struct(nx: int) -> type[ctypes.Structure]:
+    """mpc_telemetry_t of firmware/app/mpc_app.h for MPC_NX = nx."""
+
+    class _Telemetry(ctypes.Structure):
+        _fields_ = [("tick", ctypes.c_uint32), ("compute_cycles", ctypes.c_uint32), ("compute_s", ctypes.c_float),
+                    ("qp_iterations", ctypes.c_int32), ("qp_converged", ctypes.c_int32),
+                    ("u_next_volts", ctypes.c_float), ("phi_rad", ctypes.c_float), ("theta_rad", ctypes.c_float),
+                    ("mu", ctypes.c_float * nx)]
+
+    return _Telemetry
+
+
+def build_library(header: Path, build_dir: Path) -> Path:
+    """`make -C firmware host` with this header into build_dir; returns the library's path."""
+    if not (FIRMWARE_DIR / "Makefile").is_file():
+        raise FirmwareError(f"{FIRMWARE_DIR}: the firmware sources are not there (the C controller needs a source "
+                            "checkout of hilbench; use --controller python otherwise)")
+    make = shutil.which("make")
+    if make is None:
+        raise FirmwareError("make: not found on PATH; the C firmware is built with make and a C compiler")
+    build_dir.mkdir(parents=True, exist_ok=True)
+    command = [make, "-s", "-C", str(FIRMWARE_DIR), "host", f"BUILD={build_dir}", f"PARAMS={header}"]
+    with open(build_dir / ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)   # two processes building the same design wait for each other
+        try:
+            done = subprocess.run(command, capture_output=True, text=True, timeout=300)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            raise FirmwareError(f"{FIRMWARE_DIR}: building the host firmware failed ({exc})") from exc
+    if done.returncode != 0:
+        tail = "\n".join((done.stdout + done.stderr).strip().splitlines()[-15:])
+        raise FirmwareError(f"{FIRMWARE_DIR}: `make host` failed (exit {done.returncode}):\n{tail}")
+    library = build_dir / "host" / LIBRARY_NAME
+    if not library.is_file():
+        raise FirmwareError(f"{library}: make succeeded but the library is not there")
+    return library
+
+
+class CFirmware(Firmware):
+    """The C firmware (firmware/app + core) running in-process through its host port."""
+
+    def __init__(self, config: BenchConfig, design: Design, header: str | Path | None = None,
+                 build_root: str | Path | None = None) -> None:
+        self.design = design
+        root = Path(build_root) if build_root is not None else default_build_root()
+        if header is None:
+            self.build_dir = root / design.design_hash
+            self.header = write_header(config, design, self.build_dir / "gen" / "mpc_params.h")
+        else:
+            self.header = Path(header)
+            if not self.header.is_file():
+                raise FirmwareError(f"{self.header}: no such firmware header")
+            found = header_hash(self.header)
+            if found != design.design_hash:
+                raise FirmwareError(f"{self.header}: generated from design {found or '(no MPC_DESIGN_HASH)'}, but the "
+                                    f"config's design is {design.design_hash}; regenerate it with "
+                                    "`hilbench design --header`")
+            self.build_dir = root / f"{design.design_hash}-{self.header.stem}"
+        self.library_path = build_library(self.header, self.build_dir)
+        try:
+            lib = ctypes.CDLL(str(self.library_path))
+        except OSError as exc:
+            raise FirmwareError(f"{self.library_path}: cannot load the host firmware ({exc})") from exc
+        self._lib = lib
+        self._bind(lib)
+        built_hash = lib.hil_design_hash().decode()
+        if built_hash != design.design_hash:
+            raise FirmwareError(f"{self.library_path}: built from design {built_hash}, but the config's design is "
+                                f"{design.design_hash}")
+        nx, n_control = lib.hil_nx(), lib.hil_n_control()
+        if nx != design.nx or n_control != design.N:
+            raise FirmwareError(f"{self.library_path}: sizes MPC_NX = {nx}, MPC_N_CONTROL = {n_control} do not match "
+                                f"the design's {design.nx}, {design.N}")
+        self._telemetry_type = _telemetry_struct(nx)
+        if ctypes.sizeof(self._telemetry_type) != lib.hil_telemetry_size():
+            raise FirmwareError(f"{self.library_path}: mpc_telemetry_t is {lib.hil_telemetry_size()} bytes, the loader "
+                                f"expects {ctypes.sizeof(self._telemetry_type)}")
+        words = (lib.hil_instance_size() + 7) // 8
+        self._instance = (ctypes.c_uint64 * words)()        # 8-byte aligned, owned by Python
+        self._c_regs = _Regs.from_buffer(self._instance)    # hil_instance_t starts with its registers
+        self._tm = self._telemetry_type()
+        self._reply = ctypes.create_string_buffer(256)
+        self.regs = Registers()
+        self._closed = False
+
+    @staticmethod
+    def _bind(lib: ctypes.CDLL) -> None:
+        p = ctypes.c_void_p
+        for name, restype, argtypes in (
+                ("hil_instance_size", ctypes.c_uint32, []), ("hil_telemetry_size", ctypes.c_uint32, []),
+                ("hil_nx", ctypes.c_uint32, []), ("hil_n_control", ctypes.c_uint32, []),
+                ("hil_design_hash", ctypes.c_char_p, []), ("hil_power_on", None, [p]),
+                ("hil_console", ctypes.c_uint32, [p, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_uint32]),
+                ("hil_tick", None, [p, p]),
+                ("hil_serial_read", ctypes.c_uint32, [p, ctypes.c_char_p, ctypes.c_uint32]),
+                ("hil_theta_rad", ctypes.c_float, [ctypes.c_uint32]),
+                ("hil_volts_to_dac", ctypes.c_uint32, [ctypes.c_float]),
+                ("hil_count_delta", ctypes.c_int32, [ctypes.c_uint32, ctypes.c_uint32]),
+                ("hil_qp_bench", ctypes.c_double, [p, ctypes.c_uint32, ctypes.c_uint32, p, p])):
+            try:
+                fn = getattr(lib, name)
+            except AttributeError as exc:
+                raise FirmwareError(f"{lib._name}: the host firmware does not export {name}") from exc
+            fn.restype, fn.argtypes = restype, argtypes
+
+    # -- register copies: the emulated MCU's Registers <-> the C port's hil_regs_t --
+
+    def _inputs_to_c(self) -> None:
+        r, c = self.regs, self._c_regs
+        c.tim_cnt = r.tim_cnt & U32_MAX                 # a counter register: modulo its width
+        c.adc_dr = min(max(r.adc_dr, 0), U32_MAX)       # a conversion result: saturated
+        c.pa12_idr = 1 if r.pa12_idr else 0
+
+    def _outputs_from_c(self) -> None:
+        r, c = self.regs, self._c_regs
+        r.dac_dhr, r.pa12_odr_low, r.task_timer_en = c.dac_dhr, c.pa12_odr_low, c.task_timer_en
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise FirmwareError(f"{self.library_path}: the C firmware was closed")
+
+    # -- Firmware --
+
+    def power_on(self, regs: Registers) -> None:
+        self._check_open()
+        self.regs = regs
+        self._lib.hil_power_on(self._instance)
+        self._outputs_from_c()
+
+    def console(self, line: str) -> str:
+        self._check_open()
+        self._inputs_to_c()
+        n = self._lib.hil_console(self._instance, line.encode("utf-8", "replace"), self._reply, len(self._reply))
+        self._outputs_from_c()
+        return self._reply.raw[:n].decode("utf-8", "replace")
+
+    def tick(self) -> Telemetry:
+        self._check_open()
+        self._inputs_to_c()
+        tm = self._tm
+        self._lib.hil_tick(self._instance, ctypes.byref(tm))
+        self._outputs_from_c()
+        return Telemetry(tick=tm.tick, compute_s=tm.compute_s, qp_iterations=tm.qp_iterations,
+                         qp_converged=bool(tm.qp_converged), u_next_volts=tm.u_next_volts, phi_rad=tm.phi_rad,
+                         theta_rad=tm.theta_rad, mu=tuple(tm.mu))
+
+    def read_serial(self) -> str:
+        """What the task printed on USART2 since the last read (the lab's compute-time lines)."""
+        self._check_open()
+        out = ctypes.create_string_buffer(8192)
+        chunks = []
+        while True:
+            n = self._lib.hil_serial_read(self._instance, out, len(out))
+            if n == 0:
+                return "".join(chunks)
+            chunks.append(out.raw[:n].decode("ascii", "replace"))
+
+    @property
+    def library(self) -> ctypes.CDLL:
+        """The loaded host library (tests and tools/bench_qp.py call its hil_* exports)."""
+        return self._lib
+
+    def close(self) -> None:
+        # The library stays mapped (ctypes cannot unload safely); the instance block is ours.
+        self._closed = True
