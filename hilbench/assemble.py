@@ -18,7 +18,7 @@ from hilbench.plants import make_plant
 from hilbench.record.base import MemoryRecorder, Recorder, RunInfo
 from hilbench.scenario.verdict import Verdict, evaluate
 
-DEFAULT_CONTROLLER = "python"
+DEFAULT_CONTROLLER = "c"   # the C firmware (parity with the Python oracle: tests/test_firmware_parity.py)
 
 
 @dataclass(frozen=True)

@@ -30,7 +30,7 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run the scenario against the emulated MCU and print the verdict")
     _add_config_arguments(run)
     run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration)")
-    run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: python (the oracle)")
+    run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: c (the C firmware, default) or python (the oracle)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
 

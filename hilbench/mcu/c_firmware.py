@@ -105,6 +105,13 @@ class CFirmware(Firmware):
                                     f"config's design is {design.design_hash}; regenerate it with "
                                     "`hilbench design --header`")
             self.build_dir = root / f"{design.design_hash}-{self.header.stem}"
+            # The sources include it as "mpc_params.h": build from a copy of that name.
+            text = self.header.read_text()
+            copy = self.build_dir / "gen" / "mpc_params.h"
+            if not copy.is_file() or copy.read_text() != text:
+                copy.parent.mkdir(parents=True, exist_ok=True)
+                copy.write_text(text)
+            self.header = copy
         self.library_path = build_library(self.header, self.build_dir)
         try:
             lib = ctypes.CDLL(str(self.library_path))

@@ -1,0 +1,60 @@
+"""The firmware's builds: C unit tests under ASan/UBSan, and the STM32F446 ELF that must fit."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from hilbench.mcu.c_firmware import FIRMWARE_DIR
+
+
+def make(target: str, build_dir, *extra: str) -> subprocess.CompletedProcess:
+    return subprocess.run(["make", "-C", str(FIRMWARE_DIR), target, f"BUILD={build_dir}", f"PYTHON={sys.executable}",
+                           *extra], capture_output=True, text=True, timeout=600)
+
+
+def test_unit_tests_pass_under_address_and_undefined_behaviour_sanitizers(tmp_path):
+    done = make("test-sanitize", tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "-fsanitize=address,undefined" in done.stdout
+    assert "firmware unit tests: all passed" in done.stdout
+
+
+def test_host_library_builds_with_warnings_as_errors(tmp_path):
+    done = make("host", tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "-Wall -Wextra -Werror" in done.stdout
+    assert (tmp_path / "host" / "libhilfw.so").is_file()
+
+
+arm = pytest.mark.skipif(shutil.which("arm-none-eabi-gcc") is None,
+                         reason="arm-none-eabi-gcc not installed (Debian gcc-arm-none-eabi, libnewlib-arm-none-eabi; "
+                                ".ci/run installs them)")
+
+
+@arm
+def test_stm32f446_elf_fits_and_prints_its_size(tmp_path):
+    done = make("arm", tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    match = re.search(r"STM32F446 flash: (\d+) of 524288 bytes .*RAM: (\d+) of 131072 bytes", done.stdout)
+    assert match, done.stdout
+    flash, ram = int(match.group(1)), int(match.group(2))
+    print(f"STM32F446 firmware: flash {flash} B, RAM {ram} B")
+    assert 0 < flash <= 512 * 1024 and 0 < ram <= 128 * 1024
+    assert (tmp_path / "arm" / "firmware.elf").is_file()
+    # The vector table is at the start of flash: initial stack pointer at the top of RAM, reset in flash.
+    nm = subprocess.run(["arm-none-eabi-nm", str(tmp_path / "arm" / "firmware.elf")], capture_output=True, text=True)
+    symbols = {line.split()[-1]: line.split()[0] for line in nm.stdout.splitlines() if len(line.split()) == 3}
+    assert int(symbols["vector_table"], 16) == 0x08000000
+    assert int(symbols["_estack"], 16) == 0x20000000 + 128 * 1024
+
+
+@arm
+def test_arm_build_fails_when_it_does_not_fit(tmp_path):
+    done = make("arm", tmp_path, "FLASH_BYTES=4096")
+    assert done.returncode != 0
+    assert "does not fit the STM32F446" in done.stdout + done.stderr
