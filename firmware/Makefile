@@ -30,7 +30,7 @@ HEADERS := $(wildcard core/*.h app/*.h ports/host/*.h ports/stm32f446/*.h) $(PAR
 INCLUDES := -Icore -Iapp -I$(dir $(PARAMS))
 
 WARN := -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wmissing-prototypes -Wstrict-prototypes
-HOST_CFLAGS := -std=c11 -O2 -fPIC $(WARN) $(INCLUDES) -Iports/host
+HOST_CFLAGS := -std=c11 -O3 -fPIC $(WARN) $(INCLUDES) -Iports/host
 SAN_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
 	$(WARN) $(INCLUDES) -Iports/host
 ARM_CFLAGS := -std=gnu11 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -g \

@@ -4,6 +4,28 @@
 #include <math.h>
 #include <stddef.h>
 
+float box_qp_dot(const float *a, const float *b, int n)
+{
+    float s0 = 0.0f, s1 = 0.0f, s2 = 0.0f, s3 = 0.0f;
+    int j = 0;
+    for (; j + 4 <= n; j += 4) {
+        s0 += a[j] * b[j];
+        s1 += a[j + 1] * b[j + 1];
+        s2 += a[j + 2] * b[j + 2];
+        s3 += a[j + 3] * b[j + 3];
+    }
+    for (; j < n; ++j) {
+        s0 += a[j] * b[j];
+    }
+    return (s0 + s1) + (s2 + s3);
+}
+
+/* Plain comparisons: fminf/fmaxf are library calls unless NaN semantics are given up. */
+static inline float clamp(float x, float lo, float hi)
+{
+    return x < lo ? lo : (x > hi ? hi : x);
+}
+
 /* In-place Cholesky of the m x m matrix a (row-major, stride m): lower factor L with a = L L'.
  * Returns 0 on success, -1 if a is not positive definite in float32. */
 static int cholesky(float *a, int m)
@@ -48,7 +70,8 @@ static void cholesky_solve(const float *l, int m, float *b)
     }
 }
 
-box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *u, int8_t *status)
+box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *restrict u,
+                             int8_t *restrict status)
 {
     const int n = qp->n;
     const float *H = qp->H, *lo = qp->lo, *hi = qp->hi;
@@ -62,24 +85,30 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
     /* 1. Unconstrained minimiser. */
     int inside = 1, finite = 1;
     float g_max = 0.0f;
+    /* u = -H^-1 g as a sum of columns (H^-1 is symmetric: row j is column j): independent
+     * lanes, which the host compiler vectorises, and no long dependency chain on the M4F. */
     for (int i = 0; i < n; ++i) {
-        float s = 0.0f;
-        for (int j = 0; j < n; ++j) {
-            s += qp->H_inv[i * n + j] * g[j];
+        u[i] = 0.0f;
+    }
+    for (int j = 0; j < n; ++j) {
+        const float gj = g[j];
+        const float *col = &qp->H_inv[j * n];
+        for (int i = 0; i < n; ++i) {
+            u[i] -= col[i] * gj;
         }
-        u[i] = -s;
+    }
+    for (int i = 0; i < n; ++i) {
         if (!(u[i] >= lo[i] && u[i] <= hi[i])) {
             inside = 0;
         }
         finite = finite && fabsf(g[i]) <= 3.0e38f;   /* false for NaN and infinities */
-        g_max = fmaxf(g_max, fabsf(g[i]));
     }
     if (inside || !finite) {
         inside = inside && finite;
         for (int i = 0; i < n; ++i) {
             status[i] = BOX_QP_FREE;
             if (!inside) {
-                u[i] = fminf(fmaxf(0.0f, lo[i]), hi[i]);   /* non-finite g: a defined, feasible answer */
+                u[i] = clamp(0.0f, lo[i], hi[i]);   /* non-finite g: a defined, feasible answer */
             }
         }
         result.converged = inside;
@@ -92,7 +121,8 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
             s = warm[i];
         }
         status[i] = s;
-        u[i] = fminf(fmaxf(u[i], lo[i]), hi[i]);
+        u[i] = clamp(u[i], lo[i], hi[i]);
+        g_max = fabsf(g[i]) > g_max ? fabsf(g[i]) : g_max;
         if (s == BOX_QP_AT_LOWER) {
             u[i] = lo[i];
         } else if (s == BOX_QP_AT_UPPER) {
@@ -161,10 +191,7 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
         for (int i = 0; i < n; ++i) {
             float m = 0.0f;
             if (status[i] != BOX_QP_FREE) {
-                float grad = g[i];
-                for (int k = 0; k < n; ++k) {
-                    grad += H[i * n + k] * u[k];
-                }
+                const float grad = box_qp_dot(&H[i * n], u, n) + g[i];
                 m = status[i] == BOX_QP_AT_LOWER ? grad : -grad;
             }
             mult[i] = m;

@@ -32,7 +32,7 @@
 typedef struct {
     int n;               /* number of variables */
     const float *H;      /* n x n, row-major, symmetric positive definite */
-    const float *H_inv;  /* n x n, row-major: H^-1 (computed offline in float64) */
+    const float *H_inv;  /* n x n, row-major: H^-1 (computed offline in float64), exactly symmetric */
     const float *lo;     /* n lower bounds */
     const float *hi;     /* n upper bounds, hi >= lo */
     int max_iter;        /* iteration cap, >= 1 */
@@ -49,6 +49,10 @@ typedef struct {
 /* Solve for g. warm (may be NULL): per-variable status to start from (FREE / AT_LOWER /
  * AT_UPPER). Writes the solution to u and its active set to status (both n long). */
 box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *u, int8_t *status);
+
+/* Dot product of two n-vectors with four partial sums (independent chains: a float sum is a
+ * latency-bound dependency chain otherwise, about 4x slower on a PC, and slower on the M4F). */
+float box_qp_dot(const float *a, const float *b, int n);
 
 /* Warm start for the next tick: the horizon moved one step, the last move repeats. */
 void box_qp_shift_status(int n, const int8_t *status, int8_t *warm);

@@ -90,11 +90,7 @@ void mpc_compute_g(mpc_core_t *c, float u0, int32_t tick)
         z[MPC_NX] = MPC_NUV * y_inf;
     }
     for (int i = 0; i < MPC_N_CONTROL; ++i) {
-        float s = 0.0f;
-        for (int j = 0; j < MPC_NK; ++j) {
-            s += MPC_GAMMA[i][j] * k[j];
-        }
-        c->g[i] = s;
+        c->g[i] = box_qp_dot(MPC_GAMMA[i], k, MPC_NK);
     }
 }
 
@@ -108,12 +104,9 @@ float mpc_solve(mpc_core_t *c, int *iterations, int *converged)
     return c->u[0];
 #else
     /* Handout part 1: the unconstrained MPC, its first move clipped to the bounds. */
-    float s = 0.0f;
-    for (int j = 0; j < MPC_N_CONTROL; ++j) {
-        s += MPC_H_INV[0][j] * c->g[j];
-    }
+    const float s = box_qp_dot(MPC_H_INV[0], c->g, MPC_N_CONTROL);
     *iterations = 0;
     *converged = 1;
-    return fminf(fmaxf(-s, MPC_U_MIN), MPC_U_MAX);
+    return -s < MPC_U_MIN ? MPC_U_MIN : (-s > MPC_U_MAX ? MPC_U_MAX : -s);
 #endif
 }

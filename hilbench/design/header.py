@@ -121,6 +121,7 @@ def render_header(config: BenchConfig, design: Design) -> str:
     Aobs = design.Ad - design.Lo @ design.Cm
     Bobs = (design.Bd - design.Lo @ design.Dm).ravel()
     H_inv = np.linalg.inv(design.H)
+    H_inv = 0.5 * (H_inv + H_inv.T)   # the solver reads its rows as columns
     steps = reference_ticks(config.scenario.v_ref, design.T)
     rebase = position_state(design)
     lines = [
