@@ -51,6 +51,13 @@ def test_stm32f446_elf_fits_and_prints_its_size(tmp_path):
     symbols = {line.split()[-1]: line.split()[0] for line in nm.stdout.splitlines() if len(line.split()) == 3}
     assert int(symbols["vector_table"], 16) == 0x08000000
     assert int(symbols["_estack"], 16) == 0x20000000 + 128 * 1024
+    # float32 throughout: no soft-float double arithmetic linked in (the M4F's FPU is single precision).
+    assert not [s for s in symbols if s.startswith(("__aeabi_d", "__adddf3", "__muldf3", "__divdf3"))]
+    # The reset handler turns the FPU on (CPACR CP10/CP11) before it branches to any C.
+    dis = subprocess.run(["arm-none-eabi-objdump", "-d", "--disassemble=Reset_Handler",
+                          str(tmp_path / "arm" / "firmware.elf")], capture_output=True, text=True).stdout
+    body = dis[dis.index("<Reset_Handler>:"):]
+    assert "0xf00000" in body and body.index("0xf00000") < body.index("<startup_c>")
 
 
 @arm

@@ -70,16 +70,81 @@ static void cholesky_solve(const float *l, int m, float *b)
     }
 }
 
+/* The minimiser over the free variables F with the fixed ones A at their bounds, two ways
+ * that are equal in exact arithmetic; the cheaper one is taken (cost ~ size^3 of the factor):
+ *
+ *  - free side:  H_FF u_F = -(g_F + H_FA u_A)                     (Cholesky of H_FF, nf x nf)
+ *  - fixed side: u = u_unc - P_:A w with P_AA w = u_unc_A - u_A,  P = H^-1
+ *                (Cholesky of P_AA, na x na); then the gradient is H u + g = -E_A w, so the
+ *                fixed bounds' multipliers come for free.
+ *
+ * Writes target (nf, in the order of free_idx); with the fixed side also grad_fixed (na, in the
+ * order of fixed_idx) and returns 1; the free side returns 0; -1 if a factor is not positive
+ * definite in float32. */
+static int subproblem(const box_qp_t *qp, const float *g, const float *u, const float *u_unc, const int16_t *free_idx,
+                      int nf, const int16_t *fixed_idx, int na, float *factor, float *target, float *grad_fixed)
+{
+    const int n = qp->n;
+    if (na < nf) {
+        float *w = grad_fixed;
+        for (int a = 0; a < na; ++a) {
+            const int i = fixed_idx[a];
+            w[a] = u_unc[i] - u[i];
+            for (int b = 0; b < na; ++b) {
+                factor[a * na + b] = qp->H_inv[i * n + fixed_idx[b]];
+            }
+        }
+        if (na > 0) {
+            if (cholesky(factor, na) != 0) {
+                return -1;
+            }
+            cholesky_solve(factor, na, w);
+        }
+        for (int f = 0; f < nf; ++f) {
+            const float *p_row = &qp->H_inv[free_idx[f] * n];
+            float t = u_unc[free_idx[f]];
+            for (int a = 0; a < na; ++a) {
+                t -= p_row[fixed_idx[a]] * w[a];
+            }
+            target[f] = t;
+        }
+        for (int a = 0; a < na; ++a) {
+            grad_fixed[a] = -w[a];
+        }
+        return 1;
+    }
+    for (int f = 0; f < nf; ++f) {
+        const int i = free_idx[f];
+        const float *h_row = &qp->H[i * n];
+        float rhs = g[i];
+        for (int a = 0; a < na; ++a) {
+            rhs += h_row[fixed_idx[a]] * u[fixed_idx[a]];
+        }
+        target[f] = -rhs;
+        for (int b = 0; b < nf; ++b) {
+            factor[f * nf + b] = h_row[free_idx[b]];
+        }
+    }
+    if (cholesky(factor, nf) != 0) {
+        return -1;
+    }
+    cholesky_solve(factor, nf, target);
+    return 0;
+}
+
 box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *restrict u,
                              int8_t *restrict status)
 {
     const int n = qp->n;
     const float *H = qp->H, *lo = qp->lo, *hi = qp->hi;
-    float *m_ff = qp->work;             /* n x n: H_FF, then its Cholesky factor */
-    float *target = m_ff + n * n;       /* n: minimiser over the free variables */
+    float *factor = qp->work;           /* n x n: the subproblem's Cholesky factor */
+    float *target = factor + n * n;     /* n: minimiser over the free variables */
     float *step = target + n;           /* n */
     float *mult = step + n;             /* n: multipliers of the fixed bounds */
-    int16_t *idx = qp->iwork;           /* n: indices of the free variables */
+    float *u_unc = mult + n;            /* n: unconstrained minimiser */
+    float *grad_fixed = u_unc + n;      /* n: gradient at the fixed bounds (fixed-side subproblem) */
+    int16_t *free_idx = qp->iwork;      /* n: indices of the free variables */
+    int16_t *fixed_idx = free_idx + n;  /* n: indices of the fixed variables */
     box_qp_result_t result = {0, 1};
 
     /* 1. Unconstrained minimiser. */
@@ -116,6 +181,7 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
     }
     /* 2. Clip, fix the clipped bounds and the warm start's bounds. */
     for (int i = 0; i < n; ++i) {
+        u_unc[i] = u[i];
         int8_t s = u[i] < lo[i] ? BOX_QP_AT_LOWER : (u[i] > hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE);
         if (warm != NULL && warm[i] != BOX_QP_FREE) {
             s = warm[i];
@@ -132,70 +198,62 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
     const float tol = qp->tol * (1.0f + g_max);
     /* 3. Active-set iterations. */
     for (int it = 1; it <= qp->max_iter; ++it) {
-        int nf = 0;
+        int nf = 0, na = 0;
         for (int i = 0; i < n; ++i) {
             if (status[i] == BOX_QP_FREE) {
-                idx[nf++] = (int16_t)i;
+                free_idx[nf++] = (int16_t)i;
+            } else {
+                fixed_idx[na++] = (int16_t)i;
             }
         }
+        int have_grad = 0;
         if (nf > 0) {
-            for (int a = 0; a < nf; ++a) {
-                const int i = idx[a];
-                float rhs = g[i];
-                for (int k = 0; k < n; ++k) {
-                    if (status[k] != BOX_QP_FREE) {
-                        rhs += H[i * n + k] * u[k];
-                    }
-                }
-                target[a] = -rhs;
-                for (int b = 0; b < nf; ++b) {
-                    m_ff[a * nf + b] = H[i * n + idx[b]];
-                }
-            }
-            if (cholesky(m_ff, nf) != 0) {
+            have_grad = subproblem(qp, g, u, u_unc, free_idx, nf, fixed_idx, na, factor, target, grad_fixed);
+            if (have_grad < 0) {
                 result.iterations = it;
-                result.converged = 0;   /* H_FF lost definiteness in float32: keep the feasible u */
+                result.converged = 0;   /* lost definiteness in float32: keep the feasible u */
                 return result;
             }
-            cholesky_solve(m_ff, nf, target);
             float alpha = 1.0f;
-            int block = -1, block_a = -1;
-            for (int a = 0; a < nf; ++a) {
-                const int i = idx[a];
-                step[a] = target[a] - u[i];
+            int block = -1, block_f = -1;
+            for (int f = 0; f < nf; ++f) {
+                const int i = free_idx[f];
+                step[f] = target[f] - u[i];
                 float r;
-                if (step[a] < 0.0f && u[i] + step[a] < lo[i]) {
-                    r = (lo[i] - u[i]) / step[a];
-                } else if (step[a] > 0.0f && u[i] + step[a] > hi[i]) {
-                    r = (hi[i] - u[i]) / step[a];
+                if (step[f] < 0.0f && u[i] + step[f] < lo[i]) {
+                    r = (lo[i] - u[i]) / step[f];
+                } else if (step[f] > 0.0f && u[i] + step[f] > hi[i]) {
+                    r = (hi[i] - u[i]) / step[f];
                 } else {
                     continue;
                 }
                 if (r < alpha) {
                     alpha = r;
                     block = i;
-                    block_a = a;
+                    block_f = f;
                 }
             }
-            for (int a = 0; a < nf; ++a) {
-                u[idx[a]] += alpha * step[a];
+            for (int f = 0; f < nf; ++f) {
+                u[free_idx[f]] += alpha * step[f];
             }
             if (block >= 0) {
-                status[block] = step[block_a] < 0.0f ? BOX_QP_AT_LOWER : BOX_QP_AT_UPPER;
+                status[block] = step[block_f] < 0.0f ? BOX_QP_AT_LOWER : BOX_QP_AT_UPPER;
                 u[block] = status[block] == BOX_QP_AT_LOWER ? lo[block] : hi[block];
                 continue;
             }
         }
         /* KKT: at a lower bound the gradient must point up (>= 0), at an upper bound down. */
-        int worst = 0;
         for (int i = 0; i < n; ++i) {
-            float m = 0.0f;
-            if (status[i] != BOX_QP_FREE) {
-                const float grad = box_qp_dot(&H[i * n], u, n) + g[i];
-                m = status[i] == BOX_QP_AT_LOWER ? grad : -grad;
-            }
-            mult[i] = m;
-            if (m < mult[worst]) {
+            mult[i] = 0.0f;
+        }
+        for (int a = 0; a < na; ++a) {
+            const int i = fixed_idx[a];
+            const float grad = have_grad ? grad_fixed[a] : box_qp_dot(&H[i * n], u, n) + g[i];
+            mult[i] = status[i] == BOX_QP_AT_LOWER ? grad : -grad;
+        }
+        int worst = 0;
+        for (int i = 1; i < n; ++i) {
+            if (mult[i] < mult[worst]) {
                 worst = i;
             }
         }

@@ -9,8 +9,9 @@
  *   2. else clip it to the box and fix the bounds it was clipped to plus the bounds the warm
  *      start (last tick's active set, shifted) had active;
  *   3. repeat: minimise over the free variables with the fixed ones at their bounds (Cholesky of
- *      H_FF); if that step leaves the box, stop at the first bound hit and fix it; else free the
- *      fixed bound with the most negative multiplier; else the KKT conditions hold.
+ *      H_FF, or of (H^-1)_AA when fewer bounds are fixed than variables free: the same point);
+ *      if that step leaves the box, stop at the first bound hit and fix it; else free the fixed
+ *      bound with the most negative multiplier; else the KKT conditions hold.
  *
  * Every iterate is inside the box, so hitting the iteration cap still returns a feasible u; a
  * non-finite g (a diverged observer) returns 0 clipped to the box, not converged.
@@ -26,8 +27,8 @@
 #define BOX_QP_AT_UPPER 1
 
 /* Workspace sizes for n variables. */
-#define BOX_QP_WORK_FLOATS(n) ((n) * (n) + 3 * (n))
-#define BOX_QP_WORK_INTS(n) (n)
+#define BOX_QP_WORK_FLOATS(n) ((n) * (n) + 5 * (n))
+#define BOX_QP_WORK_INTS(n) (2 * (n))
 
 typedef struct {
     int n;               /* number of variables */
