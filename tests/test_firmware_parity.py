@@ -126,3 +126,21 @@ def test_both_controllers_pass_the_verdict(shadowed_run, config, design):
     assert result_c.verdict.passed, result_c.verdict.report()
     result_py = assemble.run_scenario(config, controller="python", design=design)
     assert result_py.verdict.passed, result_py.verdict.report()
+
+
+def test_unconstrained_variant_agrees_too():
+    """Handout part 1 (controller.constrained = false): the unconstrained u_1, clipped."""
+    config = load_config(overrides=["controller.constrained=false", "scenario.duration=12"])
+    design = design_from_config(config)
+    shadow = ShadowedC(config, design)
+    original = assemble.make_firmware
+    assemble.make_firmware = lambda name, cfg, des: shadow
+    try:
+        result = assemble.run_scenario(config, design=design)
+    finally:
+        assemble.make_firmware = original
+    assert result.verdict.passed, result.verdict.report()
+    du = [abs(tc.u_next_volts - tp.u_next_volts) for tc, tp, _, _ in shadow.rows]
+    assert len(du) == 1200 and max(du) <= U_PARITY_VOLTS
+    assert all(tc.qp_iterations == 0 for tc, _, _, _ in shadow.rows)
+    assert max(abs(tc.u_next_volts) for tc, _, _, _ in shadow.rows) == pytest.approx(12.0)   # clipped at the bound

@@ -83,9 +83,18 @@ class FirmwareConstants:
         return (2.0 * adc_code / self.pot_full_scale - 1.0) * self.pot_range_rad
 
     def volts_to_dac(self, u_volts: float) -> int:
-        """Armature voltage -> DAC code, saturated to the code range."""
-        span = self.motor_volts_max - self.motor_volts_min
-        code = round((u_volts - self.motor_volts_min) / span * self.dac_full_scale)
+        """Armature voltage -> DAC code, saturated to the code range.
+
+        In float32, operation by operation as the C firmware (firmware/app/mpc_app.c) does it:
+        the code is a discrete decision, and float64 would round the other way whenever the
+        value falls within a float32 rounding error of a half code (1 LSB = 5.9 mV).
+        """
+        f32 = np.float32
+        span = f32(self.motor_volts_max) - f32(self.motor_volts_min)
+        x = float((f32(u_volts) - f32(self.motor_volts_min)) / span * f32(self.dac_full_scale))
+        if math.isnan(x):
+            return self.volts_to_dac(0.0)
+        code = round(min(max(x, 0.0), float(self.dac_full_scale)))   # round half to even
         return min(max(code, 0), self.dac_full_scale)
 
     def dac_to_volts(self, code: int) -> float:
@@ -143,7 +152,8 @@ class PythonFirmware(Firmware):
         return f"unknown command: {line.strip()}\n"
 
     def tick(self) -> Telemetry:
-        started = time.perf_counter()
+        # CPU time of this thread: a preemption by another process is not the task's compute time.
+        started = time.thread_time()
         regs, k, d = self.regs, self.k, self.design
         self.tick_count += 1
         # 1. Emit the stored control action; the observer uses what the DAC really outputs.
@@ -173,7 +183,7 @@ class PythonFirmware(Firmware):
             u1 = float(np.clip(-(self.qp.H_inv[0] @ g), d.u_min, d.u_max))
             iterations, converged = 0, True
         self.u0 = u1
-        return Telemetry(tick=self.tick_count, compute_s=time.perf_counter() - started,
+        return Telemetry(tick=self.tick_count, compute_s=time.thread_time() - started,
                          qp_iterations=iterations, qp_converged=converged, u_next_volts=u1,
                          phi_rad=phi, theta_rad=theta, mu=tuple(self.mu))
 

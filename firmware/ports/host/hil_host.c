@@ -18,7 +18,15 @@ uint32_t port_adc_code(void *ctx) { return ((hil_instance_t *)ctx)->regs.adc_dr;
 void port_dac_write(void *ctx, uint32_t code) { ((hil_instance_t *)ctx)->regs.dac_dhr = code & MPC_DAC_FULL_SCALE; }
 void port_trigger_drive_low(void *ctx, int low) { ((hil_instance_t *)ctx)->regs.pa12_odr_low = low ? 1u : 0u; }
 void port_task_timer_enable(void *ctx, int on) { ((hil_instance_t *)ctx)->regs.task_timer_en = on ? 1u : 0u; }
-uint32_t port_cycles(void *ctx) { (void)ctx; return (uint32_t)now_ns(); }   /* 1 "cycle" = 1 ns */
+/* The task's compute time is this thread's CPU time (1 "cycle" = 1 ns): on a shared machine a
+ * preemption inside a 2 us tick would otherwise read as a 10 ms overrun of the MCU. */
+uint32_t port_cycles(void *ctx)
+{
+    struct timespec ts;
+    (void)ctx;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (uint32_t)((uint64_t)ts.tv_sec * 1000000000u + (uint64_t)ts.tv_nsec);
+}
 uint32_t port_cycles_per_second(void *ctx) { (void)ctx; return 1000000000u; }
 
 void port_serial_write(void *ctx, const char *text, uint32_t length)
