@@ -65,3 +65,22 @@ def test_arm_build_fails_when_it_does_not_fit(tmp_path):
     done = make("arm", tmp_path, "FLASH_BYTES=4096")
     assert done.returncode != 0
     assert "does not fit the STM32F446" in done.stdout + done.stderr
+
+
+def test_general_inequality_build_passes_the_sanitizers_and_fits(tmp_path):
+    """A header with MPC_N_INEQ > 0 compiles the dual path: unit tests under ASan/UBSan, and the ELF fits."""
+    from hilbench.config import load_config
+    from hilbench.design import design_from_config
+    from hilbench.design.header import write_header
+
+    config = load_config()
+    header = write_header(config, design_from_config(config), tmp_path / "gen" / "mpc_params.h",
+                          general_inequalities=True)
+    assert "#define MPC_N_INEQ 40" in header.read_text()
+    done = make("test-sanitize", tmp_path, f"PARAMS={header}")
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "MPC_N_INEQ = 40" in done.stdout
+    if shutil.which("arm-none-eabi-gcc") is not None:
+        done = make("arm", tmp_path, f"PARAMS={header}")
+        assert done.returncode == 0, done.stdout + done.stderr
+        assert "STM32F446 flash:" in done.stdout

@@ -193,3 +193,8 @@ def test_emulated_mcu_ticks_the_c_firmware_at_the_task_rate(config, design):
     mcu.close()
     with pytest.raises(FirmwareError, match="closed"):
         fw.tick()
+
+
+def test_cli_run_with_a_horizon_too_long_for_the_f446_is_a_usage_error(capsys):
+    assert main(["run", "--set", "controller.horizon=150", "--duration", "0.1"]) == 2
+    assert "controller.horizon = 150" in capsys.readouterr().err

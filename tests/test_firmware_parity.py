@@ -38,8 +38,8 @@ def design(config):
 class ShadowedC(Firmware):
     """The C firmware, with the Python oracle fed the same registers and stored u0 each tick."""
 
-    def __init__(self, config, design) -> None:
-        self.c = CFirmware(config, design)
+    def __init__(self, config, design, c_firmware: CFirmware | None = None) -> None:
+        self.c = c_firmware or CFirmware(config, design)
         self.py = PythonFirmware(config, design)
         self.py_regs = Registers()
         self.rows: list[tuple[Telemetry, Telemetry, int, int]] = []
@@ -128,17 +128,34 @@ def test_both_controllers_pass_the_verdict(shadowed_run, config, design):
     assert result_py.verdict.passed, result_py.verdict.report()
 
 
+def shadowed(config, design, c_firmware=None):
+    shadow = ShadowedC(config, design, c_firmware)
+    original = assemble.make_firmware
+    assemble.make_firmware = lambda name, cfg, des: shadow
+    try:
+        return shadow, assemble.run_scenario(config, design=design)
+    finally:
+        assemble.make_firmware = original
+
+
+def test_general_inequality_path_solves_the_same_qps(config, design):
+    """MPC_N_INEQ > 0: the limits as Lineq u <= mineq rows, solved through the dual by the same
+    box solver; the QPs have one solution, so u agrees with the oracle's box QP."""
+    shadow, result = shadowed(config, design, CFirmware(config, design, general_inequalities=True))
+    assert result.verdict.passed, result.verdict.report()
+    rows = shadow.rows
+    du = max(abs(tc.u_next_volts - tp.u_next_volts) for tc, tp, _, _ in rows)
+    assert du <= U_PARITY_VOLTS
+    assert all(-12.0 <= tc.u_next_volts <= 12.0 for tc, _, _, _ in rows)
+    assert all(tc.qp_converged for tc, _, _, _ in rows)
+    assert sum(tc.qp_iterations > 0 for tc, _, _, _ in rows) == sum(tp.qp_iterations > 0 for _, tp, _, _ in rows)
+
+
 def test_unconstrained_variant_agrees_too():
     """Handout part 1 (controller.constrained = false): the unconstrained u_1, clipped."""
     config = load_config(overrides=["controller.constrained=false", "scenario.duration=12"])
     design = design_from_config(config)
-    shadow = ShadowedC(config, design)
-    original = assemble.make_firmware
-    assemble.make_firmware = lambda name, cfg, des: shadow
-    try:
-        result = assemble.run_scenario(config, design=design)
-    finally:
-        assemble.make_firmware = original
+    shadow, result = shadowed(config, design)
     assert result.verdict.passed, result.verdict.report()
     du = [abs(tc.u_next_volts - tp.u_next_volts) for tc, tp, _, _ in shadow.rows]
     assert len(du) == 1200 and max(du) <= U_PARITY_VOLTS

@@ -80,12 +80,12 @@ static void cholesky_solve(const float *l, int m, float *b)
  *
  * Writes target (nf, in the order of free_idx); with the fixed side also grad_fixed (na, in the
  * order of fixed_idx) and returns 1; the free side returns 0; -1 if a factor is not positive
- * definite in float32. */
+ * definite in float32. Without u_unc (no H^-1) only the free side is possible. */
 static int subproblem(const box_qp_t *qp, const float *g, const float *u, const float *u_unc, const int16_t *free_idx,
                       int nf, const int16_t *fixed_idx, int na, float *factor, float *target, float *grad_fixed)
 {
     const int n = qp->n;
-    if (na < nf) {
+    if (u_unc != NULL && na < nf) {
         float *w = grad_fixed;
         for (int a = 0; a < na; ++a) {
             const int i = fixed_idx[a];
@@ -132,8 +132,10 @@ static int subproblem(const box_qp_t *qp, const float *g, const float *u, const 
     return 0;
 }
 
-box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *restrict u,
-                             int8_t *restrict status)
+/* 3. Active-set iterations from a feasible u with its statuses (u_unc: the unconstrained
+ * minimiser, or NULL if there is no H^-1). */
+static box_qp_result_t iterate(const box_qp_t *qp, const float *g, float *restrict u, int8_t *restrict status,
+                               float tol, const float *u_unc)
 {
     const int n = qp->n;
     const float *H = qp->H, *lo = qp->lo, *hi = qp->hi;
@@ -141,61 +143,10 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
     float *target = factor + n * n;     /* n: minimiser over the free variables */
     float *step = target + n;           /* n */
     float *mult = step + n;             /* n: multipliers of the fixed bounds */
-    float *u_unc = mult + n;            /* n: unconstrained minimiser */
-    float *grad_fixed = u_unc + n;      /* n: gradient at the fixed bounds (fixed-side subproblem) */
+    float *grad_fixed = mult + 2 * n;   /* n: gradient at the fixed bounds (fixed-side subproblem) */
     int16_t *free_idx = qp->iwork;      /* n: indices of the free variables */
     int16_t *fixed_idx = free_idx + n;  /* n: indices of the fixed variables */
     box_qp_result_t result = {0, 1};
-
-    /* 1. Unconstrained minimiser. */
-    int inside = 1, finite = 1;
-    float g_max = 0.0f;
-    /* u = -H^-1 g as a sum of columns (H^-1 is symmetric: row j is column j): independent
-     * lanes, which the host compiler vectorises, and no long dependency chain on the M4F. */
-    for (int i = 0; i < n; ++i) {
-        u[i] = 0.0f;
-    }
-    for (int j = 0; j < n; ++j) {
-        const float gj = g[j];
-        const float *col = &qp->H_inv[j * n];
-        for (int i = 0; i < n; ++i) {
-            u[i] -= col[i] * gj;
-        }
-    }
-    for (int i = 0; i < n; ++i) {
-        if (!(u[i] >= lo[i] && u[i] <= hi[i])) {
-            inside = 0;
-        }
-        finite = finite && fabsf(g[i]) <= 3.0e38f;   /* false for NaN and infinities */
-    }
-    if (inside || !finite) {
-        inside = inside && finite;
-        for (int i = 0; i < n; ++i) {
-            status[i] = BOX_QP_FREE;
-            if (!inside) {
-                u[i] = clamp(0.0f, lo[i], hi[i]);   /* non-finite g: a defined, feasible answer */
-            }
-        }
-        result.converged = inside;
-        return result;
-    }
-    /* 2. Clip, fix the clipped bounds and the warm start's bounds. */
-    for (int i = 0; i < n; ++i) {
-        u_unc[i] = u[i];
-        int8_t s = u[i] < lo[i] ? BOX_QP_AT_LOWER : (u[i] > hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE);
-        if (warm != NULL && warm[i] != BOX_QP_FREE) {
-            s = warm[i];
-        }
-        status[i] = s;
-        u[i] = clamp(u[i], lo[i], hi[i]);
-        g_max = fabsf(g[i]) > g_max ? fabsf(g[i]) : g_max;
-        if (s == BOX_QP_AT_LOWER) {
-            u[i] = lo[i];
-        } else if (s == BOX_QP_AT_UPPER) {
-            u[i] = hi[i];
-        }
-    }
-    const float tol = qp->tol * (1.0f + g_max);
     /* 3. Active-set iterations. */
     for (int it = 1; it <= qp->max_iter; ++it) {
         int nf = 0, na = 0;
@@ -266,6 +217,88 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
     result.iterations = qp->max_iter;
     result.converged = 0;
     return result;
+}
+
+box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *restrict u,
+                             int8_t *restrict status)
+{
+    const int n = qp->n;
+    const float *lo = qp->lo, *hi = qp->hi;
+    float *factor = qp->work;           /* n x n: the subproblem's Cholesky factor */
+    float *target = factor + n * n;     /* n: minimiser over the free variables */
+    float *u_unc = target + 3 * n;      /* n: unconstrained minimiser (see iterate's layout) */
+    box_qp_result_t result = {0, 1};
+
+    int inside = 1, finite = 1;
+    float g_max = 0.0f;
+    for (int i = 0; i < n; ++i) {
+        finite = finite && fabsf(g[i]) <= 3.0e38f;   /* false for NaN and infinities */
+        g_max = fabsf(g[i]) > g_max ? fabsf(g[i]) : g_max;
+    }
+    if (qp->H_inv == NULL) {
+        /* No inverse (a singular H, e.g. a dual): start from 0 in the box with the warm start's
+         * statuses, or the bounds 0 sits on; only the free-side subproblem is used. */
+        for (int i = 0; i < n; ++i) {
+            u[i] = clamp(0.0f, lo[i], hi[i]);
+            status[i] = warm != NULL ? warm[i]
+                                     : (u[i] == lo[i] ? BOX_QP_AT_LOWER : (u[i] == hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE));
+            if (status[i] == BOX_QP_AT_LOWER) {
+                u[i] = lo[i];
+            } else if (status[i] == BOX_QP_AT_UPPER) {
+                u[i] = hi[i];
+            }
+        }
+        if (!finite) {
+            result.converged = 0;
+            return result;
+        }
+        return iterate(qp, g, u, status, qp->tol * (1.0f + g_max), NULL);
+    }
+    /* 1. Unconstrained minimiser. */
+    /* u = -H^-1 g as a sum of columns (H^-1 is symmetric: row j is column j): independent
+     * lanes, which the host compiler vectorises, and no long dependency chain on the M4F. */
+    for (int i = 0; i < n; ++i) {
+        u[i] = 0.0f;
+    }
+    for (int j = 0; j < n; ++j) {
+        const float gj = g[j];
+        const float *col = &qp->H_inv[j * n];
+        for (int i = 0; i < n; ++i) {
+            u[i] -= col[i] * gj;
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        if (!(u[i] >= lo[i] && u[i] <= hi[i])) {
+            inside = 0;
+        }
+    }
+    if (inside || !finite) {
+        inside = inside && finite;
+        for (int i = 0; i < n; ++i) {
+            status[i] = BOX_QP_FREE;
+            if (!inside) {
+                u[i] = clamp(0.0f, lo[i], hi[i]);   /* non-finite g: a defined, feasible answer */
+            }
+        }
+        result.converged = inside;
+        return result;
+    }
+    /* 2. Clip, fix the clipped bounds and the warm start's bounds. */
+    for (int i = 0; i < n; ++i) {
+        u_unc[i] = u[i];
+        int8_t s = u[i] < lo[i] ? BOX_QP_AT_LOWER : (u[i] > hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE);
+        if (warm != NULL && warm[i] != BOX_QP_FREE) {
+            s = warm[i];
+        }
+        status[i] = s;
+        u[i] = clamp(u[i], lo[i], hi[i]);
+        if (s == BOX_QP_AT_LOWER) {
+            u[i] = lo[i];
+        } else if (s == BOX_QP_AT_UPPER) {
+            u[i] = hi[i];
+        }
+    }
+    return iterate(qp, g, u, status, qp->tol * (1.0f + g_max), u_unc);
 }
 
 void box_qp_shift_status(int n, const int8_t *status, int8_t *warm)

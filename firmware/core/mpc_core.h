@@ -11,13 +11,10 @@
 #include "box_qp.h"
 #include "mpc_params.h"
 
-#if MPC_N_INEQ != 0
-/* The design expresses the armature-voltage limits as bounds on the decision vector (the
- * handout's recommendation), so this core solves a box QP. A design with general inequalities
- * Lineq u <= mineq (MPC_N_INEQ rows) needs the general active-set step in box_qp.c. */
-#error "mpc_params.h has MPC_N_INEQ > 0: general inequalities are not supported by this core's box-QP solver"
-#endif
-
+/* MPC_N_INEQ = 0 (the default design): the armature-voltage limits are bounds on the decision
+ * vector (the handout's recommendation) and the QP is a box QP. MPC_N_INEQ > 0: general
+ * inequalities Lineq u <= mineq (a header generated with general_inequalities=True), solved
+ * through their dual, a box QP in the multipliers (lambda >= 0), by the same solver. */
 typedef struct {
     float mu[MPC_NX];                 /* mu_{k+1|k} after mpc_observer_step */
     float k[MPC_NK];                  /* [z1; z*_1 .. z*_{N+1}] */
@@ -29,6 +26,16 @@ typedef struct {
     float qp_work[BOX_QP_WORK_FLOATS(MPC_N_CONTROL)];
     int16_t qp_iwork[BOX_QP_WORK_INTS(MPC_N_CONTROL)];
     box_qp_t qp;
+#if MPC_N_INEQ > 0
+    float lam[MPC_N_INEQ];            /* multipliers of Lineq u <= mineq */
+    int8_t lam_status[MPC_N_INEQ];    /* AT_LOWER: inactive constraint (lambda = 0) */
+    int8_t lam_warm[MPC_N_INEQ];
+    float d[MPC_N_INEQ];              /* mineq - Lineq u_unc: the dual's linear term */
+    float lam_lo[MPC_N_INEQ], lam_hi[MPC_N_INEQ];
+    float dual_work[BOX_QP_WORK_FLOATS(MPC_N_INEQ)];
+    int16_t dual_iwork[BOX_QP_WORK_INTS(MPC_N_INEQ)];
+    box_qp_t dual;
+#endif
 } mpc_core_t;
 
 /* Zero the estimate and the warm start; bind the QP to the design's H and bounds. */

@@ -171,6 +171,33 @@ static void test_box_qp_matches_brute_force(void)
     CHECK(constrained > 100);   /* the random problems do exercise the active set */
 }
 
+static void test_box_qp_without_inverse_matches_brute_force(void)
+{
+    /* H_inv = NULL (the firmware's dual of general inequalities): start from 0, free side only. */
+    float H[NS * NS], H_inv[NS * NS], g[NS], lo[NS], hi[NS], u[NS], work[BOX_QP_WORK_FLOATS(NS)];
+    int8_t status[NS];
+    int16_t iwork[BOX_QP_WORK_INTS(NS)];
+    for (int trial = 0; trial < 300; ++trial) {
+        random_problem(H, H_inv, g, lo, hi, NS);
+        for (int i = 0; i < NS; ++i) {
+            lo[i] = 0.0f;                      /* multipliers: lambda >= 0, no upper bound */
+            hi[i] = trial % 2 ? INFINITY : 1.0f;
+        }
+        box_qp_t qp = {NS, H, NULL, lo, hi, 50, 1e-5f, work, iwork};
+        const box_qp_result_t r = box_qp_solve(&qp, g, NULL, u, status);
+        CHECK(r.converged);
+        for (int i = 0; i < NS; ++i) {
+            CHECK(u[i] >= lo[i] && u[i] <= hi[i]);
+        }
+        float hi_brute[NS];
+        for (int i = 0; i < NS; ++i) {
+            hi_brute[i] = trial % 2 ? 1e6f : 1.0f;
+        }
+        const float best = brute_force_cost(H, g, lo, hi_brute, NS);
+        CHECK(fabsf(cost(H, g, u, NS) - best) <= 1e-4f * (1.0f + fabsf(best)));
+    }
+}
+
 static void test_box_qp_iteration_cap_stays_feasible(void)
 {
     float H[NS * NS], H_inv[NS * NS], g[NS], lo[NS], hi[NS], u[NS], work[BOX_QP_WORK_FLOATS(NS)];
@@ -277,6 +304,7 @@ static void test_app_commands_and_task(void)
 int main(void)
 {
     test_box_qp_matches_brute_force();
+    test_box_qp_without_inverse_matches_brute_force();
     test_box_qp_iteration_cap_stays_feasible();
     test_shift_status();
     test_conversions_saturate();
@@ -286,6 +314,7 @@ int main(void)
         fprintf(stderr, "firmware unit tests: %d check(s) failed\n", failures);
         return 1;
     }
-    printf("firmware unit tests: all passed (design %s, N = %d)\n", MPC_DESIGN_HASH, MPC_N_CONTROL);
+    printf("firmware unit tests: all passed (design %s, N = %d, MPC_N_INEQ = %d)\n", MPC_DESIGN_HASH, MPC_N_CONTROL,
+           MPC_N_INEQ);
     return 0;
 }

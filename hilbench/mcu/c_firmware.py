@@ -89,12 +89,16 @@ class CFirmware(Firmware):
     """The C firmware (firmware/app + core) running in-process through its host port."""
 
     def __init__(self, config: BenchConfig, design: Design, header: str | Path | None = None,
-                 build_root: str | Path | None = None) -> None:
+                 build_root: str | Path | None = None, general_inequalities: bool = False) -> None:
+        """header: build from this generated header instead of generating one from the design.
+        general_inequalities: the input limits as Lineq u <= mineq rows (MPC_N_INEQ > 0) rather
+        than bounds, solved by the firmware's dual path (a check of that path, not the default)."""
         self.design = design
         root = Path(build_root) if build_root is not None else default_build_root()
         if header is None:
-            self.build_dir = root / design.design_hash
-            self.header = write_header(config, design, self.build_dir / "gen" / "mpc_params.h")
+            self.build_dir = root / (design.design_hash + ("-ineq" if general_inequalities else ""))
+            self.header = write_header(config, design, self.build_dir / "gen" / "mpc_params.h",
+                                       general_inequalities)
         else:
             self.header = Path(header)
             if not self.header.is_file():
