@@ -84,3 +84,53 @@ def test_general_inequality_build_passes_the_sanitizers_and_fits(tmp_path):
         done = make("arm", tmp_path, f"PARAMS={header}")
         assert done.returncode == 0, done.stdout + done.stderr
         assert "STM32F446 flash:" in done.stdout
+
+
+@arm
+@pytest.mark.skipif(shutil.which("qemu-system-arm") is None, reason="qemu-system-arm not installed (Debian qemu-system-arm)")
+def test_stm32f446_elf_boots_to_its_clock_setup_in_qemu(tmp_path):
+    """Vector table, reset handler, .data/.bss init and the call to main work on a Cortex-M4F.
+
+    QEMU's netduinoplus2 (an STM32F405: same core, a superset of the memory) models no RCC, so
+    the firmware must end up waiting for the PLL in stm32_port_init, never in Default_Handler.
+    (No float code runs before that loop: that the FPU is enabled first is checked on the
+    reset handler's instructions in test_stm32f446_elf_fits_and_prints_its_size.)
+    """
+    import selectors
+    import time
+
+    done = make("arm", tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    elf = tmp_path / "arm" / "firmware.elf"
+    nm = subprocess.run(["arm-none-eabi-nm", "-S", str(elf)], capture_output=True, text=True).stdout
+    spans = {f[3]: (int(f[0], 16), int(f[0], 16) + int(f[1], 16)) for f in (line.split() for line in nm.splitlines())
+             if len(f) == 4}
+    proc = subprocess.Popen(["qemu-system-arm", "-M", "netduinoplus2", "-kernel", str(elf), "-display", "none",
+                             "-serial", "null", "-monitor", "stdio"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                            stderr=subprocess.DEVNULL, text=True, bufsize=1)
+    try:
+        sel = selectors.DefaultSelector()
+        sel.register(proc.stdout, selectors.EVENT_READ)
+        deadline = time.monotonic() + 30.0
+        pc, sp = None, None
+        while time.monotonic() < deadline:
+            proc.stdin.write("info registers\n")
+            proc.stdin.flush()
+            text = ""
+            while "R15=" not in text and sel.select(timeout=2.0):
+                text += proc.stdout.readline()
+            if "R15=" in text:
+                pc = int(text.split("R15=")[1][:8], 16)
+                sp = int(text.split("R13=")[1][:8], 16)
+                lo, hi = spans["stm32_port_init"]
+                if lo <= pc < hi:
+                    break
+                assert not spans["Default_Handler"][0] <= pc < spans["Default_Handler"][1], "the firmware faulted"
+        lo, hi = spans["stm32_port_init"]
+        assert pc is not None and lo <= pc < hi, f"PC {pc:#x} is not in stm32_port_init"
+        assert 0x20000000 < sp <= 0x20000000 + 128 * 1024     # the stack is at the top of the F446's RAM
+    finally:
+        proc.kill()
+        proc.wait(timeout=10)
+        proc.stdin.close()
+        proc.stdout.close()

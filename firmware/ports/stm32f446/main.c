@@ -20,15 +20,17 @@ int main(void)
     char reply[96];
     stm32_port_init();
     mpc_app_init(&app, 0);
-    port_serial_write(0, "hilbench MPC firmware " MPC_DESIGN_HASH "\n", sizeof("hilbench MPC firmware " MPC_DESIGN_HASH "\n") - 1u);
+    static const char banner[] = "hilbench MPC firmware, design " MPC_DESIGN_HASH "\n";
+    port_serial_write(0, banner, sizeof banner - 1u);   /* before the task timer can run */
     for (;;) {
         const char *line = stm32_take_line();
         if (line != 0) {
+            /* The task interrupt writes the TX ring and the app state too: keep it out meanwhile. */
             stm32_task_irq_mask(1);
             const uint32_t n = mpc_app_console(&app, line, reply, sizeof reply);
+            port_serial_write(0, reply, n);
             stm32_task_irq_mask(0);
             stm32_line_done();
-            port_serial_write(0, reply, n);
         }
         __asm volatile("wfi");
     }

@@ -25,12 +25,14 @@ static void clock_init(void)
     RCC_APB1ENR |= 1u << 28;                         /* PWREN */
     PWR_CR = (PWR_CR & ~(3u << 14)) | (3u << 14);    /* VOS scale 1 */
     FLASH_ACR = (1u << 8) | (1u << 9) | (1u << 10) | 5u;   /* prefetch, I/D cache, 5 WS */
-    /* PLL from HSI: M = 16 (1 MHz), N = 336, P = 2 -> 168 MHz, Q = 7. */
-    RCC_PLLCFGR = 16u | (336u << 6) | (0u << 16) | (7u << 24);
+    /* PLL from HSI: M = 16 (1 MHz), N = 336, P = 2 -> 168 MHz, Q = 7, R = 2 (unused, kept valid). */
+    RCC_PLLCFGR = 16u | (336u << 6) | (0u << 16) | (7u << 24) | (2u << 28);
     RCC_CR |= 1u << 24;                              /* PLLON */
     while ((RCC_CR & (1u << 25)) == 0u) {
     }
-    RCC_CFGR = (RCC_CFGR & ~0xFCF3u) | (5u << 10) | (4u << 13) | 2u;   /* APB1 /4, APB2 /2, SW = PLL */
+    /* Bus prescalers first (AHB /1, APB1 /4 = 42 MHz, APB2 /2 = 84 MHz), then switch to the PLL. */
+    RCC_CFGR = (RCC_CFGR & ~0xFCF0u) | (5u << 10) | (4u << 13);
+    RCC_CFGR = (RCC_CFGR & ~3u) | 2u;
     while (((RCC_CFGR >> 2) & 3u) != 2u) {
     }
 }
@@ -80,6 +82,8 @@ void stm32_port_init(void)
     ADC1_SQR3 = 0u;
     ADC1_CR1 = 0u;
     ADC1_CR2 = (1u << 0) | (1u << 1);                     /* ADON, CONT */
+    for (volatile uint32_t i = 0; i < 1000u; ++i) {      /* t_STAB (3 us) before the first start */
+    }
     ADC1_CR2 |= 1u << 30;                                 /* SWSTART */
 
     /* DAC1 on PA4. */
