@@ -198,3 +198,26 @@ def test_emulated_mcu_ticks_the_c_firmware_at_the_task_rate(config, design):
 def test_cli_run_with_a_horizon_too_long_for_the_f446_is_a_usage_error(capsys):
     assert main(["run", "--set", "controller.horizon=150", "--duration", "0.1"]) == 2
     assert "controller.horizon = 150" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("T", [0.01, 0.005, 0.003, 0.0125])
+def test_reference_in_whole_ticks_matches_the_oracles_preview(T):
+    """The header's (first tick, value) steps give v* of every tick exactly as StepReference does."""
+    from hilbench.design.header import reference_ticks
+    from hilbench.scenario.reference import StepReference
+
+    steps = ((0.0, 0.0), (10.0, 1.0), (10.005, -0.5), (12.0 - 1e-12, 0.3), (20.0, 0.0), (20.0 + 3 * T, 2.0))
+    oracle = StepReference(steps)
+    ticks = reference_ticks(steps, T)
+
+    def by_tick(n: int) -> float:
+        value = 0.0
+        for first, v in ticks:
+            if first > n:
+                break
+            value = v
+        return value
+
+    for n in range(int(25 / T)):
+        for j in (0, 1, 2, 7, 20, 21):          # the oracle previews t_now + j T, t_now = tick T
+            assert by_tick(n + j) == oracle.at(n * T + j * T), (n, j)
