@@ -100,9 +100,10 @@ static uint32_t reply(char *out, uint32_t out_size, const char *a, const char *b
     return n;
 }
 
+/* ASCII whitespace as Python's str.split() sees it (the oracle), including the separators 0x1c-0x1f. */
 static int is_space(char ch)
 {
-    return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\n' || ch == '\v' || ch == '\f';
+    return ch == ' ' || (ch >= '\t' && ch <= '\r') || (ch >= '\x1c' && ch <= '\x1f');
 }
 
 uint32_t mpc_app_console(mpc_app_t *app, const char *line, char *out, uint32_t out_size)

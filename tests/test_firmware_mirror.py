@@ -1,0 +1,79 @@
+"""Property tests: the C firmware mirrors the Python oracle on inputs the default run never shows."""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from hilbench.config import load_config
+from hilbench.design import design_from_config
+from hilbench.mcu import PythonFirmware, Registers
+from hilbench.mcu.box_qp import BoxQP, shift_status
+from hilbench.mcu.c_firmware import CFirmware
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config()
+
+
+@pytest.fixture(scope="module")
+def design(config):
+    return design_from_config(config)
+
+
+@pytest.fixture(scope="module")
+def fw(config, design):
+    return CFirmware(config, design)
+
+
+# Printable ASCII plus the whitespace a serial terminal can send; lines that fit the firmware's
+# 63-character command buffer (longer ones are echoed truncated, by design).
+LINE = st.text(alphabet=st.sampled_from([chr(c) for c in range(32, 127)] + list("\t\r\x0b\x0c\x1c\x1f")),
+               max_size=50)
+COMMANDS = st.sampled_from(["MPC start", "mpc stop", " MPC  START ", "MPC\tstop", "MPC startx", "MPC", "start"])
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(lines=st.lists(st.one_of(LINE, COMMANDS), min_size=1, max_size=6))
+def test_console_lines_answer_and_act_like_the_oracle(fw, config, design, lines):
+    c_regs, py_regs = Registers(), Registers()
+    py = PythonFirmware(config, design)
+    fw.power_on(c_regs)
+    py.power_on(py_regs)
+    for line in lines:
+        assert fw.console(line) == py.console(line), repr(line)
+        assert c_regs == py_regs, repr(line)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(seed=st.integers(0, 2**32 - 1), scale=st.sampled_from([5.0, 15.0, 40.0, 200.0]))
+def test_box_qp_sequences_agree_with_the_oracle(fw, design, seed, scale):
+    """Warm-started sequences of QPs whose unconstrained minimisers leave the box in every way."""
+    rng = np.random.default_rng(seed)
+    N = design.N
+    base = rng.uniform(-scale, scale, N)
+    targets = [base + rng.normal(0.0, scale / 4, N) for _ in range(8)]
+    G = np.array([-design.H @ t for t in targets])
+    qp = BoxQP(design.H, np.full(N, design.u_min), np.full(N, design.u_max))
+    status = np.zeros(N, dtype=int)
+    u1_py, it_py = [], []
+    for g in G:
+        r = qp.solve(g, shift_status(status))
+        status = r.status
+        assert r.converged
+        u1_py.append(r.u[0])
+        it_py.append(r.iterations)
+    G32 = np.ascontiguousarray(G, dtype=np.float32)
+    u1 = np.zeros(len(G), dtype=np.float32)
+    iters = np.zeros(len(G), dtype=np.int32)
+    fw.library.hil_qp_bench(G32.ctypes.data_as(ctypes.c_void_p), len(G), 1, u1.ctypes.data_as(ctypes.c_void_p),
+                            iters.ctypes.data_as(ctypes.c_void_p))
+    assert np.all(iters >= 0), "the C solver hit its iteration cap"
+    assert np.all(np.abs(u1) <= design.u_max)
+    np.testing.assert_allclose(u1, u1_py, atol=2e-3 * max(1.0, scale / 12))
+    assert list(iters) == it_py
