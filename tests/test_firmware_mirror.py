@@ -75,5 +75,7 @@ def test_box_qp_sequences_agree_with_the_oracle(fw, design, seed, scale):
                             iters.ctypes.data_as(ctypes.c_void_p))
     assert np.all(iters >= 0), "the C solver hit its iteration cap"
     assert np.all(np.abs(u1) <= design.u_max)
-    np.testing.assert_allclose(u1, u1_py, atol=2e-3 * max(1.0, scale / 12))
-    assert list(iters) == it_py
+    np.testing.assert_allclose(u1, u1_py, atol=1e-3 * max(1.0, scale / 12))
+    # The same active-set path: the same iteration count, except that in near-ties of the ratio
+    # test float32 and float64 may pick different bounds on the way (8 in 9600 random QPs, by 1).
+    assert np.max(np.abs(iters - np.array(it_py))) <= 1
