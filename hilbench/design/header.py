@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
-from hilbench.design.design import Design
+from hilbench.design.design import Design, design_hash
 from hilbench.errors import DesignError, HilbenchError
 
 F446_FLASH_BYTES = 512 * 1024
@@ -128,7 +128,7 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
     general_inequalities: write the input limits as MPC_N_INEQ rows Lineq u <= mineq (the lab's
     part 2 formulation, solved by the firmware through its dual) instead of plain bounds.
     """
-    if design.design_hash != _config_hash(config):
+    if design.design_hash != design_hash(config):
         raise DesignError("firmware header: the design was not made from this config (design hash differs)")
     mem = memory_estimate(design, general_inequalities)
     if mem["flash"] > F446_FLASH_BYTES or mem["ram"] > F446_RAM_BYTES:
@@ -168,8 +168,10 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         "",
         f'#define MPC_DESIGN_HASH "{design.design_hash}"',
         "",
-        "/* Sizes (the lab's src/MPC.h enum values). The input limits are plain bounds on the",
-        " * decision vector (the handout's recommendation), so there are no general inequalities. */",
+        "/* Sizes (the lab's src/MPC.h enum values). " + (
+            "The input limits are general inequality rows Lineq u <= mineq. */" if m_ineq else
+            "The input limits are plain bounds on the decision"),
+        *([] if m_ineq else [" * vector (the handout's recommendation), so there are no general inequalities. */"]),
         f"#define MPC_N_CONTROL {N}        /* control horizon: decision variables u_1..u_N */",
         f"#define MPC_N_INEQ {m_ineq}              /* general inequalities Lineq u <= mineq */",
         f"#define MPC_NX {nx}               /* plant states [v, omega, x, theta, I] */",
@@ -239,11 +241,6 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         "",
     ]
     return "\n".join(lines)
-
-
-def _config_hash(config: BenchConfig) -> str:
-    from hilbench.design.design import design_hash
-    return design_hash(config)
 
 
 def write_header(config: BenchConfig, design: Design, path: str | Path, general_inequalities: bool = False) -> Path:
