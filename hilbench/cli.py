@@ -1,4 +1,4 @@
-"""Command line: `hilbench run | design`. It only wires: parse arguments, call assemble/design, print.
+"""Command line: `hilbench run | design | fmu build | fmu info`. It only wires: parse arguments, call assemble/design, print.
 
 Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a fault,
 2 bad usage, configuration or design input.
@@ -38,6 +38,18 @@ def build_parser() -> argparse.ArgumentParser:
     _add_config_arguments(design)
     design.add_argument("--out", metavar="PATH", help="write the design arrays to an .npz file")
     design.add_argument("--header", metavar="PATH", help="write the firmware's C header (mpc_params.h)")
+
+    fmu = sub.add_parser("fmu", help="build the reference robot FMU, or describe any FMU")
+    fmu_sub = fmu.add_subparsers(dest="fmu_command", required=True)
+    build = fmu_sub.add_parser("build", help="compile an FMU source folder (default fmus/type1_dc) with gcc")
+    build.add_argument("--fmi", type=int, choices=(2, 3), default=2, help="FMI version (default 2)")
+    build.add_argument("--source", metavar="DIR", help="FMU source folder (default: fmus/type1_dc of this checkout)")
+    build.add_argument("--out", metavar="PATH", help="the .fmu to write (default: build/fmu/<name>_fmi<N>.fmu)")
+    info = fmu_sub.add_parser("info", help="print an FMU's variables, causality, units, FMI version, platforms")
+    info.add_argument("path", help="the .fmu file (or an unzipped FMU folder)")
+    info.add_argument("--config", help="check it as the plant of this bench TOML (default: the packaged type1_dc.toml)")
+    info.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                      help="override one config value for the check, e.g. --set plant.map.theta=phi")
     return parser
 
 
@@ -109,7 +121,31 @@ def _cmd_design(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
-COMMANDS = {"run": _cmd_run, "design": _cmd_design}
+def _cmd_fmu(args: argparse.Namespace) -> int:
+    if args.fmu_command == "info":
+        from hilbench.config import load_config
+        from hilbench.fmu.info import describe
+        from hilbench.plants.fmu import check_fmu
+
+        info = describe(args.path)
+        print(info.report())
+        # Would `[plant] kind = "fmu"` with the default map and the robot's parameters accept it?
+        config = load_config(args.config, [*args.overrides, "plant.kind=fmu", f"plant.path={Path(args.path).resolve()}"])
+        try:
+            check_fmu(info, config)
+            print(f"\n  as the bench plant: accepted ({config.name} config, plant.map and start values checked)")
+        except ConfigError as exc:
+            print(f"\n  as the bench plant: refused: {str(exc).removeprefix(f'{info.path}: ')}")
+        return EXIT_PASS
+    from hilbench.fmu.build import build_fmu, reference_source_dir
+
+    source = Path(args.source) if args.source else reference_source_dir()
+    out = Path(args.out) if args.out else Path("build") / "fmu" / f"{source.name}_fmi{args.fmi}.fmu"
+    print(f"hilbench fmu build: FMI {args.fmi}.0 co-simulation FMU {build_fmu(source, args.fmi, out)} from {source}")
+    return EXIT_PASS
+
+
+COMMANDS = {"run": _cmd_run, "design": _cmd_design, "fmu": _cmd_fmu}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

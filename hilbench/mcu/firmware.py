@@ -31,7 +31,7 @@ class Telemetry:
     """What the firmware reports about one task tick (the lab prints the compute time)."""
 
     tick: int                 # task ticks since MPC start (1 = first)
-    compute_s: float          # time the tick took, as the firmware measured it
+    compute_s: float          # CPU time the tick took, as the firmware measured it
     qp_iterations: int
     qp_converged: bool
     u_next_volts: float       # u1, stored for the next tick
@@ -152,7 +152,8 @@ class PythonFirmware(Firmware):
         return f"unknown command: {line.strip()}\n"
 
     def tick(self) -> Telemetry:
-        # CPU time of this thread: a preemption by another process is not the task's compute time.
+        # Thread CPU time, like the MCU's cycle counter it stands for: on a shared machine a
+        # preempted tick must not look like a slow controller.
         started = time.thread_time()
         regs, k, d = self.regs, self.k, self.design
         self.tick_count += 1
