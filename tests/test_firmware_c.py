@@ -221,3 +221,23 @@ def test_reference_in_whole_ticks_matches_the_oracles_preview(T):
     for n in range(int(25 / T)):
         for j in (0, 1, 2, 7, 20, 21):          # the oracle previews t_now + j T, t_now = tick T
             assert by_tick(n + j) == oracle.at(n * T + j * T), (n, j)
+
+
+def test_32_bit_counter_config_unwraps_like_the_oracle():
+    """sensors.encoder_counter_bits = 32 (a TIM2/TIM5 design): the host build unwraps at 2^32 like the oracle."""
+    config = load_config(overrides=["sensors.encoder_counter_bits=32"])
+    design = design_from_config(config)
+    fw, py = CFirmware(config, design), PythonFirmware(config, design)
+    c_regs, py_regs = Registers(), Registers()
+    fw.power_on(c_regs)
+    py.power_on(py_regs)
+    fw.console("MPC start")
+    py.console("MPC start")
+    position = 2**32 - 3000
+    for step in [0] + [700] * 10 + [-900] * 12:
+        position += step
+        for regs in (c_regs, py_regs):
+            regs.tim_cnt, regs.adc_dr = position % 2**32, 2048
+        tc, tp = fw.tick(), py.tick()
+        assert tc.phi_rad == pytest.approx(tp.phi_rad, rel=1e-6, abs=1e-9)
+    assert tp.phi_rad == pytest.approx((10 * 700 - 12 * 900) * 2 * math.pi / 2048)

@@ -8,8 +8,17 @@
  */
 #include "port_stm32f446.h"
 
+#include "mpc_params.h"
 #include "port.h"
 #include "stm32f446.h"
+
+/* What this port's peripherals can be, checked against the design's sensor config. */
+#if MPC_ENCODER_COUNTER_BITS != 16
+#error "sensors.encoder_counter_bits: this port counts with TIM3, a 16-bit timer (a 32-bit design needs TIM2/TIM5)"
+#endif
+#if MPC_ADC_BITS != 12 || MPC_DAC_BITS != 12
+#error "sensors.adc_bits / dac_bits: this port runs ADC1 and DAC1 at 12 bits"
+#endif
 
 #define TX_BYTES 1024u
 
