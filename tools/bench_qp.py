@@ -7,8 +7,12 @@ collects g of every control step. Then, on the same machine in the same process:
 
 - C: box_qp_solve over all of them in order, warm-started like the task (hil_qp_bench; the
   clock is read once per pass, so the time is the solver's, not ctypes');
-- DAQP and OSQP (`pip install -e ".[bench]"`): their own reported solve times (setup excluded;
-  OSQP set up once and warm-started through update(q=g)).
+- DAQP and OSQP (`pip install -e ".[bench]"`): their own reported solve times; OSQP set up once
+  and warm-started through update(q=g). DAQP's Python API sets up per call, and its setup_time
+  holds the Cholesky of H and the g-dependent transform of the problem (setup_daqp/update_ldp);
+  solve_time is its active-set loop and the solution recovery only. So "DAQP solve" is a lower
+  bound of its per-tick cost (it excludes the O(N^2) work the C solver's unconstrained step
+  does) and "DAQP setup + solve" an upper bound (the C solver factorises H offline).
 
 Ratios are other / C (> 1: the C solver is faster). Times vary with the machine's load, ratios
 less. Then `hilbench run` of the default scenario with each controller, interleaved.

@@ -143,8 +143,7 @@ class CFirmware(Firmware):
         self.regs = Registers()
         self._closed = False
 
-    @staticmethod
-    def _bind(lib: ctypes.CDLL) -> None:
+    def _bind(self, lib: ctypes.CDLL) -> None:
         p = ctypes.c_void_p
         for name, restype, argtypes in (
                 ("hil_instance_size", ctypes.c_uint32, []), ("hil_telemetry_size", ctypes.c_uint32, []),
@@ -160,7 +159,7 @@ class CFirmware(Firmware):
             try:
                 fn = getattr(lib, name)
             except AttributeError as exc:
-                raise FirmwareError(f"{lib._name}: the host firmware does not export {name}") from exc
+                raise FirmwareError(f"{self.library_path}: the host firmware does not export {name}") from exc
             fn.restype, fn.argtypes = restype, argtypes
 
     # -- register copies: the emulated MCU's Registers <-> the C port's hil_regs_t --
