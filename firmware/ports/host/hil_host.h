@@ -47,7 +47,7 @@ HIL_EXPORT int32_t hil_count_delta(uint32_t cnt, uint32_t last_cnt);
 /* The design's QP, for tools/bench_qp.py: solve n_problems g vectors (row-major, n_control each)
  * in order, warm-starting each from the previous active set shifted as the task does, `repeats`
  * times; writes u_1 and the iterations (negative: cap hit) of each and returns the mean solve
- * time in ns per problem. */
+ * time in ns per problem. Uses one static solver state: not reentrant (a benchmark hook). */
 HIL_EXPORT double hil_qp_bench(const float *g, uint32_t n_problems, uint32_t repeats, float *u1_out,
                                int32_t *iterations_out);
 

@@ -104,6 +104,10 @@ void stm32_port_init(void)
     gpio_af(3u, 7u);
     USART2_BRR = (APB1_HZ + 57600u) / 115200u;
     USART2_CR1 = (1u << 13) | (1u << 5) | (1u << 3) | (1u << 2);
+    /* USART2 above the task: a received byte must be taken within one character time (87 us),
+     * and a constrained tick can take longer than that. */
+    NVIC_IPR8(IRQ_USART2) = 0x40u;
+    NVIC_IPR8(IRQ_TIM6_DAC) = 0x80u;
     NVIC_ISER(IRQ_USART2 / 32u) = 1u << (IRQ_USART2 % 32u);
 
     /* TIM6: 84 MHz / 8400 = 10 kHz, / 100 = 100 Hz update interrupt; started by the app. */

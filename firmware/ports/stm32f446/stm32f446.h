@@ -76,6 +76,7 @@
 #define DWT_CYCCNT REG32(0xE0001004u)
 #define NVIC_ISER(n) REG32(0xE000E100u + 4u * (n))
 #define NVIC_ICER(n) REG32(0xE000E180u + 4u * (n))
+#define NVIC_IPR8(irq) (*(volatile uint8_t *)(uintptr_t)(0xE000E400u + (irq)))   /* 4 priority bits, high nibble */
 
 #define IRQ_USART2 38u
 #define IRQ_TIM6_DAC 54u
