@@ -7,16 +7,21 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design, design_from_config
+from hilbench.io.base import Transport
 from hilbench.io.emulated import EmulatedTransport
+from hilbench.loop.clock import Clock, VirtualClock
 from hilbench.loop.bench import Bench, Progress, RunOutcome
 from hilbench.mcu import EmulatedMcu, make_firmware
 from hilbench.plants import make_plant
 from hilbench.record.base import MemoryRecorder, Recorder, RunInfo
 from hilbench.scenario.verdict import Verdict, evaluate
+
+if TYPE_CHECKING:
+    from hilbench.rig.schema import RigConfig
 
 DEFAULT_CONTROLLER = "python"
 
@@ -38,16 +43,31 @@ def run_info(config: BenchConfig, design: Design, controller: str, transport: st
 
 def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, duration_s: float | None = None,
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
-                 design: Design | None = None) -> RunResult:
-    """Run the scenario in lockstep against the emulated MCU running `controller`."""
+                 design: Design | None = None, rig: "RigConfig | None" = None) -> RunResult:
+    """Run the scenario in lockstep against the emulated MCU running `controller`, or, given a
+    rig, in real time against the board behind the rig's transport (the board runs its own
+    controller then)."""
     design = design or design_from_config(config)
-    firmware = make_firmware(controller, config, design)
-    mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
-    transport = EmulatedTransport(mcu)
+    if rig is None:
+        firmware = make_firmware(controller, config, design)
+        mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
+        transport: Transport = EmulatedTransport(mcu)
+        clock: Clock = VirtualClock()
+        trigger = {}
+    else:
+        from hilbench.loop.realtime import WallClock
+        from hilbench.rig import open_rig_transport
+
+        transport = open_rig_transport(rig, config)
+        rt = rig.realtime
+        clock = WallClock(config.plant.dt, spin_s=rt.spin_s, policy=rt.overrun_policy, cpu=rt.cpu,
+                          fifo_priority=rt.fifo_priority or None)
+        trigger = {"trigger_by_bench": rig.trigger.driver == "bench", "trigger_timeout_s": rig.trigger.timeout_s}
+        controller = f"the board's ({rig.name} rig)"
     plant = make_plant(config)
     memory = MemoryRecorder()
     bench = Bench(config, plant, transport, [memory, *recorders],
-                  run_info(config, design, controller, transport.name), progress=progress)
+                  run_info(config, design, controller, transport.name), clock=clock, progress=progress, **trigger)
     outcome = bench.run(duration_s)
     verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
                        outcome.status, outcome.reason)

@@ -33,6 +33,16 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: python (the oracle)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
+    run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
+                     "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
+    run.add_argument("--port", metavar="URL", help="the rig transport's port: /dev/ttyACM0, socket://HOST:PORT, "
+                     "loop:// (NAME=URL if the rig has several transports)")
+
+    ports = sub.add_parser("ports", help="list serial ports and say which answer the shim's hello")
+    ports.add_argument("--probe", action="append", default=[], metavar="URL",
+                       help="also probe this port or pyserial URL (ptys and sockets are not listed)")
+    ports.add_argument("--baudrate", type=int, default=921600)
+    ports.add_argument("--timeout", type=float, default=0.5, metavar="S", help="hello timeout per port [s]")
 
     design = sub.add_parser("design", help="design the observer and the MPC and print a summary")
     _add_config_arguments(design)
@@ -73,10 +83,22 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if args.duration is not None and args.duration <= 0:
         raise ConfigError(f"--duration: expected seconds > 0, got {args.duration}")
     controller = args.controller or DEFAULT_CONTROLLER
+    rig = None
+    if args.rig:
+        from hilbench.rig import load_rig
+        rig = load_rig(args.rig, port=args.port)
+    elif args.port:
+        raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
     progress = _ProgressLine()
-    print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
-    result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress)
+    if rig is None:
+        print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
+    else:
+        print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), real time at "
+              f"{1 / config.plant.dt:g} Hz")
+    result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress, rig=rig)
     progress.done()
+    for line in result.outcome.details:
+        print(line)
     print(result.verdict.report())
     if args.json:
         result.verdict.write_json(args.json)
@@ -104,7 +126,15 @@ def _cmd_design(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
-COMMANDS = {"run": _cmd_run, "design": _cmd_design}
+def _cmd_ports(args: argparse.Namespace) -> int:
+    from hilbench.io.ports import probe_ports
+
+    for line in probe_ports(args.probe, args.baudrate, args.timeout):
+        print(line)
+    return EXIT_PASS
+
+
+COMMANDS = {"run": _cmd_run, "design": _cmd_design, "ports": _cmd_ports}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -23,6 +23,7 @@ class SensorFrame:
     encoder_edges: int      # quadrature edges since the position origin (the MCU's counter wraps it)
     pot_volts: float        # potentiometer voltage, 0..vref
     pa12_high: bool         # PA12 level on the wire (the bench's pull-up, or pulled low by either side)
+    bench_drives_pa12_low: bool = False   # the bench itself pulls PA12 low (a rig's trigger driver = "bench")
 
 
 @dataclass(frozen=True, slots=True)

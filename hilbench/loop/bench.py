@@ -6,11 +6,19 @@ its own rate behind the transport. The run starts on the PA12 falling edge (the 
 `MPC start`; the plant restarts from its initial conditions there) and ends after the scenario's
 duration, when the MCU releases PA12, on Ctrl-C or on a fault; whatever ends it, the MCU is told
 `MPC stop` (DAC to 0 V, trigger released), the buffers are flushed and the recorders closed.
+On a rig the bench may drive PA12 itself instead (`trigger_by_bench`): its falling edge restarts
+the plant and its release at the end stops the board.
+
+The clock decides the pace: lockstep (VirtualClock) or real time (loop/realtime.py WallClock),
+which reports each tick's lateness (recorded in the plant stream) and its overruns; ticks a
+late wall clock missed entirely are skipped, the plant integrated across them with the held
+voltage, so simulated time stays wall time.
 """
 
 from __future__ import annotations
 
 import gc
+import time
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
@@ -33,13 +41,15 @@ class RunOutcome:
     reason: str
     wall_seconds: float
     end_t_s: float
+    details: tuple[str, ...] = ()   # summary lines of the clock and the transport (real-time rigs)
 
 
 class Bench:
     """A configured bench, ready to run the scenario once."""
 
     def __init__(self, config: BenchConfig, plant: Plant, transport: Transport, recorders: Sequence[Recorder],
-                 info: RunInfo, clock: Clock | None = None, progress: Progress | None = None) -> None:
+                 info: RunInfo, clock: Clock | None = None, progress: Progress | None = None,
+                 trigger_by_bench: bool = False, trigger_timeout_s: float = 10.0) -> None:
         self.config = config
         self.plant = plant
         self.transport = transport
@@ -47,6 +57,8 @@ class Bench:
         self.info = info
         self.clock = clock or VirtualClock()
         self.progress = progress
+        self.trigger_by_bench = trigger_by_bench
+        self.trigger_timeout_s = trigger_timeout_s
         self.sensors = SensorSuite(config.sensors, config.robot, seed=config.plant.seed)
         self.reference = StepReference(config.scenario.v_ref)
 
@@ -82,21 +94,51 @@ class Bench:
             if gc_was_enabled:
                 gc.enable()
             self._shut_down(t, plant_buf, mcu_buf, status, reason)
-        return RunOutcome(status, reason, wall_seconds() - started, t)
+        return RunOutcome(status, reason, wall_seconds() - started, t, self._details())
+
+    def _details(self) -> tuple[str, ...]:
+        lines = []
+        for part in (self.clock, self.transport):
+            stats = getattr(part, "stats", None)
+            if callable(getattr(part, "summary", None)):
+                lines.append(part.summary())   # type: ignore[union-attr]
+            elif callable(stats) and hasattr(stats(), "report"):
+                lines.append(stats().report())
+        return tuple(lines)
 
     def _wait_for_trigger(self, state: tuple[float, ...]) -> tuple[float, ...]:
-        """Exchange idle frames at t = 0 until the MCU pulls PA12 low, then restart the plant."""
-        for _ in range(1000):
+        """Exchange idle frames at t = 0 until the MCU pulls PA12 low, then restart the plant.
+
+        In lockstep it tries 1000 frames; in real time one frame a period for trigger_timeout_s
+        (a student may be typing `MPC start` on the board's own terminal). If the bench drives
+        the trigger, its own falling edge restarts the plant.
+        """
+        if self.trigger_by_bench:
+            self.sensors.trigger.bench_pulls_low = True
+            self._event(0.0, "trigger", "the bench pulls PA12 low: plant restarted from its initial conditions")
+            return self.plant.reset(self.config.plant.seed)
+        realtime = self.clock.realtime
+        give_up = wall_seconds() + self.trigger_timeout_s
+        tries = 0
+        while True:
             reply = self.transport.exchange(self._frame(0.0, state, mcu_pulls_low=False))
             if reply.pa12_pulled_low:
                 self._event(0.0, "trigger", "PA12 falling edge: plant restarted from its initial conditions")
                 return self.plant.reset(self.config.plant.seed)
-        raise TransportError(f"{self.transport.name}: the MCU did not pull PA12 low after `MPC start`")
+            tries += 1
+            if not realtime and tries >= 1000:
+                break
+            if realtime:
+                if wall_seconds() > give_up:
+                    break
+                time.sleep(self.config.plant.dt)
+        within = f" within {self.trigger_timeout_s:g} s" if realtime else ""
+        raise TransportError(f"{self.transport.name}: the MCU did not pull PA12 low{within} after `MPC start`")
 
     def _frame(self, t: float, state: tuple[float, ...], mcu_pulls_low: bool) -> SensorFrame:
         s = self.sensors
         return SensorFrame(t, s.encoder.edges(state[2]), s.potentiometer.volts(state[3]),
-                           s.trigger.level_high(mcu_pulls_low))
+                           s.trigger.level_high(mcu_pulls_low), s.trigger.bench_pulls_low)
 
     def _loop(self, state: tuple[float, ...], steps: int, dt: float, plant_buf: BlockBuffer,
               mcu_buf: BlockBuffer) -> tuple[str, str, float]:
@@ -104,33 +146,49 @@ class Bench:
         encoder, pot, trigger = self.sensors.encoder, self.sensors.potentiometer, self.sensors.trigger
         motor, v_ref = self.sensors.motor, self.reference.at
         mcu_low = True
+        bench_low = trigger.bench_pulls_low
         report_every = max(1, steps // 100)
-        t = 0.0
-        for i in range(steps + 1):
+        t, u, i = 0.0, 0.0, 0
+        while i <= steps:
             t = i * dt
-            clock.wait_until(t)
+            late = clock.wait_until(t)
+            overrun = 0.0
+            if late and clock.overran:   # a wall clock found this deadline passed (lockstep returns 0.0)
+                overrun = 1.0
+                skip = min(clock.missed, steps - i)
+                if skip:
+                    # The missed ticks are gone: the plant lives through them with the held voltage.
+                    for _ in range(skip):
+                        state = plant.step(t, dt, u)
+                        i += 1
+                        t = i * dt
+                    late -= skip * dt
+                    self._event(t, "overrun", f"{skip} missed real-time ticks skipped (voltage held)")
             edges = encoder.edges(state[2])
             pot_volts = pot.volts(state[3])
             pa12_high = trigger.level_high(mcu_low)
-            reply = transport.exchange(SensorFrame(t, edges, pot_volts, pa12_high))
+            reply = transport.exchange(SensorFrame(t, edges, pot_volts, pa12_high, bench_low))
             u = motor.armature_volts(reply.dac_volts)
-            plant_buf.append((t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high)))
+            plant_buf.append((t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high), late,
+                              overrun))
             tm = reply.telemetry
             if tm is not None:
                 mcu_buf.append((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
                                 tm.phi_rad, tm.theta_rad, *tm.mu))
             mcu_low = reply.pa12_pulled_low
-            if not mcu_low:
+            if not mcu_low and not bench_low:
                 self._event(t, "trigger", "PA12 released by the MCU: run stopped")
                 return "aborted", "the MCU released PA12 (MPC stopped)", t
             if i < steps:
                 state = plant.step(t, dt, u)
             if self.progress is not None and i % report_every == 0:
                 self.progress(t, steps * dt)
+            i += 1
         return "completed", "", t
 
     def _shut_down(self, t: float, plant_buf: BlockBuffer, mcu_buf: BlockBuffer, status: str, reason: str) -> None:
         """Safe outputs, trigger released, everything written, whatever ended the run."""
+        self.clock.stop()
         try:
             answer = self.transport.console("MPC stop")
             self._event(t, "stop", f"MPC stop -> {answer.strip()}")

@@ -1,7 +1,7 @@
 """Loop layer: clocks. Deadlines are absolute (t0 + k dt), never sums of sleeps.
 
 VirtualClock is the lockstep clock: simulated time runs as fast as the computer allows.
-A wall clock for real-time rigs plugs in behind the same interface.
+The wall clock of real-time rigs (loop/realtime.py, WallClock) plugs in behind the same interface.
 """
 
 from __future__ import annotations
@@ -20,6 +20,13 @@ class Clock(ABC):
 
     @abstractmethod
     def wait_until(self, t_s: float) -> float: ...
+
+    # A wall clock also sets `overran` and `missed` (whole periods passed) at each wait_until.
+    overran = False
+    missed = 0
+
+    def stop(self) -> None:
+        """Undo what start() changed (CPU pinning, scheduler); safe to call twice."""
 
 
 class VirtualClock(Clock):

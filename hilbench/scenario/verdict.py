@@ -61,6 +61,10 @@ class Verdict:
         lines.append(f"  {m['plant_steps']:.0f} plant steps, {m['control_steps']:.0f} control steps, "
                      f"{m['sim_seconds']:.2f} s simulated in {m['wall_seconds']:.2f} s "
                      f"({m['realtime_factor']:.1f}x real time), {m['overruns']:.0f} overruns")
+        if m.get("lateness_s_max", 0.0) > 0.0:
+            lines.append(f"  real-time lateness p50 {1e6 * m['lateness_s_p50']:.1f} us, p99 "
+                         f"{1e6 * m['lateness_s_p99']:.1f} us, max {1e6 * m['lateness_s_max']:.1f} us; "
+                         f"{m['rt_overruns']:.0f} real-time overruns (included above)")
         head = "PASS" if self.passed else "FAIL"
         if self.status != "completed":
             head += f" (run {self.status}: {self.reason})"
@@ -80,7 +84,11 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
     final = t >= t[-1] - SETTLE_WINDOW_S
     compute = mcu["compute_s"]
     control_steps = int(mcu["t"].size)
-    overruns = int(np.count_nonzero(compute > c.T))
+    compute_overruns = int(np.count_nonzero(compute > c.T))
+    # Real-time rigs: ticks whose deadline passed before the loop came to them (0 in lockstep).
+    lateness = plant["lateness_s"] if "lateness_s" in plant else np.zeros(t.size)
+    rt_overruns = int(np.count_nonzero(plant["rt_overrun"])) if "rt_overrun" in plant else 0
+    overruns = compute_overruns + rt_overruns
     not_converged = int(np.count_nonzero(mcu["qp_converged"] == 0))
     expected_ticks = int(np.floor(sim_seconds / c.T + 1e-9))
     metrics = {
@@ -94,6 +102,10 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
         "plant_steps": float(max(t.size - 1, 0)),
         "control_steps": float(control_steps),
         "overruns": float(overruns),
+        "rt_overruns": float(rt_overruns),
+        "lateness_s_p50": float(np.quantile(lateness, 0.5)),
+        "lateness_s_p99": float(np.quantile(lateness, 0.99)),
+        "lateness_s_max": float(np.max(lateness)),
         "compute_s_max": float(np.max(compute)) if control_steps else 0.0,
         "compute_s_p50": float(np.median(compute)) if control_steps else 0.0,
         "qp_iterations_max": float(np.max(mcu["qp_iterations"])) if control_steps else 0.0,
@@ -110,7 +122,7 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
               metrics["v_track_err_mean_mps"], v_cfg.v_track_err_mean_mps, "mean |v - v_ref| [m/s]"),
         Check("u_within_bounds", u_ok, metrics["u_max_abs_volts"], max(abs(c.u_min), abs(c.u_max)),
               f"armature voltage within [{c.u_min:g}, {c.u_max:g}] V at every step"),
-        Check("compute_in_period", overruns == 0, metrics["compute_s_max"], c.T,
+        Check("compute_in_period", compute_overruns == 0, metrics["compute_s_max"], c.T,
               "longest MPC task compute time [s] against the period"),
         Check("qp_converged", not_converged == 0, not_converged, 0, "ticks whose QP hit the iteration cap"),
     )

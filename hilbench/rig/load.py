@@ -1,0 +1,98 @@
+"""Rig layer: read a rig TOML file once, apply --port and overrides, validate every key.
+
+Errors name the file and the key and say what was expected, like the bench config's.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from pathlib import Path
+from typing import Any
+
+from hilbench.config.load import _parse_section
+from hilbench.errors import ConfigError
+from hilbench.rig.registry import TRANSPORT_KINDS
+from hilbench.rig.schema import SIGNALS, RealtimeConfig, RigConfig, SignalsConfig, TransportSpec, TriggerConfig
+
+TOP_KEYS = ("name", "transports", "signals", "realtime", "trigger")
+
+
+def load_rig(path: str | Path, port: str | None = None) -> RigConfig:
+    """Parse the rig at `path`; `port` (--port) sets the port of its one transport, or NAME=URL."""
+    where = str(path)
+    try:
+        raw = tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ConfigError(f"{where}: no such rig file") from None
+    except OSError as exc:
+        raise ConfigError(f"{where}: cannot read rig file ({exc.strerror})") from exc
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{where}: not valid TOML: {exc}") from exc
+    return parse_rig(raw, where, Path(path).stem, port)
+
+
+def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig", port: str | None = None) -> RigConfig:
+    unknown = sorted(set(raw) - set(TOP_KEYS))
+    if unknown:
+        raise ConfigError(f"{where}: unknown section or key {unknown[0]!r}; known: {', '.join(TOP_KEYS)}")
+    name = raw.get("name", default_name)
+    if not isinstance(name, str) or not name:
+        raise ConfigError(f"{where}: name: expected a non-empty string")
+    tables = raw.get("transports")
+    if not isinstance(tables, dict) or not tables:
+        raise ConfigError(f"{where}: [transports.NAME]: expected at least one transport table, e.g. "
+                          f"[transports.shim] with kind = \"serial_shim\"")
+    transports = {tname: _parse_transport(tname, table, where) for tname, table in tables.items()}
+    if port is not None:
+        transports = _apply_port(transports, port, where)
+    signals = _parse_section(SignalsConfig, raw.get("signals", {}), where, "signals")
+    for signal in SIGNALS:
+        target = getattr(signals, signal)
+        if not target:
+            if len(transports) == 1:   # one transport: it carries everything unless told otherwise
+                signals = dataclasses.replace(signals, **{signal: next(iter(transports))})
+                continue
+            raise ConfigError(f"{where}: signals.{signal}: missing; expected one of {', '.join(transports)}")
+        if target not in transports:
+            raise ConfigError(f"{where}: signals.{signal}: no [transports.{target}]; known: {', '.join(transports)}")
+        kind = TRANSPORT_KINDS[transports[target].kind]
+        if signal not in kind.signals:
+            raise ConfigError(f"{where}: signals.{signal}: transport {target!r} ({transports[target].kind}) cannot "
+                              f"carry it; it carries {', '.join(sorted(kind.signals))}")
+    for spec in transports.values():
+        if hasattr(spec.options, "port") and not spec.options.port:
+            raise ConfigError(f"{where}: transports.{spec.name}.port: no port given; set it or pass "
+                              f"--port /dev/ttyACM0")
+    realtime = _parse_section(RealtimeConfig, raw.get("realtime", {}), where, "realtime")
+    trigger = _parse_section(TriggerConfig, raw.get("trigger", {}), where, "trigger")
+    return RigConfig(name, where, transports, signals, realtime, trigger)
+
+
+def _parse_transport(name: str, table: Any, where: str) -> TransportSpec:
+    at = f"transports.{name}"
+    if not isinstance(table, dict):
+        raise ConfigError(f"{where}: [{at}] must be a table")
+    options = dict(table)
+    kind = options.pop("kind", None)
+    if kind not in TRANSPORT_KINDS:
+        raise ConfigError(f"{where}: {at}.kind: expected one of {', '.join(map(repr, TRANSPORT_KINDS))}, "
+                          f"got {kind!r}")
+    return TransportSpec(name, kind, _parse_section(TRANSPORT_KINDS[kind].options, options, where, at))
+
+
+def _apply_port(transports: dict[str, TransportSpec], port: str, where: str) -> dict[str, TransportSpec]:
+    name, sep, url = port.partition("=")
+    if sep and name in transports:
+        target = name
+    elif len(transports) == 1:
+        target, url = next(iter(transports)), port
+    else:
+        raise ConfigError(f"--port {port!r}: the rig {where} has several transports; use --port NAME=URL with NAME "
+                          f"one of {', '.join(transports)}")
+    spec = transports[target]
+    if not hasattr(spec.options, "port"):
+        raise ConfigError(f"--port: transport {target!r} ({spec.kind}) has no port")
+    out = dict(transports)
+    out[target] = dataclasses.replace(spec, options=dataclasses.replace(spec.options, port=url))
+    return out
