@@ -167,6 +167,7 @@ class SerialShimTransport(Transport):
         self._sent_at = 0.0
         self._last = ActuatorFrame(dac_volts=sensors.vref_volts / 2, pa12_pulled_low=False)
         self._missed_run = 0
+        self._telemetry: list[sp.TelemetryBlock] = []
         self.ticks = self.stale = self.missed = self.shim_errors = 0
         self.round_trips: list[float] = []
 
@@ -189,30 +190,40 @@ class SerialShimTransport(Transport):
         while (payload := self.link.read(deadline)) is not None:
             try:
                 kind, seq = sp.head(payload)
-                if kind != sp.TICK | sp.REPLY or seq != self._seq:
-                    self.stale += 1   # a late reply to a tick we gave up on, a duplicate, or out of order
+                if kind != sp.TICK | sp.REPLY:
+                    self.stale += 1
                     continue
                 reply = sp.unpack_tick_reply(payload)
             except sp.ProtocolError:
                 self.stale += 1
                 continue
+            if reply.telemetry is not None:
+                # The board's task telemetry is genuine even on a late reply: keep it, one per frame.
+                self._telemetry.append(reply.telemetry)
+            if seq != self._seq:
+                self.stale += 1   # a late reply to a tick we gave up on, a duplicate, or out of order
+                continue
             self.round_trips.append(time.perf_counter() - self._sent_at)
             self._missed_run = 0
             self.shim_errors |= reply.errors
-            tm = reply.telemetry
-            telemetry = None if tm is None else Telemetry(
-                tick=tm.tick, compute_s=tm.compute_us * 1e-6, qp_iterations=tm.qp_iterations,
-                qp_converged=tm.qp_converged, u_next_volts=tm.u_next_volts, phi_rad=tm.phi_rad,
-                theta_rad=tm.theta_rad, mu=tm.mu)
-            self._last = ActuatorFrame(reply.dac_code * self._dac_scale, not (reply.flags & sp.PA12_HIGH), telemetry)
-            return self._last
+            self._last = ActuatorFrame(reply.dac_code * self._dac_scale, not (reply.flags & sp.PA12_HIGH), None)
+            return self._with_telemetry(self._last)
         self.missed += 1
         self._missed_run += 1
         if self._missed_run >= self.max_missed_replies:
             raise TransportError(f"{self.url}: no reply from the shim to {self._missed_run} consecutive ticks "
                                  f"(reply timeout {1e3 * self.reply_timeout_s:g} ms): board unplugged or hung")
         # Zero-order hold: the board's outputs did not change as far as the bench can tell.
-        return ActuatorFrame(self._last.dac_volts, self._last.pa12_pulled_low, None)
+        return self._with_telemetry(self._last)
+
+    def _with_telemetry(self, frame: ActuatorFrame) -> ActuatorFrame:
+        if not self._telemetry:
+            return frame
+        tm = self._telemetry.pop(0)
+        return ActuatorFrame(frame.dac_volts, frame.pa12_pulled_low, Telemetry(
+            tick=tm.tick, compute_s=tm.compute_us * 1e-6, qp_iterations=tm.qp_iterations,
+            qp_converged=tm.qp_converged, u_next_volts=tm.u_next_volts, phi_rad=tm.phi_rad,
+            theta_rad=tm.theta_rad, mu=tm.mu))
 
     def _console(self, line: str) -> str:
         if not self.info.caps & sp.CAP_CONSOLE:

@@ -141,7 +141,8 @@ class WallClock(Clock):
         self._woke = None
         self._n = self._nc = 0
         self.overruns = self.missed_ticks = 0
-        self._t0 = time.perf_counter()
+        # Tick 0's deadline lies a little ahead, so the first wait does not count as an overrun.
+        self._t0 = time.perf_counter() + max(self.spin_s, 5e-5)
 
     def wait_until(self, t_s: float) -> float:
         deadline = self._t0 + t_s

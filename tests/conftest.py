@@ -1,0 +1,53 @@
+"""Shared pytest fixtures. Every test must leave no thread, child process or open descriptor
+(socket, pty, serial port) behind: `no_leaks` checks it after each test and fails the test."""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+
+import pytest
+
+
+def _children() -> set[int]:
+    me, out = os.getpid(), set()
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat", encoding="ascii") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == me and fields[0] != "Z":
+                out.add(int(entry))
+    return out
+
+
+def _fds() -> dict[int, str]:
+    out = {}
+    for fd in os.listdir("/proc/self/fd"):
+        try:
+            out[int(fd)] = os.readlink(f"/proc/self/fd/{fd}")
+        except OSError:
+            pass
+    return out
+
+
+@pytest.fixture(autouse=True)
+def no_leaks():
+    threads, children, fds = set(threading.enumerate()), _children(), _fds()
+    yield
+    give_up = time.monotonic() + 2.0
+    while True:   # a closed thread or process may need a moment to go
+        extra_threads = [t for t in threading.enumerate() if t not in threads and t.is_alive()]
+        extra_children = _children() - children
+        now = _fds()
+        extra_fds = {fd: target for fd, target in now.items() if fds.get(fd) != target
+                     and (target.startswith(("socket:", "/dev/pts", "/dev/tty", "anon_inode:", "pipe:")))}
+        if not (extra_threads or extra_children or extra_fds) or time.monotonic() > give_up:
+            break
+        time.sleep(0.05)
+    assert not extra_threads, f"test leaked threads: {extra_threads}"
+    assert not extra_children, f"test leaked child processes: {sorted(extra_children)}"
+    assert not extra_fds, f"test leaked descriptors: {extra_fds}"

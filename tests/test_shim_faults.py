@@ -1,0 +1,123 @@
+"""Faults and bad input on the serial shim: each names the port; during a run the bench makes
+its outputs safe, releases the trigger, closes the recording and ends non-zero. The stand-in
+board misbehaves on purpose (StandInFaults) from a thread in this process."""
+
+from __future__ import annotations
+
+import contextlib
+import re
+
+import pytest
+from transport_rigs import CONTROLLER, SHIM_RIG, socat_pty_pair
+
+from hilbench.assemble import run_scenario
+from hilbench.cli import main
+from hilbench.config import load_config
+from hilbench.design import design_from_config
+from hilbench.errors import TransportError
+from hilbench.io.serial_shim import SerialShimTransport
+from hilbench.io.shim_standin import ShimStandIn, StandInFaults, StandInThread
+from hilbench.rig import load_rig
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config(None, ["scenario.duration=1.5"])
+
+
+@pytest.fixture(scope="module")
+def design(config):
+    return design_from_config(config)
+
+
+@contextlib.contextmanager
+def board(config, design, link="tcp", **faults):
+    standin = ShimStandIn(config, CONTROLLER, design, faults=StandInFaults(**faults))
+    if link == "tcp":
+        with StandInThread.tcp(standin) as thread:
+            yield thread
+    else:
+        with socat_pty_pair() as (board_end, bench_end):
+            with StandInThread.device(standin, board_end, bench_end) as thread:
+                yield thread
+
+
+def test_port_that_cannot_be_opened(config, capsys):
+    with pytest.raises(TransportError, match="/dev/hilbench-no-such-port: cannot open serial port"):
+        SerialShimTransport("/dev/hilbench-no-such-port", config.sensors)
+    rc = main(["run", "--rig", str(SHIM_RIG), "--port", "/dev/hilbench-no-such-port", "--duration", "1"])
+    assert rc == 1
+    err = capsys.readouterr().err
+    assert "/dev/hilbench-no-such-port" in err and "Traceback" not in err
+
+
+def test_no_hello_answer(config, design):
+    with board(config, design, no_hello=True) as b:
+        with pytest.raises(TransportError, match=re.escape(b.url) + ".*no answer to the shim hello"):
+            SerialShimTransport(b.url, config.sensors, hello_timeout_s=0.3)
+
+
+def test_loopback_is_not_a_shim(config):
+    with pytest.raises(TransportError, match="loop://: no answer to the shim hello"):
+        SerialShimTransport("loop://", config.sensors, hello_timeout_s=0.2)
+
+
+def test_other_protocol_version(config, design):
+    with board(config, design, version=(2, 0)) as b:
+        with pytest.raises(TransportError, match=re.escape(b.url) + ".*speaks protocol 2.0, hilbench speaks 1.0"):
+            SerialShimTransport(b.url, config.sensors)
+
+
+def _rig_run(config, design, b, **kw):
+    rig = load_rig(SHIM_RIG, port=b.url)
+    return run_scenario(config, design=design, rig=rig, **kw)
+
+
+@pytest.mark.parametrize("link", ["tcp", "pty"])
+def test_board_unplugged_mid_run(config, design, link):
+    with board(config, design, link, unplug_after=300) as b:
+        result = _rig_run(config, design, b)
+    assert result.outcome.status == "fault"
+    assert b.url in result.outcome.reason and "unplugged" in result.outcome.reason
+    assert result.memory.status == "fault"   # the recording was closed with the fault
+    assert not result.verdict.passed
+    assert any(e.kind in ("stop", "fault") for e in result.memory.events)
+
+
+def test_reply_that_never_comes(config, design):
+    with board(config, design, silent_after=300) as b:
+        result = _rig_run(config, design, b)
+        assert result.outcome.status == "fault"
+        assert re.search(re.escape(b.url) + r": no reply from the shim to \d+ consecutive ticks", result.outcome.reason)
+        assert b.standin._bench_drives is False   # SAFE reached the shim: trigger released
+
+
+@pytest.mark.parametrize("fault,counter", [("corrupt_every", r"(\d+) corrupt frames dropped"),
+                                           ("stale_every", r"(\d+) stale")])
+def test_corrupt_and_out_of_order_frames_are_counted_not_fatal(config, design, fault, counter):
+    with board(config, design, **{fault: 25}) as b:
+        result = _rig_run(config, design, b)
+    assert result.outcome.status == "completed", result.outcome.reason
+    summary = next(line for line in result.outcome.details if b.url in line)
+    assert int(re.search(counter, summary).group(1)) >= 10
+    assert result.verdict.metrics["theta_max_abs_rad"] <= config.verdict.theta_max_abs_rad
+
+
+def test_cli_fault_exits_non_zero_naming_the_port(config, design, capsys):
+    with board(config, design, unplug_after=200) as b:
+        rc = main(["run", "--rig", str(SHIM_RIG), "--port", b.url, "--duration", "1"])
+    out = capsys.readouterr().out
+    assert rc == 1
+    assert "FAIL (run fault" in out and b.url in out
+
+
+def test_bench_driven_trigger_is_released_at_the_end(config, design):
+    import dataclasses
+
+    from hilbench.rig.schema import TriggerConfig
+
+    with board(config, design) as b:
+        rig = dataclasses.replace(load_rig(SHIM_RIG, port=b.url), trigger=TriggerConfig(driver="bench"))
+        result = run_scenario(config, design=design, rig=rig, duration_s=0.5)
+        assert result.outcome.status == "completed", result.outcome.reason
+        assert b.standin._bench_drives is False

@@ -1,0 +1,70 @@
+"""One test class over every rig transport's twin (tests/transport_rigs.py RIGS): the serial
+shim on a socat pty pair and on a TCP socket today; the Modbus and CAN transports join by adding
+their twins to RIGS. Each runs the default scenario in real time for a few seconds and checks
+the loop closed and stayed stable (verdict-like bounds, not timings: this machine is noisy).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+from transport_rigs import RIGS
+
+from hilbench.assemble import run_scenario
+from hilbench.config import load_config
+from hilbench.rig import open_rig_transport
+from hilbench.rig.schema import TriggerConfig
+
+DURATION_S = 3.0
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config(None, [f"scenario.duration={DURATION_S}"])
+
+
+@pytest.fixture(params=sorted(RIGS))
+def rig(request):
+    with RIGS[request.param]() as rig:
+        yield rig
+
+
+class TestRigTransport:
+    def test_closes_the_loop_in_real_time(self, rig, config):
+        result = run_scenario(config, rig=rig)
+        plant, mcu, m = result.memory.columns("plant"), result.memory.columns("mcu"), result.verdict.metrics
+        assert result.outcome.status == "completed", result.outcome.reason
+        assert plant["t"][-1] == pytest.approx(DURATION_S)
+        # The board's MPC task ran from its own wall-time timer and its telemetry came back.
+        assert mcu["t"].size >= 0.8 * DURATION_S / config.controller.T
+        # Closed and stable: the pendulum stayed up and came back near upright.
+        assert m["theta_max_abs_rad"] <= config.verdict.theta_max_abs_rad
+        assert np.max(np.abs(plant["theta"][plant["t"] >= DURATION_S - 1.0])) < 0.1
+        assert m["u_max_abs_volts"] <= config.controller.u_max + 1e-6
+        # The DAC readback moved: the commands came from the board, not from a held default.
+        assert np.ptp(plant["dac_volts"]) > 0.1
+        # Real time: every tick has a measured lateness (a lockstep run records zeros).
+        assert np.count_nonzero(plant["lateness_s"] > 0) == plant["t"].size
+        assert "lateness_s_p99" in m and m["overruns"] >= m["rt_overruns"]
+        assert any("round trip" in line for line in result.outcome.details)
+
+    def test_console_and_trigger(self, rig, config):
+        from hilbench.io.base import SensorFrame
+
+        with open_rig_transport(rig, config) as transport:
+            idle = transport.exchange(SensorFrame(0.0, 0, 1.65, True), timeout_s=1.0)
+            assert not idle.pa12_pulled_low
+            assert "started" in transport.console("MPC start").lower()
+            assert transport.exchange(SensorFrame(0.001, 0, 1.65, False), timeout_s=1.0).pa12_pulled_low
+            assert "stopped" in transport.console("MPC stop").lower()
+            assert not transport.exchange(SensorFrame(0.002, 0, 1.65, True), timeout_s=1.0).pa12_pulled_low
+
+    def test_bench_drives_the_trigger(self, rig, config):
+        rig = dataclasses.replace(rig, trigger=TriggerConfig(driver="bench", timeout_s=5.0))
+        result = run_scenario(config, duration_s=1.0, rig=rig)
+        plant = result.memory.columns("plant")
+        assert result.outcome.status == "completed", result.outcome.reason
+        assert np.all(plant["pa12_high"] == 0.0)   # held low by the bench for the whole run
+        assert any(e.kind == "trigger" and "bench pulls" in e.message for e in result.memory.events)
