@@ -64,7 +64,11 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
                           fifo_priority=rt.fifo_priority or None)
         trigger = {"trigger_by_bench": rig.trigger.driver == "bench", "trigger_timeout_s": rig.trigger.timeout_s}
         controller = f"the board's ({rig.name} rig)"
-    plant = make_plant(config)
+    try:
+        plant = make_plant(config)
+    except BaseException:
+        transport.close()   # opened first; nothing else would release the port
+        raise
     memory = MemoryRecorder()
     bench = Bench(config, plant, transport, [memory, *recorders],
                   run_info(config, design, controller, transport.name), clock=clock, progress=progress, **trigger)

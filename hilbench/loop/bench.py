@@ -148,10 +148,14 @@ class Bench:
         mcu_low = True
         bench_low = trigger.bench_pulls_low
         report_every = max(1, steps // 100)
+        # Bound methods in locals: this loop is the lockstep run's hot path.
+        wait, exchange, step = clock.wait_until, transport.exchange, plant.step
+        edges_of, volts_of, level_high = encoder.edges, pot.volts, trigger.level_high
+        plant_row, mcu_row, armature_volts = plant_buf.append, mcu_buf.append, motor.armature_volts
         t, u, i = 0.0, 0.0, 0
         while i <= steps:
             t = i * dt
-            late = clock.wait_until(t)
+            late = wait(t)
             overrun = 0.0
             if late and clock.overran:   # a wall clock found this deadline passed (lockstep returns 0.0)
                 overrun = 1.0
@@ -159,28 +163,28 @@ class Bench:
                 if skip:
                     # The missed ticks are gone: the plant lives through them with the held voltage.
                     for _ in range(skip):
-                        state = plant.step(t, dt, u)
+                        state = step(t, dt, u)
                         i += 1
                         t = i * dt
                     late -= skip * dt
                     self._event(t, "overrun", f"{skip} missed real-time ticks skipped (voltage held)")
-            edges = encoder.edges(state[2])
-            pot_volts = pot.volts(state[3])
-            pa12_high = trigger.level_high(mcu_low)
-            reply = transport.exchange(SensorFrame(t, edges, pot_volts, pa12_high, bench_low))
-            u = motor.armature_volts(reply.dac_volts)
-            plant_buf.append((t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high), late,
+            edges = edges_of(state[2])
+            pot_volts = volts_of(state[3])
+            pa12_high = level_high(mcu_low)
+            reply = exchange(SensorFrame(t, edges, pot_volts, pa12_high, bench_low))
+            u = armature_volts(reply.dac_volts)
+            plant_row((t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high), late,
                               overrun))
             tm = reply.telemetry
             if tm is not None:
-                mcu_buf.append((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
+                mcu_row((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
                                 tm.phi_rad, tm.theta_rad, *tm.mu))
             mcu_low = reply.pa12_pulled_low
             if not mcu_low and not bench_low:
                 self._event(t, "trigger", "PA12 released by the MCU: run stopped")
                 return "aborted", "the MCU released PA12 (MPC stopped)", t
             if i < steps:
-                state = plant.step(t, dt, u)
+                state = step(t, dt, u)
             if self.progress is not None and i % report_every == 0:
                 self.progress(t, steps * dt)
             i += 1
