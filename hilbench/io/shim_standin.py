@@ -164,8 +164,10 @@ class ShimStandIn:
             if kind == sp.HELLO:
                 if self.faults.no_hello:
                     return []
-                sp.unpack_hello(payload)
-                self._hello_done = True
+                bench_major, _ = sp.unpack_hello(payload)
+                # Answer with our own version always; take ticks only from a bench of our major.
+                self._hello_done = bench_major == major
+                self._last_seq = None
                 caps = sp.CAP_CONSOLE | sp.CAP_TRIGGER_DRIVE | sp.CAP_TELEMETRY
                 return [sp.pack_hello_reply(seq, sp.HelloReply(major, minor, caps, SHIM_DAC_BITS, SHIM_ADC_BITS,
                                                                round(self.vref_volts * 1000), MAX_EDGE_RATE_HZ,

@@ -10,7 +10,8 @@
  *   GND common.
  * Clocks: 168 MHz from HSI through the PLL; APB1 42 MHz (timers 84 MHz), APB2 84 MHz.
  * TIM2 interrupts at QUAD_RATE_HZ and emits at most one quadrature edge each time: that is the
- * maximum edge rate (200 000 edges/s, ~9.2 m/s of cart travel at 2048 edges/rev and r = 30 mm).
+ * maximum edge rate (200 000 edges/s, ~18 m/s of cart travel at 2048 edges/rev and r = 30 mm);
+ * beyond it the generator lags without skipping edges (src/quad.h, docs/protocol.md section 4).
  * TIM5 counts microseconds for the reply timestamps. */
 #include <stdint.h>
 
