@@ -25,6 +25,8 @@ def test_crc_and_cobs_reference_vectors():
     assert cobs_encode(b"\x00\x00") == b"\x01\x01\x01"
     assert cobs_encode(bytes(range(1, 255))) == b"\xff" + bytes(range(1, 255)) + b"\x01"
     assert decode_frame(encode_frame(b"\x02\x01\x00")[:-1]) == b"\x02\x01\x00"
+    # The worked example of docs/protocol.md section 2.
+    assert encode_frame(sp.pack_hello(0)) == bytes.fromhex("02 01 01 02 01 03 6C 88 00")
 
 
 def _chunks(data: bytes, cuts: list[int]) -> list[bytes]:
