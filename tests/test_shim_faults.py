@@ -111,6 +111,25 @@ def test_cli_fault_exits_non_zero_naming_the_port(config, design, capsys):
     assert "FAIL (run fault" in out and b.url in out
 
 
+def test_shim_reset_mid_run_is_a_fault_naming_the_port(config, design):
+    with board(config, design, reset_after=300) as b:
+        result = _rig_run(config, design, b)
+    assert result.outcome.status == "fault"
+    assert b.url in result.outcome.reason and "restarted mid-run" in result.outcome.reason
+
+
+def test_bench_drive_needs_the_capability(config, design):
+    import dataclasses
+
+    from hilbench.io import shim_protocol as sp
+    from hilbench.rig.schema import TriggerConfig
+
+    with board(config, design, caps=sp.CAP_CONSOLE | sp.CAP_TELEMETRY) as b:
+        rig = dataclasses.replace(load_rig(SHIM_RIG, port=b.url), trigger=TriggerConfig(driver="bench"))
+        result = run_scenario(config, design=design, rig=rig, duration_s=0.5)
+    assert result.outcome.status == "fault" and "cannot drive PA12" in result.outcome.reason
+
+
 def test_bench_driven_trigger_is_released_at_the_end(config, design):
     import dataclasses
 

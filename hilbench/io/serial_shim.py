@@ -179,7 +179,12 @@ class SerialShimTransport(Transport):
         code = round(frame.pot_volts * self._pot_scale)
         code = 0 if code < 0 else (self._pot_max if code > self._pot_max else code)
         count = ((frame.encoder_edges + 0x80000000) & 0xFFFFFFFF) - 0x80000000   # int32, wraps like a counter
-        flags = sp.DRIVE_PA12_LOW if frame.bench_drives_pa12_low else 0
+        flags = 0
+        if frame.bench_drives_pa12_low:
+            if not self.info.caps & sp.CAP_TRIGGER_DRIVE:
+                raise TransportError(f"{self.url}: this shim cannot drive PA12 (no TRIGGER_DRIVE capability): "
+                                     f"set the rig's trigger.driver = \"board\"")
+            flags = sp.DRIVE_PA12_LOW
         payload = sp.pack_tick(self._next_seq(), sp.TickRequest(round(frame.t_s * 1e6), count, code, flags))
         self._sent_at = time.perf_counter()
         self.link.write(payload)
@@ -190,6 +195,8 @@ class SerialShimTransport(Transport):
         while (payload := self.link.read(deadline)) is not None:
             try:
                 kind, seq = sp.head(payload)
+                if kind == sp.ERROR and seq == self._seq:
+                    self._refused(payload)
                 if kind != sp.TICK | sp.REPLY:
                     self.stale += 1
                     continue
@@ -215,6 +222,13 @@ class SerialShimTransport(Transport):
                                  f"(reply timeout {1e3 * self.reply_timeout_s:g} ms): board unplugged or hung")
         # Zero-order hold: the board's outputs did not change as far as the bench can tell.
         return self._with_telemetry(self._last)
+
+    def _refused(self, payload: bytes) -> None:
+        code, kind = sp.unpack_error(payload)
+        if code == sp.E_NO_HELLO:
+            raise TransportError(f"{self.url}: the shim restarted mid-run (it asks for a hello again): "
+                                 f"power or reset glitch on the shim board")
+        raise TransportError(f"{self.url}: the shim refused a request of type 0x{kind:02x} (error {code})")
 
     def _with_telemetry(self, frame: ActuatorFrame) -> ActuatorFrame:
         if not self._telemetry:

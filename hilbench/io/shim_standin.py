@@ -45,6 +45,8 @@ class StandInFaults:
     silent_after: int | None = None    # stop answering TICKs after this many (a reply that never comes)
     unplug_after: int | None = None    # close the link after this many TICKs (board unplugged)
     no_hello: bool = False             # never answer the hello
+    reset_after: int | None = None     # forget the hello after this many TICKs (a shim reset mid-run)
+    caps: int = sp.CAP_CONSOLE | sp.CAP_TRIGGER_DRIVE | sp.CAP_TELEMETRY
     version: tuple[int, int] = (sp.PROTOCOL_MAJOR, sp.PROTOCOL_MINOR)
 
     @classmethod
@@ -168,7 +170,7 @@ class ShimStandIn:
                 # Answer with our own version always; take ticks only from a bench of our major.
                 self._hello_done = bench_major == major
                 self._last_seq = None
-                caps = sp.CAP_CONSOLE | sp.CAP_TRIGGER_DRIVE | sp.CAP_TELEMETRY
+                caps = self.faults.caps
                 return [sp.pack_hello_reply(seq, sp.HelloReply(major, minor, caps, SHIM_DAC_BITS, SHIM_ADC_BITS,
                                                                round(self.vref_volts * 1000), MAX_EDGE_RATE_HZ,
                                                                "hilbench stand-in"))]
@@ -192,6 +194,9 @@ class ShimStandIn:
             raise _Unplugged
         if f.silent_after is not None and self.ticks > f.silent_after:
             return []
+        if f.reset_after is not None and self.ticks > f.reset_after:
+            self._hello_done = False
+            return [sp.pack_error(seq, sp.E_NO_HELLO, sp.TICK)]
         errors = sp.ERR_SEQ_GAP if self._last_seq is not None and seq != (self._last_seq + 1) & 0xFFFF else 0
         self._last_seq = seq
         self._bench_drives = bool(req.flags & sp.DRIVE_PA12_LOW)
