@@ -74,5 +74,5 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
                   run_info(config, design, controller, transport.name), clock=clock, progress=progress, **trigger)
     outcome = bench.run(duration_s)
     verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
-                       outcome.status, outcome.reason)
+                       outcome.status, outcome.reason, mcu_observable=transport.reports_telemetry)
     return RunResult(verdict=verdict, outcome=outcome, memory=memory, design=design)

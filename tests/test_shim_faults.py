@@ -118,6 +118,19 @@ def test_shim_reset_mid_run_is_a_fault_naming_the_port(config, design):
     assert b.url in result.outcome.reason and "restarted mid-run" in result.outcome.reason
 
 
+def test_board_without_telemetry_is_judged_on_what_the_bench_sees(config, design):
+    from hilbench.io import shim_protocol as sp
+
+    with board(config, design, caps=sp.CAP_CONSOLE | sp.CAP_TRIGGER_DRIVE) as b:
+        result = _rig_run(config, design, b)
+    names = {c.name for c in result.verdict.checks}
+    assert result.outcome.status == "completed", result.outcome.reason
+    assert result.memory.columns("mcu")["t"].size == 0
+    assert "controller_ran" not in names and "theta_bounded" in names
+    assert result.verdict.extra["not_observable"] == ["controller_ran", "compute_in_period", "qp_converged"]
+    assert "not observable on this rig" in result.verdict.report()
+
+
 def test_bench_drive_needs_the_capability(config, design):
     import dataclasses
 

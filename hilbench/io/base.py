@@ -39,6 +39,7 @@ class Transport(ABC):
     """send(frame), recv(timeout) -> frame, console(line) for the board's serial commands, close()."""
 
     name = "transport"
+    reports_telemetry = True   # False: the MCU's task telemetry never comes (a real board behind a shim)
 
     def __init__(self) -> None:
         self._closed = False

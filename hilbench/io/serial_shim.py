@@ -159,6 +159,7 @@ class SerialShimTransport(Transport):
         except BaseException:
             self.link.close()
             raise
+        self.reports_telemetry = bool(self.info.caps & sp.CAP_TELEMETRY)
         vref = self.info.vref_mv / 1000.0
         self._pot_scale = ((1 << self.info.dac_bits) - 1) / vref     # volts -> shim DAC code
         self._pot_max = (1 << self.info.dac_bits) - 1

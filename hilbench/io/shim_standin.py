@@ -208,7 +208,7 @@ class ShimStandIn:
         dac_code = round(self.peripherals.dac_volts(regs) / self.vref_volts * ((1 << SHIM_ADC_BITS) - 1))
         flags = (sp.PA12_HIGH if high else 0) | (sp.PA12_DRIVEN if self._bench_drives else 0)
         block = None
-        if self._telemetry:
+        if self._telemetry and f.caps & sp.CAP_TELEMETRY:
             tm = self._telemetry.popleft()
             block = sp.TelemetryBlock(tm.tick, min(int(tm.compute_s * 1e6), 0xFFFFFFFF), tm.qp_iterations,
                                       tm.qp_converged, tm.u_next_volts, tm.phi_rad, tm.theta_rad, tuple(tm.mu))

@@ -65,6 +65,8 @@ class Verdict:
             lines.append(f"  real-time lateness p50 {1e6 * m['lateness_s_p50']:.1f} us, p99 "
                          f"{1e6 * m['lateness_s_p99']:.1f} us, max {1e6 * m['lateness_s_max']:.1f} us; "
                          f"{m['rt_overruns']:.0f} real-time overruns (included above)")
+        if self.extra.get("not_observable"):
+            lines.append(f"  not observable on this rig (no board telemetry): {', '.join(self.extra['not_observable'])}")
         head = "PASS" if self.passed else "FAIL"
         if self.status != "completed":
             head += f" (run {self.status}: {self.reason})"
@@ -72,8 +74,14 @@ class Verdict:
 
 
 def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[str, np.ndarray],
-             wall_seconds: float, status: str = "completed", reason: str = "") -> Verdict:
-    """Checks with the config's limits on the recorded plant and MCU streams."""
+             wall_seconds: float, status: str = "completed", reason: str = "",
+             mcu_observable: bool = True) -> Verdict:
+    """Checks with the config's limits on the recorded plant and MCU streams.
+
+    mcu_observable=False: the rig cannot see the board's task (a real board behind a shim
+    reports no telemetry), so the checks on the MCU stream are left out and named in
+    `extra["not_observable"]` instead of failing on an empty stream.
+    """
     v_cfg, c = config.verdict, config.controller
     t = plant["t"]
     if t.size == 0:
@@ -126,4 +134,9 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
               "longest MPC task compute time [s] against the period"),
         Check("qp_converged", not_converged == 0, not_converged, 0, "ticks whose QP hit the iteration cap"),
     )
-    return Verdict(checks=checks, metrics=metrics, status=status, reason=reason)
+    extra: dict[str, object] = {}
+    if not mcu_observable:
+        mcu_checks = ("controller_ran", "compute_in_period", "qp_converged")
+        checks = tuple(ch for ch in checks if ch.name not in mcu_checks)
+        extra["not_observable"] = list(mcu_checks)
+    return Verdict(checks=checks, metrics=metrics, status=status, reason=reason, extra=extra)
