@@ -97,13 +97,15 @@ class Bench:
         return RunOutcome(status, reason, wall_seconds() - started, t, self._details())
 
     def _details(self) -> tuple[str, ...]:
+        """One summary line from the clock and one from the transport, where they offer one."""
         lines = []
         for part in (self.clock, self.transport):
-            stats = getattr(part, "stats", None)
             if callable(getattr(part, "summary", None)):
                 lines.append(part.summary())   # type: ignore[union-attr]
-            elif callable(stats) and hasattr(stats(), "report"):
-                lines.append(stats().report())
+            elif callable(getattr(part, "stats", None)):
+                stats = part.stats()   # type: ignore[union-attr]
+                if hasattr(stats, "report"):
+                    lines.append(stats.report())
         return tuple(lines)
 
     def _wait_for_trigger(self, state: tuple[float, ...]) -> tuple[float, ...]:
@@ -174,11 +176,11 @@ class Bench:
             reply = exchange(SensorFrame(t, edges, pot_volts, pa12_high, bench_low))
             u = armature_volts(reply.dac_volts)
             plant_row((t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high), late,
-                              overrun))
+                       overrun))
             tm = reply.telemetry
             if tm is not None:
                 mcu_row((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
-                                tm.phi_rad, tm.theta_rad, *tm.mu))
+                         tm.phi_rad, tm.theta_rad, *tm.mu))
             mcu_low = reply.pa12_pulled_low
             if not mcu_low and not bench_low:
                 self._event(t, "trigger", "PA12 released by the MCU: run stopped")
