@@ -111,6 +111,13 @@ def test_cli_fault_exits_non_zero_naming_the_port(config, design, capsys):
     assert "FAIL (run fault" in out and b.url in out
 
 
+def test_board_releasing_pa12_stops_the_run(config, design):
+    with board(config, design, stop_after=400) as b:
+        result = _rig_run(config, design, b)
+    assert result.outcome.status == "aborted" and "released PA12" in result.outcome.reason
+    assert 0.2 < result.outcome.end_t_s < 1.0 and not result.verdict.passed
+
+
 def test_shim_reset_mid_run_is_a_fault_naming_the_port(config, design):
     with board(config, design, reset_after=300) as b:
         result = _rig_run(config, design, b)

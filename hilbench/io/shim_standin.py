@@ -46,6 +46,7 @@ class StandInFaults:
     unplug_after: int | None = None    # close the link after this many TICKs (board unplugged)
     no_hello: bool = False             # never answer the hello
     reset_after: int | None = None     # forget the hello after this many TICKs (a shim reset mid-run)
+    stop_after: int | None = None      # the board's MPC stops itself after this many TICKs (PA12 released)
     caps: int = sp.CAP_CONSOLE | sp.CAP_TRIGGER_DRIVE | sp.CAP_TELEMETRY
     version: tuple[int, int] = (sp.PROTOCOL_MAJOR, sp.PROTOCOL_MINOR)
 
@@ -197,6 +198,10 @@ class ShimStandIn:
         if f.reset_after is not None and self.ticks > f.reset_after:
             self._hello_done = False
             return [sp.pack_error(seq, sp.E_NO_HELLO, sp.TICK)]
+        if f.stop_after is not None and self.ticks == f.stop_after:
+            with self._lock:
+                self.firmware.console("MPC stop")
+                self._sync_timer()
         errors = sp.ERR_SEQ_GAP if self._last_seq is not None and seq != (self._last_seq + 1) & 0xFFFF else 0
         self._last_seq = seq
         self._bench_drives = bool(req.flags & sp.DRIVE_PA12_LOW)
