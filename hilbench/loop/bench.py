@@ -168,7 +168,7 @@ class Bench:
                         state = step(t, dt, u)
                         i += 1
                         t = i * dt
-                    late -= skip * dt
+                    late = max(late - skip * dt, 1e-12)   # this tick's own lateness, still truthy
                     self._event(t, "overrun", f"{skip} missed real-time ticks skipped (voltage held)")
             edges = edges_of(state[2])
             pot_volts = volts_of(state[3])
