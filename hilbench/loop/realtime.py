@@ -53,7 +53,7 @@ class RealtimeStats:
 
     def report(self) -> str:
         us = 1e6
-        return (f"real time: {self.ticks} ticks, lateness p50 {us * self.lateness_p50_s:.1f} us, "
+        return (f"real time: {self.ticks} ticks, lateness p50 {us * self.lateness_p50_s:.2f} us, "
                 f"p99 {us * self.lateness_p99_s:.1f} us, max {us * self.lateness_max_s:.1f} us; compute p50 "
                 f"{us * self.compute_p50_s:.1f} us, p99 {us * self.compute_p99_s:.1f} us, max "
                 f"{us * self.compute_max_s:.1f} us; {self.overruns} overruns, {self.missed_ticks} missed ticks"

@@ -62,7 +62,7 @@ class Verdict:
                      f"{m['sim_seconds']:.2f} s simulated in {m['wall_seconds']:.2f} s "
                      f"({m['realtime_factor']:.1f}x real time), {m['overruns']:.0f} overruns")
         if m.get("lateness_s_max", 0.0) > 0.0:
-            lines.append(f"  real-time lateness p50 {1e6 * m['lateness_s_p50']:.1f} us, p99 "
+            lines.append(f"  real-time lateness p50 {1e6 * m['lateness_s_p50']:.2f} us, p99 "
                          f"{1e6 * m['lateness_s_p99']:.1f} us, max {1e6 * m['lateness_s_max']:.1f} us; "
                          f"{m['rt_overruns']:.0f} real-time overruns (included above)")
         if self.extra.get("not_observable"):
