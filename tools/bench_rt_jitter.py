@@ -38,6 +38,7 @@ C_LOOP = r"""
 #include <stdlib.h>
 #include <time.h>
 #include <sys/prctl.h>
+#include <sched.h>
 
 static int cmp(const void *a, const void *b) {
     double x = *(const double *)a, y = *(const double *)b;
@@ -48,6 +49,10 @@ int main(int argc, char **argv) {
     long period_ns = atol(argv[1]), ticks = atol(argv[2]), overruns = 0;
     double *late = malloc(sizeof(double) * (size_t)ticks);
     prctl(PR_SET_TIMERSLACK, 1UL, 0, 0, 0);
+    if (argc > 3 && atoi(argv[3]) > 0) {
+        struct sched_param sp = {.sched_priority = atoi(argv[3])};
+        if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) perror("SCHED_FIFO not permitted; running SCHED_OTHER");
+    }
     struct timespec next, now;
     clock_gettime(CLOCK_MONOTONIC, &next);
     for (long k = 0; k < ticks; k++) {
@@ -74,11 +79,12 @@ def build_c_loop(tmp: Path) -> Path:
     return exe
 
 
-def c_loop_beside(exe: Path, period_s: float, seconds: float, python_side) -> tuple[dict, dict]:
+def c_loop_beside(exe: Path, period_s: float, seconds: float, python_side, fifo: int = 0) -> tuple[dict, dict]:
     """Run the C loop and `python_side()` at the same time; returns (python stats, C stats)."""
     ticks = int(round(seconds / period_s))
     result: dict = {}
-    proc = subprocess.Popen([str(exe), str(int(period_s * 1e9)), str(ticks)], stdout=subprocess.PIPE, text=True)
+    proc = subprocess.Popen([str(exe), str(int(period_s * 1e9)), str(ticks), str(fifo)], stdout=subprocess.PIPE,
+                            text=True)
     thread = threading.Thread(target=lambda: result.update(c=json.loads(proc.communicate()[0])))
     thread.start()
     try:
@@ -88,7 +94,7 @@ def c_loop_beside(exe: Path, period_s: float, seconds: float, python_side) -> tu
     return py, result["c"]
 
 
-def python_bench_loop(seconds: float, spin_s: float, controller: str) -> dict:
+def python_bench_loop(seconds: float, spin_s: float, controller: str, fifo: int = 0) -> dict:
     from hilbench.assemble import run_info
     from hilbench.config import load_config
     from hilbench.design import design_from_config
@@ -103,7 +109,7 @@ def python_bench_loop(seconds: float, spin_s: float, controller: str) -> dict:
     design = design_from_config(config)
     transport = EmulatedTransport(EmulatedMcu(make_firmware(controller, config, design), config.sensors,
                                               config.controller.T))
-    clock = WallClock(config.plant.dt, spin_s=spin_s)
+    clock = WallClock(config.plant.dt, spin_s=spin_s, fifo_priority=fifo or None)
     bench = Bench(config, make_plant(config), transport, [MemoryRecorder()],
                   run_info(config, design, controller, transport.name), clock=clock)
     outcome = bench.run()
@@ -112,10 +118,10 @@ def python_bench_loop(seconds: float, spin_s: float, controller: str) -> dict:
     return _stats(clock)
 
 
-def python_sleep_loop(seconds: float, period_s: float) -> dict:
+def python_sleep_loop(seconds: float, period_s: float, fifo: int = 0) -> dict:
     from hilbench.loop.realtime import WallClock
 
-    clock = WallClock(period_s, spin_s=0.0)
+    clock = WallClock(period_s, spin_s=0.0, fifo_priority=fifo or None)
     clock.start()
     for k in range(int(round(seconds / period_s))):
         clock.wait_until(k * period_s)
@@ -153,20 +159,25 @@ def main() -> int:
     parser.add_argument("--spin", type=float, default=2e-4, help="spin before each deadline of the bench loop [s]")
     parser.add_argument("--controller", default=DEFAULT_CONTROLLER, help="firmware of the emulated MCU")
     parser.add_argument("--only", choices=("bench", "sleep"), help="run one of the two pairs")
+    parser.add_argument("--fifo", type=int, default=0, metavar="PRIO",
+                        help="run both loops under SCHED_FIFO at this priority (where permitted)")
     args = parser.parse_args()
     if args.period != 0.001 and args.only != "sleep":
         parser.error("--period: the bench loop runs at the config's plant.dt (1 ms); use --only sleep")
     with tempfile.TemporaryDirectory(prefix="hilbench-rt-") as tmp:
         exe = build_c_loop(Path(tmp))
+        sched = f"SCHED_FIFO {args.fifo}" if args.fifo else "SCHED_OTHER"
         print(f"real-time lateness at {1 / args.period:g} Hz, {args.seconds:g} s per pair, Python loop and "
-              f"C clock_nanosleep(TIMER_ABSTIME) loop running at the same time")
+              f"C clock_nanosleep(TIMER_ABSTIME) loop running at the same time, both {sched}")
         if args.only in (None, "bench"):
             py, c = c_loop_beside(exe, args.period, args.seconds,
-                                  lambda: python_bench_loop(args.seconds, args.spin, args.controller))
+                                  lambda: python_bench_loop(args.seconds, args.spin, args.controller, args.fifo),
+                                  args.fifo)
             report(f"bench loop (plant + emulated MCU '{args.controller}' + recording, spin {1e6 * args.spin:g} us)",
                    py, c)
         if args.only in (None, "sleep"):
-            py, c = c_loop_beside(exe, args.period, args.seconds, lambda: python_sleep_loop(args.seconds, args.period))
+            py, c = c_loop_beside(exe, args.period, args.seconds,
+                                  lambda: python_sleep_loop(args.seconds, args.period, args.fifo), args.fifo)
             report("WallClock alone, sleep only (no spin, no work): like for like with the C loop", py, c)
     return 0
 
