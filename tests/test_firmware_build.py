@@ -108,8 +108,8 @@ def test_stm32f446_elf_boots_to_its_clock_setup_in_qemu(tmp_path):
     proc = subprocess.Popen(["qemu-system-arm", "-M", "netduinoplus2", "-kernel", str(elf), "-display", "none",
                              "-serial", "null", "-monitor", "stdio"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                             stderr=subprocess.DEVNULL, text=True, bufsize=1)
+    sel = selectors.DefaultSelector()
     try:
-        sel = selectors.DefaultSelector()
         sel.register(proc.stdout, selectors.EVENT_READ)
         deadline = time.monotonic() + 30.0
         pc, sp = None, None
@@ -130,6 +130,7 @@ def test_stm32f446_elf_boots_to_its_clock_setup_in_qemu(tmp_path):
         assert pc is not None and lo <= pc < hi, f"PC {pc:#x} is not in stm32_port_init"
         assert 0x20000000 < sp <= 0x20000000 + 128 * 1024     # the stack is at the top of the F446's RAM
     finally:
+        sel.close()
         proc.kill()
         proc.wait(timeout=10)
         proc.stdin.close()

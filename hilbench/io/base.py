@@ -23,6 +23,7 @@ class SensorFrame:
     encoder_edges: int      # quadrature edges since the position origin (the MCU's counter wraps it)
     pot_volts: float        # potentiometer voltage, 0..vref
     pa12_high: bool         # PA12 level on the wire (the bench's pull-up, or pulled low by either side)
+    bench_drives_pa12_low: bool = False   # the bench itself pulls PA12 low (a rig's trigger driver = "bench")
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,6 +39,7 @@ class Transport(ABC):
     """send(frame), recv(timeout) -> frame, console(line) for the board's serial commands, close()."""
 
     name = "transport"
+    reports_telemetry = True   # False: the MCU's task telemetry never comes (a real board behind a shim)
 
     def __init__(self) -> None:
         self._closed = False
