@@ -1,5 +1,5 @@
-"""Command line: `hilbench run | replay | design | fmu build | fmu info`. It only wires: parse arguments, call
-assemble/design/replay, print.
+"""Command line: `hilbench run | replay | design | fmu build | fmu info | ports`. It only wires: parse
+arguments, call assemble/design/replay, print.
 
 Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a fault,
 2 bad usage, configuration or design input.
@@ -37,9 +37,13 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run the scenario against the emulated MCU and print the verdict")
     _add_config_arguments(run)
     run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration)")
-    run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: python (the oracle)")
+    run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: c (the C firmware, default) or python (the oracle)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
+    run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
+                     "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
+    run.add_argument("--port", metavar="URL", help="the rig transport's port: /dev/ttyACM0, socket://HOST:PORT, "
+                     "loop:// (NAME=URL if the rig has several transports)")
     log = run.add_mutually_exclusive_group()
     log.add_argument("--log", metavar="PATH", help="rerun recording to write (default: runs/<time>-<config>.rrd)")
     log.add_argument("--no-log", action="store_true", help="do not write a rerun recording")
@@ -62,9 +66,16 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("--tolerance", type=float, default=1e-6, metavar="VOLTS",
                         help="--redrive fails when a command differs by more than this (default 1e-6 V)")
 
+    ports = sub.add_parser("ports", help="list serial ports and say which answer the shim's hello")
+    ports.add_argument("--probe", action="append", default=[], metavar="URL",
+                       help="also probe this port or pyserial URL (ptys and sockets are not listed)")
+    ports.add_argument("--baudrate", type=int, default=921600)
+    ports.add_argument("--timeout", type=float, default=0.5, metavar="S", help="hello timeout per port [s]")
+
     design = sub.add_parser("design", help="design the observer and the MPC and print a summary")
     _add_config_arguments(design)
     design.add_argument("--out", metavar="PATH", help="write the design arrays to an .npz file")
+    design.add_argument("--header", metavar="PATH", help="write the firmware's C header (mpc_params.h)")
 
     fmu = sub.add_parser("fmu", help="build the reference robot FMU, or describe any FMU")
     fmu_sub = fmu.add_subparsers(dest="fmu_command", required=True)
@@ -154,16 +165,28 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if args.duration is not None and args.duration <= 0:
         raise ConfigError(f"--duration: expected seconds > 0, got {args.duration}")
     controller = args.controller or DEFAULT_CONTROLLER
+    rig = None
+    if args.rig:
+        from hilbench.rig import load_rig
+        rig = load_rig(args.rig, port=args.port)
+    elif args.port:
+        raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
     progress = _ProgressLine()
     recorders, recorder, viewer = _recorders(args, config.name)
-    print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
+    if rig is None:
+        print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
+    else:
+        print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), real time at "
+              f"{1 / config.plant.dt:g} Hz")
     if recorder is not None:
         print(f"recording: {recorder.path}", flush=True)
     try:
         with _sigterm_as_interrupt():
             result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress,
-                                  recorders=recorders)
+                                  rig=rig, recorders=recorders)
         progress.done()
+        for line in result.outcome.details:
+            print(line)
         print(result.verdict.report())
         if recorder is not None:
             print(f"recording written to {recorder.path} ({result.outcome.status}); "
@@ -264,6 +287,10 @@ def _cmd_design(args: argparse.Namespace) -> int:
         except OSError as exc:
             raise HilbenchError(f"{args.out}: cannot write design ({exc.strerror})") from exc
         print(f"design arrays written to {args.out}")
+    if args.header:
+        from hilbench.design.header import write_header
+        write_header(config, design, args.header)
+        print(f"firmware header written to {args.header}")
     return EXIT_PASS
 
 
@@ -291,7 +318,15 @@ def _cmd_fmu(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
-COMMANDS = {"run": _cmd_run, "replay": _cmd_replay, "design": _cmd_design, "fmu": _cmd_fmu}
+def _cmd_ports(args: argparse.Namespace) -> int:
+    from hilbench.io.ports import probe_ports
+
+    for line in probe_ports(args.probe, args.baudrate, args.timeout):
+        print(line)
+    return EXIT_PASS
+
+
+COMMANDS = {"run": _cmd_run, "replay": _cmd_replay, "design": _cmd_design, "fmu": _cmd_fmu, "ports": _cmd_ports}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

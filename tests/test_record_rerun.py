@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hilbench.assemble import run_info, run_scenario
+from hilbench.assemble import DEFAULT_CONTROLLER, run_info, run_scenario
 from hilbench.config import load_config
 from hilbench.design import design_from_config
 from hilbench.errors import RecordingError
@@ -48,7 +48,7 @@ def test_recording_holds_every_column_of_both_streams_bit_exact(recorded):
 def test_static_run_info_rebuilds_the_config(recorded, config):
     _, result, rec = recorded
     assert rec.info["design_hash"] == result.design.design_hash
-    assert rec.info["controller"] == "python"
+    assert rec.info["controller"] == DEFAULT_CONTROLLER
     assert rec.config is not None
     assert rec.config.controller == config.controller and rec.config.robot == config.robot
     assert rec.config.observer == config.observer and rec.config.scenario == config.scenario

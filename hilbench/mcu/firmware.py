@@ -74,13 +74,27 @@ class FirmwareConstants:
         self.dac_mid_code = self.volts_to_dac(0.0)
 
     def theta_rad(self, adc_code: int) -> float:
-        """Potentiometer ADC code -> pendulum angle: 0..full scale <-> -range..+range."""
+        """Potentiometer ADC code -> pendulum angle: 0..full scale <-> -range..+range.
+
+        A code outside 0..full scale (a right-aligned conversion cannot produce one) saturates,
+        as in the C firmware.
+        """
+        adc_code = min(max(adc_code, 0), self.pot_full_scale)
         return (2.0 * adc_code / self.pot_full_scale - 1.0) * self.pot_range_rad
 
     def volts_to_dac(self, u_volts: float) -> int:
-        """Armature voltage -> DAC code, saturated to the code range."""
-        span = self.motor_volts_max - self.motor_volts_min
-        code = round((u_volts - self.motor_volts_min) / span * self.dac_full_scale)
+        """Armature voltage -> DAC code, saturated to the code range.
+
+        In float32, operation by operation as the C firmware (firmware/app/mpc_app.c) does it:
+        the code is a discrete decision, and float64 would round the other way whenever the
+        value falls within a float32 rounding error of a half code (1 LSB = 5.9 mV).
+        """
+        f32 = np.float32
+        span = f32(self.motor_volts_max) - f32(self.motor_volts_min)
+        x = float((f32(u_volts) - f32(self.motor_volts_min)) / span * f32(self.dac_full_scale))
+        if math.isnan(x):
+            return self.volts_to_dac(0.0)
+        code = round(min(max(x, 0.0), float(self.dac_full_scale)))   # round half to even
         return min(max(code, 0), self.dac_full_scale)
 
     def dac_to_volts(self, code: int) -> float:
@@ -148,7 +162,7 @@ class PythonFirmware(Firmware):
         regs.dac_dhr = code
         u0 = k.dac_to_volts(code)
         # 2. Read the sensors: unwrap the counter (it wraps every 2^bits edges) and scale.
-        cnt = regs.tim_cnt
+        cnt = regs.tim_cnt % k.counter_modulus   # the register is that wide (the C firmware masks it)
         if self.last_cnt is None:
             self.last_cnt = cnt   # position origin at MPC start
         half = k.counter_modulus // 2

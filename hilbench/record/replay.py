@@ -281,7 +281,13 @@ def reevaluate(recording: Recording, config: BenchConfig | None = None) -> Any:
     metrics = (recording.recorded_verdict or {}).get("metrics", {})
     wall = float(metrics.get("wall_seconds", 0.0)) if isinstance(metrics, Mapping) else 0.0
     status = recording.status if recording.status in CLOSED_STATUSES else "aborted"
-    return evaluate(config, recording.streams["plant"], recording.streams["mcu"], wall, status, recording.reason())
+    # A rig whose board reports no task telemetry left the MCU checks out of the live verdict.
+    if recording.recorded_verdict is not None:
+        mcu_observable = "not_observable" not in recording.recorded_verdict
+    else:
+        mcu_observable = recording.streams["mcu"]["t"].size > 0
+    return evaluate(config, recording.streams["plant"], recording.streams["mcu"], wall, status, recording.reason(),
+                    mcu_observable=mcu_observable)
 
 
 def same_verdict(recorded: Mapping[str, Any] | None, verdict: Any) -> bool:
@@ -481,7 +487,11 @@ def redrive(recording: Recording, controller: str | None = None, overrides: Sequ
         for item in overrides:
             apply_override(raw, item, f"{recording.path} (recorded config)")
         config = parse_config(raw, f"{recording.path} (recorded config)", default_name=config.name)
-    controller = controller or str(recording.info.get("controller") or "python")
+    from hilbench.mcu import CONTROLLERS
+
+    recorded = str(recording.info.get("controller") or "")
+    # A rig run's controller was the board's own: re-drive today's oracle unless told otherwise.
+    controller = controller or (recorded if recorded in CONTROLLERS else "python")
     design = design_from_config(config)
     mcu = EmulatedMcu(make_firmware(controller, config, design), config.sensors, config.controller.T)
     p, m = recording.streams["plant"], recording.streams["mcu"]
