@@ -47,6 +47,23 @@ def _fds() -> dict[int, str]:
     return out
 
 
+@pytest.fixture(scope="session", autouse=True)
+def rerun_imported_and_runs_elsewhere(tmp_path_factory):
+    """`import rerun` opens process-wide descriptors (its runtime's epoll, eventfd, a socket pair)
+    that live until exit: import it before the first leak baseline, so they are not blamed on the
+    first test that records. Runs that record by default write into a temporary runs dir, not
+    into the checkout."""
+    import rerun  # noqa: F401
+
+    previous = os.environ.get("HILBENCH_RUNS_DIR")
+    os.environ["HILBENCH_RUNS_DIR"] = str(tmp_path_factory.mktemp("runs"))
+    yield
+    if previous is None:
+        os.environ.pop("HILBENCH_RUNS_DIR", None)
+    else:
+        os.environ["HILBENCH_RUNS_DIR"] = previous
+
+
 @pytest.fixture(autouse=True)
 def no_leaks():
     threads, children, fds = set(threading.enumerate()), _children(), _fds()

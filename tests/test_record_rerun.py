@@ -139,11 +139,15 @@ def test_unwritable_recording_path_is_a_clear_error(tmp_path, info):
     rec.close("fault")   # safe after a failed open
 
 
-def test_default_log_path_is_timestamped_and_never_reuses_a_name(tmp_path):
+def test_default_log_path_is_timestamped_and_never_reuses_a_name(tmp_path, monkeypatch):
     first = default_log_path("type1 dc", tmp_path, now=0.0)
     assert first.name == "19700101T000000Z-type1_dc.rrd"
     first.write_bytes(b"")
     assert default_log_path("type1 dc", tmp_path, now=0.0).name == "19700101T000000Z-type1_dc-2.rrd"
+    monkeypatch.setenv("HILBENCH_RUNS_DIR", str(tmp_path / "elsewhere"))
+    assert default_log_path("x", now=0.0).parent == tmp_path / "elsewhere"
+    monkeypatch.delenv("HILBENCH_RUNS_DIR")
+    assert default_log_path("x", now=0.0).parent == Path("runs")
 
 
 def test_rerun_is_not_imported_without_a_recording():

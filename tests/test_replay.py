@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import os
 import struct
 import subprocess
 import sys
@@ -17,8 +18,9 @@ from hilbench.record import replay
 
 
 def hilbench(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    env = {k: v for k, v in os.environ.items() if k != "HILBENCH_RUNS_DIR"}   # runs/ under cwd, as a user has it
     return subprocess.run([sys.executable, "-m", "hilbench", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=300)
+                          timeout=300, env=env)
 
 
 @pytest.fixture(scope="module")

@@ -535,8 +535,12 @@ def _hilbench_version() -> str:
         return "unknown"
 
 
-def default_log_path(config_name: str, runs_dir: str | Path = "runs", now: float | None = None) -> Path:
-    """runs/<UTC timestamp>-<config name>.rrd; a numeric suffix keeps two runs in one second apart."""
+def default_log_path(config_name: str, runs_dir: str | Path | None = None, now: float | None = None) -> Path:
+    """<runs dir>/<UTC timestamp>-<config name>.rrd; a numeric suffix keeps two runs in one second apart.
+
+    The runs dir is `runs` in the working directory, or $HILBENCH_RUNS_DIR if set.
+    """
+    runs_dir = runs_dir if runs_dir is not None else os.environ.get("HILBENCH_RUNS_DIR") or "runs"
     stamp = time.strftime("%Y%m%dT%H%M%SZ", time.gmtime(now))
     safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", config_name) or "bench"
     path = Path(runs_dir) / f"{stamp}-{safe}.rrd"
