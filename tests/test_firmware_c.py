@@ -16,16 +16,6 @@ from hilbench.mcu.c_firmware import CFirmware
 
 
 @pytest.fixture(scope="module")
-def config():
-    return load_config()
-
-
-@pytest.fixture(scope="module")
-def design(config):
-    return design_from_config(config)
-
-
-@pytest.fixture(scope="module")
 def fw(config, design):
     firmware = CFirmware(config, design)
     yield firmware

@@ -9,26 +9,16 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hilbench.config import load_config
-from hilbench.design import design_from_config
 from hilbench.mcu import PythonFirmware, Registers
 from hilbench.mcu.box_qp import BoxQP, shift_status
 from hilbench.mcu.c_firmware import CFirmware
 
 
 @pytest.fixture(scope="module")
-def config():
-    return load_config()
-
-
-@pytest.fixture(scope="module")
-def design(config):
-    return design_from_config(config)
-
-
-@pytest.fixture(scope="module")
 def fw(config, design):
-    return CFirmware(config, design)
+    firmware = CFirmware(config, design)
+    yield firmware
+    firmware.close()
 
 
 # Printable ASCII plus the whitespace a serial terminal can send; lines that fit the firmware's

@@ -25,16 +25,6 @@ from hilbench.mcu.firmware import Firmware, Telemetry
 U_PARITY_VOLTS = 1e-3
 
 
-@pytest.fixture(scope="module")
-def config():
-    return load_config()
-
-
-@pytest.fixture(scope="module")
-def design(config):
-    return design_from_config(config)
-
-
 class ShadowedC(Firmware):
     """The C firmware, with the Python oracle fed the same registers and stored u0 each tick."""
 
