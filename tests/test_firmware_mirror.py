@@ -51,13 +51,12 @@ def test_box_qp_sequences_agree_with_the_oracle(fw, design, seed, scale):
     G = np.array([-design.H @ t for t in targets])
     qp = BoxQP(design.H, np.full(N, design.u_min), np.full(N, design.u_max))
     status = np.zeros(N, dtype=int)
-    u1_py, it_py = [], []
+    u1_py = []
     for g in G:
         r = qp.solve(g, shift_status(status))
         status = r.status
         assert r.converged
         u1_py.append(r.u[0])
-        it_py.append(r.iterations)
     G32 = np.ascontiguousarray(G, dtype=np.float32)
     u1 = np.zeros(len(G), dtype=np.float32)
     iters = np.zeros(len(G), dtype=np.int32)
@@ -66,6 +65,7 @@ def test_box_qp_sequences_agree_with_the_oracle(fw, design, seed, scale):
     assert np.all(iters >= 0), "the C solver hit its iteration cap"
     assert np.all(np.abs(u1) <= design.u_max)
     np.testing.assert_allclose(u1, u1_py, atol=1e-3 * max(1.0, scale / 12))
-    # The same active-set path: the same iteration count, except that in near-ties of the ratio
-    # test float32 and float64 may pick different bounds on the way (8 in 9600 random QPs, by 1).
-    assert np.max(np.abs(iters - np.array(it_py))) <= 1
+    # The iteration counts are not compared here: in near-ties of the ratio test float32 and
+    # float64 may fix different bounds on the way, and the warm starts then differ too (seen: 3
+    # iterations apart on seed 164019, scale 40), while the answer is the same. The same path,
+    # iteration for iteration, is checked on the default run's QPs (test_firmware_parity.py).

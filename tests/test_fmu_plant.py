@@ -32,6 +32,15 @@ def faulty(tmp_path_factory):
     return {v: build(out, v, defines=["TYPE1_DC_FAIL_AFTER_STEPS=50"], name=f"faulty{v}.fmu") for v in (2, 3)}
 
 
+@pytest.fixture(autouse=True)
+def private_tempdir(tmp_path, monkeypatch):
+    """Each test's FMU unpack folders go to its own temp dir, so the leak checks below see only
+    what this test made, not what other processes on the machine make in /tmp meanwhile."""
+    private = tmp_path / "tmp"
+    private.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(private))
+
+
 def hilbench_temp_dirs() -> set[str]:
     return {n for n in os.listdir(tempfile.gettempdir()) if n.startswith("hilbench-fmu-")}
 
