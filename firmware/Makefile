@@ -2,6 +2,8 @@
 #
 #   make host            shared library the bench's emulated MCU loads (hilbench/mcu/c_firmware.py)
 #   make arm             STM32F446 ELF; prints flash/RAM use and fails if it does not fit
+#   make qemu            ELF for qemu-system-arm's netduinoplus2 (ports/qemu: sensors and actuator over
+#                        USART2 in the serial shim protocol); QEMU_DEFS=-DQEMU_INJECT_FAULT_AT_TICK=5 for tests
 #   make test            C unit tests on the host
 #   make test-sanitize   the same under AddressSanitizer + UBSan
 #   make all             all of the above
@@ -26,7 +28,10 @@ CORE_SRC := core/box_qp.c core/mpc_core.c core/mpc_params.c
 APP_SRC := app/mpc_app.c
 HOST_SRC := ports/host/hil_host.c
 STM32_SRC := ports/stm32f446/startup.c ports/stm32f446/port_stm32f446.c ports/stm32f446/main.c
+QEMU_SRC := ports/qemu/startup.c ports/qemu/main.c shim/src/shim_proto.c
 HEADERS := $(wildcard core/*.h app/*.h ports/host/*.h ports/stm32f446/*.h) $(PARAMS)
+QEMU_HEADERS := $(wildcard core/*.h app/*.h ports/qemu/*.h shim/src/shim_proto.h) $(PARAMS)
+QEMU_DEFS ?=
 INCLUDES := -Icore -Iapp -I$(dir $(PARAMS))
 
 WARN := -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wmissing-prototypes -Wstrict-prototypes
@@ -38,14 +43,21 @@ ARM_CFLAGS := -std=gnu11 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=h
 ARM_LDFLAGS := -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
 	-Wl,-T,ports/stm32f446/linker.ld -Wl,-Map,$(BUILD)/arm/firmware.map
 
+# The QEMU build: the board's compiler flags (same float code as the board), its own port.
+QEMU_CFLAGS := $(filter-out -Iports/stm32f446,$(ARM_CFLAGS)) -Iports/qemu -Ishim/src $(QEMU_DEFS)
+QEMU_LDFLAGS := -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
+	-Wl,-T,ports/stm32f446/linker.ld -Wl,-Map,$(BUILD)/qemu/firmware.map
+
 HOST_LIB := $(BUILD)/host/libhilfw.so
+QEMU_ELF := $(BUILD)/qemu/firmware.elf
 ARM_ELF := $(BUILD)/arm/firmware.elf
 TEST_BIN := $(BUILD)/test/test_firmware
 SAN_BIN := $(BUILD)/test/test_firmware_san
 
-.PHONY: all host arm test test-sanitize params clean FORCE
 
-all: host arm test test-sanitize
+.PHONY: all host arm qemu test test-sanitize params clean FORCE
+
+all: host arm qemu test test-sanitize
 
 params: $(PARAMS)
 
@@ -87,6 +99,18 @@ arm: $(ARM_ELF)
 $(ARM_ELF): $(CORE_SRC) $(APP_SRC) $(STM32_SRC) $(HEADERS) ports/stm32f446/linker.ld
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_CFLAGS) $(ARM_LDFLAGS) -o $@ $(CORE_SRC) $(APP_SRC) $(STM32_SRC) -lm
+
+qemu: $(QEMU_ELF)
+
+# QEMU_DEFS changes the code: remember the last ones so a change rebuilds.
+$(BUILD)/qemu/defs: FORCE
+	@mkdir -p $(@D)
+	@echo '$(QEMU_DEFS)' | cmp -s - $@ || echo '$(QEMU_DEFS)' > $@
+
+$(QEMU_ELF): $(CORE_SRC) $(APP_SRC) $(QEMU_SRC) $(QEMU_HEADERS) ports/stm32f446/linker.ld $(BUILD)/qemu/defs
+	@mkdir -p $(@D)
+	$(ARM_CC) $(QEMU_CFLAGS) $(QEMU_LDFLAGS) -o $@.tmp $(CORE_SRC) $(APP_SRC) $(QEMU_SRC) -lm
+	@mv $@.tmp $@
 
 clean:
 	rm -rf $(BUILD)

@@ -33,6 +33,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: c (the C firmware, default) or python (the oracle)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
+    run.add_argument("--target", choices=("emulated", "qemu"), default="emulated",
+                     help="where the firmware runs in lockstep: emulated (the emulated MCU, default) or qemu "
+                     "(the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", help="the rig transport's port: /dev/ttyACM0, socket://HOST:PORT, "
@@ -96,6 +99,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if args.duration is not None and args.duration <= 0:
         raise ConfigError(f"--duration: expected seconds > 0, got {args.duration}")
     controller = args.controller or DEFAULT_CONTROLLER
+    if args.target == "qemu":
+        if args.controller is not None or args.rig:
+            raise ConfigError("--target qemu: runs the C firmware's ARM build itself; leave out --controller and --rig")
+        controller = "qemu"
     rig = None
     if args.rig:
         from hilbench.rig import load_rig
@@ -103,7 +110,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     elif args.port:
         raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
     progress = _ProgressLine()
-    if rig is None:
+    if controller == "qemu":
+        print(f"hilbench run: {config.name} ({config.source}), C firmware ARM ELF in qemu-system-arm "
+              f"(netduinoplus2, -icount shift=0), lockstep")
+    elif rig is None:
         print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
     else:
         print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), real time at "

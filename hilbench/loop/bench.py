@@ -180,7 +180,7 @@ class Bench:
             tm = reply.telemetry
             if tm is not None:
                 mcu_row((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
-                         tm.phi_rad, tm.theta_rad, *tm.mu))
+                         tm.phi_rad, tm.theta_rad, *tm.mu, tm.compute_instructions))
             mcu_low = reply.pa12_pulled_low
             if not mcu_low and not bench_low:
                 self._event(t, "trigger", "PA12 released by the MCU: run stopped")

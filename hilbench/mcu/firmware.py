@@ -38,6 +38,7 @@ class Telemetry:
     phi_rad: float            # measured wheel angle, unwrapped
     theta_rad: float          # measured pendulum angle
     mu: tuple[float, ...]     # mu_{k+1|k}: the observer's prediction for the next tick
+    compute_instructions: int = -1   # instructions the tick took (QEMU -icount builds); -1: not counted
 
 
 class Firmware(ABC):

@@ -22,7 +22,7 @@ from hilbench.errors import HilbenchError
 PLANT_COLUMNS = ("t", "v", "omega", "x", "theta", "current", "v_ref", "u_volts", "encoder_count", "pot_volts",
                  "dac_volts", "pa12_high", "lateness_s", "rt_overrun")
 MCU_COLUMNS = ("t", "tick", "compute_s", "qp_iterations", "qp_converged", "u_next_volts", "phi_meas", "theta_meas",
-               "mu_v", "mu_omega", "mu_x", "mu_theta", "mu_current")
+               "mu_v", "mu_omega", "mu_x", "mu_theta", "mu_current", "compute_instructions")
 STREAMS: dict[str, Sequence[str]] = {"plant": PLANT_COLUMNS, "mcu": MCU_COLUMNS}
 
 

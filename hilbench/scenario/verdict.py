@@ -18,6 +18,7 @@ from hilbench.errors import HilbenchError
 
 METRIC_NAMES = ("theta_max_abs_rad", "theta_final_abs_rad", "v_track_err_mean_mps", "u_max_abs_volts",
                 "sim_seconds", "wall_seconds", "realtime_factor", "plant_steps", "control_steps", "overruns")
+INSTRUCTION_RATE_HZ = 180e6   # instruction counts shown as the time they would take at 180 MHz, 1 per cycle
 SETTLE_WINDOW_S = 1.0   # theta_final is the largest |theta| over the run's last second
 
 
@@ -65,6 +66,10 @@ class Verdict:
             lines.append(f"  real-time lateness p50 {1e6 * m['lateness_s_p50']:.2f} us, p99 "
                          f"{1e6 * m['lateness_s_p99']:.1f} us, max {1e6 * m['lateness_s_max']:.1f} us; "
                          f"{m['rt_overruns']:.0f} real-time overruns (included above)")
+        if "compute_instructions_max" in m:
+            lines.append(f"  MPC step: p50 {m['compute_instructions_p50']:.0f}, max {m['compute_instructions_max']:.0f} "
+                         f"instructions (an instruction count under QEMU -icount, not a cycle count; "
+                         f"{1e6 * m['compute_s_max_at_180mhz_1ipc']:.1f} us at 180 MHz if 1 instruction per cycle)")
         if self.extra.get("not_observable"):
             lines.append(f"  not observable on this rig (no board telemetry): {', '.join(self.extra['not_observable'])}")
         head = "PASS" if self.passed else "FAIL"
@@ -118,6 +123,12 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
         "compute_s_p50": float(np.median(compute)) if control_steps else 0.0,
         "qp_iterations_max": float(np.max(mcu["qp_iterations"])) if control_steps else 0.0,
     }
+    # QEMU builds count instructions per step (-icount): an instruction count, not a cycle count.
+    instructions = mcu["compute_instructions"] if "compute_instructions" in mcu else np.zeros(0)
+    if control_steps and instructions.size and np.all(instructions >= 0):
+        metrics["compute_instructions_p50"] = float(np.median(instructions))
+        metrics["compute_instructions_max"] = float(np.max(instructions))
+        metrics["compute_s_max_at_180mhz_1ipc"] = metrics["compute_instructions_max"] / INSTRUCTION_RATE_HZ
     u_ok = bool(np.all(u >= c.u_min - v_cfg.u_tolerance_volts) and np.all(u <= c.u_max + v_cfg.u_tolerance_volts))
     checks = (
         Check("controller_ran", control_steps >= expected_ticks, control_steps, expected_ticks,

@@ -1,0 +1,361 @@
+"""MCU layer: the real ARM firmware binary, running in qemu-system-arm, behind the `Firmware` interface.
+
+`hilbench run --target qemu`: the same C application and core as the board build, cross-built
+for Cortex-M4F (`make -C firmware qemu`, port firmware/ports/qemu) and run on QEMU's
+`netduinoplus2` machine (an STM32F405). QEMU models no GPIO, ADC or DAC, so the emulated MCU's
+registers travel on USART2, which QEMU connects to a TCP socket on 127.0.0.1; the frames are
+the serial shim protocol's (docs/protocol.md section 10, the QEMU subset).
+
+Lockstep: the emulated MCU keeps the 100 Hz task timer in bench time, exactly as for the host
+build; when it fires, `tick()` sends one TICK with RUN_TASK and waits for the reply (the
+firmware runs the MPC task only then, never on QEMU's own timer). Under `-icount
+shift=0,sleep=off` virtual time is the instruction count (1 ns each) and TIM2 counts it, so
+the reply's compute time is an instruction count, deterministic run to run; `compute_s` is
+that count at 180 MHz and one instruction per cycle (an estimate, not a cycle count).
+
+QEMU connects to a socket the bench already listens on (port 0: a free port, no race), and
+is stopped by its own process id whatever ends the run: `close()`, an atexit hook, and
+PR_SET_PDEATHSIG so the kernel kills it if the bench itself is killed.
+"""
+
+from __future__ import annotations
+
+import atexit
+import ctypes
+import fcntl
+import os
+import select
+import shutil
+import signal
+import socket
+import struct
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+from typing import Sequence
+
+from hilbench.config.schema import BenchConfig
+from hilbench.design.design import Design
+from hilbench.design.header import write_header
+from hilbench.errors import FirmwareError
+from hilbench.io import frame as fr
+from hilbench.io import shim_protocol as sp
+from hilbench.mcu.c_firmware import FIRMWARE_DIR, default_build_root
+from hilbench.mcu.firmware import Firmware, Telemetry
+from hilbench.mcu.peripherals import Registers
+
+QEMU_ENV = "HILBENCH_QEMU"                 # path of qemu-system-arm, if not the one on PATH
+QEMU_MACHINE = "netduinoplus2"
+ELF_NAME = "firmware.elf"
+INSTRUCTION_RATE_HZ = 180e6                # compute_s = instructions / 180 MHz (1 instruction per cycle)
+
+# The QEMU subset's extensions (firmware/ports/qemu/main.c).
+RUN_TASK = 1 << 1                          # TICK flag: the task period has passed, run the MPC task
+BOARD_PA12_LOW = 1 << 3                    # reply flag: the firmware drives PA12 low
+TASK_TIMER_ON = 1 << 4                     # reply flag: the firmware enabled its task timer
+CAP_LOCKSTEP = 1 << 3                      # hello caps: the QEMU subset (compute in instructions)
+E_FAULT = 0x80                             # ERROR code: HardFault, PC u32, CFSR u32
+_FAULT = struct.Struct("<II")
+
+
+class _NoReply(Exception):
+    """Internal: no reply within the timeout of a request the caller repeats."""
+
+
+def _set_pdeathsig() -> None:
+    """In the child before exec: the kernel sends SIGKILL if the bench dies (Linux only)."""
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)   # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError):
+        pass
+
+
+def build_elf(header: Path, build_dir: Path, defines: Sequence[str] = ()) -> Path:
+    """`make -C firmware qemu` with this header (and extra -D defines) into build_dir."""
+    make = shutil.which("make")
+    if make is None:
+        raise FirmwareError("make: not found on PATH; the QEMU firmware is built with make and arm-none-eabi-gcc")
+    if shutil.which("arm-none-eabi-gcc") is None:
+        raise FirmwareError("arm-none-eabi-gcc: not found on PATH; install the Debian packages gcc-arm-none-eabi "
+                            "and libnewlib-arm-none-eabi to build the firmware for QEMU")
+    build_dir.mkdir(parents=True, exist_ok=True)
+    command = [make, "-s", "-C", str(FIRMWARE_DIR), "qemu", f"BUILD={build_dir}", f"PARAMS={header}",
+               f"QEMU_DEFS={' '.join(defines)}"]
+    with open(build_dir / ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            done = subprocess.run(command, capture_output=True, text=True, timeout=300)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            raise FirmwareError(f"{FIRMWARE_DIR}: building the QEMU firmware failed ({exc})") from exc
+    if done.returncode != 0:
+        tail = "\n".join((done.stdout + done.stderr).strip().splitlines()[-15:])
+        raise FirmwareError(f"{FIRMWARE_DIR}: `make qemu` failed (exit {done.returncode}):\n{tail}")
+    elf = build_dir / "qemu" / ELF_NAME
+    if not elf.is_file():
+        raise FirmwareError(f"{elf}: make succeeded but the ELF is not there")
+    return elf
+
+
+class QemuFirmware(Firmware):
+    """The ARM ELF in qemu-system-arm, one TICK round trip per task tick."""
+
+    def __init__(self, config: BenchConfig, design: Design, qemu: str | None = None,
+                 reply_timeout_s: float = 10.0, start_timeout_s: float = 10.0,
+                 defines: Sequence[str] = (), build_root: str | Path | None = None) -> None:
+        """qemu: the qemu-system-arm binary (default $HILBENCH_QEMU or the one on PATH).
+        reply_timeout_s: wall time to wait for each reply before declaring the firmware hung.
+        defines: extra -D flags for the build (fault injection in the tests)."""
+        self.design = design
+        self.reply_timeout_s = reply_timeout_s
+        self.start_timeout_s = start_timeout_s
+        self.task_period_us = int(round(config.controller.T * 1e6))
+        self.regs = Registers()
+        self._proc: subprocess.Popen[bytes] | None = None
+        self._listen: socket.socket | None = None
+        self._sock: socket.socket | None = None
+        self._stderr = None
+        self._dead: str | None = None          # why the firmware can no longer answer
+        self._seq = 0
+        self._task_ticks = 0
+        self._decoder = fr.FrameDecoder()
+        self._pending: list[bytes] = []
+        self.round_trips_s: list[float] = []
+        binary = qemu or os.environ.get(QEMU_ENV) or "qemu-system-arm"
+        found = shutil.which(binary)
+        if found is None:
+            raise FirmwareError(f"{binary}: QEMU not found (install the Debian package qemu-system-arm, or set "
+                                f"{QEMU_ENV} to the qemu-system-arm binary)")
+        self.qemu = found
+        root = Path(build_root) if build_root is not None else default_build_root()
+        suffix = "" if not defines else "-" + "_".join(d.lstrip("-D").replace("=", "") for d in defines)
+        self.build_dir = root / (design.design_hash + suffix)
+        header = write_header(config, design, self.build_dir / "gen" / "mpc_params.h")
+        self.elf = build_elf(header, self.build_dir, defines)
+        self._start()
+
+    # -- QEMU process --
+
+    def _start(self) -> None:
+        self._listen = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        self._listen.bind(("127.0.0.1", 0))       # a free port, held by us: QEMU connects to it
+        self._listen.listen(1)
+        port = self._listen.getsockname()[1]
+        self.port = port
+        self._stderr = tempfile.TemporaryFile()
+        command = [self.qemu, "-M", QEMU_MACHINE, "-kernel", str(self.elf), "-nodefaults", "-display", "none",
+                   "-monitor", "none", "-icount", "shift=0,sleep=off",
+                   "-serial", "null", "-serial", f"tcp:127.0.0.1:{port},nodelay=on"]
+        self.command = command
+        try:
+            self._proc = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                          stderr=self._stderr, preexec_fn=_set_pdeathsig)
+        except OSError as exc:
+            self._release()
+            raise FirmwareError(f"{self.qemu}: cannot start QEMU ({exc.strerror or exc})") from exc
+        atexit.register(self._kill)
+        deadline = time.monotonic() + self.start_timeout_s
+        try:
+            while True:
+                ready, _, _ = select.select([self._listen], [], [], 0.05)
+                if ready:
+                    self._sock, _ = self._listen.accept()
+                    break
+                if self._proc.poll() is not None:
+                    raise FirmwareError(f"{self.qemu}: QEMU exited with code {self._proc.returncode} before "
+                                        f"connecting to 127.0.0.1:{port}{self._stderr_tail()}")
+                if time.monotonic() > deadline:
+                    raise FirmwareError(f"{self.qemu}: QEMU did not connect to 127.0.0.1:{port} within "
+                                        f"{self.start_timeout_s:g} s{self._stderr_tail()}")
+            self._sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        except BaseException:
+            self.close()
+            raise
+        self._listen.close()
+        self._listen = None
+
+    def _stderr_tail(self) -> str:
+        if self._stderr is None:
+            return ""
+        try:
+            self._stderr.seek(0)
+            lines = [line for line in self._stderr.read().decode("utf-8", "replace").splitlines()
+                     if line.strip() and "icount sleep disabled" not in line]
+        except (OSError, ValueError):
+            return ""
+        return (":\n" + "\n".join(lines[-10:])) if lines else ""
+
+    @property
+    def pid(self) -> int | None:
+        return self._proc.pid if self._proc is not None else None
+
+    def _kill(self) -> None:
+        """Stop QEMU by its own pid (never by name) and reap it."""
+        proc = self._proc
+        if proc is None:
+            return
+        if proc.poll() is None:
+            proc.terminate()
+            try:
+                proc.wait(timeout=3.0)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait(timeout=10.0)
+        self._proc = None
+        atexit.unregister(self._kill)
+
+    def _release(self) -> None:
+        for s in (self._sock, self._listen):
+            if s is not None:
+                s.close()
+        self._sock = self._listen = None
+        if self._stderr is not None:
+            self._stderr.close()
+            self._stderr = None
+
+    def _fail(self, message: str) -> FirmwareError:
+        """The firmware cannot answer any more: stop QEMU now, remember why."""
+        self._dead = message
+        self._kill()
+        return FirmwareError(message)
+
+    # -- frames --
+
+    def _request(self, payload: bytes, timeout_s: float | None = None, retry: bool = False) -> bytes:
+        """Send one request, return the reply with its type | REPLY and seq. retry: a timeout
+        raises _NoReply (the caller repeats the request) instead of stopping QEMU."""
+        if self._dead is not None:
+            raise FirmwareError(f"QEMU firmware: not running ({self._dead})")
+        assert self._sock is not None
+        kind, seq = sp.head(payload)
+        timeout_s = self.reply_timeout_s if timeout_s is None else timeout_s
+        started = time.perf_counter()
+        try:
+            self._sock.sendall(fr.encode_frame(payload))
+        except OSError as exc:
+            raise self._fail(f"127.0.0.1:{self.port}: cannot write to QEMU's USART2 ({exc.strerror or exc})"
+                             f"{self._exit_note()}") from exc
+        deadline = time.monotonic() + timeout_s
+        while True:
+            while self._pending:
+                reply = self._pending.pop(0)
+                if len(reply) < 3:
+                    continue
+                r_kind, r_seq = sp.head(reply)
+                if r_kind == sp.ERROR:
+                    self._on_error(reply, kind)
+                    continue
+                if r_kind == kind | sp.REPLY and r_seq == seq:
+                    self.round_trips_s.append(time.perf_counter() - started)
+                    return reply
+            left = deadline - time.monotonic()
+            if left <= 0:
+                if retry:
+                    raise _NoReply()
+                raise self._fail(f"QEMU firmware ({self.elf}): no reply to {self._name(kind)} within {timeout_s:g} s "
+                                 f"(the firmware hangs or QEMU stalled); QEMU stopped{self._exit_note()}")
+            ready, _, _ = select.select([self._sock], [], [], min(left, 0.2))
+            if not ready:
+                if self._proc is not None and self._proc.poll() is not None:
+                    raise self._fail(f"QEMU exited with code {self._proc.returncode} mid-run{self._stderr_tail()}")
+                continue
+            try:
+                data = self._sock.recv(65536)
+            except OSError as exc:
+                raise self._fail(f"127.0.0.1:{self.port}: reading QEMU's USART2 failed ({exc.strerror or exc})"
+                                 f"{self._exit_note()}") from exc
+            if not data:
+                time.sleep(0.05)   # give QEMU a moment to report its exit status
+                raise self._fail(f"QEMU closed its USART2 socket mid-run{self._exit_note()}")
+            self._pending.extend(self._decoder.feed(data))
+
+    def _exit_note(self) -> str:
+        proc = self._proc
+        if proc is not None and proc.poll() is not None:
+            return f" (QEMU exited with code {proc.returncode}){self._stderr_tail()}"
+        return ""
+
+    @staticmethod
+    def _name(kind: int) -> str:
+        return {sp.HELLO: "HELLO", sp.TICK: "TICK", sp.CONSOLE: "CONSOLE", sp.SAFE: "SAFE"}.get(kind, hex(kind))
+
+    def _on_error(self, reply: bytes, request_kind: int) -> None:
+        body = reply[3:]
+        if len(body) >= 2 + _FAULT.size and body[0] == E_FAULT:
+            pc, cfsr = _FAULT.unpack_from(body, 2)
+            what = "HardFault" if cfsr != 0xFFFFFFFF else "unexpected exception or interrupt"
+            raise self._fail(f"QEMU firmware ({self.elf}): {what} at PC {pc:#010x} (CFSR {cfsr:#010x}) during "
+                             f"{self._name(request_kind)}; QEMU stopped")
+        code = body[0] if body else 0
+        raise self._fail(f"QEMU firmware: ERROR {code} to {self._name(request_kind)} (the port speaks the subset of "
+                         "docs/protocol.md section 10)")
+
+    def _next_seq(self) -> int:
+        self._seq = (self._seq + 1) & 0xFFFF
+        return self._seq
+
+    def _exchange_tick(self, run_task: bool) -> sp.TickReply:
+        r = self.regs
+        count = r.tim_cnt & 0xFFFFFFFF
+        count = count - (1 << 32) if count >= 1 << 31 else count      # the field is an int32
+        flags = (0 if r.pa12_idr else sp.DRIVE_PA12_LOW) | (RUN_TASK if run_task else 0)
+        request = sp.TickRequest(t_us=(self._task_ticks * self.task_period_us) & 0xFFFFFFFF, encoder_count=count,
+                                 pot_code=min(max(r.adc_dr, 0), 0xFFFF), flags=flags)
+        try:
+            reply = sp.unpack_tick_reply(self._request(sp.pack_tick(self._next_seq(), request)))
+        except sp.ProtocolError as exc:
+            raise self._fail(f"QEMU firmware: bad TICK reply ({exc})") from exc
+        r.dac_dhr = reply.dac_code
+        r.pa12_odr_low = 1 if reply.flags & BOARD_PA12_LOW else 0
+        r.task_timer_en = 1 if reply.flags & TASK_TIMER_ON else 0
+        return reply
+
+    # -- Firmware --
+
+    def power_on(self, regs: Registers) -> None:
+        self.regs = regs
+        # QEMU may still be booting the firmware: bytes before its USART is on are lost, so
+        # repeat the hello every 100 ms (as the protocol's bench does) until it answers.
+        deadline = time.monotonic() + self.start_timeout_s
+        while True:
+            try:
+                reply = self._request(sp.pack_hello(self._next_seq()), timeout_s=0.1, retry=True)
+                break
+            except _NoReply:
+                if time.monotonic() > deadline:
+                    raise self._fail(f"QEMU firmware ({self.elf}): no answer to the hello within "
+                                     f"{self.start_timeout_s:g} s; QEMU stopped{self._exit_note()}") from None
+        hello = sp.unpack_hello_reply(reply)
+        if hello.major != sp.PROTOCOL_MAJOR or not hello.caps & CAP_LOCKSTEP:
+            raise self._fail(f"{self.elf}: not the QEMU port (protocol {hello.major}.{hello.minor}, caps {hello.caps:#x})")
+        if self.design.design_hash not in hello.name:
+            raise self._fail(f"{self.elf}: the firmware says {hello.name!r}, the config's design is "
+                             f"{self.design.design_hash}")
+        self._exchange_tick(run_task=False)
+
+    def console(self, line: str) -> str:
+        text = (line.rstrip("\r\n") + "\n").encode("utf-8", "replace")[:200]
+        reply = self._request(sp.pack_console(self._next_seq(), text))
+        self._exchange_tick(run_task=False)   # the command may have changed DAC, PA12, task timer
+        return reply[3:].decode("utf-8", "replace")
+
+    def tick(self) -> Telemetry:
+        self._task_ticks += 1
+        reply = self._exchange_tick(run_task=True)
+        tm = reply.telemetry
+        if tm is None:
+            raise self._fail("QEMU firmware: a TICK with RUN_TASK came back without telemetry")
+        return Telemetry(tick=tm.tick, compute_s=tm.compute_us / INSTRUCTION_RATE_HZ, qp_iterations=tm.qp_iterations,
+                         qp_converged=tm.qp_converged, u_next_volts=tm.u_next_volts, phi_rad=tm.phi_rad,
+                         theta_rad=tm.theta_rad, mu=tuple(tm.mu), compute_instructions=tm.compute_us)
+
+    def close(self) -> None:
+        """SAFE (best effort), then QEMU stopped by its pid and the sockets closed; safe to call twice."""
+        if self._proc is not None and self._dead is None and self._sock is not None:
+            try:
+                self._request(sp.pack_empty(sp.SAFE, self._next_seq()), timeout_s=1.0)
+            except FirmwareError:
+                pass
+        self._dead = self._dead or "closed"
+        self._kill()
+        self._release()
