@@ -35,14 +35,16 @@ QEMU_DEFS ?=
 INCLUDES := -Icore -Iapp -I$(dir $(PARAMS))
 
 WARN := -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wmissing-prototypes -Wstrict-prototypes
-HOST_CFLAGS := -std=c11 -O3 -fPIC $(WARN) $(INCLUDES) -Iports/host
+HOST_CFLAGS := -std=c11 -O3 -fPIC -ffp-contract=off $(WARN) $(INCLUDES) -Iports/host
 SAN_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
 	$(WARN) $(INCLUDES) -Iports/host
 ARM_CFLAGS := -std=gnu11 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -g \
-	-ffunction-sections -fdata-sections -fno-math-errno $(WARN) $(INCLUDES) -Iports/stm32f446
+	-ffunction-sections -fdata-sections -fno-math-errno -ffp-contract=off $(WARN) $(INCLUDES) -Iports/stm32f446
 ARM_LDFLAGS := -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
 	-Wl,-T,ports/stm32f446/linker.ld -Wl,-Map,$(BUILD)/arm/firmware.map
 
+# -ffp-contract=off in every build: no fused multiply-add, so the board, QEMU and host builds do
+# the same float32 operations and round identically (the QEMU run is bit-identical to the host's).
 # The QEMU build: the board's compiler flags (same float code as the board), its own port.
 QEMU_CFLAGS := $(filter-out -Iports/stm32f446,$(ARM_CFLAGS)) -Iports/qemu -Ishim/src $(QEMU_DEFS)
 QEMU_LDFLAGS := -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
@@ -102,12 +104,12 @@ $(ARM_ELF): $(CORE_SRC) $(APP_SRC) $(STM32_SRC) $(HEADERS) ports/stm32f446/linke
 
 qemu: $(QEMU_ELF)
 
-# QEMU_DEFS changes the code: remember the last ones so a change rebuilds.
-$(BUILD)/qemu/defs: FORCE
+# The flags (QEMU_DEFS among them) change the code: remember the last ones so a change rebuilds.
+$(BUILD)/qemu/flags: FORCE
 	@mkdir -p $(@D)
-	@echo '$(QEMU_DEFS)' | cmp -s - $@ || echo '$(QEMU_DEFS)' > $@
+	@echo '$(QEMU_CFLAGS)' | cmp -s - $@ || echo '$(QEMU_CFLAGS)' > $@
 
-$(QEMU_ELF): $(CORE_SRC) $(APP_SRC) $(QEMU_SRC) $(QEMU_HEADERS) ports/stm32f446/linker.ld $(BUILD)/qemu/defs
+$(QEMU_ELF): $(CORE_SRC) $(APP_SRC) $(QEMU_SRC) $(QEMU_HEADERS) ports/stm32f446/linker.ld $(BUILD)/qemu/flags
 	@mkdir -p $(@D)
 	$(ARM_CC) $(QEMU_CFLAGS) $(QEMU_LDFLAGS) -o $@.tmp $(CORE_SRC) $(APP_SRC) $(QEMU_SRC) -lm
 	@mv $@.tmp $@
