@@ -253,11 +253,11 @@ class QemuFirmware(Firmware):
                 if retry:
                     raise _NoReply()
                 raise self._fail(f"QEMU firmware ({self.elf}): no reply to {self._name(kind)} within {timeout_s:g} s "
-                                 f"(the firmware hangs or QEMU stalled); QEMU stopped{self._exit_note()}")
+                                 f"(the firmware hangs or QEMU stalled); QEMU stopped{self._exit_note(0)}")
             ready, _, _ = select.select([self._sock], [], [], min(left, 0.2))
             if not ready:
                 if self._proc is not None and self._proc.poll() is not None:
-                    raise self._fail(f"QEMU exited with code {self._proc.returncode} mid-run{self._stderr_tail()}")
+                    raise self._fail(f"QEMU firmware: QEMU stopped mid-run{self._exit_note()}")
                 continue
             try:
                 data = self._sock.recv(65536)
@@ -265,15 +265,20 @@ class QemuFirmware(Firmware):
                 raise self._fail(f"127.0.0.1:{self.port}: reading QEMU's USART2 failed ({exc.strerror or exc})"
                                  f"{self._exit_note()}") from exc
             if not data:
-                time.sleep(0.05)   # give QEMU a moment to report its exit status
                 raise self._fail(f"QEMU closed its USART2 socket mid-run{self._exit_note()}")
             self._pending.extend(self._decoder.feed(data))
 
-    def _exit_note(self) -> str:
+    def _exit_note(self, wait_s: float = 1.0) -> str:
+        """Why the link broke, if QEMU exited (waits up to wait_s for a dying QEMU to be reaped)."""
         proc = self._proc
-        if proc is not None and proc.poll() is not None:
-            return f" (QEMU exited with code {proc.returncode}){self._stderr_tail()}"
-        return ""
+        if proc is None:
+            return ""
+        try:
+            code = proc.wait(timeout=wait_s)
+        except subprocess.TimeoutExpired:
+            return ""
+        how = f"killed by {signal.Signals(-code).name}" if code < 0 else f"exit code {code}"
+        return f"; QEMU died ({how}){self._stderr_tail()}"
 
     @staticmethod
     def _name(kind: int) -> str:
@@ -324,7 +329,7 @@ class QemuFirmware(Firmware):
             except _NoReply:
                 if time.monotonic() > deadline:
                     raise self._fail(f"QEMU firmware ({self.elf}): no answer to the hello within "
-                                     f"{self.start_timeout_s:g} s; QEMU stopped{self._exit_note()}") from None
+                                     f"{self.start_timeout_s:g} s; QEMU stopped{self._exit_note(0)}") from None
         hello = sp.unpack_hello_reply(reply)
         if hello.major != sp.PROTOCOL_MAJOR or not hello.caps & CAP_LOCKSTEP:
             raise self._fail(f"{self.elf}: not the QEMU port (protocol {hello.major}.{hello.minor}, caps {hello.caps:#x})")

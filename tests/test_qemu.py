@@ -1,0 +1,89 @@
+"""The real ARM firmware binary in the loop under QEMU (issue 8): the full default scenario in
+lockstep, parity with the host build of the same firmware, instruction counts, the CLI."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pytest
+
+from hilbench.assemble import run_scenario
+from hilbench.cli import main
+from hilbench.record import MemoryRecorder
+
+needs_qemu = pytest.mark.skipif(shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None,
+                                reason="needs qemu-system-arm and gcc-arm-none-eabi (Debian packages; .ci/run installs them)")
+pytestmark = needs_qemu
+
+# 1 ulp of float32 at 8..16 V (|u| <= 12 V): the parity bound on the commanded voltage.
+U_ULP_VOLTS = 2.0 ** -20
+
+
+@pytest.fixture(scope="module")
+def runs(config, design):
+    """The full 30 s default scenario on the host build and on the ARM build in QEMU."""
+    return {target: run_scenario(config, controller=target, design=design) for target in ("c", "qemu")}
+
+
+def test_qemu_run_passes_the_verdict_and_reports_instructions(runs, config):
+    q = runs["qemu"]
+    assert q.outcome.status == "completed", q.outcome.reason
+    assert q.verdict.passed, q.verdict.report()
+    m = q.verdict.metrics
+    assert m["control_steps"] == round(config.scenario.duration / config.controller.T)
+    instructions = q.memory.columns("mcu")["compute_instructions"]
+    assert np.all(instructions > 1000)                     # counted by TIM2, not a stub reading 0
+    assert m["compute_instructions_max"] == instructions.max()
+    assert m["compute_instructions_p50"] == np.median(instructions)
+    assert m["compute_instructions_max"] < 100_000         # the issue's aim at N = 20 (deterministic count)
+    assert m["compute_s_max_at_180mhz_1ipc"] == pytest.approx(instructions.max() / 180e6)
+    assert "not a cycle count" in q.verdict.report()
+    # The host build counts no instructions: no instruction metrics there.
+    assert "compute_instructions_max" not in runs["c"].verdict.metrics
+
+
+def test_qemu_matches_the_host_build_at_every_step(runs):
+    """Same C sources, float32 without fused multiply-add in both builds: the ARM binary in QEMU
+    commands the same voltage as the host build at every step (bound: 1 ulp at 12 V; measured 0)."""
+    host, arm = runs["c"].memory.columns("mcu"), runs["qemu"].memory.columns("mcu")
+    assert host["t"].size == arm["t"].size > 0
+    np.testing.assert_array_equal(host["t"], arm["t"])
+    np.testing.assert_array_equal(host["tick"], arm["tick"])
+    assert np.max(np.abs(host["u_next_volts"] - arm["u_next_volts"])) <= U_ULP_VOLTS
+    np.testing.assert_array_equal(host["qp_iterations"], arm["qp_iterations"])
+    hp, ap = runs["c"].memory.columns("plant"), runs["qemu"].memory.columns("plant")
+    np.testing.assert_array_equal(hp["dac_volts"], ap["dac_volts"])   # the DAC codes the bench read back
+    for name in ("mu_v", "mu_omega", "mu_x", "mu_theta", "mu_current"):
+        assert np.max(np.abs(host[name] - arm[name])) <= 1e-5 * max(1.0, np.max(np.abs(host[name]))), name
+
+
+def test_qemu_instruction_counts_are_deterministic(config, design):
+    """-icount shift=0,sleep=off: two runs count the same instructions for every step."""
+    a = run_scenario(config, controller="qemu", design=design, duration_s=1.0)
+    b = run_scenario(config, controller="qemu", design=design, duration_s=1.0)
+    ia, ib = a.memory.columns("mcu")["compute_instructions"], b.memory.columns("mcu")["compute_instructions"]
+    assert ia.size == ib.size == 100
+    np.testing.assert_array_equal(ia, ib)
+
+
+def test_cli_run_target_qemu(capsys, tmp_path):
+    """`hilbench run --target qemu` on the default config: the whole scenario passes."""
+    assert main(["run", "--target", "qemu", "--json", str(tmp_path / "verdict.json")]) == 0
+    out = capsys.readouterr().out
+    assert "qemu-system-arm" in out
+    assert "verdict: PASS" in out
+    assert "instructions (an instruction count under QEMU -icount, not a cycle count" in out
+
+
+def test_cli_target_qemu_refuses_a_controller(capsys):
+    assert main(["run", "--target", "qemu", "--controller", "python", "--duration", "1"]) == 2
+    assert "--target qemu" in capsys.readouterr().err
+
+
+def test_recording_is_closed_completed(config, design):
+    rec = MemoryRecorder()
+    result = run_scenario(config, controller="qemu", design=design, duration_s=0.5, recorders=[rec])
+    assert result.outcome.status == "completed"
+    assert rec.status == "completed"
+    assert rec.columns("mcu")["compute_instructions"].size == 50
