@@ -50,8 +50,12 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
     design = design or design_from_config(config)
     if rig is None:
         firmware = make_firmware(controller, config, design)
-        mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
-        transport: Transport = EmulatedTransport(mcu)
+        try:
+            mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
+            transport: Transport = EmulatedTransport(mcu)   # powers the MCU on
+        except BaseException:
+            firmware.close()   # a firmware in a process (QEMU) must not outlive a failed power-on
+            raise
         clock: Clock = VirtualClock()
         trigger = {}
     else:

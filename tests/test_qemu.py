@@ -3,6 +3,7 @@ lockstep, parity with the host build of the same firmware, instruction counts, t
 
 from __future__ import annotations
 
+import os
 import shutil
 
 import numpy as np
@@ -12,9 +13,12 @@ from hilbench.assemble import run_scenario
 from hilbench.cli import main
 from hilbench.record import MemoryRecorder
 
-needs_qemu = pytest.mark.skipif(shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None,
-                                reason="needs qemu-system-arm and gcc-arm-none-eabi (Debian packages; .ci/run installs them)")
-pytestmark = needs_qemu
+# Skipped where the packages are missing, except in CI (.ci/run sets HILBENCH_REQUIRE_QEMU=1): there a
+# missing QEMU must fail the run, not hide it.
+pytestmark = pytest.mark.skipif(
+    (shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None)
+    and not os.environ.get("HILBENCH_REQUIRE_QEMU"),
+    reason="needs qemu-system-arm and gcc-arm-none-eabi (Debian packages; .ci/run installs them)")
 
 # 1 ulp of float32 at 8..16 V (|u| <= 12 V): the parity bound on the commanded voltage.
 U_ULP_VOLTS = 2.0 ** -20

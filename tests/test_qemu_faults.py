@@ -21,8 +21,11 @@ from hilbench.errors import FirmwareError
 from hilbench.mcu.qemu_firmware import QemuFirmware
 from hilbench.record import MemoryRecorder
 
+# Skipped where the packages are missing, except in CI (.ci/run sets HILBENCH_REQUIRE_QEMU=1): there a
+# missing QEMU must fail the run, not hide it.
 pytestmark = pytest.mark.skipif(
-    shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None,
+    (shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None)
+    and not os.environ.get("HILBENCH_REQUIRE_QEMU"),
     reason="needs qemu-system-arm and gcc-arm-none-eabi (Debian packages; .ci/run installs them)")
 
 REPO = Path(__file__).resolve().parents[1]
@@ -83,6 +86,28 @@ def test_qemu_that_fails_to_start(config, design, tmp_path):
     fake.chmod(0o755)
     with pytest.raises(FirmwareError, match=r"exited with code 3 before connecting.*\n.*machine broken"):
         QemuFirmware(config, design, qemu=str(fake))
+
+
+def test_qemu_whose_firmware_never_answers(monkeypatch, config, design, tmp_path):
+    """A "QEMU" that connects but never answers the hello: a clear error, the process stopped."""
+    fake = tmp_path / "qemu-system-arm"
+    fake.write_text(f"#!{sys.executable}\n"
+                    "import socket, sys, time\n"
+                    "url = [a for a in sys.argv if a.startswith('tcp:')][0]\n"
+                    "host, port = url[4:].split(',')[0].split(':')\n"
+                    "s = socket.create_connection((host, int(port)))\n"
+                    "time.sleep(600)\n")
+    fake.chmod(0o755)
+    made = []
+
+    def factory(name, cfg, dsg):
+        made.append(QemuFirmware(cfg, dsg, qemu=str(fake), start_timeout_s=1.0))
+        return made[0]
+
+    monkeypatch.setattr(assemble, "make_firmware", factory)
+    with pytest.raises(FirmwareError, match="no answer to the hello within 1 s; QEMU stopped"):
+        run_scenario(config, controller="qemu", design=design, duration_s=0.1)
+    assert made and made[0].pid is None
 
 
 def test_firmware_hardfault_mid_run(monkeypatch, config, design):
