@@ -15,7 +15,8 @@ that count at 180 MHz and one instruction per cycle (an estimate, not a cycle co
 
 QEMU connects to a socket the bench already listens on (port 0: a free port, no race), and
 is stopped by its own process id whatever ends the run: `close()`, an atexit hook, and
-PR_SET_PDEATHSIG so the kernel kills it if the bench itself is killed.
+PR_SET_PDEATHSIG so the kernel kills it if the bench itself is killed (the signal follows the
+thread that started QEMU: start it from the thread that runs the bench).
 """
 
 from __future__ import annotations
