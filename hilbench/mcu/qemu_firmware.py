@@ -129,7 +129,7 @@ class QemuFirmware(Firmware):
                                 f"{QEMU_ENV} to the qemu-system-arm binary)")
         self.qemu = found
         root = Path(build_root) if build_root is not None else default_build_root()
-        suffix = "" if not defines else "-" + "_".join(d.lstrip("-D").replace("=", "") for d in defines)
+        suffix = "" if not defines else "-" + "_".join(d.removeprefix("-D").replace("=", "") for d in defines)
         self.build_dir = root / (design.design_hash + suffix)
         header = write_header(config, design, self.build_dir / "gen" / "mpc_params.h")
         self.elf = build_elf(header, self.build_dir, defines)
