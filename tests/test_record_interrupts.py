@@ -7,7 +7,7 @@ import signal
 import numpy as np
 import pytest
 
-from hilbench.record.base import BlockBuffer, MemoryRecorder, interrupt_handler, uninterrupted
+from hilbench.record.base import MCU_COLUMNS, BlockBuffer, MemoryRecorder, interrupt_handler, uninterrupted
 
 
 @pytest.fixture
@@ -28,7 +28,7 @@ class SignalsDuringDelivery(MemoryRecorder):
 def test_a_signal_during_delivery_is_raised_after_every_recorder_has_the_block(handler_installed):
     first, second = SignalsDuringDelivery(), MemoryRecorder()
     buffer = BlockBuffer("mcu", [first, second], block_rows=2)
-    row = tuple(float(i) for i in range(13))
+    row = tuple(float(i) for i in range(len(MCU_COLUMNS)))   # one row of the mcu stream
     buffer.append(row)
     with pytest.raises(KeyboardInterrupt):
         buffer.append(row)   # fills the block: delivered to both, then the interrupt
