@@ -107,7 +107,7 @@ def standin():
     board = ShimStandIn(load_config(), CONTROLLER)
     board.handle(sp.pack_hello(0), 0)
     yield board
-    board.firmware.close()
+    board.board.close()
 
 
 @settings(max_examples=500, **FAST)

@@ -2,9 +2,9 @@
 
 What a real rig is (a shim board wired to the board under test), in one piece of software: it
 answers the shim protocol (docs/protocol.md) on a pty (Debian socat) or a TCP socket on
-127.0.0.1, latches each TICK's signals into the emulated MCU's registers and answers with its
-DAC, while the MCU's task timer runs in wall time in its own thread, as the interrupt would
-(deadlines from the arming instant). Its console is reached through CONSOLE frames, and its
+127.0.0.1, drives each TICK's signals onto the emulated board's pins and answers with its DAC,
+while the MCU's task timer runs in wall time in its own thread (the board itself, shared with
+the Modbus and CAN stand-ins, is hilbench/io/board.py). Its console is reached through CONSOLE frames, and its
 task telemetry rides on TICK replies (capability TELEMETRY, which a real shim does not offer).
 
 It can misbehave on purpose (`StandInFaults`) so the tests can check the bench's fault paths.
@@ -21,16 +21,14 @@ import socket
 import sys
 import threading
 import time
-from collections import deque
 from dataclasses import dataclass
 from typing import Callable
 
 from hilbench.config.schema import BenchConfig
-from hilbench.design.design import Design, design_from_config
+from hilbench.design.design import Design
 from hilbench.io import shim_protocol as sp
+from hilbench.io.board import StandInBoard
 from hilbench.io.frame import FrameDecoder, encode_frame
-from hilbench.mcu import make_firmware
-from hilbench.mcu.peripherals import PeripheralModel, Registers
 
 SHIM_DAC_BITS = SHIM_ADC_BITS = 12
 MAX_EDGE_RATE_HZ = 100_000
@@ -100,57 +98,31 @@ def _socket_link(conn: socket.socket) -> _Link:
 
 
 class ShimStandIn:
-    """The emulated MCU running `controller` behind the shim protocol."""
+    """The emulated MCU running `controller` behind the shim protocol.
+
+    It owns a `StandInBoard` unless it is given one (`board=`): a rig whose other signals ride on
+    a Modbus DAQ or a CAN node wires the same board to those fronts too (hilbench/io/board.py).
+    """
 
     def __init__(self, config: BenchConfig, controller: str, design: Design | None = None,
-                 faults: StandInFaults = StandInFaults()) -> None:
-        design = design or design_from_config(config)
+                 faults: StandInFaults = StandInFaults(), board: StandInBoard | None = None) -> None:
+        self.owns_board = board is None
+        self.board = board or StandInBoard(config, controller, design)
         self.config = config
         self.faults = faults
-        self.firmware = make_firmware(controller, config, design)
-        self.peripherals = PeripheralModel(config.sensors)
-        self.regs = Registers()
+        self.firmware = self.board.firmware
         self.vref_volts = config.sensors.vref_volts
-        self.task_period_s = config.controller.T
-        self._lock = threading.Lock()             # the firmware runs the console or the task, not both
-        self._telemetry: deque = deque(maxlen=64)
         self._console_out = b""
         self._console_in = b""
-        self._armed_at: float | None = None
-        self._bench_drives = False
         self._hello_done = False
         self._last_seq: int | None = None
         self._last_reply: bytes | None = None
         self.ticks = 0
-        self.task_ticks = 0
         self.t0 = time.perf_counter()
-        self.firmware.power_on(self.regs)
 
-    # -- the board's task timer, in wall time ------------------------------------------------------
-    def _sync_timer(self) -> None:
-        if self.regs.task_timer_en and self._armed_at is None:
-            self._armed_at, self.task_ticks = time.perf_counter(), 0
-        elif not self.regs.task_timer_en:
-            self._armed_at = None
-
-    def _task_loop(self, stop: threading.Event) -> None:
-        while not stop.is_set():
-            armed = self._armed_at
-            if armed is None:
-                time.sleep(0.001)
-                continue
-            due = armed + (self.task_ticks + 1) * self.task_period_s
-            delay = due - time.perf_counter()
-            if delay > 0:
-                time.sleep(min(delay, 0.005))
-                continue
-            with self._lock:
-                if self._armed_at != armed:
-                    continue
-                self.task_ticks += 1
-                tm = self.firmware.tick()
-                self._sync_timer()
-            self._telemetry.append(tm)
+    @property
+    def _bench_drives(self) -> bool:
+        return self.board.bench_drives
 
     # -- the protocol ------------------------------------------------------------------------------
     def _now_us(self) -> int:
@@ -182,7 +154,7 @@ class ShimStandIn:
             if kind == sp.CONSOLE:
                 return [self._console(seq, payload[3:])]
             if kind == sp.SAFE:
-                self._bench_drives = False
+                self.board.drive(bench_drives=False)
                 return [sp.pack_empty(sp.SAFE | sp.REPLY, seq)]
         except sp.ProtocolError:
             return [sp.pack_error(seq, sp.E_BAD_LENGTH, kind)]
@@ -198,23 +170,22 @@ class ShimStandIn:
         if f.reset_after is not None and self.ticks > f.reset_after:
             self._hello_done = False
             return [sp.pack_error(seq, sp.E_NO_HELLO, sp.TICK)]
+        board = self.board
         if f.stop_after is not None and self.ticks == f.stop_after:
-            with self._lock:
-                self.firmware.console("MPC stop")
-                self._sync_timer()
+            board.console("MPC stop")
         errors = sp.ERR_SEQ_GAP if self._last_seq is not None and seq != (self._last_seq + 1) & 0xFFFF else 0
         self._last_seq = seq
-        self._bench_drives = bool(req.flags & sp.DRIVE_PA12_LOW)
         pot_volts = req.pot_code / ((1 << SHIM_DAC_BITS) - 1) * self.vref_volts
-        regs = self.regs
-        high = not (self._bench_drives or regs.pa12_odr_low)
-        self.peripherals.latch(regs, req.encoder_count, pot_volts, high)
-        high = not (self._bench_drives or regs.pa12_odr_low)
-        dac_code = round(self.peripherals.dac_volts(regs) / self.vref_volts * ((1 << SHIM_ADC_BITS) - 1))
-        flags = (sp.PA12_HIGH if high else 0) | (sp.PA12_DRIVEN if self._bench_drives else 0)
+        bench_drives = bool(req.flags & sp.DRIVE_PA12_LOW)
+        with board.lock:
+            board.drive(req.encoder_count, pot_volts, bench_drives)
+            high = board.pa12_high
+            dac_volts = board.dac_volts
+        dac_code = round(dac_volts / self.vref_volts * ((1 << SHIM_ADC_BITS) - 1))
+        flags = (sp.PA12_HIGH if high else 0) | (sp.PA12_DRIVEN if bench_drives else 0)
         block = None
-        if self._telemetry and f.caps & sp.CAP_TELEMETRY:
-            tm = self._telemetry.popleft()
+        if board.telemetry and f.caps & sp.CAP_TELEMETRY:
+            tm = board.telemetry.popleft()
             block = sp.TelemetryBlock(tm.tick, min(int(tm.compute_s * 1e6), 0xFFFFFFFF), tm.qp_iterations,
                                       tm.qp_converged, tm.u_next_volts, tm.phi_rad, tm.theta_rad, tuple(tm.mu))
         reply = sp.pack_tick_reply(seq, sp.TickReply(dac_code, flags, errors, t_rx_us, self._now_us(),
@@ -233,18 +204,17 @@ class ShimStandIn:
         self._console_in += text
         while b"\n" in self._console_in:
             line, _, self._console_in = self._console_in.partition(b"\n")
-            with self._lock:
-                answer = self.firmware.console(line.decode("ascii", "replace"))
-                self._sync_timer()
+            answer = self.board.console(line.decode("ascii", "replace"))
             self._console_out += answer.encode("ascii", "replace")
         out, self._console_out = self._console_out[:200], self._console_out[200:]
         return sp.pack_console(seq, out, reply=True)
 
     # -- serving a link ----------------------------------------------------------------------------
     def serve(self, link: _Link, stop: threading.Event) -> None:
-        """Answer requests on `link` until `stop` is set or the link closes; then power the MCU off."""
-        task = threading.Thread(target=self._task_loop, args=(stop,), name="standin-task", daemon=True)
-        task.start()
+        """Answer requests on `link` until `stop` is set or the link closes; then power the MCU off
+        (if this front owns the board; a shared board is closed by whoever wired it)."""
+        if self.owns_board:
+            self.board.start()
         decoder = FrameDecoder()
         try:
             while not stop.is_set():
@@ -272,9 +242,9 @@ class ShimStandIn:
                             link.send(encode_frame(reply))
         finally:
             stop.set()
-            task.join()
             link.close()
-            self.firmware.close()
+            if self.owns_board:
+                self.board.close()
 
 
 class StandInThread:
