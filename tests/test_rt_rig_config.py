@@ -72,7 +72,11 @@ def test_port_override_needs_a_name_with_several_transports(tmp_path):
     from hilbench.config import load_config
     from hilbench.rig import open_rig_transport
 
-    with pytest.raises(ConfigError, match="several transports"):
+    from hilbench.errors import TransportError
+
+    # A split rig opens each of its transports (a CompositeTransport over them); the first that
+    # cannot be opened ends it, naming its port.
+    with pytest.raises(TransportError, match="x: cannot open serial port"):
         open_rig_transport(rig, load_config())
 
 
@@ -85,7 +89,8 @@ def test_cli_bad_rig_is_a_usage_error(tmp_path, capsys):
 
 def test_transport_modules_are_imported_lazily():
     code = ("import sys, hilbench.cli, hilbench.rig, hilbench.assemble; "
-            "assert 'serial' not in sys.modules and 'hilbench.io.serial_shim' not in sys.modules, sorted(sys.modules)")
+            "assert not {'serial', 'hilbench.io.serial_shim', 'pymodbus', 'can', 'cantools'} & set(sys.modules), "
+            "sorted(sys.modules)")
     subprocess.run([sys.executable, "-c", code], check=True)
     assert TRANSPORT_KINDS["serial_shim"].factory == "hilbench.io.serial_shim:open_transport"
 

@@ -304,8 +304,10 @@ class SerialShimTransport(Transport):
             self.link.close()
 
 
-def open_transport(options: "SerialShimOptions", config: BenchConfig) -> SerialShimTransport:
-    """The registry's factory for kind = "serial_shim" (hilbench/rig/registry.py)."""
+def open_transport(options: "SerialShimOptions", config: BenchConfig, signals: frozenset[str] = frozenset(),
+                   where: str = "") -> SerialShimTransport:
+    """The registry's factory for kind = "serial_shim" (hilbench/rig/registry.py); the shim always
+    sends every signal (a split rig's CompositeTransport takes from it only what it carries)."""
     return SerialShimTransport(options.port, config.sensors, baudrate=options.baudrate,
                                hello_timeout_s=options.hello_timeout_s, reply_timeout_s=options.reply_timeout_s,
                                max_missed_replies=options.max_missed_replies,

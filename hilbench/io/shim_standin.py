@@ -105,8 +105,10 @@ class ShimStandIn:
     """
 
     def __init__(self, config: BenchConfig, controller: str, design: Design | None = None,
-                 faults: StandInFaults = StandInFaults(), board: StandInBoard | None = None) -> None:
+                 faults: StandInFaults = StandInFaults(), board: StandInBoard | None = None,
+                 wired: frozenset[str] = frozenset(("encoder", "potentiometer", "dac", "trigger"))) -> None:
         self.owns_board = board is None
+        self.wired = wired                    # the rig signals this shim is wired to (it drives only those)
         self.board = board or StandInBoard(config, controller, design)
         self.config = config
         self.faults = faults
@@ -178,7 +180,9 @@ class ShimStandIn:
         pot_volts = req.pot_code / ((1 << SHIM_DAC_BITS) - 1) * self.vref_volts
         bench_drives = bool(req.flags & sp.DRIVE_PA12_LOW)
         with board.lock:
-            board.drive(req.encoder_count, pot_volts, bench_drives)
+            w = self.wired
+            board.drive(req.encoder_count if "encoder" in w else None, pot_volts if "potentiometer" in w else None,
+                        bench_drives if "trigger" in w else None)
             high = board.pa12_high
             dac_volts = board.dac_volts
         dac_code = round(dac_volts / self.vref_volts * ((1 << SHIM_ADC_BITS) - 1))

@@ -60,6 +60,11 @@ def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig", port: 
         if signal not in kind.signals:
             raise ConfigError(f"{where}: signals.{signal}: transport {target!r} ({transports[target].kind}) cannot "
                               f"carry it; it carries {', '.join(sorted(kind.signals))}")
+    for tname, spec in transports.items():
+        check = TRANSPORT_KINDS[spec.kind].check
+        carried = frozenset(s for s in SIGNALS if getattr(signals, s) == tname)
+        if check is not None and carried:
+            check(spec.options, carried, where, f"transports.{tname}")
     for spec in transports.values():
         if hasattr(spec.options, "port") and not spec.options.port:
             raise ConfigError(f"{where}: transports.{spec.name}.port: no port given; set it or pass "
@@ -78,6 +83,9 @@ def _parse_transport(name: str, table: Any, where: str) -> TransportSpec:
     if kind not in TRANSPORT_KINDS:
         raise ConfigError(f"{where}: {at}.kind: expected one of {', '.join(map(repr, TRANSPORT_KINDS))}, "
                           f"got {kind!r}")
+    parse = TRANSPORT_KINDS[kind].parse
+    if parse is not None:
+        return TransportSpec(name, kind, parse(options, where, at))
     return TransportSpec(name, kind, _parse_section(TRANSPORT_KINDS[kind].options, options, where, at))
 
 

@@ -2,18 +2,22 @@
 
 A kind says which options dataclass its `[transports.NAME]` table parses into, which signals it
 can carry, and where its factory lives ("module:function", called with the parsed options and
-the bench config). The Modbus and CAN transports register here the same way, so an optional
-dependency (pyserial, pymodbus, python-can) costs nothing until a rig chooses it.
+the bench config, plus `signals=` (which rig signals it carries) and `where=` (the rig key, for
+messages)). The Modbus and CAN kinds register here the same way, so an optional dependency
+(pyserial, pymodbus, python-can, cantools) costs nothing until a rig chooses it. A rig that
+splits its signals across transports gets one CompositeTransport over them (io/composite.py).
 """
 
 from __future__ import annotations
 
 import importlib
 from dataclasses import dataclass
+from typing import Any, Callable
 
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError
 from hilbench.io.base import Transport
+from hilbench.rig.fieldbus import CanOptions, ModbusOptions, check_can, check_modbus, parse_can, parse_modbus
 from hilbench.rig.schema import SIGNALS, RigConfig, SerialShimOptions
 
 
@@ -23,6 +27,10 @@ class TransportKind:
     factory: str                  # "module:function"(options, config) -> Transport
     signals: frozenset[str]       # which of SIGNALS it can carry
     extra: str = ""               # pip extra that brings its dependency
+    # Kinds with nested tables (a register map) parse their table themselves: (table, where, at) -> options;
+    # `check(options, signals, where, at)` then sees which signals the rig gives the transport.
+    parse: Callable[[dict[str, Any], str, str], Any] | None = None
+    check: Callable[[Any, frozenset[str], str, str], None] | None = None
 
 
 TRANSPORT_KINDS: dict[str, TransportKind] = {}
@@ -34,17 +42,20 @@ def register_transport(name: str, kind: TransportKind) -> None:
 
 register_transport("serial_shim", TransportKind(SerialShimOptions, "hilbench.io.serial_shim:open_transport",
                                                 frozenset(SIGNALS), extra="serial"))
+register_transport("modbus", TransportKind(ModbusOptions, "hilbench.io.modbus:open_transport", frozenset(SIGNALS),
+                                           extra="modbus", parse=parse_modbus, check=check_modbus))
+register_transport("can", TransportKind(CanOptions, "hilbench.io.can_bus:open_transport", frozenset(SIGNALS),
+                                        extra="can", parse=parse_can, check=check_can))
 
 
-def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
-    """The one Transport that carries all of the rig's signals, opened and greeted."""
-    names = {getattr(rig.signals, s) for s in SIGNALS}
-    if len(names) != 1:
-        # A composite transport (encoder on one device, DAC on another) will route partial
-        # frames; until it exists, say so instead of silently dropping signals.
-        raise ConfigError(f"{rig.source}: [signals]: carrying signals on several transports "
-                          f"({', '.join(sorted(names))}) is not supported yet; map all four to one")
-    spec = rig.transports[names.pop()]
+def carried_by(rig: RigConfig) -> dict[str, frozenset[str]]:
+    """Transport name -> the signals it carries, in the rig's transport order (unused ones left out)."""
+    out = {name: frozenset(s for s in SIGNALS if getattr(rig.signals, s) == name) for name in rig.transports}
+    return {name: signals for name, signals in out.items() if signals}
+
+
+def _open_one(rig: RigConfig, name: str, signals: frozenset[str], config: BenchConfig) -> Transport:
+    spec = rig.transports[name]
     kind = TRANSPORT_KINDS[spec.kind]
     module_name, _, function = kind.factory.partition(":")
     try:
@@ -53,4 +64,24 @@ def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
         hint = f" (pip install 'hilbench[{kind.extra}]')" if kind.extra else ""
         raise ConfigError(f"{rig.source}: transports.{spec.name}: kind {spec.kind!r} cannot be loaded: "
                           f"{exc}{hint}") from exc
-    return getattr(module, function)(spec.options, config)
+    return getattr(module, function)(spec.options, config, signals=signals,
+                                     where=f"{rig.source}: transports.{spec.name}")
+
+
+def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
+    """The one Transport that carries all of the rig's signals, opened and greeted: the rig's one
+    transport, or a CompositeTransport over the several it splits the signals across."""
+    carried = carried_by(rig)
+    opened: dict[Transport, frozenset[str]] = {}
+    try:
+        for name, signals in carried.items():
+            opened[_open_one(rig, name, signals, config)] = signals
+    except BaseException:
+        for transport in opened:
+            transport.close()
+        raise
+    if len(opened) == 1:
+        return next(iter(opened))
+    from hilbench.io.composite import CompositeTransport
+
+    return CompositeTransport(opened)

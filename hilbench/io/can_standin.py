@@ -1,0 +1,85 @@
+"""I/O layer (test support): a stand-in CAN I/O node on a python-can bus, wired to the emulated board.
+
+It plays the node of a CAN rig with the rig's own frames (hilbench/io/can_frames.py): each of the
+bench's frames drives the board's pins (hilbench/io/board.py); when the last of them in a cycle
+has come, it answers with its own frames (the board's DAC, PA12). python-can's `virtual`
+interface connects buses within one process only, so it serves from a thread.
+
+It misbehaves on purpose (`CanFaults`): silence, or an error frame of a given SocketCAN class
+(0x40 bus-off, 0x80 bus error, ...) in place of its answer, after a number of cycles.
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+
+import can
+
+from hilbench.io.board import StandInBoard
+from hilbench.io.can_frames import build_layout
+from hilbench.rig.fieldbus import CanOptions, pins_for
+
+
+@dataclass(frozen=True)
+class CanFaults:
+    silent_after: int | None = None        # stop answering after this many cycles
+    error_after: int | None = None         # send an error frame instead of the answer after this many cycles
+    error_class: int = 0x40                # its SocketCAN error class (0x40 bus-off)
+
+
+class CanStandIn:
+    """A CAN node serving the board from a thread: `with CanStandIn(board, options, signals) as node:`."""
+
+    def __init__(self, board: StandInBoard, options: CanOptions, signals: frozenset[str],
+                 faults: CanFaults = CanFaults()) -> None:
+        self.board = board
+        self.faults = faults
+        self.layout = build_layout(options, pins_for(signals), where=f"stand-in node {options.describe()}")
+        self._tx = {f.frame_id: f for f in self.layout.tx}       # the bench's frames, which we receive
+        self._last_tx = self.layout.tx[-1].frame_id if self.layout.tx else None
+        self.cycles = 0
+        self.bus = can.Bus(interface=options.interface, channel=options.channel)
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._serve, name="standin-can", daemon=True)
+        self._thread.start()
+
+    def _answer(self) -> None:
+        board = self.board
+        with board.lock:
+            now = {"dac": board.dac_volts, "pa12_level": 1.0 if board.pa12_high else 0.0}
+        for frame in self.layout.rx:
+            self.bus.send(can.Message(arbitration_id=frame.frame_id, is_extended_id=frame.message.is_extended_frame,
+                                      data=frame.encode(now)))
+
+    def _serve(self) -> None:
+        f = self.faults
+        while not self._stop.is_set():
+            msg = self.bus.recv(0.05)
+            if msg is None or msg.is_error_frame or msg.arbitration_id not in self._tx:
+                continue
+            values = self._tx[msg.arbitration_id].decode(bytes(msg.data))
+            self.board.drive(encoder_count=int(values["encoder"]) if "encoder" in values else None,
+                             pot_volts=values.get("potentiometer"),
+                             bench_drives=bool(values["pa12_drive"]) if "pa12_drive" in values else None)
+            if msg.arbitration_id != self._last_tx:
+                continue
+            self.cycles += 1
+            if f.silent_after is not None and self.cycles > f.silent_after:
+                continue
+            if f.error_after is not None and self.cycles > f.error_after:
+                self.bus.send(can.Message(arbitration_id=f.error_class, is_error_frame=True, is_extended_id=False,
+                                          data=bytes(8)))
+                continue
+            self._answer()
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(5)
+        self.bus.shutdown()
+
+    def __enter__(self) -> "CanStandIn":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
