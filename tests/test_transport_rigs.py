@@ -1,6 +1,7 @@
 """One test class over every rig transport's twin (tests/transport_rigs.py RIGS): the serial
-shim on a socat pty pair and on a TCP socket today; the Modbus and CAN transports join by adding
-their twins to RIGS. Each runs the default scenario in real time for a few seconds and checks
+shim on a socat pty pair and on a TCP socket, the example Modbus TCP DAQ rig (analog signals on
+a pymodbus server, encoder and PA12 on the shim) and the example CAN rig (python-can virtual bus,
+console through the shim). Each runs the default scenario in real time for a few seconds and checks
 the loop closed and stayed stable (verdict-like bounds, not timings: this machine is noisy).
 """
 
@@ -10,7 +11,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-from transport_rigs import RIGS
+from transport_rigs import RIGS, WITHOUT_TELEMETRY
 
 from hilbench.assemble import run_scenario
 from hilbench.config import load_config
@@ -31,14 +32,23 @@ def rig(request):
         yield rig
 
 
+@pytest.fixture
+def rig_name(rig, request):
+    return request.node.callspec.params["rig"]
+
+
 class TestRigTransport:
-    def test_closes_the_loop_in_real_time(self, rig, config):
+    def test_closes_the_loop_in_real_time(self, rig, rig_name, config):
         result = run_scenario(config, rig=rig)
         plant, mcu, m = result.memory.columns("plant"), result.memory.columns("mcu"), result.verdict.metrics
         assert result.outcome.status == "completed", result.outcome.reason
         assert plant["t"][-1] == pytest.approx(DURATION_S)
-        # The board's MPC task ran from its own wall-time timer and its telemetry came back.
-        assert mcu["t"].size >= 0.8 * DURATION_S / config.controller.T
+        if rig_name in WITHOUT_TELEMETRY:
+            # No transport of this rig carries the board's task telemetry: judged on what the bench sees.
+            assert mcu["t"].size == 0 and "controller_ran" in result.verdict.extra["not_observable"]
+        else:
+            # The board's MPC task ran from its own wall-time timer and its telemetry came back.
+            assert mcu["t"].size >= 0.8 * DURATION_S / config.controller.T
         # Closed and stable: the pendulum stayed up and came back near upright.
         assert m["theta_max_abs_rad"] <= config.verdict.theta_max_abs_rad
         assert np.max(np.abs(plant["theta"][plant["t"] >= DURATION_S - 1.0])) < 0.1

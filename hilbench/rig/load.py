@@ -60,6 +60,8 @@ def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig", port: 
         if signal not in kind.signals:
             raise ConfigError(f"{where}: signals.{signal}: transport {target!r} ({transports[target].kind}) cannot "
                               f"carry it; it carries {', '.join(sorted(kind.signals))}")
+    if signals.console and signals.console not in transports:
+        raise ConfigError(f"{where}: signals.console: no [transports.{signals.console}]; known: {', '.join(transports)}")
     for tname, spec in transports.items():
         check = TRANSPORT_KINDS[spec.kind].check
         carried = frozenset(s for s in SIGNALS if getattr(signals, s) == tname)

@@ -51,7 +51,7 @@ register_transport("can", TransportKind(CanOptions, "hilbench.io.can_bus:open_tr
 def carried_by(rig: RigConfig) -> dict[str, frozenset[str]]:
     """Transport name -> the signals it carries, in the rig's transport order (unused ones left out)."""
     out = {name: frozenset(s for s in SIGNALS if getattr(rig.signals, s) == name) for name in rig.transports}
-    return {name: signals for name, signals in out.items() if signals}
+    return {name: signals for name, signals in out.items() if signals or name == rig.signals.console}
 
 
 def _open_one(rig: RigConfig, name: str, signals: frozenset[str], config: BenchConfig) -> Transport:
@@ -73,9 +73,13 @@ def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
     transport, or a CompositeTransport over the several it splits the signals across."""
     carried = carried_by(rig)
     opened: dict[Transport, frozenset[str]] = {}
+    console = None
     try:
         for name, signals in carried.items():
-            opened[_open_one(rig, name, signals, config)] = signals
+            transport = _open_one(rig, name, signals, config)
+            opened[transport] = signals
+            if name == rig.signals.console:
+                console = transport
     except BaseException:
         for transport in opened:
             transport.close()
@@ -84,4 +88,4 @@ def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
         return next(iter(opened))
     from hilbench.io.composite import CompositeTransport
 
-    return CompositeTransport(opened)
+    return CompositeTransport(opened, console=console)

@@ -48,6 +48,8 @@ class SignalsConfig:
     potentiometer: str = spec("", "str", None, "", "potentiometer voltage (bench -> board)")
     dac: str = spec("", "str", None, "", "the board's DAC, the motor command (board -> bench)")
     trigger: str = spec("", "str", None, "", "PA12 (both ways)")
+    console: str = spec("", "str", None, "", "the board's serial console (`MPC start`); default: the first "
+                        "transport with one, trigger's first")
 
 
 @dataclass(frozen=True)
