@@ -71,13 +71,12 @@ class ModbusStandIn:
         for kind in ("coil", "discrete", "holding", "input"):
             size = max((r.address + r.words for r in self.options.registers.values() if r.kind == kind), default=1)
             datatype = DataType.BITS if kind in BIT_KINDS else DataType.REGISTERS
-            # bits: one register per bit address (pymodbus' distinct-block addressing); room to read across
+            # room past the last pin, so a read across a gap stays inside the block
             blocks.append([SimData(0, count=size + 16, datatype=datatype)])
         return SimDevice(self.options.device_id, simdata=tuple(blocks), action=self._action)
 
     async def _action(self, fc: int, start: int, address: int, count: int, registers: list[int],
                       values: list | None) -> ExcCodes | None:
-        self.requests += 1
         f = self.faults
         if f.drop_after is not None and self.requests > f.drop_after:
             asyncio.get_running_loop().create_task(self._server.shutdown())
@@ -94,6 +93,11 @@ class ModbusStandIn:
         else:
             self._sample(kind, start, address, count, registers)
         return None
+
+    def _count(self, sending: bool, pdu):
+        if not sending:
+            self.requests += 1   # one per request (a function-23 request reaches _action twice)
+        return pdu
 
     def _written(self, kind: str, address: int, values: list) -> None:
         drive: dict[str, float] = {}
@@ -117,10 +121,9 @@ class ModbusStandIn:
             reg = self.options.registers[pin]
             words = encode(reg, now[pin])
             if kind in BIT_KINDS:
-                # pymodbus reads bit B of a request from A at register (A - start) + (A%16 + B-A)//16
-                n = address % 16 + reg.address - address
-                if reg.address >= address and n // 16 < count:   # count: registers here
-                    i, bit = address - start + n // 16, n % 16
+                # distinct bit blocks use bit addressing: bit B is bit B % 16 of register B // 16
+                i, bit = reg.address // 16 - start, reg.address % 16
+                if address // 16 <= reg.address // 16 < address // 16 + count:   # count: registers here
                     registers[i] = (registers[i] | (1 << bit)) if words[0] else (registers[i] & ~(1 << bit))
             else:
                 at = reg.address - start
@@ -131,7 +134,7 @@ class ModbusStandIn:
 
         async def main() -> None:
             try:
-                self._server = ModbusTcpServer(self._device(), address=("127.0.0.1", 0))
+                self._server = ModbusTcpServer(self._device(), address=("127.0.0.1", 0), trace_pdu=self._count)
                 await self._server.serve_forever(background=True)
             except BaseException as exc:   # noqa: BLE001 - reported by the constructor
                 self._error = exc
@@ -143,6 +146,10 @@ class ModbusStandIn:
         try:
             self._loop.run_until_complete(main())
         finally:
+            pending = asyncio.all_tasks(self._loop)   # requests still in a fault's sleep
+            for task in pending:
+                task.cancel()
+            self._loop.run_until_complete(asyncio.gather(*pending, return_exceptions=True))
             self._loop.run_until_complete(self._loop.shutdown_asyncgens())
             self._loop.close()
 
