@@ -54,8 +54,11 @@ class CanStandIn:
 
     def _serve(self) -> None:
         f = self.faults
-        while not self._stop.is_set():
-            msg = self.bus.recv(0.05)
+        while True:
+            stopping = self._stop.is_set()
+            msg = self.bus.recv(0.0 if stopping else 0.05)
+            if msg is None and stopping:
+                return   # what the bench sent before the node was switched off (its safe frame) is handled
             if msg is None or msg.is_error_frame or msg.arbitration_id not in self._tx:
                 continue
             values = self._tx[msg.arbitration_id].decode(bytes(msg.data))
