@@ -212,3 +212,18 @@ def test_a_bus_that_cannot_be_opened_names_it(config):
         node.options, interface="no-such-interface"))}, signals=dataclasses.replace(rig.signals, console=""))
     with pytest.raises(TransportError, match="CAN no-such-interface can0: cannot open the bus"):
         open_rig_transport(bad, config)
+
+
+def test_cli_fault_exits_non_zero_naming_the_bus(config, design, tmp_path, capsys):
+    from hilbench.cli import main
+
+    rig = on_virtual_bus(load_rig(CAN_RIG))
+    channel = rig.transports["node"].options.channel
+    with RigStandIn(rig, config, CONTROLLER, design, faults={"node": CanFaults(error_after=200)}) as s:
+        text = CAN_RIG.read_text().replace('interface = "socketcan"', 'interface = "virtual"').replace(
+            'channel = "can0"', f'channel = "{channel}"').replace('"/dev/ttyACM0"', f'"{s.rig.transports["shim"].options.port}"')
+        (tmp_path / "can_node.dbc").write_text(DBC.read_text())
+        rc = main(["run", "--rig", str(write(tmp_path, text, "can.toml")), "--duration", "1"])
+    out = capsys.readouterr().out
+    assert rc == 1
+    assert "FAIL (run fault" in out and f"CAN virtual {channel}: error frame on the bus (bus-off)" in out

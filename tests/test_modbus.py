@@ -308,3 +308,29 @@ def _daq_only(rig):
     options = dataclasses.replace(daq.options, registers=registers)
     signals = dataclasses.replace(rig.signals, encoder="daq", trigger="daq", console="")
     return dataclasses.replace(rig, transports={"daq": dataclasses.replace(daq, options=options)}, signals=signals)
+
+
+def test_modbus_rtu_over_a_pty_pair(config, design, tmp_path):
+    from transport_rigs import socat_pty_pair
+
+    from hilbench.io.board import StandInBoard
+    from hilbench.io.modbus_standin import ModbusStandIn
+
+    rig = load_rig(write(tmp_path, ALL_ON_DAQ.replace('port = "127.0.0.1:1"', 'protocol = "rtu"\n    port = "x"\n'
+                                                                            '    baudrate = 115200')))
+    options = rig.transports["daq"].options
+    board = StandInBoard(config, CONTROLLER, design)
+    try:
+        with socat_pty_pair() as (board_end, bench_end):
+            with ModbusStandIn(board, options, serial_port=board_end) as daq:
+                transport = ModbusTransport(dataclasses.replace(options, port=bench_end, timeout_s=0.5),
+                                            config.sensors.vref_volts, frozenset(("encoder", "potentiometer", "dac",
+                                                                                  "trigger")))
+                with transport:
+                    assert transport.name == f"Modbus RTU {bench_end} device 1"
+                    reply = transport.exchange(SensorFrame(0.0, 4242, 2.0, True, bench_drives_pa12_low=True))
+                    assert (board.encoder_count, board.bench_drives) == (4242, True) and reply.pa12_pulled_low
+                    assert board.pot_volts == pytest.approx(2.0, abs=1e-4)
+                    assert daq.requests == transport.requests == 5   # three write runs, two reads
+    finally:
+        board.close()

@@ -3,7 +3,7 @@
 It plays the I/O module of a Modbus rig: the register map is the rig's own (the DAQ's manual,
 in hilbench/rig/fieldbus.py terms), a write to an output pin drives the board's pin
 (hilbench/io/board.py) and a read of an input pin samples the board's DAC or PA12 at that
-instant. It serves Modbus TCP on 127.0.0.1 from a thread with its own asyncio loop (pymodbus
+instant. It serves Modbus TCP on 127.0.0.1 (or RTU on a pty) from a thread with its own asyncio loop (pymodbus
 3.16: SimDevice with an `action` hook, ModbusTcpServer). Addresses outside the map's blocks are
 invalid, so a wrong map gets the exception reply a real module gives (2, illegal data address).
 
@@ -18,7 +18,8 @@ import threading
 from dataclasses import dataclass
 
 from pymodbus.constants import ExcCodes
-from pymodbus.server import ModbusTcpServer
+from pymodbus.framer import FramerType
+from pymodbus.server import ModbusSerialServer, ModbusTcpServer
 from pymodbus.simulator import SimData, SimDevice
 from pymodbus.simulator.simutils import DataType
 
@@ -43,8 +44,10 @@ class ModbusStandIn:
     """A Modbus TCP server on 127.0.0.1 whose registers are the board's pins: `with ModbusStandIn(...) as daq:`."""
 
     def __init__(self, board: StandInBoard, options: ModbusOptions, signals: frozenset[str] | None = None,
-                 faults: ModbusFaults = ModbusFaults()) -> None:
+                 faults: ModbusFaults = ModbusFaults(), serial_port: str | None = None) -> None:
+        """Modbus TCP on 127.0.0.1 (any free port), or RTU on `serial_port` (a pty's board end)."""
         self.board = board
+        self.serial_port = serial_port
         self.options = options
         self.faults = faults
         self.requests = 0
@@ -54,7 +57,7 @@ class ModbusStandIn:
             if pin in wired:   # a register of a pin the rig carries elsewhere is not wired to the board
                 self.by_kind[reg.kind].append(pin)
         self._loop = asyncio.new_event_loop()
-        self._server: ModbusTcpServer | None = None
+        self._server: ModbusTcpServer | ModbusSerialServer | None = None
         self._ready = threading.Event()
         self._error: BaseException | None = None
         self._thread = threading.Thread(target=self._run, name="standin-modbus", daemon=True)
@@ -63,8 +66,11 @@ class ModbusStandIn:
         if self._error is not None or self._server is None:
             self.close()
             raise RuntimeError(f"the stand-in Modbus server did not start: {self._error}")
-        self.port = self._server.transport.sockets[0].getsockname()[1]
-        self.url = f"127.0.0.1:{self.port}"
+        if serial_port is None:
+            self.port = self._server.transport.sockets[0].getsockname()[1]
+            self.url = f"127.0.0.1:{self.port}"
+        else:
+            self.url = serial_port
 
     def _device(self) -> SimDevice:
         blocks = []
@@ -134,7 +140,12 @@ class ModbusStandIn:
 
         async def main() -> None:
             try:
-                self._server = ModbusTcpServer(self._device(), address=("127.0.0.1", 0), trace_pdu=self._count)
+                if self.serial_port is None:
+                    self._server = ModbusTcpServer(self._device(), address=("127.0.0.1", 0), trace_pdu=self._count)
+                else:
+                    self._server = ModbusSerialServer(self._device(), port=self.serial_port, framer=FramerType.RTU,
+                                                      baudrate=self.options.baudrate, parity=self.options.parity,
+                                                      stopbits=self.options.stopbits, trace_pdu=self._count)
                 await self._server.serve_forever(background=True)
             except BaseException as exc:   # noqa: BLE001 - reported by the constructor
                 self._error = exc
