@@ -227,3 +227,11 @@ def test_cli_fault_exits_non_zero_naming_the_bus(config, design, tmp_path, capsy
     out = capsys.readouterr().out
     assert rc == 1
     assert "FAIL (run fault" in out and f"CAN virtual {channel}: error frame on the bus (bus-off)" in out
+
+
+def test_signals_console_must_name_a_transport(tmp_path):
+    text = CAN_RIG.read_text().replace('console = "shim"', 'console = "terminal"')
+    (tmp_path / "can_node.dbc").write_text(DBC.read_text())
+    path = write(tmp_path, text, "can.toml")
+    with pytest.raises(ConfigError, match=re.escape(str(path)) + r": signals.console: no \[transports.terminal\]"):
+        load_rig(path)
