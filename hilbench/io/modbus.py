@@ -140,6 +140,7 @@ class ModbusTransport(Transport):
                          and self.writes[0].kind == "holding" and self.reads[0].kind == "holding")
         self._written: dict[Block, list[int]] = {}
         self.values = {"dac": vref_volts / 2, "pa12_level": 1.0}
+        self._frame = SensorFrame(0.0, 0, vref_volts / 2, True)
         self._ticks = 0
         self._missed_run = 0
         self.missed = 0
