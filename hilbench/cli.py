@@ -35,8 +35,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
-    run.add_argument("--port", metavar="URL", help="the rig transport's port: /dev/ttyACM0, socket://HOST:PORT, "
-                     "loop:// (NAME=URL if the rig has several transports)")
+    run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
+                     "socket://HOST:PORT, loop:// (NAME=URL if the rig has several transports; repeat for each)")
 
     ports = sub.add_parser("ports", help="list serial ports and say which answer the shim's hello")
     ports.add_argument("--probe", action="append", default=[], metavar="URL",

@@ -334,3 +334,9 @@ def test_modbus_rtu_over_a_pty_pair(config, design, tmp_path):
                     assert daq.requests == transport.requests == 5   # three write runs, two reads
     finally:
         board.close()
+
+
+def test_port_is_repeatable_for_a_split_rig():
+    rig = load_rig(MODBUS_RIG, port=["daq=10.0.0.2:1502", "shim=socket://127.0.0.1:7"])
+    assert rig.transports["daq"].options.port == "10.0.0.2:1502"
+    assert rig.transports["shim"].options.port == "socket://127.0.0.1:7"

@@ -8,7 +8,7 @@ from __future__ import annotations
 import dataclasses
 import tomllib
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 from hilbench.config.load import _parse_section
 from hilbench.errors import ConfigError
@@ -18,8 +18,8 @@ from hilbench.rig.schema import SIGNALS, RealtimeConfig, RigConfig, SignalsConfi
 TOP_KEYS = ("name", "transports", "signals", "realtime", "trigger")
 
 
-def load_rig(path: str | Path, port: str | None = None) -> RigConfig:
-    """Parse the rig at `path`; `port` (--port) sets the port of its one transport, or NAME=URL."""
+def load_rig(path: str | Path, port: str | Sequence[str] | None = None) -> RigConfig:
+    """Parse the rig at `path`; `port` (--port, repeatable) sets the port of its one transport, or NAME=URL."""
     where = str(path)
     try:
         raw = tomllib.loads(Path(path).read_text(encoding="utf-8"))
@@ -32,7 +32,8 @@ def load_rig(path: str | Path, port: str | None = None) -> RigConfig:
     return parse_rig(raw, where, Path(path).stem, port)
 
 
-def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig", port: str | None = None) -> RigConfig:
+def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig",
+              port: str | Sequence[str] | None = None) -> RigConfig:
     unknown = sorted(set(raw) - set(TOP_KEYS))
     if unknown:
         raise ConfigError(f"{where}: unknown section or key {unknown[0]!r}; known: {', '.join(TOP_KEYS)}")
@@ -44,8 +45,8 @@ def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig", port: 
         raise ConfigError(f"{where}: [transports.NAME]: expected at least one transport table, e.g. "
                           f"[transports.shim] with kind = \"serial_shim\"")
     transports = {tname: _parse_transport(tname, table, where) for tname, table in tables.items()}
-    if port is not None:
-        transports = _apply_port(transports, port, where)
+    for one in [port] if isinstance(port, str) else (port or ()):
+        transports = _apply_port(transports, one, where)
     signals = _parse_section(SignalsConfig, raw.get("signals", {}), where, "signals")
     for signal in SIGNALS:
         target = getattr(signals, signal)
