@@ -45,8 +45,8 @@ def build_parser() -> argparse.ArgumentParser:
                      "(the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
-    run.add_argument("--port", metavar="URL", help="the rig transport's port: /dev/ttyACM0, socket://HOST:PORT, "
-                     "loop:// (NAME=URL if the rig has several transports)")
+    run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
+                     "socket://HOST:PORT, loop:// (NAME=URL if the rig has several transports; repeat for each)")
     log = run.add_mutually_exclusive_group()
     log.add_argument("--log", metavar="PATH", help="rerun recording to write (default: runs/<time>-<config>.rrd)")
     log.add_argument("--no-log", action="store_true", help="do not write a rerun recording")
