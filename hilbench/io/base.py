@@ -59,6 +59,12 @@ class Transport(ABC):
         return frame
 
     def exchange(self, frame: SensorFrame, timeout_s: float | None = None) -> ActuatorFrame:
+        """send + recv of one tick; a backend with nothing in flight between them overrides `_exchange`."""
+        if self._closed:
+            raise TransportError(f"{self.name}: exchange on a closed transport")
+        return self._exchange(frame, timeout_s)
+
+    def _exchange(self, frame: SensorFrame, timeout_s: float | None) -> ActuatorFrame:
         self.send(frame)
         return self.recv(timeout_s)
 

@@ -27,6 +27,11 @@ class EmulatedTransport(Transport):
         assert self._reply is not None
         return self._reply
 
+    def _exchange(self, frame: SensorFrame, timeout_s: float | None) -> ActuatorFrame:
+        # Lockstep: the answer is there at once; the lockstep run's hot path skips send/recv's bookkeeping.
+        out = self.mcu.exchange(frame.t_s, frame.encoder_edges, frame.pot_volts, frame.pa12_high)
+        return ActuatorFrame(out.dac_volts, out.pa12_pulled_low, out.telemetry)
+
     def _console(self, line: str) -> str:
         return self.mcu.console(line)
 

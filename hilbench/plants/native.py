@@ -56,30 +56,27 @@ class NativeRobotPlant(Plant):
         h = dt_s
         mech = self.model.mechanical_rates
         gy, L = self.model.gyrator, self.model.L
-
-        def forcing(v: float) -> float:
-            # The non-stiff part of I' = c I + (u - gyrator v) / L.
-            return (u_volts - gy * v) / L
-
+        # n = (u - gyrator v) / L is the non-stiff part of I' = c I + n, written out at each stage
+        # (a closure call per stage cost more than the arithmetic).
         v, w, x, th, i = self.state
         # Stage 1 (at the start of the step).
         a1 = mech(v, w, th, i)
-        n1 = forcing(v)
+        n1 = (u_volts - gy * v) / L
         # Stage a: half step with the start's rates.
         va, wa, xa, tha = v + h / 2 * a1[0], w + h / 2 * a1[1], x + h / 2 * a1[2], th + h / 2 * a1[3]
         ia = E2 * i + half * n1
         a2 = mech(va, wa, tha, ia)
-        n2 = forcing(va)
+        n2 = (u_volts - gy * va) / L
         # Stage b: half step with stage a's rates.
         vb, wb, xb, thb = v + h / 2 * a2[0], w + h / 2 * a2[1], x + h / 2 * a2[2], th + h / 2 * a2[3]
         ib = E2 * i + half * n2
         a3 = mech(vb, wb, thb, ib)
-        n3 = forcing(vb)
+        n3 = (u_volts - gy * vb) / L
         # Stage c: full step.
         vc, wc, xc, thc = v + h * a3[0], w + h * a3[1], x + h * a3[2], th + h * a3[3]
         ic = E2 * ia + half * (2.0 * n3 - n1)
         a4 = mech(vc, wc, thc, ic)
-        n4 = forcing(vc)
+        n4 = (u_volts - gy * vc) / L
         s = h / 6.0
         self.state = (
             v + s * (a1[0] + 2.0 * a2[0] + 2.0 * a3[0] + a4[0]),
