@@ -4,7 +4,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: run test setup clean
+.PHONY: run test setup system-deps clean
 
 $(BIN)/hilbench: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -14,10 +14,14 @@ $(BIN)/hilbench: pyproject.toml
 
 setup: $(BIN)/hilbench
 
+# Debian packages of the firmware, QEMU and rig tests (root or sudo; otherwise those tests skip).
+system-deps:
+	@bash tools/install-system-deps.sh
+
 run: setup
 	$(BIN)/hilbench run
 
-test: setup
+test: setup system-deps
 	$(BIN)/python -m pytest
 
 clean:

@@ -126,7 +126,7 @@ def test_shim_reset_mid_run_is_a_fault_naming_the_port(config, design):
 
 
 def test_board_without_telemetry_is_judged_on_what_the_bench_sees(config, design):
-    from hilbench.io import shim_protocol as sp
+    from hilbench.protocol import shim as sp
 
     with board(config, design, caps=sp.CAP_CONSOLE | sp.CAP_TRIGGER_DRIVE) as b:
         result = _rig_run(config, design, b)
@@ -141,7 +141,7 @@ def test_board_without_telemetry_is_judged_on_what_the_bench_sees(config, design
 def test_bench_drive_needs_the_capability(config, design):
     import dataclasses
 
-    from hilbench.io import shim_protocol as sp
+    from hilbench.protocol import shim as sp
     from hilbench.rig.schema import TriggerConfig
 
     with board(config, design, caps=sp.CAP_CONSOLE | sp.CAP_TELEMETRY) as b:

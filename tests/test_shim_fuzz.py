@@ -13,8 +13,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hilbench.io import shim_protocol as sp
-from hilbench.io.frame import MAX_PAYLOAD, FrameDecoder, cobs_encode, crc16_ccitt, decode_frame, encode_frame
+from hilbench.protocol import shim as sp
+from hilbench.protocol.frame import MAX_PAYLOAD, FrameDecoder, cobs_encode, crc16_ccitt, decode_frame, encode_frame
 
 FAST = dict(deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 

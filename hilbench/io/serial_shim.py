@@ -22,9 +22,9 @@ from typing import TYPE_CHECKING
 
 from hilbench.config.schema import BenchConfig, SensorsConfig
 from hilbench.errors import TransportError
-from hilbench.io import shim_protocol as sp
+from hilbench.protocol import shim as sp
 from hilbench.io.base import ActuatorFrame, SensorFrame, Transport
-from hilbench.io.frame import FrameDecoder, encode_frame
+from hilbench.protocol.frame import FrameDecoder, encode_frame
 from hilbench.mcu.firmware import Telemetry
 
 if TYPE_CHECKING:

@@ -26,9 +26,9 @@ from typing import Callable
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
-from hilbench.io import shim_protocol as sp
+from hilbench.protocol import shim as sp
 from hilbench.io.board import StandInBoard
-from hilbench.io.frame import FrameDecoder, encode_frame
+from hilbench.protocol.frame import FrameDecoder, encode_frame
 
 SHIM_DAC_BITS = SHIM_ADC_BITS = 12
 MAX_EDGE_RATE_HZ = 100_000

@@ -40,8 +40,8 @@ from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
 from hilbench.design.header import write_header
 from hilbench.errors import FirmwareError
-from hilbench.io import frame as fr
-from hilbench.io import shim_protocol as sp
+from hilbench.protocol import frame as fr
+from hilbench.protocol import shim as sp
 from hilbench.mcu.c_firmware import FIRMWARE_DIR, default_build_root
 from hilbench.mcu.firmware import Firmware, Telemetry
 from hilbench.mcu.peripherals import Registers

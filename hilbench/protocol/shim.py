@@ -1,7 +1,8 @@
-"""I/O layer: the messages of the serial shim protocol, version 1.0 (docs/protocol.md).
+"""Protocol layer: the messages of the serial shim protocol, version 1.0 (docs/protocol.md).
 
-Shared by the bench's transport (serial_shim.py) and the stand-in board (shim_standin.py);
-the shim firmware's C codec (firmware/shim/src/shim_proto.c) is the third implementation.
+Shared by the bench's transport (io/serial_shim.py), the stand-in board (io/shim_standin.py)
+and the QEMU target (mcu/qemu_firmware.py); the shim firmware's C codec
+(firmware/shim/src/shim_proto.c) is the other implementation.
 Every payload is `type u8 | seq u16 | body`, little-endian; a reply has the request's type
 with bit 7 set and echoes its sequence number.
 """
