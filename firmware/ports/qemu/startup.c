@@ -1,6 +1,6 @@
-/* QEMU port: reset handler, vector table and the HardFault report.
+/* QEMU port: vector table and the HardFault report.
  *
- * As on the board (ports/stm32f446/startup.c) the FPU is enabled in the reset handler's first
+ * The reset handler is the board's (ports/cortex_m4f/reset.c): the FPU is enabled in its first
  * instructions, before any C runs. A HardFault sends one ERROR frame with code FAULT, the
  * stacked PC and the CFSR on USART2 (the bench reports it and stops QEMU), then halts.
  */
@@ -9,40 +9,12 @@
 #include "qemu_port.h"
 #include "qemu_regs.h"
 
-extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _estack;
-extern int main(void);
+extern uint32_t _estack;
 
-void Reset_Handler(void);
+void Reset_Handler(void);   /* ports/cortex_m4f/reset.c: FPU on, .data/.bss, main() */
 void Default_Handler(void);
 void HardFault_Handler(void);
-void startup_c(void);
 void hardfault_report(const uint32_t *frame);
-
-__attribute__((naked, noreturn)) void Reset_Handler(void)
-{
-    __asm volatile(
-        "ldr r0, =0xE000ED88\n"      /* SCB->CPACR */
-        "ldr r1, [r0]\n"
-        "orr r1, r1, #0x00F00000\n"  /* CP10, CP11: full access */
-        "str r1, [r0]\n"
-        "dsb\n"
-        "isb\n"
-        "b startup_c\n");
-}
-
-__attribute__((noreturn, used)) void startup_c(void)
-{
-    uint32_t *src = &_sidata;
-    for (uint32_t *dst = &_sdata; dst < &_edata;) {
-        *dst++ = *src++;
-    }
-    for (uint32_t *dst = &_sbss; dst < &_ebss;) {
-        *dst++ = 0u;
-    }
-    (void)main();
-    for (;;) {
-    }
-}
 
 void Default_Handler(void)
 {
