@@ -15,7 +15,7 @@ from hilbench.errors import DesignError
 
 def cost_eq12(d, z1, z_star, u):
     """Eq. 12 by rolling the augmented model out: stage costs k = 1..N and the terminal cost."""
-    N, nz = d.N, d.nz
+    N = d.N
     u_prev = z1[-1]
     z = z1.copy()
     total = 0.0

@@ -26,7 +26,6 @@ import argparse
 import ctypes
 import statistics
 import sys
-import time
 
 import numpy as np
 

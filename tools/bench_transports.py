@@ -24,7 +24,6 @@ Ratios are per-tick medians over the shim's median. Costs are wall time per exch
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import os
 import sys
 import tempfile

@@ -20,6 +20,7 @@ import os
 import shutil
 import subprocess
 from pathlib import Path
+from typing import Sequence
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
@@ -60,8 +61,9 @@ def _telemetry_struct(nx: int) -> type[ctypes.Structure]:
     return _Telemetry
 
 
-def build_library(header: Path, build_dir: Path) -> Path:
-    """`make -C firmware host` with this header into build_dir; returns the library's path."""
+def make_firmware_target(target: str, header: Path, build_dir: Path, extra: Sequence[str] = ()) -> None:
+    """`make -C firmware TARGET` with this generated header into build_dir, one build at a time
+    per build_dir (two processes building the same design wait for each other)."""
     if not (FIRMWARE_DIR / "Makefile").is_file():
         raise FirmwareError(f"{FIRMWARE_DIR}: the firmware sources are not there (the C controller needs a source "
                             "checkout of hilbench; use --controller python otherwise)")
@@ -69,16 +71,21 @@ def build_library(header: Path, build_dir: Path) -> Path:
     if make is None:
         raise FirmwareError("make: not found on PATH; the C firmware is built with make and a C compiler")
     build_dir.mkdir(parents=True, exist_ok=True)
-    command = [make, "-s", "-C", str(FIRMWARE_DIR), "host", f"BUILD={build_dir}", f"PARAMS={header}"]
+    command = [make, "-s", "-C", str(FIRMWARE_DIR), target, f"BUILD={build_dir}", f"PARAMS={header}", *extra]
     with open(build_dir / ".lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)   # two processes building the same design wait for each other
+        fcntl.flock(lock, fcntl.LOCK_EX)
         try:
             done = subprocess.run(command, capture_output=True, text=True, timeout=300)
         except (OSError, subprocess.TimeoutExpired) as exc:
-            raise FirmwareError(f"{FIRMWARE_DIR}: building the host firmware failed ({exc})") from exc
+            raise FirmwareError(f"{FIRMWARE_DIR}: building the {target} firmware failed ({exc})") from exc
     if done.returncode != 0:
         tail = "\n".join((done.stdout + done.stderr).strip().splitlines()[-15:])
-        raise FirmwareError(f"{FIRMWARE_DIR}: `make host` failed (exit {done.returncode}):\n{tail}")
+        raise FirmwareError(f"{FIRMWARE_DIR}: `make {target}` failed (exit {done.returncode}):\n{tail}")
+
+
+def build_library(header: Path, build_dir: Path) -> Path:
+    """`make -C firmware host` with this header into build_dir; returns the library's path."""
+    make_firmware_target("host", header, build_dir)
     library = build_dir / "host" / LIBRARY_NAME
     if not library.is_file():
         raise FirmwareError(f"{library}: make succeeded but the library is not there")

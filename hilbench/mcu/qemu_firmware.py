@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import atexit
 import ctypes
-import fcntl
 import os
 import select
 import shutil
@@ -42,7 +41,7 @@ from hilbench.design.header import write_header
 from hilbench.errors import FirmwareError
 from hilbench.protocol import frame as fr
 from hilbench.protocol import shim as sp
-from hilbench.mcu.c_firmware import FIRMWARE_DIR, default_build_root
+from hilbench.mcu.c_firmware import default_build_root, make_firmware_target
 from hilbench.mcu.firmware import Firmware, Telemetry
 from hilbench.mcu.peripherals import Registers
 
@@ -74,24 +73,10 @@ def _set_pdeathsig() -> None:
 
 def build_elf(header: Path, build_dir: Path, defines: Sequence[str] = ()) -> Path:
     """`make -C firmware qemu` with this header (and extra -D defines) into build_dir."""
-    make = shutil.which("make")
-    if make is None:
-        raise FirmwareError("make: not found on PATH; the QEMU firmware is built with make and arm-none-eabi-gcc")
     if shutil.which("arm-none-eabi-gcc") is None:
         raise FirmwareError("arm-none-eabi-gcc: not found on PATH; install the Debian packages gcc-arm-none-eabi "
                             "and libnewlib-arm-none-eabi to build the firmware for QEMU")
-    build_dir.mkdir(parents=True, exist_ok=True)
-    command = [make, "-s", "-C", str(FIRMWARE_DIR), "qemu", f"BUILD={build_dir}", f"PARAMS={header}",
-               f"QEMU_DEFS={' '.join(defines)}"]
-    with open(build_dir / ".lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        try:
-            done = subprocess.run(command, capture_output=True, text=True, timeout=300)
-        except (OSError, subprocess.TimeoutExpired) as exc:
-            raise FirmwareError(f"{FIRMWARE_DIR}: building the QEMU firmware failed ({exc})") from exc
-    if done.returncode != 0:
-        tail = "\n".join((done.stdout + done.stderr).strip().splitlines()[-15:])
-        raise FirmwareError(f"{FIRMWARE_DIR}: `make qemu` failed (exit {done.returncode}):\n{tail}")
+    make_firmware_target("qemu", header, build_dir, [f"QEMU_DEFS={' '.join(defines)}"])
     elf = build_dir / "qemu" / ELF_NAME
     if not elf.is_file():
         raise FirmwareError(f"{elf}: make succeeded but the ELF is not there")

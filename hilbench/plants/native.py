@@ -63,17 +63,17 @@ class NativeRobotPlant(Plant):
         a1 = mech(v, w, th, i)
         n1 = (u_volts - gy * v) / L
         # Stage a: half step with the start's rates.
-        va, wa, xa, tha = v + h / 2 * a1[0], w + h / 2 * a1[1], x + h / 2 * a1[2], th + h / 2 * a1[3]
+        va, wa, tha = v + h / 2 * a1[0], w + h / 2 * a1[1], th + h / 2 * a1[3]   # no rate depends on x
         ia = E2 * i + half * n1
         a2 = mech(va, wa, tha, ia)
         n2 = (u_volts - gy * va) / L
         # Stage b: half step with stage a's rates.
-        vb, wb, xb, thb = v + h / 2 * a2[0], w + h / 2 * a2[1], x + h / 2 * a2[2], th + h / 2 * a2[3]
+        vb, wb, thb = v + h / 2 * a2[0], w + h / 2 * a2[1], th + h / 2 * a2[3]
         ib = E2 * i + half * n2
         a3 = mech(vb, wb, thb, ib)
         n3 = (u_volts - gy * vb) / L
         # Stage c: full step.
-        vc, wc, xc, thc = v + h * a3[0], w + h * a3[1], x + h * a3[2], th + h * a3[3]
+        vc, wc, thc = v + h * a3[0], w + h * a3[1], th + h * a3[3]
         ic = E2 * ia + half * (2.0 * n3 - n1)
         a4 = mech(vc, wc, thc, ic)
         n4 = (u_volts - gy * vc) / L
