@@ -8,6 +8,7 @@ import threading
 import time
 
 import pytest
+from processes import children_of
 
 from hilbench.config import BenchConfig, load_config
 from hilbench.design import Design, design_from_config
@@ -24,17 +25,7 @@ def design(config: BenchConfig) -> Design:
 
 
 def _children() -> set[int]:
-    me, out = os.getpid(), set()
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                with open(f"/proc/{entry}/stat", encoding="ascii") as f:
-                    fields = f.read().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[1]) == me and fields[0] != "Z":
-                out.add(int(entry))
-    return out
+    return children_of(os.getpid())
 
 
 def _fds() -> dict[int, str]:

@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 
 import pytest
+from processes import children_of
 
 import hilbench.assemble as assemble
 from hilbench.assemble import run_scenario
@@ -38,20 +39,6 @@ def _alive(pid: int) -> bool:
             return f.read().rsplit(")", 1)[1].split()[0] != "Z"
     except OSError:
         return False
-
-
-def _children_of(pid: int) -> list[int]:
-    out = []
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                with open(f"/proc/{entry}/stat", encoding="ascii") as f:
-                    fields = f.read().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[1]) == pid and fields[0] != "Z":
-                out.append(int(entry))
-    return out
 
 
 def _run_with(monkeypatch, config, design, recorder, progress=None, **kwargs):
@@ -175,7 +162,7 @@ def test_no_qemu_outlives_a_killed_bench(tmp_path):
     try:
         give_up = time.monotonic() + 120.0
         while qemu_pid is None and time.monotonic() < give_up and bench.poll() is None:
-            kids = [pid for pid in _children_of(bench.pid) if "qemu" in Path(f"/proc/{pid}/comm").read_text()]
+            kids = [pid for pid in children_of(bench.pid) if "qemu" in Path(f"/proc/{pid}/comm").read_text()]
             qemu_pid = kids[0] if kids else None
             time.sleep(0.05)
         assert qemu_pid is not None, "the bench never started QEMU"
