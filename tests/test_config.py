@@ -86,3 +86,12 @@ def test_bad_override_is_named(item, words):
 def test_theta0_must_be_a_plausible_angle():
     with pytest.raises(ConfigError, match="scenario.theta0"):
         load_config(None, [f"scenario.theta0={math.pi}"])
+
+
+def test_a_file_that_sets_nothing_is_the_reference_bench(config, tmp_path):
+    """The schema's defaults are the packaged reference: a bench file lists only what it changes."""
+    import dataclasses
+
+    empty = load_config(write(tmp_path, 'name = "type1_dc"\n'))
+    for section in ("robot", "controller", "observer", "sensors", "plant", "scenario", "verdict"):
+        assert dataclasses.asdict(getattr(empty, section)) == dataclasses.asdict(getattr(config, section)), section

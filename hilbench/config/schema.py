@@ -63,8 +63,8 @@ class ControllerConfig:
 
     T: float = spec(0.01, "float", _positive, "a sample time in s > 0", "MPC sample time [s]")
     horizon: int = spec(20, "int", lambda n: n >= 1, "an integer >= 1", "control horizon N [steps]")
-    Qy: Matrix = spec(((1.0,),), "matrix", None, "", "output (cart velocity) error weight [(m/s)^-2]")
-    Ru: Matrix = spec(((1.0,),), "matrix", None, "", "input change weight [V^-2]")
+    Qy: Matrix = spec(((10.0,),), "matrix", None, "", "output (cart velocity) error weight [(m/s)^-2]")
+    Ru: Matrix = spec(((0.01,),), "matrix", None, "", "input change weight [V^-2]")
     u_min: float = spec(-12.0, "float", _finite, "a voltage in V", "lower armature voltage bound [V]")
     u_max: float = spec(12.0, "float", _finite, "a voltage in V", "upper armature voltage bound [V]")
     qp_max_iter: int = spec(50, "int", lambda n: n >= 1, "an integer >= 1", "QP active-set iteration cap")
@@ -75,7 +75,8 @@ class ControllerConfig:
 class ObserverConfig:
     """Steady-state Kalman predictor designed like MATLAB's kalmd (continuous noise)."""
 
-    Qo: Matrix = spec(((1e-2,), ), "matrix", None, "", "continuous process noise intensity, 5x5 or its diagonal")
+    Qo: Matrix = spec(tuple(tuple(q if i == j else 0.0 for j in range(5)) for i, q in enumerate((1e-2, 1e-1, 1e-6, 1e-6, 1e-1))),
+                      "matrix", None, "", "continuous process noise intensity on [v, omega, x, theta, I], 5x5 or its diagonal")
     Ro: Matrix | None = spec(None, "matrix?", None, "",
                              "continuous measurement noise intensity 2x2 or diagonal; default: quantisation "
                              "(lsb^2/12 of encoder and potentiometer) times T")
