@@ -219,3 +219,16 @@ def test_a_recording_cut_anywhere_is_read_or_refused_cleanly(log, tmp_path):
         plant = rec.streams["plant"]
         assert all(v.size == plant["t"].size for v in plant.values())
     assert read >= len(cuts) - 4
+
+
+def test_a_stream_cut_in_its_first_send_still_has_every_column():
+    """A SIGKILL can land while a stream's first block is being sent column by column: the
+    columns that made it keep their rows, the others are NaN there, and the verdict still reads."""
+    from hilbench.record.base import MCU_COLUMNS
+
+    steps = np.arange(10, 110, 10)
+    series = {"mcu/tick": [(steps, np.arange(1.0, 11.0))], "mcu/compute_s": [(steps, np.full(10, 1e-5))]}
+    mcu = replay._stream("mcu", series, 0.001, MCU_COLUMNS)
+    assert set(mcu) == set(MCU_COLUMNS)
+    assert np.array_equal(mcu["tick"], np.arange(1.0, 11.0)) and np.allclose(mcu["t"], steps * 0.001)
+    assert mcu["qp_converged"].size == 10 and np.all(np.isnan(mcu["qp_converged"]))

@@ -247,6 +247,11 @@ def _stream(name: str, series: Mapping[str, list[tuple[np.ndarray, np.ndarray]]]
     for column in names:
         steps, values = cols[column]
         out[column] = values[np.searchsorted(steps, common)]
+    for column in order:
+        # A column the recording never got (a kill cut the stream's first send short, before
+        # that column): NaN on every row, so every reader still finds every column.
+        if column not in out:
+            out[column] = np.full(common.size, np.nan)
     return out
 
 
