@@ -8,10 +8,18 @@ import threading
 import time
 
 import pytest
+from hypothesis import settings
 from processes import children_of
 
 from hilbench.config import BenchConfig, load_config
 from hilbench.design import Design, design_from_config
+
+
+# CI runs the property tests on a fixed set of examples (the same every run), so its verdict
+# does not depend on the draw; developers' runs keep drawing new ones.
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 
 @pytest.fixture(scope="session")
