@@ -105,18 +105,25 @@ class ModbusOptions:
         return f"Modbus {self.protocol.upper()} {self.port} device {self.device_id}"
 
 
-def parse_modbus(table: dict[str, Any], where: str, at: str) -> ModbusOptions:
+def _parse_with_pins(options_cls: type, pin_cls: type, key: str, table: dict[str, Any], where: str,
+                     at: str) -> tuple[Any, dict[str, Any]]:
+    """A kind's options and its per-pin tables [AT.KEY.PIN], each parsed and validated by field."""
     table = dict(table)
-    registers_raw = table.pop("registers", {})
-    options = _parse_section(ModbusOptions, table, where, at)
-    if not isinstance(registers_raw, dict):
-        raise ConfigError(f"{where}: {at}.registers: expected tables [{at}.registers.PIN]")
-    registers = {}
-    for pin, raw in registers_raw.items():
+    pins_raw = table.pop(key, {})
+    options = _parse_section(options_cls, table, where, at)
+    if not isinstance(pins_raw, dict):
+        raise ConfigError(f"{where}: {at}.{key}: expected tables [{at}.{key}.PIN]")
+    pins = {}
+    for pin, raw in pins_raw.items():
         if pin not in PINS:
-            raise ConfigError(f"{where}: {at}.registers.{pin}: unknown pin; known: {', '.join(PINS)}")
-        reg = _parse_section(RegisterSpec, raw, where, f"{at}.registers.{pin}")
-        registers[pin] = _check_register(pin, reg, where, f"{at}.registers.{pin}")
+            raise ConfigError(f"{where}: {at}.{key}.{pin}: unknown pin; known: {', '.join(PINS)}")
+        pins[pin] = _parse_section(pin_cls, raw, where, f"{at}.{key}.{pin}")
+    return options, pins
+
+
+def parse_modbus(table: dict[str, Any], where: str, at: str) -> ModbusOptions:
+    options, parsed = _parse_with_pins(ModbusOptions, RegisterSpec, "registers", table, where, at)
+    registers = {pin: _check_register(pin, reg, where, f"{at}.registers.{pin}") for pin, reg in parsed.items()}
     _check_overlaps(registers, where, at, options.describe())
     return dataclasses.replace(options, registers=registers)
 
@@ -202,16 +209,9 @@ class CanOptions:
 
 
 def parse_can(table: dict[str, Any], where: str, at: str) -> CanOptions:
-    table = dict(table)
-    signals_raw = table.pop("signals", {})
-    options = _parse_section(CanOptions, table, where, at)
-    if not isinstance(signals_raw, dict):
-        raise ConfigError(f"{where}: {at}.signals: expected tables [{at}.signals.PIN]")
+    options, parsed = _parse_with_pins(CanOptions, CanSignalSpec, "signals", table, where, at)
     signals = {}
-    for pin, raw in signals_raw.items():
-        if pin not in PINS:
-            raise ConfigError(f"{where}: {at}.signals.{pin}: unknown pin; known: {', '.join(PINS)}")
-        sig = _parse_section(CanSignalSpec, raw, where, f"{at}.signals.{pin}")
+    for pin, sig in parsed.items():
         if sig.message or sig.signal:
             if not (sig.message and sig.signal) or sig.frame_id is not None:
                 raise ConfigError(f"{where}: {at}.signals.{pin}: give either message and signal (from the DBC) "
