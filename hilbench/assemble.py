@@ -1,31 +1,38 @@
 """The one way through: config -> design -> plant + sensors + transport + recorders -> loop -> verdict.
 
-The CLI and the tests both call `run_scenario`; nothing here knows about argparse or printing.
+`run_scenario` is the one place that opens and closes a run's resources: the transport (a
+lockstep target, or a rig's transports), the plant and the recorders, all in one ExitStack, so a
+failure while opening any of them closes what was opened before it, and whatever ends the run
+closes everything in the reverse order. The loop (`Bench.run`) only loops. The verdict is
+recorded before the recorders close. The CLI and the tests both call `run_scenario`; nothing
+here knows about argparse or printing.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Mapping, Sequence
-
-import numpy as np
+from typing import TYPE_CHECKING, Iterator, Sequence
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design, design_from_config
 from hilbench.io.base import Transport
-from hilbench.io.emulated import EmulatedTransport
-from hilbench.loop.clock import Clock, VirtualClock
 from hilbench.loop.bench import Bench, Progress, RunOutcome
-from hilbench.mcu import EmulatedMcu, make_firmware
+from hilbench.loop.clock import Clock, VirtualClock
 from hilbench.plants import make_plant
-from hilbench.record.base import MemoryRecorder, Recorder, RunInfo
+from hilbench.record.base import EventKind, MemoryRecorder, Recorder, RecorderFailure, RunInfo
+from hilbench.record.interrupts import interrupt_reason, run_ending, run_scope
+from hilbench.scenario.status import RunStatus
 from hilbench.scenario.verdict import Verdict, evaluate
+from hilbench.targets import DEFAULT_TARGET, check_target, open_target
 
 if TYPE_CHECKING:
     from hilbench.rig.schema import RigConfig
 
 DEFAULT_CONTROLLER = "c"   # the C firmware (parity with the Python oracle: tests/test_firmware_parity.py)
+BOARD_CONTROLLER = "board"   # a rig's board runs its own firmware
+RIG_TARGET = "rig"
 
 
 @dataclass(frozen=True)
@@ -34,99 +41,101 @@ class RunResult:
     outcome: RunOutcome
     memory: MemoryRecorder
     design: Design
+    recording_failures: tuple[RecorderFailure, ...] = ()   # recorders that stopped taking data (a full disk)
 
 
-def run_info(config: BenchConfig, design: Design, controller: str, transport: str) -> RunInfo:
+def run_info(config: BenchConfig, design: Design, controller: str, transport: str, target: str = DEFAULT_TARGET,
+             rig: str = "") -> RunInfo:
     sections = {f.name: dataclasses.asdict(getattr(config, f.name)) for f in dataclasses.fields(config)
                 if f.name not in ("name", "source")}
     return RunInfo(config_name=config.name, config_source=config.source, design_hash=design.design_hash,
-                   controller=controller, transport=transport, seed=config.plant.seed, config=sections)
+                   controller=controller, transport=transport, seed=config.plant.seed, config=sections,
+                   target=target, rig=rig)
 
 
-class _CloseAfterVerdict(Recorder):
-    """Passes a recorder everything but holds its `close` back until the verdict is recorded.
+class _Recording:
+    """The run's recorders, opened in order and closed with the run's status, whatever ends it."""
 
-    The loop closes its recorders when it ends, but the verdict is evaluated after the loop;
-    `run_scenario` records it and then closes the real recorder with the loop's status.
-    """
+    def __init__(self, recorders: Sequence[Recorder]) -> None:
+        self.recorders = list(recorders)
+        self.status = RunStatus.FAULT     # until the loop says how it ended
+        self.end_t_s = 0.0
 
-    def __init__(self, inner: Recorder) -> None:
-        self.inner = inner
-        self.status: str | None = None
-
-    def open(self, info: RunInfo) -> None:
-        self.inner.open(info)
-
-    def record_block(self, stream: str, columns: Mapping[str, np.ndarray]) -> None:
-        self.inner.record_block(stream, columns)
+    @contextmanager
+    def opened(self, info: RunInfo) -> Iterator["_Recording"]:
+        with ExitStack() as stack:
+            for recorder in self.recorders:
+                recorder.open(info)
+                stack.callback(lambda r=recorder: r.close(self.status))
+            try:
+                yield self
+            except BaseException as exc:
+                # Whatever escaped (a bug, a signal before the loop took over) must not leave a
+                # recording that says "completed": it ends as aborted or fault, at the time the
+                # loop had reached.
+                self.status = RunStatus.ABORTED if isinstance(exc, KeyboardInterrupt) else RunStatus.FAULT
+                why = interrupt_reason(exc) if isinstance(exc, KeyboardInterrupt) else f"{type(exc).__name__}: {exc}"
+                self.event(self.end_t_s, EventKind(self.status), why)
+                raise
 
     def event(self, t_s: float, kind: str, message: str) -> None:
-        self.inner.event(t_s, kind, message)
+        for recorder in self.recorders:
+            recorder.event(t_s, kind, message)
 
-    def close(self, status: str) -> None:
-        if self.status is None:
-            self.status = status
-
-    def _record_block(self, stream: str, columns: Mapping[str, np.ndarray]) -> None:   # pragma: no cover
-        self.inner.record_block(stream, columns)
+    def failures(self) -> tuple[RecorderFailure, ...]:
+        return tuple(r.failure for r in self.recorders if r.failure is not None)
 
 
-def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, duration_s: float | None = None,
+def run_scenario(config: BenchConfig, controller: str | None = None, duration_s: float | None = None,
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
-                 design: Design | None = None, rig: "RigConfig | None" = None) -> RunResult:
-    """Run the scenario in lockstep against the emulated MCU running `controller`, or, given a
-    rig, in real time against the board behind the rig's transport (the board runs its own
-    controller then).
+                 design: Design | None = None, rig: "RigConfig | None" = None,
+                 target: str = DEFAULT_TARGET) -> RunResult:
+    """Run the scenario in lockstep on `target` (hilbench/targets/) running `controller` (default:
+    the target's first, the C firmware), or, given a rig, in real time against the board behind
+    the rig's transport (the board runs its own controller then).
 
-    `recorders` see the whole run, then the verdict, and are closed last, whatever ends the run.
+    `recorders` see the whole run, then the verdict, and are closed last, whatever ends the run. A
+    recorder that fails mid-run (a full disk) does not end the run: it is named in
+    `recording_failures`, with an event in the others.
     """
-    held = [_CloseAfterVerdict(r) for r in recorders]
-    failure: BaseException | None = None
-    try:
-        design = design or design_from_config(config)
+    if rig is None:
+        controller = check_target(target, controller)
+    design = design or design_from_config(config)
+    memory = MemoryRecorder()
+    recording = _Recording([memory, *recorders])
+    with run_scope(), ExitStack() as stack:
+        clock: Clock
         if rig is None:
-            firmware = make_firmware(controller, config, design)
-            try:
-                mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
-                transport: Transport = EmulatedTransport(mcu)   # powers the MCU on
-            except BaseException:
-                firmware.close()   # a firmware in a process (QEMU) must not outlive a failed power-on
-                raise
-            clock: Clock = VirtualClock()
-            trigger = {}
+            transport: Transport = stack.enter_context(open_target(target, controller, config, design))
+            clock = VirtualClock()
+            info = run_info(config, design, controller, transport.name, target=target)
         else:
             from hilbench.loop.realtime import WallClock
             from hilbench.rig import open_rig_transport
 
-            transport = open_rig_transport(rig, config)
+            transport = stack.enter_context(open_rig_transport(rig, config))
             rt = rig.realtime
             clock = WallClock(config.plant.dt, spin_s=rt.spin_s, policy=rt.overrun_policy, cpu=rt.cpu,
                               fifo_priority=rt.fifo_priority or None)
-            trigger = {"trigger_by_bench": rig.trigger.driver == "bench", "trigger_timeout_s": rig.trigger.timeout_s}
-            controller = f"the board's ({rig.name} rig)"
+            stack.callback(clock.stop)
+            info = run_info(config, design, BOARD_CONTROLLER, transport.name, target=RIG_TARGET, rig=rig.name)
+        plant = make_plant(config)
+        stack.callback(plant.close)
+        stack.enter_context(recording.opened(info))
+        bench = Bench(config, plant, transport, recording.recorders, clock=clock, progress=progress,
+                      trigger=rig.trigger if rig is not None else None)
         try:
-            plant = make_plant(config)
-        except BaseException:
-            transport.close()   # opened first; nothing else would release the port
-            raise
-        memory = MemoryRecorder()
-        bench = Bench(config, plant, transport, [memory, *held],
-                      run_info(config, design, controller, transport.name), clock=clock, progress=progress, **trigger)
-        outcome = bench.run(duration_s)
+            outcome = bench.run(duration_s)
+        finally:
+            recording.end_t_s = bench.t_s
+        run_ending()   # a signal from here on is noted: the verdict is evaluated, recorded and printed
         verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
                            outcome.status, outcome.reason, mcu_observable=transport.reports_telemetry)
-        for h in held:
-            h.inner.verdict(outcome.end_t_s, verdict.to_dict())
-    except BaseException as exc:
-        failure = exc
-        raise
-    finally:
-        # Whatever escaped the loop (a bug, a Ctrl-C after it) must not leave a recording that says
-        # "completed": the bench closed with the status it had when the exception went through.
-        for h in held:
-            status = h.status or "fault"
-            if failure is not None:
-                status = "aborted" if isinstance(failure, KeyboardInterrupt) else "fault"
-                h.inner.event(0.0, status, f"{type(failure).__name__}: {failure}")
-            h.inner.close(status)
-    return RunResult(verdict=verdict, outcome=outcome, memory=memory, design=design)
+        for recorder in recorders:   # the verdict came from the memory recorder: it needs no copy
+            recorder.verdict(outcome.end_t_s, verdict.to_dict())
+        recording.status = outcome.status
+        for failure in recording.failures():
+            recording.event(failure.t_s, EventKind.RECORDING, f"recording {failure.where or 'recorder'} failed: {failure.error}")
+    # Closing may fail too (rerun's writer finds the disk full at its last flush).
+    return RunResult(verdict=verdict, outcome=outcome, memory=memory, design=design,
+                     recording_failures=recording.failures())

@@ -13,11 +13,12 @@ import sys
 import time
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Iterator, Sequence
+from typing import TYPE_CHECKING, Callable, Iterator, Sequence
 
 from hilbench.errors import ConfigError, DesignError, HilbenchError, RecordingError
 
 if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.assemble import RunResult
     from hilbench.record.base import Recorder
     from hilbench.record.rerun_recorder import RerunRecorder, Viewer
 
@@ -37,12 +38,13 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run the scenario against the emulated MCU and print the verdict")
     _add_config_arguments(run)
     run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration)")
-    run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: c (the C firmware, default) or python (the oracle)")
+    run.add_argument("--controller", default=None, help="which firmware runs: c (the C firmware, default) or python "
+                     "(its Python oracle; --target emulated only)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
-    run.add_argument("--target", choices=("emulated", "qemu"), default="emulated",
-                     help="where the firmware runs in lockstep: emulated (the emulated MCU, default) or qemu "
-                     "(the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
+    run.add_argument("--target", default=None, metavar="NAME",
+                     help="where the firmware runs in lockstep: emulated (the emulated MCU in this process, default) "
+                     "or qemu (the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
@@ -122,11 +124,13 @@ class _ProgressLine:
 def _sigterm_as_interrupt() -> Iterator[None]:
     """SIGTERM stops a run like Ctrl-C (the loop ends cleanly, the recording is closed as aborted).
 
-    Both raise KeyboardInterrupt, but not inside the recorders' `uninterrupted` sections (a block
-    half delivered, a file half closed): there it is raised when the section ends. An ignored
-    SIGINT (a background job) stays ignored. The previous handlers come back afterwards.
+    Both raise `Interrupted` (naming the signal), but not inside the recorders' `uninterrupted`
+    sections (a block half delivered, a file half closed), where it is raised when the section
+    ends, and not once the run is ending (stop phase, verdict, closing, printing the verdict),
+    where it is only noted. An ignored SIGINT (a background job) stays ignored. The previous
+    handlers come back afterwards.
     """
-    from hilbench.record.base import interrupt_handler
+    from hilbench.record.interrupts import interrupt_handler
 
     previous = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
     signal.signal(signal.SIGTERM, interrupt_handler)
@@ -160,60 +164,79 @@ def _recorders(args: argparse.Namespace,
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from hilbench.assemble import DEFAULT_CONTROLLER, run_scenario
+    from hilbench.assemble import run_scenario
     from hilbench.config import load_config
     from hilbench.record import write_csv
+    from hilbench.record.interrupts import run_scope
+    from hilbench.targets import DEFAULT_TARGET, check_target, target_named
 
     config = load_config(args.config, args.overrides)
     if args.duration is not None and args.duration <= 0:
         raise ConfigError(f"--duration: expected seconds > 0, got {args.duration}")
-    controller = args.controller or DEFAULT_CONTROLLER
-    if args.target == "qemu":
-        if args.controller is not None or args.rig:
-            raise ConfigError("--target qemu: runs the C firmware's ARM build itself; leave out --controller and --rig")
-        controller = "qemu"
     rig = None
+    target_name = args.target or DEFAULT_TARGET
+    controller = None
     if args.rig:
+        if args.target is not None or args.controller is not None:
+            raise ConfigError("--rig: the board runs its own firmware in real time; leave out --target and --controller")
         from hilbench.rig import load_rig
         rig = load_rig(args.rig, port=args.port)
     elif args.port:
         raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
+    else:
+        controller = check_target(target_name, args.controller)
     progress = _ProgressLine()
     recorders, recorder, viewer = _recorders(args, config.name)
-    if controller == "qemu":
-        print(f"hilbench run: {config.name} ({config.source}), C firmware ARM ELF in qemu-system-arm "
-              f"(netduinoplus2, -icount shift=0), lockstep")
-    elif rig is None:
-        print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
+    if rig is None:
+        print(f"hilbench run: {config.name} ({config.source}), controller {controller}, "
+              f"{target_named(target_name).description}, lockstep")
     else:
         print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), real time at "
               f"{1 / config.plant.dt:g} Hz")
     if recorder is not None:
         print(f"recording: {recorder.path}", flush=True)
+    code = EXIT_FAIL
     try:
-        with _sigterm_as_interrupt():
+        # One run scope over the run and its report: once the loop is over, a Ctrl-C or SIGTERM
+        # no longer changes the outcome; the verdict is printed and its exit code stands.
+        with _sigterm_as_interrupt(), run_scope():
             result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress,
-                                  rig=rig, recorders=recorders)
-        progress.done()
-        for line in result.outcome.details:
-            print(line)
-        print(result.verdict.report())
-        if recorder is not None:
-            print(f"recording written to {recorder.path} ({result.outcome.status}); "
-                  f"check it with `hilbench replay {recorder.path}`")
-        if args.json:
-            result.verdict.write_json(args.json)
-            print(f"verdict written to {args.json}")
-        if args.csv:
-            write_csv(args.csv, result.memory.columns("plant"))
-            print(f"signals written to {args.csv}")
+                                  rig=rig, recorders=recorders, target=target_name)
+            progress.done()
+            code = _report_run(args, result, recorder, write_csv)
         if viewer is not None:
             _keep_viewer(viewer)
     finally:
         # A web viewer is ours to end; a native window stays open for the user to close.
         if viewer is not None and viewer.mode == "web":
             viewer.stop()
-    return EXIT_PASS if result.verdict.passed else EXIT_FAIL
+    return code
+
+
+def _report_run(args: argparse.Namespace, result: RunResult, recorder: RerunRecorder | None,
+                write_csv: Callable[..., None]) -> int:
+    """Print the verdict, write --json and --csv, then say what became of the recording."""
+    for line in result.outcome.details:
+        print(line)
+    print(result.verdict.report())
+    code = EXIT_PASS if result.verdict.passed else EXIT_FAIL
+    failed = {failure.where: failure for failure in result.recording_failures}
+    if recorder is not None and str(recorder.path) not in failed:
+        print(f"recording written to {recorder.path} ({result.outcome.status}); "
+              f"check it with `hilbench replay {recorder.path}`")
+    if args.json:
+        result.verdict.write_json(args.json)
+        print(f"verdict written to {args.json}")
+    if args.csv:
+        write_csv(args.csv, result.memory.columns("plant"))
+        print(f"signals written to {args.csv}")
+    if failed:
+        from hilbench.record.replay import describe_failure
+
+        for failure in failed.values():
+            print(f"hilbench run: error: {describe_failure(failure)}", file=sys.stderr, flush=True)
+        code = EXIT_FAIL
+    return code
 
 
 def _keep_viewer(viewer: Viewer) -> None:
@@ -349,8 +372,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except HilbenchError as exc:
         print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_FAIL
-    except KeyboardInterrupt:
-        print(f"hilbench {args.command}: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        from hilbench.record.interrupts import interrupt_reason
+
+        print(f"hilbench {args.command}: {interrupt_reason(exc)}", file=sys.stderr)
         return EXIT_FAIL
     except BrokenPipeError:
         # `hilbench replay LOG | head`: the reader left; say nothing more (stdout is gone).

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import hilbench.assemble as assemble
+import hilbench.mcu as mcu
 from hilbench.config import load_config
 from hilbench.design import design_from_config
 from hilbench.mcu import PythonFirmware, Registers
@@ -70,12 +71,12 @@ class ShadowedC(Firmware):
 @pytest.fixture(scope="module")
 def shadowed_run(config, design):
     shadow = ShadowedC(config, design)
-    original = assemble.make_firmware
-    assemble.make_firmware = lambda name, cfg, des: shadow
+    original = mcu.make_firmware   # the emulated target's factory (hilbench/targets/)
+    mcu.make_firmware = lambda name, cfg, des: shadow
     try:
         result = assemble.run_scenario(config, design=design)
     finally:
-        assemble.make_firmware = original
+        mcu.make_firmware = original
     return shadow, result
 
 
@@ -120,12 +121,12 @@ def test_both_controllers_pass_the_verdict(shadowed_run, config, design):
 
 def shadowed(config, design, c_firmware=None):
     shadow = ShadowedC(config, design, c_firmware)
-    original = assemble.make_firmware
-    assemble.make_firmware = lambda name, cfg, des: shadow
+    original = mcu.make_firmware
+    mcu.make_firmware = lambda name, cfg, des: shadow
     try:
         return shadow, assemble.run_scenario(config, design=design)
     finally:
-        assemble.make_firmware = original
+        mcu.make_firmware = original
 
 
 def test_general_inequality_path_solves_the_same_qps(config, design):

@@ -27,7 +27,7 @@ U_ULP_VOLTS = 2.0 ** -20
 @pytest.fixture(scope="module")
 def runs(config, design):
     """The full 30 s default scenario on the host build and on the ARM build in QEMU."""
-    return {target: run_scenario(config, controller=target, design=design) for target in ("c", "qemu")}
+    return {target: run_scenario(config, target=target, design=design) for target in ("emulated", "qemu")}
 
 
 def test_qemu_run_passes_the_verdict_and_reports_instructions(runs, config):
@@ -44,19 +44,19 @@ def test_qemu_run_passes_the_verdict_and_reports_instructions(runs, config):
     assert m["compute_s_max_at_180mhz_1ipc"] == pytest.approx(instructions.max() / 180e6)
     assert "not a cycle count" in q.verdict.report()
     # The host build counts no instructions: no instruction metrics there.
-    assert "compute_instructions_max" not in runs["c"].verdict.metrics
+    assert "compute_instructions_max" not in runs["emulated"].verdict.metrics
 
 
 def test_qemu_matches_the_host_build_at_every_step(runs):
     """Same C sources, float32 without fused multiply-add in both builds: the ARM binary in QEMU
     commands the same voltage as the host build at every step (bound: 1 ulp at 12 V; measured 0)."""
-    host, arm = runs["c"].memory.columns("mcu"), runs["qemu"].memory.columns("mcu")
+    host, arm = runs["emulated"].memory.columns("mcu"), runs["qemu"].memory.columns("mcu")
     assert host["t"].size == arm["t"].size > 0
     np.testing.assert_array_equal(host["t"], arm["t"])
     np.testing.assert_array_equal(host["tick"], arm["tick"])
     assert np.max(np.abs(host["u_next_volts"] - arm["u_next_volts"])) <= U_ULP_VOLTS
     np.testing.assert_array_equal(host["qp_iterations"], arm["qp_iterations"])
-    hp, ap = runs["c"].memory.columns("plant"), runs["qemu"].memory.columns("plant")
+    hp, ap = runs["emulated"].memory.columns("plant"), runs["qemu"].memory.columns("plant")
     np.testing.assert_array_equal(hp["dac_volts"], ap["dac_volts"])   # the DAC codes the bench read back
     for name in ("mu_v", "mu_omega", "mu_x", "mu_theta", "mu_current"):
         assert np.max(np.abs(host[name] - arm[name])) <= 1e-5 * max(1.0, np.max(np.abs(host[name]))), name
@@ -64,8 +64,8 @@ def test_qemu_matches_the_host_build_at_every_step(runs):
 
 def test_qemu_instruction_counts_are_deterministic(config, design):
     """-icount shift=0,sleep=off: two runs count the same instructions for every step."""
-    a = run_scenario(config, controller="qemu", design=design, duration_s=1.0)
-    b = run_scenario(config, controller="qemu", design=design, duration_s=1.0)
+    a = run_scenario(config, target="qemu", design=design, duration_s=1.0)
+    b = run_scenario(config, target="qemu", design=design, duration_s=1.0)
     ia, ib = a.memory.columns("mcu")["compute_instructions"], b.memory.columns("mcu")["compute_instructions"]
     assert ia.size == ib.size == 100
     np.testing.assert_array_equal(ia, ib)
@@ -87,7 +87,7 @@ def test_cli_target_qemu_refuses_a_controller(capsys):
 
 def test_recording_is_closed_completed(config, design):
     rec = MemoryRecorder()
-    result = run_scenario(config, controller="qemu", design=design, duration_s=0.5, recorders=[rec])
+    result = run_scenario(config, target="qemu", design=design, duration_s=0.5, recorders=[rec])
     assert result.outcome.status == "completed"
     assert rec.status == "completed"
     assert rec.columns("mcu")["compute_instructions"].size == 50

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 from processes import children_of
 
-import hilbench.assemble as assemble
+import hilbench.mcu.qemu_firmware as qemu_firmware
 from hilbench.assemble import run_scenario
 from hilbench.cli import main
 from hilbench.errors import FirmwareError
@@ -49,8 +49,8 @@ def _run_with(monkeypatch, config, design, recorder, progress=None, **kwargs):
         made.append(QemuFirmware(cfg, dsg, **kwargs))
         return made[0]
 
-    monkeypatch.setattr(assemble, "make_firmware", factory)
-    result = run_scenario(config, controller="qemu", design=design, duration_s=1.0, recorders=[recorder],
+    monkeypatch.setattr(qemu_firmware, "make_qemu_firmware", factory)
+    result = run_scenario(config, target="qemu", design=design, duration_s=1.0, recorders=[recorder],
                           progress=progress)
     return result, made[0]
 
@@ -91,9 +91,9 @@ def test_qemu_whose_firmware_never_answers(monkeypatch, config, design, tmp_path
         made.append(QemuFirmware(cfg, dsg, qemu=str(fake), start_timeout_s=1.0))
         return made[0]
 
-    monkeypatch.setattr(assemble, "make_firmware", factory)
+    monkeypatch.setattr(qemu_firmware, "make_qemu_firmware", factory)
     with pytest.raises(FirmwareError, match="no answer to the hello within 1 s; QEMU stopped"):
-        run_scenario(config, controller="qemu", design=design, duration_s=0.1)
+        run_scenario(config, target="qemu", design=design, duration_s=0.1)
     assert made and made[0].pid is None
 
 
@@ -132,8 +132,8 @@ def test_qemu_killed_mid_run(monkeypatch, config, design):
             killed.append(made[0].pid)
             os.kill(made[0].pid, signal.SIGKILL)      # QEMU crashes: by its pid, which we own
 
-    monkeypatch.setattr(assemble, "make_firmware", factory)
-    result = run_scenario(config, controller="qemu", design=design, duration_s=1.0, recorders=[rec],
+    monkeypatch.setattr(qemu_firmware, "make_qemu_firmware", factory)
+    result = run_scenario(config, target="qemu", design=design, duration_s=1.0, recorders=[rec],
                           progress=progress)
     assert killed
     assert result.outcome.status == "fault"

@@ -53,12 +53,24 @@ def finish(proc: subprocess.Popen[str]) -> tuple[int, str, str]:
     return proc.returncode, out, err
 
 
-def assert_complete_and_aborted(log: Path) -> replay.Recording:
+REASONS = {signal.SIGINT: "interrupted (Ctrl-C)", signal.SIGTERM: "terminated (SIGTERM)"}
+
+
+def wait_until_grown(log: Path, beyond: int, proc: subprocess.Popen[str]) -> None:
+    """Until the recording holds more than `beyond` bytes (another send reached the file)."""
+    deadline = time.monotonic() + 60
+    while log.stat().st_size <= beyond:
+        if proc.poll() is not None or time.monotonic() > deadline:
+            pytest.fail(f"the recording stopped growing at {log.stat().st_size} bytes")
+        time.sleep(0.02)
+
+
+def assert_complete_and_aborted(log: Path, reason: str = "interrupted") -> replay.Recording:
     with warnings.catch_warnings():
         warnings.simplefilter("error")   # a footer-less file would warn here
         rec = replay.read_recording(log)
     assert rec.status == "aborted" and not rec.truncated, rec.truncation
-    assert "interrupted" in rec.reason()
+    assert reason in rec.reason()
     kinds = [e.kind for e in rec.events]
     assert {"start", "stop", "aborted"} <= set(kinds) and kinds[-1] == "verdict"
     plant, mcu = rec.streams["plant"], rec.streams["mcu"]
@@ -76,9 +88,9 @@ def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_p
     code, out, err = finish(proc)
     assert code == EXIT_FAIL, out + err
     assert "Traceback" not in err
-    assert "verdict: FAIL (run aborted: interrupted (Ctrl-C))" in out
+    assert f"verdict: FAIL (run aborted: {REASONS[sig]})" in out   # SIGTERM is not called a Ctrl-C
     assert "(aborted)" in out
-    assert_complete_and_aborted(log)
+    assert_complete_and_aborted(log, REASONS[sig])
     replayed = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True,
                               text=True, timeout=120)
     assert replayed.returncode == EXIT_FAIL and "status: aborted" in replayed.stdout
@@ -87,7 +99,7 @@ def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_p
 
 def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
     proc, log = start_run(tmp_path)
-    time.sleep(0.3)
+    wait_until_grown(log, log.stat().st_size, proc)
     os.kill(proc.pid, signal.SIGKILL)
     finish(proc)
     rec = replay.read_recording(log)

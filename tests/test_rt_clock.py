@@ -11,7 +11,6 @@ import time
 import numpy as np
 import pytest
 
-from hilbench.assemble import run_info
 from hilbench.config import load_config
 from hilbench.design import design_from_config
 from hilbench.io.emulated import EmulatedTransport
@@ -86,6 +85,15 @@ class SlowPlant(Plant):
         return self.inner.step(t_s, dt_s, u_volts)
 
 
+def _run(bench: Bench):
+    """The bench only loops; its owner (here the test) closes the transport and the plant."""
+    try:
+        return bench.run()
+    finally:
+        bench.transport.close()
+        bench.plant.close()
+
+
 def _bench(policy: str, stall_s: float):
     config = load_config(None, ["scenario.duration=0.3"])
     design = design_from_config(config)
@@ -93,14 +101,13 @@ def _bench(policy: str, stall_s: float):
                                               config.controller.T))
     memory = MemoryRecorder()
     plant = SlowPlant(make_plant(config), 0.1, stall_s)
-    bench = Bench(config, plant, transport, [memory], run_info(config, design, CONTROLLER, transport.name),
-                  clock=WallClock(config.plant.dt, policy=policy))
+    bench = Bench(config, plant, transport, [memory], clock=WallClock(config.plant.dt, policy=policy))
     return bench, memory, config
 
 
 def test_bench_skips_missed_ticks_and_keeps_simulated_time_on_wall_time():
     bench, memory, config = _bench("skip", 0.02)
-    outcome = bench.run()
+    outcome = _run(bench)
     plant = memory.columns("plant")
     assert outcome.status == "completed", outcome.reason
     assert plant["t"][-1] == pytest.approx(0.3)
@@ -108,14 +115,14 @@ def test_bench_skips_missed_ticks_and_keeps_simulated_time_on_wall_time():
     assert gaps.max() >= 0.015   # the 20 ms stall: about 20 ticks skipped, no rows for them
     assert plant["rt_overrun"].sum() >= 1
     assert any(e.kind == "overrun" for e in memory.events)
-    assert plant["lateness_s"].min() > 0
+    assert plant["lateness_s"].min() >= 0 and plant["lateness_s"].max() > 0
 
 
 def test_bench_aborts_on_overrun_under_abort_policy_and_shuts_down():
     bench, memory, _ = _bench("abort", 0.02)
-    outcome = bench.run()
+    outcome = _run(bench)
     assert outcome.status == "fault" and "overrun" in outcome.reason
-    assert memory.status == "fault"
+    assert any(e.kind == "fault" and "overrun" in e.message for e in memory.events)
     assert any(e.kind == "stop" for e in memory.events)   # MPC stop sent: outputs safe, trigger released
 
 

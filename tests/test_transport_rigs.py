@@ -55,8 +55,9 @@ class TestRigTransport:
         assert m["u_max_abs_volts"] <= config.controller.u_max + 1e-6
         # The DAC readback moved: the commands came from the board, not from a held default.
         assert np.ptp(plant["dac_volts"]) > 0.1
-        # Real time: every tick has a measured lateness (a lockstep run records zeros).
-        assert np.count_nonzero(plant["lateness_s"] > 0) == plant["t"].size
+        # Real time: every tick has a measured lateness (a lockstep run records zeros; a tick that
+        # woke exactly on its deadline, or right after skipped ones, may record 0 too).
+        assert np.all(plant["lateness_s"] >= 0) and np.count_nonzero(plant["lateness_s"] > 0) >= 0.9 * plant["t"].size
         assert "lateness_s_p99" in m and m["overruns"] >= m["rt_overruns"]
         assert any("round trip" in line for line in result.outcome.details)
 

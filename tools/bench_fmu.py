@@ -26,6 +26,7 @@ from hilbench.config import load_config  # noqa: E402
 from hilbench.fmu.build import build_fmu, reference_source_dir  # noqa: E402
 from hilbench.plants.fmu import FmuPlant  # noqa: E402
 from hilbench.plants.native import NativeRobotPlant  # noqa: E402
+from hilbench.scenario.status import RunStatus  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -72,7 +73,7 @@ def main() -> int:
         for _ in range(args.runs):
             for name, cfg in configs.items():
                 result = run_scenario(cfg)
-                if result.outcome.status != "completed":
+                if result.outcome.status != RunStatus.COMPLETED:
                     raise SystemExit(f"{name}: run ended in {result.outcome.status}: {result.outcome.reason}")
                 runs[name].append(result.outcome.wall_seconds)
     native = statistics.median(times["native"])

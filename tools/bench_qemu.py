@@ -24,8 +24,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import hilbench.assemble as assemble  # noqa: E402
+import hilbench.mcu as mcu  # noqa: E402
+import hilbench.mcu.qemu_firmware as qemu_firmware  # noqa: E402
 from hilbench.config import load_config  # noqa: E402
-from hilbench.mcu import make_firmware  # noqa: E402
 
 
 def main() -> int:
@@ -35,29 +36,35 @@ def main() -> int:
     args = parser.parse_args()
     made = []
 
-    def capture(name, config, design):   # keep the firmware to read its round trips afterwards
-        fw = make_firmware(name, config, design)
-        made.append(fw)
-        return fw
+    make_host, make_qemu = mcu.make_firmware, qemu_firmware.make_qemu_firmware
 
-    assemble.make_firmware = capture
+    def capturing(make):   # keep the firmware to read its round trips afterwards
+        def capture(name, config, design):
+            fw = make(name, config, design)
+            made.append(fw)
+            return fw
+        return capture
+
+    # The targets' factories, looked up when a run opens its target (hilbench/targets/).
+    mcu.make_firmware = capturing(make_host)
+    qemu_firmware.make_qemu_firmware = capturing(make_qemu)
     for n in args.horizons:
         config = load_config(None, [f"controller.horizon={n}"])
-        walls: dict[str, list[float]] = {"c": [], "qemu": []}
+        walls: dict[str, list[float]] = {"emulated": [], "qemu": []}
         rtt: list[float] = []
         metrics = {}
         for _ in range(args.rounds):
-            for target in ("c", "qemu"):
+            for target in ("emulated", "qemu"):
                 made.clear()
                 started = time.perf_counter()
-                result = assemble.run_scenario(config, controller=target)
+                result = assemble.run_scenario(config, target=target)
                 walls[target].append(time.perf_counter() - started)
                 if not result.verdict.passed:
                     print(f"N = {n}, {target}: verdict FAIL ({result.outcome.reason})")
                 if target == "qemu":
                     metrics = result.verdict.metrics
                     rtt.extend(getattr(made[0], "round_trips_s", []))
-        host, qemu = statistics.median(walls["c"]), statistics.median(walls["qemu"])
+        host, qemu = statistics.median(walls["emulated"]), statistics.median(walls["qemu"])
         sim = config.scenario.duration
         print(f"N = {n}: {sim:g} s scenario, median of {args.rounds}: host build {host:.2f} s, "
               f"QEMU {qemu:.2f} s wall ({qemu / host:.1f}x the host build, {sim / qemu:.1f}x real time)")

@@ -30,6 +30,7 @@ import sys
 import numpy as np
 
 import hilbench.assemble as assemble
+import hilbench.mcu as mcu
 from hilbench.config import load_config
 from hilbench.design import design_from_config
 from hilbench.mcu import PythonFirmware, Registers
@@ -62,12 +63,12 @@ class Recording(Firmware):
 def collect_qps(config, design) -> tuple[np.ndarray, np.ndarray]:
     """g of every control step of the default run, and the oracle's u_1 for each."""
     rec = Recording(CFirmware(config, design))
-    original = assemble.make_firmware
-    assemble.make_firmware = lambda name, cfg, des: rec
+    original = mcu.make_firmware   # the emulated target's factory (hilbench/targets/)
+    mcu.make_firmware = lambda name, cfg, des: rec
     try:
         assemble.run_scenario(config, design=design)
     finally:
-        assemble.make_firmware = original
+        mcu.make_firmware = original
     py = PythonFirmware(config, design)
     regs = Registers()
     py.power_on(regs)

@@ -35,6 +35,7 @@ import numpy as np
 from hilbench.assemble import run_scenario
 from hilbench.config import load_config
 from hilbench.record.base import Recorder
+from hilbench.scenario.status import RunStatus
 from hilbench.record.rerun_recorder import SEND_INTERVAL_S, RerunRecorder, import_rerun
 from hilbench.record.replay import read_recording
 
@@ -105,7 +106,7 @@ def paced(config, seconds: float, path: Path) -> tuple[float, int]:
         timed.record_block("plant", p_block)
         timed.record_block("mcu", m_block)
     wall = time.perf_counter() - started
-    timed.close("completed")
+    timed.close(RunStatus.COMPLETED)
     return timed.seconds / wall, recorder.sends
 
 

@@ -95,7 +95,6 @@ def c_loop_beside(exe: Path, period_s: float, seconds: float, python_side, fifo:
 
 
 def python_bench_loop(seconds: float, spin_s: float, controller: str, fifo: int = 0) -> dict:
-    from hilbench.assemble import run_info
     from hilbench.config import load_config
     from hilbench.design import design_from_config
     from hilbench.io.emulated import EmulatedTransport
@@ -104,16 +103,20 @@ def python_bench_loop(seconds: float, spin_s: float, controller: str, fifo: int 
     from hilbench.mcu import EmulatedMcu, make_firmware
     from hilbench.plants import make_plant
     from hilbench.record.base import MemoryRecorder
+    from hilbench.scenario.status import RunStatus
 
     config = load_config(None, [f"scenario.duration={seconds}"])
     design = design_from_config(config)
     transport = EmulatedTransport(EmulatedMcu(make_firmware(controller, config, design), config.sensors,
                                               config.controller.T))
     clock = WallClock(config.plant.dt, spin_s=spin_s, fifo_priority=fifo or None)
-    bench = Bench(config, make_plant(config), transport, [MemoryRecorder()],
-                  run_info(config, design, controller, transport.name), clock=clock)
-    outcome = bench.run()
-    if outcome.status != "completed":
+    plant = make_plant(config)
+    try:
+        outcome = Bench(config, plant, transport, [MemoryRecorder()], clock=clock).run()
+    finally:   # the bench only loops: its owner closes what it opened
+        transport.close()
+        plant.close()
+    if outcome.status != RunStatus.COMPLETED:
         raise SystemExit(f"bench loop ended: {outcome.status} {outcome.reason}")
     return _stats(clock)
 

@@ -13,7 +13,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Iterable
 
-from hilbench.config.schema import PLANT_SIGNALS, SECTIONS, BenchConfig, Matrix
+from hilbench.config.schema import PLANT_SIGNALS, SECTIONS, BenchConfig, Matrix, Steps, StrMap, ValueMap, field_kind
 from hilbench.errors import ConfigError
 
 DEFAULT_CONFIG_NAME = "type1_dc.toml"
@@ -91,7 +91,8 @@ def _parse_section(cls: type, table: Any, where: str, section: str) -> Any:
     for key, value in table.items():
         f = fields[key]
         at = f"{where}: {section}.{key}"
-        parsed = _convert(value, f.metadata["kind"], at)
+        kind, optional = field_kind(f)
+        parsed = None if optional and value in ("", "none", "None") else _convert(value, kind, at)
         check = f.metadata["check"]
         if parsed is not None and check is not None and not check(parsed):
             raise ConfigError(f"{at}: expected {f.metadata['expect']}, got {value!r}")
@@ -99,34 +100,27 @@ def _parse_section(cls: type, table: Any, where: str, section: str) -> Any:
     return cls(**values)
 
 
-def _convert(value: Any, kind: str, at: str) -> Any:
-    optional = kind.endswith("?")
-    kind = kind.rstrip("?")
-    if optional and value in ("", "none", "None"):
-        return None
-    if kind == "float":
+def _convert(value: Any, kind: Any, at: str) -> Any:
+    """The TOML value as the field's kind (schema.py: float, int, bool, str, Matrix, Steps, StrMap, ValueMap)."""
+    if kind is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(f"{at}: expected a number, got {value!r}")
         if not math.isfinite(value):
             raise ConfigError(f"{at}: expected a finite number, got {value!r}")
         return float(value)
-    if kind == "int":
+    if kind is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ConfigError(f"{at}: expected an integer, got {value!r}")
         return value
-    if kind == "bool":
+    if kind is bool:
         if not isinstance(value, bool):
             raise ConfigError(f"{at}: expected true or false, got {value!r}")
         return value
-    if kind == "str":
+    if kind is str:
         if not isinstance(value, str):
             raise ConfigError(f"{at}: expected a string, got {value!r}")
         return value
-    if kind == "matrix":
-        return _matrix(value, at)
-    if kind in ("strmap", "valuemap"):
-        return _mapping(value, kind, at)
-    if kind == "steps":
+    if kind is Steps:
         steps = _matrix(value, at, allow_diagonal=False)
         if any(len(row) != 2 for row in steps) or not steps:
             raise ConfigError(f"{at}: expected a list of [t_s, value] pairs, got {value!r}")
@@ -134,18 +128,22 @@ def _convert(value: Any, kind: str, at: str) -> Any:
         if times != sorted(times) or times[0] < 0:
             raise ConfigError(f"{at}: step times must be >= 0 and increasing, got {times}")
         return steps
-    raise AssertionError(f"unknown config kind {kind}")
+    if kind == Matrix:
+        return _matrix(value, at)
+    if kind == StrMap or kind == ValueMap:
+        return _mapping(value, kind == StrMap, at)
+    raise AssertionError(f"config kind {kind!r} has no parser")
 
 
-def _mapping(value: Any, kind: str, at: str) -> tuple[tuple[str, Any], ...]:
+def _mapping(value: Any, strings: bool, at: str) -> tuple[tuple[str, Any], ...]:
     """A TOML table of names to strings (strmap) or to numbers and booleans (valuemap), in file order."""
     if not isinstance(value, dict):
         raise ConfigError(f"{at}: expected a table of name = value, got {value!r}")
     pairs = []
     for name, item in value.items():
-        if kind == "strmap" and (not isinstance(item, str) or not item):
+        if strings and (not isinstance(item, str) or not item):
             raise ConfigError(f"{at}.{name}: expected a variable name (a string), got {item!r}")
-        if kind == "valuemap" and (not isinstance(item, (bool, int, float))
+        if not strings and (not isinstance(item, (bool, int, float))
                                    or (isinstance(item, float) and not math.isfinite(item))):
             raise ConfigError(f"{at}.{name}: expected a finite number or true/false, got {item!r}")
         pairs.append((name, item))

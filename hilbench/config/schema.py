@@ -1,24 +1,40 @@
 """Configuration layer: the typed objects a bench TOML file is parsed into.
 
 Each section is a frozen dataclass. A field's metadata says what the TOML value must be
-(`kind`) and what range is possible (`check`), so `load.py` can validate every key in one place
-and say which file and key is wrong. Units are in the field docs; keys follow the symbols of
+(`kind`: a type, `float`, `int | None`, `Matrix`, `Steps`, `StrMap`, ...) and what range is
+possible (`check`), so `load.py` can validate every key in one place and say which file and key
+is wrong. Units are in the field docs; keys follow the symbols of
 the lab handout (robot.mc, controller.T, ...).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from typing import Any, Callable
+import types
+from dataclasses import Field, dataclass, field
+from typing import Any, Callable, NewType, get_args
 
-Matrix = tuple[tuple[float, ...], ...]
+Matrix = tuple[tuple[float, ...], ...]   # a number (1x1), a list (diagonal) or a list of rows in TOML
+Steps = NewType("Steps", Matrix)          # [[t_s, value], ...] with increasing times from 0
+StrMap = tuple[tuple[str, str], ...]      # a TOML table of name = "string", in file order
+ValueMap = tuple[tuple[str, float | int | bool], ...]   # a TOML table of name = number or boolean
+MAP_KINDS = (StrMap, ValueMap)
 
 
-def spec(default: Any, kind: str, check: Callable[[Any], bool] | None = None, expect: str = "",
+def spec(default: Any, kind: Any, check: Callable[[Any], bool] | None = None, expect: str = "",
          doc: str = "") -> Any:
-    """A config field: its default, its TOML kind and an optional range check with its wording."""
+    """A config field: its default, its TOML kind (a type; `X | None` for a key that may be left
+    unset) and an optional range check with its wording."""
     return field(default=default, metadata={"kind": kind, "check": check, "expect": expect, "doc": doc})
+
+
+def field_kind(f: Field[Any]) -> tuple[Any, bool]:
+    """A config field's kind without its `| None`, and whether it may be None."""
+    kind = f.metadata["kind"]
+    if isinstance(kind, types.UnionType) and type(None) in get_args(kind):
+        (inner,) = (a for a in get_args(kind) if a is not type(None))
+        return inner, True
+    return kind, False
 
 
 def _positive(value: float) -> bool:
@@ -37,19 +53,19 @@ def _finite(value: float) -> bool:
 class RobotConfig:
     """The Type I robot: cart-pendulum driven through a wheel by a geared DC motor (DESIGN.md)."""
 
-    mc: float = spec(1.0, "float", _positive, "a mass in kg > 0", "cart mass with motor, gearbox, wheels [kg]")
-    mp: float = spec(0.2, "float", _positive, "a mass in kg > 0", "pendulum mass [kg]")
-    l: float = spec(0.3, "float", _positive, "a length in m > 0", "pivot to pendulum centre of mass [m]")
-    J: float | None = spec(None, "float?", _non_negative, "an inertia in kg m^2 >= 0",
+    mc: float = spec(1.0, float, _positive, "a mass in kg > 0", "cart mass with motor, gearbox, wheels [kg]")
+    mp: float = spec(0.2, float, _positive, "a mass in kg > 0", "pendulum mass [kg]")
+    l: float = spec(0.3, float, _positive, "a length in m > 0", "pivot to pendulum centre of mass [m]")
+    J: float | None = spec(None, float | None, _non_negative, "an inertia in kg m^2 >= 0",
                            "pendulum inertia about its centre of mass [kg m^2]; default mp*l^2/3")
-    dc: float = spec(0.5, "float", _non_negative, "a damping in N s/m >= 0", "cart viscous damping [N s/m]")
-    dp: float = spec(0.002, "float", _non_negative, "a damping in N m s >= 0", "pendulum viscous damping [N m s]")
-    r: float = spec(0.03, "float", _positive, "a radius in m > 0", "wheel radius [m]")
-    K: float = spec(0.03, "float", _positive, "a motor constant in N m/A > 0", "motor gyrator constant [N m/A]")
-    N: float = spec(5.0, "float", _positive, "a gear ratio > 0", "gear ratio [-]")
-    R: float = spec(2.0, "float", _positive, "a resistance in ohm > 0", "armature resistance [ohm]")
-    L: float = spec(0.002, "float", _positive, "an inductance in H > 0", "armature inductance [H]")
-    g: float = spec(9.81, "float", _positive, "an acceleration in m/s^2 > 0", "gravity [m/s^2]")
+    dc: float = spec(0.5, float, _non_negative, "a damping in N s/m >= 0", "cart viscous damping [N s/m]")
+    dp: float = spec(0.002, float, _non_negative, "a damping in N m s >= 0", "pendulum viscous damping [N m s]")
+    r: float = spec(0.03, float, _positive, "a radius in m > 0", "wheel radius [m]")
+    K: float = spec(0.03, float, _positive, "a motor constant in N m/A > 0", "motor gyrator constant [N m/A]")
+    N: float = spec(5.0, float, _positive, "a gear ratio > 0", "gear ratio [-]")
+    R: float = spec(2.0, float, _positive, "a resistance in ohm > 0", "armature resistance [ohm]")
+    L: float = spec(0.002, float, _positive, "an inductance in H > 0", "armature inductance [H]")
+    g: float = spec(9.81, float, _positive, "an acceleration in m/s^2 > 0", "gravity [m/s^2]")
 
     @property
     def J_kgm2(self) -> float:
@@ -61,14 +77,14 @@ class RobotConfig:
 class ControllerConfig:
     """The delta-u MPC of the handout (eqs. 9-17) and the MCU task that runs it."""
 
-    T: float = spec(0.01, "float", _positive, "a sample time in s > 0", "MPC sample time [s]")
-    horizon: int = spec(20, "int", lambda n: n >= 1, "an integer >= 1", "control horizon N [steps]")
-    Qy: Matrix = spec(((10.0,),), "matrix", None, "", "output (cart velocity) error weight [(m/s)^-2]")
-    Ru: Matrix = spec(((0.01,),), "matrix", None, "", "input change weight [V^-2]")
-    u_min: float = spec(-12.0, "float", _finite, "a voltage in V", "lower armature voltage bound [V]")
-    u_max: float = spec(12.0, "float", _finite, "a voltage in V", "upper armature voltage bound [V]")
-    qp_max_iter: int = spec(50, "int", lambda n: n >= 1, "an integer >= 1", "QP active-set iteration cap")
-    constrained: bool = spec(True, "bool", None, "", "false: unconstrained MPC clipped to the bounds (handout part 1)")
+    T: float = spec(0.01, float, _positive, "a sample time in s > 0", "MPC sample time [s]")
+    horizon: int = spec(20, int, lambda n: n >= 1, "an integer >= 1", "control horizon N [steps]")
+    Qy: Matrix = spec(((10.0,),), Matrix, None, "", "output (cart velocity) error weight [(m/s)^-2]")
+    Ru: Matrix = spec(((0.01,),), Matrix, None, "", "input change weight [V^-2]")
+    u_min: float = spec(-12.0, float, _finite, "a voltage in V", "lower armature voltage bound [V]")
+    u_max: float = spec(12.0, float, _finite, "a voltage in V", "upper armature voltage bound [V]")
+    qp_max_iter: int = spec(50, int, lambda n: n >= 1, "an integer >= 1", "QP active-set iteration cap")
+    constrained: bool = spec(True, bool, None, "", "false: unconstrained MPC clipped to the bounds (handout part 1)")
 
 
 @dataclass(frozen=True)
@@ -76,8 +92,8 @@ class ObserverConfig:
     """Steady-state Kalman predictor designed like MATLAB's kalmd (continuous noise)."""
 
     Qo: Matrix = spec(tuple(tuple(q if i == j else 0.0 for j in range(5)) for i, q in enumerate((1e-2, 1e-1, 1e-6, 1e-6, 1e-1))),
-                      "matrix", None, "", "continuous process noise intensity on [v, omega, x, theta, I], 5x5 or its diagonal")
-    Ro: Matrix | None = spec(None, "matrix?", None, "",
+                      Matrix, None, "", "continuous process noise intensity on [v, omega, x, theta, I], 5x5 or its diagonal")
+    Ro: Matrix | None = spec(None, Matrix | None, None, "",
                              "continuous measurement noise intensity 2x2 or diagonal; default: quantisation "
                              "(lsb^2/12 of encoder and potentiometer) times T")
 
@@ -86,48 +102,46 @@ class ObserverConfig:
 class SensorsConfig:
     """The signals the bench emulates towards the MCU and reads back from it."""
 
-    encoder_counts_per_rev: int = spec(2048, "int", lambda n: n >= 1, "an integer >= 1",
+    encoder_counts_per_rev: int = spec(2048, int, lambda n: n >= 1, "an integer >= 1",
                                        "quadrature events per wheel revolution")
-    encoder_counter_bits: int = spec(16, "int", lambda n: n in (16, 32), "16 or 32",
+    encoder_counter_bits: int = spec(16, int, lambda n: n in (16, 32), "16 or 32",
                                      "width of the MCU's timer in encoder mode (TIM3/TIM4: 16)")
-    pot_range_deg: float = spec(120.0, "float", _positive, "an angle in deg > 0",
+    pot_range_deg: float = spec(120.0, float, _positive, "an angle in deg > 0",
                                 "potentiometer: 0..vref volts <-> -range..+range degrees of theta")
-    vref_volts: float = spec(3.3, "float", _positive, "a voltage in V > 0", "ADC/DAC reference voltage [V]")
-    adc_bits: int = spec(12, "int", lambda n: 6 <= n <= 16, "an integer in 6..16", "potentiometer ADC resolution")
-    dac_bits: int = spec(12, "int", lambda n: 6 <= n <= 16, "an integer in 6..16", "motor command DAC resolution")
-    motor_volts_min: float = spec(-12.0, "float", _finite, "a voltage in V", "armature voltage at DAC 0 V [V]")
-    motor_volts_max: float = spec(12.0, "float", _finite, "a voltage in V", "armature voltage at DAC vref [V]")
-    pot_noise_volts: float = spec(0.0, "float", _non_negative, "a standard deviation in V >= 0",
+    vref_volts: float = spec(3.3, float, _positive, "a voltage in V > 0", "ADC/DAC reference voltage [V]")
+    adc_bits: int = spec(12, int, lambda n: 6 <= n <= 16, "an integer in 6..16", "potentiometer ADC resolution")
+    dac_bits: int = spec(12, int, lambda n: 6 <= n <= 16, "an integer in 6..16", "motor command DAC resolution")
+    motor_volts_min: float = spec(-12.0, float, _finite, "a voltage in V", "armature voltage at DAC 0 V [V]")
+    motor_volts_max: float = spec(12.0, float, _finite, "a voltage in V", "armature voltage at DAC vref [V]")
+    pot_noise_volts: float = spec(0.0, float, _non_negative, "a standard deviation in V >= 0",
                                   "white noise added to the potentiometer voltage [V rms]")
 
 
 PLANT_KINDS = ("native", "fmu")
 # The bench's plant signals: the input first, then the outputs in the Plant's (state) order.
 PLANT_SIGNALS = ("u_volts", "v", "omega", "x", "theta", "current")
-StrMap = tuple[tuple[str, str], ...]
-ValueMap = tuple[tuple[str, float | int | bool], ...]
 
 
 @dataclass(frozen=True)
 class PlantConfig:
     """How the plant is simulated: the native integrator, or an FMI 2.0/3.0 co-simulation FMU."""
 
-    kind: str = spec("native", "str", lambda s: s in PLANT_KINDS, " or ".join(f'"{k}"' for k in PLANT_KINDS),
+    kind: str = spec("native", str, lambda s: s in PLANT_KINDS, " or ".join(f'"{k}"' for k in PLANT_KINDS),
                      "plant backend")
-    dt: float = spec(0.001, "float", _positive, "a step in s > 0", "plant integration step [s] (the FMU's communication step)")
-    seed: int = spec(0, "int", None, "", "seed of every random source of a run (sensor noise)")
-    path: str | None = spec(None, "str?", lambda s: bool(s), "a file name", "kind = fmu: the .fmu file, relative to the config file")
-    build_from: str | None = spec(None, "str?", lambda s: bool(s), "a folder name",
+    dt: float = spec(0.001, float, _positive, "a step in s > 0", "plant integration step [s] (the FMU's communication step)")
+    seed: int = spec(0, int, None, "", "seed of every random source of a run (sensor noise)")
+    path: str | None = spec(None, str | None, lambda s: bool(s), "a file name", "kind = fmu: the .fmu file, relative to the config file")
+    build_from: str | None = spec(None, str | None, lambda s: bool(s), "a folder name",
                                   "kind = fmu: FMU source folder (fmus/<name>), relative to the config file; the run "
                                   "builds `path` from it when `path` is missing or older than its sources")
-    fmi_version: int = spec(2, "int", lambda n: n in (2, 3), "2 or 3", "kind = fmu: FMI version built from build_from")
-    map: StrMap = spec((), "strmap", None, "",
+    fmi_version: int = spec(2, int, lambda n: n in (2, 3), "2 or 3", "kind = fmu: FMI version built from build_from")
+    map: StrMap = spec((), StrMap, None, "",
                        "kind = fmu: bench signal -> FMU variable name; a signal not named maps to the FMU variable "
                        "of the same name")
-    robot_parameters: bool = spec(True, "bool", None, "",
+    robot_parameters: bool = spec(True, bool, None, "",
                                   "kind = fmu: set the FMU parameters named like [robot]'s symbols and scenario "
                                   "theta0, x0 from this config (false for an FMU that has other parameters)")
-    parameters: ValueMap = spec((), "valuemap", None, "",
+    parameters: ValueMap = spec((), ValueMap, None, "",
                                 "kind = fmu: start values of FMU variables, set before initialisation (after "
                                 "robot_parameters, so they win); --set plant.parameters.NAME=VALUE")
 
@@ -142,11 +156,11 @@ class PlantConfig:
 class ScenarioConfig:
     """The lab's test: eq. 18's cart velocity reference from a start at the initial conditions."""
 
-    duration: float = spec(30.0, "float", _positive, "a duration in s > 0", "run length after the trigger [s]")
-    theta0: float = spec(0.05, "float", lambda v: abs(v) < math.pi / 2, "an angle in rad with |theta0| < pi/2",
+    duration: float = spec(30.0, float, _positive, "a duration in s > 0", "run length after the trigger [s]")
+    theta0: float = spec(0.05, float, lambda v: abs(v) < math.pi / 2, "an angle in rad with |theta0| < pi/2",
                          "initial pendulum angle from upright [rad]")
-    x0: float = spec(0.0, "float", _finite, "a position in m", "initial cart position [m]")
-    v_ref: Matrix = spec(((0.0, 0.0), (10.0, 1.0), (20.0, 0.0)), "steps", None, "",
+    x0: float = spec(0.0, float, _finite, "a position in m", "initial cart position [m]")
+    v_ref: Steps = spec(((0.0, 0.0), (10.0, 1.0), (20.0, 0.0)), Steps, None, "",
                          "piecewise-constant cart velocity reference as [t_s, v_mps] steps (eq. 18)")
 
 
@@ -154,13 +168,13 @@ class ScenarioConfig:
 class VerdictConfig:
     """Acceptance limits of a run."""
 
-    theta_max_abs_rad: float = spec(0.35, "float", _positive, "an angle in rad > 0",
+    theta_max_abs_rad: float = spec(0.35, float, _positive, "an angle in rad > 0",
                                     "the pendulum never leans further than this [rad]")
-    theta_final_abs_rad: float = spec(0.02, "float", _positive, "an angle in rad > 0",
+    theta_final_abs_rad: float = spec(0.02, float, _positive, "an angle in rad > 0",
                                       "largest |theta| over the last second of the run [rad]")
-    v_track_err_mean_mps: float = spec(0.1, "float", _positive, "a speed in m/s > 0",
+    v_track_err_mean_mps: float = spec(0.1, float, _positive, "a speed in m/s > 0",
                                        "mean |v - v_ref| over the run [m/s]")
-    u_tolerance_volts: float = spec(1e-6, "float", _non_negative, "a voltage in V >= 0",
+    u_tolerance_volts: float = spec(1e-6, float, _non_negative, "a voltage in V >= 0",
                                     "allowed excess of |u| over the controller bounds [V]")
 
 

@@ -4,10 +4,13 @@ One plant tick: sample the sensors from the plant state, exchange one frame with
 the armature voltage back from its DAC, record, step the plant. The MCU runs its own task at
 its own rate behind the transport. The run starts on the PA12 falling edge (the MCU pulls it on
 `MPC start`; the plant restarts from its initial conditions there) and ends after the scenario's
-duration, when the MCU releases PA12, on Ctrl-C or on a fault; whatever ends it, the MCU is told
-`MPC stop` (DAC to 0 V, trigger released), the buffers are flushed and the recorders closed.
-On a rig the bench may drive PA12 itself instead (`trigger_by_bench`): its falling edge restarts
-the plant and its release at the end stops the board.
+duration, when the MCU releases PA12, on Ctrl-C, SIGTERM or on a fault; whatever ends it, the MCU
+is told `MPC stop` (DAC to 0 V, trigger released) and the buffers are flushed to the recorders.
+A signal during that stop phase does not cut it short: the run is then marked aborted, at the
+time it happened. The bench only loops: `run_scenario` (assemble.py) opens and closes the
+transport, the plant and the recorders. On a rig the bench may drive PA12 itself instead (the
+rig's `[trigger] driver = "bench"`): its falling edge restarts the plant and its release at the
+end stops the board.
 
 The clock decides the pace: lockstep (VirtualClock) or real time (loop/realtime.py WallClock),
 which reports each tick's lateness (recorded in the plant stream) and its overruns; ticks a
@@ -26,9 +29,13 @@ from hilbench.config.schema import BenchConfig
 from hilbench.errors import HilbenchError, TransportError
 from hilbench.io.base import SensorFrame, Transport
 from hilbench.loop.clock import Clock, VirtualClock, wall_seconds
+from hilbench.io.base import Telemetry
 from hilbench.plants.base import Plant
-from hilbench.record.base import BlockBuffer, Recorder, RunInfo
+from hilbench.record.base import BlockBuffer, EventKind, McuRow, PlantRow, Recorder
+from hilbench.record.interrupts import interrupt_reason, noted_signal, run_ending, run_scope, signal_name
+from hilbench.rig.schema import TriggerConfig
 from hilbench.scenario.reference import StepReference
+from hilbench.scenario.status import RunStatus
 from hilbench.sensors.signals import SensorSuite
 
 Progress = Callable[[float, float], None]
@@ -37,7 +44,7 @@ BLOCK_SECONDS = 0.1   # recorders get a block of samples ten times per simulated
 
 @dataclass(frozen=True)
 class RunOutcome:
-    status: str         # completed, aborted (Ctrl-C, trigger released) or fault
+    status: RunStatus   # completed, aborted (Ctrl-C, SIGTERM, trigger released) or fault
     reason: str
     wall_seconds: float
     end_t_s: float
@@ -48,17 +55,17 @@ class Bench:
     """A configured bench, ready to run the scenario once."""
 
     def __init__(self, config: BenchConfig, plant: Plant, transport: Transport, recorders: Sequence[Recorder],
-                 info: RunInfo, clock: Clock | None = None, progress: Progress | None = None,
-                 trigger_by_bench: bool = False, trigger_timeout_s: float = 10.0) -> None:
+                 clock: Clock | None = None, progress: Progress | None = None,
+                 trigger: TriggerConfig | None = None) -> None:
+        """`recorders` are open already (their owner closes them); `trigger`: a rig's PA12 settings,
+        None in lockstep (the MCU pulls PA12 within 1000 frames or the run faults)."""
         self.config = config
         self.plant = plant
         self.transport = transport
         self.recorders = list(recorders)
-        self.info = info
         self.clock = clock or VirtualClock()
         self.progress = progress
-        self.trigger_by_bench = trigger_by_bench
-        self.trigger_timeout_s = trigger_timeout_s
+        self.trigger = trigger
         self.sensors = SensorSuite(config.sensors, config.robot, seed=config.plant.seed)
         self.reference = StepReference(config.scenario.v_ref)
         self.t_s = 0.0
@@ -68,33 +75,34 @@ class Bench:
             recorder.event(t_s, kind, message)
 
     def run(self, duration_s: float | None = None) -> RunOutcome:
+        """Trigger, ticks, stop phase; returns how the run ended. Raises only on a bug."""
         duration_s = self.config.scenario.duration if duration_s is None else duration_s
         dt = self.config.plant.dt
         steps = int(round(duration_s / dt))
         block = max(1, int(round(BLOCK_SECONDS / dt)))
         plant_buf = BlockBuffer("plant", self.recorders, block)
         mcu_buf = BlockBuffer("mcu", self.recorders, max(1, int(round(BLOCK_SECONDS / self.config.controller.T))))
-        for recorder in self.recorders:
-            recorder.open(self.info)
-        status, reason, t = "completed", "", 0.0
+        status, reason, t = RunStatus.COMPLETED, "", 0.0
         started = wall_seconds()
         gc_was_enabled = gc.isenabled()
-        gc.disable()   # a collection pause inside a tick is an overrun on a real-time rig
-        try:
-            state = self.plant.reset(self.config.plant.seed)
-            answer = self.transport.console("MPC start")
-            self._event(0.0, "start", f"MPC start -> {answer.strip()}")
-            state = self._wait_for_trigger(state)
-            self.clock.start()
-            status, reason, t = self._loop(state, steps, dt, plant_buf, mcu_buf)
-        except KeyboardInterrupt:
-            status, reason, t = "aborted", "interrupted (Ctrl-C)", self.t_s
-        except HilbenchError as exc:
-            status, reason, t = "fault", str(exc), self.t_s
-        finally:
-            if gc_was_enabled:
-                gc.enable()
-            self._shut_down(t, plant_buf, mcu_buf, status, reason)
+        with run_scope():
+            gc.disable()   # a collection pause inside a tick is an overrun on a real-time rig
+            try:
+                state = self.plant.reset(self.config.plant.seed)
+                answer = self.transport.console("MPC start")
+                self._event(0.0, EventKind.START, f"MPC start -> {answer.strip()}")
+                state = self._wait_for_trigger(state)
+                self.clock.start()
+                status, reason, t = self._loop(state, steps, dt, plant_buf, mcu_buf)
+            except KeyboardInterrupt as exc:
+                status, reason, t = RunStatus.ABORTED, interrupt_reason(exc), self.t_s
+            except HilbenchError as exc:
+                status, reason, t = RunStatus.FAULT, str(exc), self.t_s
+            finally:
+                run_ending()   # from here a Ctrl-C or SIGTERM is noted: the stop phase runs to its end
+                if gc_was_enabled:
+                    gc.enable()
+                status, reason = self._stop(t, plant_buf, mcu_buf, status, reason)
         return RunOutcome(status, reason, wall_seconds() - started, t, self._details())
 
     def _details(self) -> tuple[str, ...]:
@@ -116,17 +124,18 @@ class Bench:
         (a student may be typing `MPC start` on the board's own terminal). If the bench drives
         the trigger, its own falling edge restarts the plant.
         """
-        if self.trigger_by_bench:
+        if self.trigger is not None and self.trigger.driven_by_bench:
             self.sensors.trigger.bench_pulls_low = True
-            self._event(0.0, "trigger", "the bench pulls PA12 low: plant restarted from its initial conditions")
+            self._event(0.0, EventKind.TRIGGER, "the bench pulls PA12 low: plant restarted from its initial conditions")
             return self.plant.reset(self.config.plant.seed)
         realtime = self.clock.realtime
-        give_up = wall_seconds() + self.trigger_timeout_s
+        timeout_s = self.trigger.timeout_s if self.trigger is not None else TriggerConfig().timeout_s
+        give_up = wall_seconds() + timeout_s
         tries = 0
         while True:
             reply = self.transport.exchange(self._frame(0.0, state, mcu_pulls_low=False))
             if reply.pa12_pulled_low:
-                self._event(0.0, "trigger", "PA12 falling edge: plant restarted from its initial conditions")
+                self._event(0.0, EventKind.TRIGGER, "PA12 falling edge: plant restarted from its initial conditions")
                 return self.plant.reset(self.config.plant.seed)
             tries += 1
             if not realtime and tries >= 1000:
@@ -135,7 +144,7 @@ class Bench:
                 if wall_seconds() > give_up:
                     break
                 time.sleep(self.config.plant.dt)
-        within = f" within {self.trigger_timeout_s:g} s" if realtime else ""
+        within = f" within {timeout_s:g} s" if realtime else ""
         raise TransportError(f"{self.transport.name}: the MCU did not pull PA12 low{within} after `MPC start`")
 
     def _frame(self, t: float, state: tuple[float, ...], mcu_pulls_low: bool) -> SensorFrame:
@@ -144,7 +153,7 @@ class Bench:
                            s.trigger.level_high(mcu_pulls_low), s.trigger.bench_pulls_low)
 
     def _loop(self, state: tuple[float, ...], steps: int, dt: float, plant_buf: BlockBuffer,
-              mcu_buf: BlockBuffer) -> tuple[str, str, float]:
+              mcu_buf: BlockBuffer) -> tuple[RunStatus, str, float]:
         transport, plant, clock = self.transport, self.plant, self.clock
         encoder, pot, trigger = self.sensors.encoder, self.sensors.potentiometer, self.sensors.trigger
         motor, v_ref = self.sensors.motor, self.reference.at
@@ -160,7 +169,7 @@ class Bench:
             t = self.t_s = i * dt   # kept on self: an interrupt's stop event is stamped where it landed
             late = wait(t)
             overrun = 0.0
-            if late and clock.overran:   # a wall clock found this deadline passed (lockstep returns 0.0)
+            if clock.overran:   # a wall clock found this deadline passed (never in lockstep)
                 overrun = 1.0
                 skip = min(clock.missed, steps - i)
                 if skip:
@@ -169,45 +178,55 @@ class Bench:
                         state = step(t, dt, u)
                         i += 1
                         t = i * dt
-                    late = max(late - skip * dt, 1e-12)   # this tick's own lateness, still truthy
-                    self._event(t, "overrun", f"{skip} missed real-time ticks skipped (voltage held)")
+                    late = max(late - skip * dt, 0.0)   # this tick's own lateness
+                    self._event(t, EventKind.OVERRUN, f"{skip} missed real-time ticks skipped (voltage held)")
             edges = edges_of(state[2])
             pot_volts = volts_of(state[3])
             pa12_high = level_high(mcu_low)
             reply = exchange(SensorFrame(t, edges, pot_volts, pa12_high, bench_low))
             u = armature_volts(reply.dac_volts)
-            plant_row((t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high), late,
-                       overrun))
+            plant_row(PlantRow(t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high), late,
+                               overrun))
             tm = reply.telemetry
             if tm is not None:
-                mcu_row((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
-                         tm.phi_rad, tm.theta_rad, *tm.mu, tm.compute_instructions))
+                mcu_row(mcu_row_of(t, tm))
             mcu_low = reply.pa12_pulled_low
             if not mcu_low and not bench_low:
-                self._event(t, "trigger", "PA12 released by the MCU: run stopped")
-                return "aborted", "the MCU released PA12 (MPC stopped)", t
+                self._event(t, EventKind.TRIGGER, "PA12 released by the MCU: run stopped")
+                return RunStatus.ABORTED, "the MCU released PA12 (MPC stopped)", t
             if i < steps:
                 state = step(t, dt, u)
             if self.progress is not None and i % report_every == 0:
                 self.progress(t, steps * dt)
             i += 1
-        return "completed", "", t
+        return RunStatus.COMPLETED, "", t
 
-    def _shut_down(self, t: float, plant_buf: BlockBuffer, mcu_buf: BlockBuffer, status: str, reason: str) -> None:
-        """Safe outputs, trigger released, everything written, whatever ended the run."""
+    def _stop(self, t: float, plant_buf: BlockBuffer, mcu_buf: BlockBuffer, status: RunStatus,
+              reason: str) -> tuple[RunStatus, str]:
+        """Safe outputs, trigger released, every row handed to the recorders, whatever ended the run.
+
+        A signal noted meanwhile (the run is ending, so it did not cut this short) marks a run
+        that would have completed as aborted, stamped with the time the loop had reached.
+        """
         self.clock.stop()
         try:
             answer = self.transport.console("MPC stop")
-            self._event(t, "stop", f"MPC stop -> {answer.strip()}")
+            self._event(t, EventKind.STOP, f"MPC stop -> {answer.strip()}")
         except (HilbenchError, OSError) as exc:
-            self._event(t, "fault", f"could not stop the MCU: {exc}")
+            self._event(t, EventKind.FAULT, f"could not stop the MCU: {exc}")
         self.sensors.trigger.bench_pulls_low = False
-        if status != "completed":
-            self._event(t, status, reason)
+        signum = noted_signal()
+        if signum is not None and status == RunStatus.COMPLETED:
+            status, reason = RunStatus.ABORTED, f"{signal_name(signum)} while the run was stopping"
+        if status != RunStatus.COMPLETED:
+            self._event(t, EventKind(status), reason)
         plant_buf.flush()
         mcu_buf.flush()
-        for recorder in self.recorders:
-            recorder.close(status)
-        self.transport.close()
-        self.plant.close()
+        return status, reason
 
+
+def mcu_row_of(t_s: float, tm: Telemetry) -> McuRow:
+    """The mcu stream's row of one task tick: the telemetry's fields, the observer's estimate spread
+    over the state columns (a firmware with another state count fails here, not in the recording)."""
+    return McuRow(t_s, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
+                  tm.phi_rad, tm.theta_rad, *tm.mu, compute_instructions=tm.compute_instructions)

@@ -1,8 +1,10 @@
 """MCU layer: the device under test in software: peripherals, task timer and firmware backends.
 
-Backends: `qemu` (the C firmware's ARM ELF in qemu-system-arm, `--target qemu`), `c` (the C firmware of firmware/, built for the host and loaded with ctypes: the
-default) and `python` (the lab's MPC task in Python, the oracle), behind one `Firmware` interface.
-The C backend is imported only when chosen.
+Controllers (`--controller`) of the emulated MCU: `c` (the C firmware of firmware/, built for the
+host and loaded with ctypes: the default) and `python` (the lab's MPC task in Python, the
+oracle), behind one `Firmware` interface. The C backend is imported only when chosen. Where a
+firmware runs (`--target`: this emulated MCU, or its ARM build in qemu-system-arm) is the
+target registry's business (hilbench/targets/).
 """
 
 from __future__ import annotations
@@ -15,16 +17,12 @@ from hilbench.mcu.firmware import Firmware, PythonFirmware, Telemetry
 from hilbench.mcu.peripherals import Registers
 
 CONTROLLERS = ("c", "python")
-TARGETS = ("emulated", "qemu")   # where the firmware runs: the emulated MCU (default) or qemu-system-arm
 
 
 def make_firmware(name: str, config: BenchConfig, design: Design) -> Firmware:
     """The firmware backend called `name`."""
     if name == "python":
         return PythonFirmware(config, design)
-    if name == "qemu":   # `--target qemu`: the ARM build of the C firmware in qemu-system-arm
-        from hilbench.mcu.qemu_firmware import QemuFirmware
-        return QemuFirmware(config, design)
     if name == "c":
         from hilbench.mcu.c_firmware import CFirmware
         return CFirmware(config, design)

@@ -350,3 +350,8 @@ class QemuFirmware(Firmware):
         self._dead = self._dead or "closed"
         self._kill()
         self._release()
+
+
+def make_qemu_firmware(controller: str, config: BenchConfig, design: Design) -> QemuFirmware:
+    """The `qemu` target's factory (hilbench/targets/): the C firmware (`controller` c) in QEMU."""
+    return QemuFirmware(config, design)

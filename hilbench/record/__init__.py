@@ -5,11 +5,14 @@ from hilbench.record.base import (
     PLANT_COLUMNS,
     BlockBuffer,
     Event,
+    EventKind,
+    McuRow,
     MemoryRecorder,
+    PlantRow,
     Recorder,
     RunInfo,
     write_csv,
 )
 
-__all__ = ["MCU_COLUMNS", "PLANT_COLUMNS", "BlockBuffer", "Event", "MemoryRecorder", "Recorder", "RunInfo",
+__all__ = ["MCU_COLUMNS", "PLANT_COLUMNS", "BlockBuffer", "Event", "EventKind", "McuRow", "MemoryRecorder", "PlantRow", "Recorder", "RunInfo",
            "write_csv"]

@@ -11,19 +11,57 @@ from __future__ import annotations
 
 import csv
 from abc import ABC, abstractmethod
-from contextlib import contextmanager
 from dataclasses import dataclass, field
+from enum import StrEnum
 from pathlib import Path
-from typing import Iterator, Mapping, Sequence
+from typing import Callable, Mapping, NamedTuple, Sequence
 
 import numpy as np
 
 from hilbench.errors import HilbenchError
+from hilbench.record.interrupts import interrupt_handler, uninterrupted
+from hilbench.scenario.status import RunStatus
 
-PLANT_COLUMNS = ("t", "v", "omega", "x", "theta", "current", "v_ref", "u_volts", "encoder_count", "pot_volts",
-                 "dac_volts", "pa12_high", "lateness_s", "rt_overrun")
-MCU_COLUMNS = ("t", "tick", "compute_s", "qp_iterations", "qp_converged", "u_next_volts", "phi_meas", "theta_meas",
-               "mu_v", "mu_omega", "mu_x", "mu_theta", "mu_current", "compute_instructions")
+class PlantRow(NamedTuple):
+    """One plant tick of the `plant` stream (the plant rate)."""
+
+    t: float               # simulated time since the trigger [s]
+    v: float               # the plant state (model.robot.STATE_NAMES order): cart velocity [m/s]
+    omega: float           # pendulum rate [rad/s]
+    x: float               # cart position [m]
+    theta: float           # pendulum angle from upright [rad]
+    current: float         # armature current [A]
+    v_ref: float           # the scenario's velocity reference [m/s]
+    u_volts: float         # armature voltage, from the DAC through the motor drive [V]
+    encoder_count: float   # quadrature edges handed to the MCU
+    pot_volts: float       # potentiometer voltage handed to the MCU [V]
+    dac_volts: float       # the MCU's DAC output [V]
+    pa12_high: float       # PA12 level on the wire (1 = high)
+    lateness_s: float      # how late a real-time tick woke (0 in lockstep) [s]
+    rt_overrun: float      # 1: the tick's deadline had passed before the loop came to it
+
+
+class McuRow(NamedTuple):
+    """One MPC task tick of the `mcu` stream (the task rate), from the firmware's telemetry."""
+
+    t: float                     # simulated time of the plant tick the task ran at [s]
+    tick: float                  # task ticks since MPC start (1 = first)
+    compute_s: float             # the task's compute time as the firmware measured it [s]
+    qp_iterations: float
+    qp_converged: float          # 1: the QP converged within its iteration cap
+    u_next_volts: float          # u1, stored for the next tick [V]
+    phi_meas: float              # measured wheel angle, unwrapped [rad]
+    theta_meas: float            # measured pendulum angle [rad]
+    mu_v: float                  # mu_{k+1|k}, the observer's prediction of each plant state (same order)
+    mu_omega: float
+    mu_x: float
+    mu_theta: float
+    mu_current: float
+    compute_instructions: float  # instructions the tick took (QEMU -icount); -1: not counted
+
+
+PLANT_COLUMNS: tuple[str, ...] = PlantRow._fields
+MCU_COLUMNS: tuple[str, ...] = McuRow._fields
 STREAMS: dict[str, Sequence[str]] = {"plant": PLANT_COLUMNS, "mcu": MCU_COLUMNS}
 
 
@@ -34,38 +72,89 @@ class RunInfo:
     config_name: str
     config_source: str
     design_hash: str
-    controller: str
-    transport: str
+    controller: str        # the firmware's name: c, python, or "board" (a rig's board runs its own)
+    transport: str         # the transport's display name
     seed: int
     config: Mapping[str, object] = field(default_factory=dict)
+    target: str = "emulated"   # where the firmware ran: a lockstep target (emulated, qemu, ...) or "rig"
+    rig: str = ""              # the rig's name on a real-time run
+
+
+class EventKind(StrEnum):
+    """What an event of a run says; the run's end is an event of its status's name (aborted, fault)."""
+
+    START = "start"           # `MPC start` typed, with the board's answer
+    TRIGGER = "trigger"       # PA12 pulled low (plant restarted) or released
+    OVERRUN = "overrun"       # a real-time rig skipped missed ticks
+    STOP = "stop"             # `MPC stop` typed, with the board's answer
+    ABORTED = RunStatus.ABORTED.value
+    FAULT = RunStatus.FAULT.value
+    RECORDING = "recording"   # a recorder failed mid-run (a full disk)
+    VERDICT = "verdict"
 
 
 @dataclass(frozen=True)
 class Event:
     t_s: float
-    kind: str          # start, trigger, stop, fault, verdict, ...
+    kind: str          # an EventKind when the bench wrote it; any text a foreign recording holds
     message: str
 
 
+@dataclass(frozen=True)
+class RecorderFailure:
+    """Why a recorder stopped taking the run's data (a full disk, a writer that died) and when."""
+
+    t_s: float        # simulated time of the last data it was handed when it failed [s]
+    error: str        # the error it raised
+    where: str = ""   # what it writes to (the .rrd path), if anything
+
+
+# What a recorder may raise while it writes: its own errors, rerun's RuntimeError (a writer thread
+# that died), an OS error (a full disk). A recorder failing mid-run must not end the run or hide
+# its verdict; anything else (a bug) still ends the run.
+RECORDER_ERRORS = (HilbenchError, RuntimeError, OSError)
+
+
 class Recorder(ABC):
-    """open(info), record_block(stream, columns), event(t, kind, message), close(status)."""
+    """open(info), record_block(stream, columns), event(t, kind, message), verdict(t, dict), close(status).
+
+    A recorder that fails after `open` (a full disk) is marked `failure` and takes nothing more; the
+    run goes on without it and says so at the end. `open` itself fails loudly, before the run.
+    """
+
+    failure: RecorderFailure | None = None
+    where = ""            # what it writes to, for messages
+    _data_t_s = 0.0       # simulated time of the last block it was handed
 
     def open(self, info: RunInfo) -> None:
         self._open(info)
 
     def record_block(self, stream: str, columns: Mapping[str, np.ndarray]) -> None:
-        self._record_block(stream, columns)
+        if self.failure is None:
+            t = columns.get("t")
+            if t is not None and len(t):
+                self._data_t_s = max(self._data_t_s, float(t[-1]))
+            self._guarded(self._record_block, stream, columns)
 
     def event(self, t_s: float, kind: str, message: str) -> None:
-        self._event(Event(t_s, kind, message))
+        if self.failure is None:
+            self._guarded(self._event, Event(t_s, kind, message))
 
     def verdict(self, t_s: float, verdict: Mapping[str, object]) -> None:
         """The run's verdict (`Verdict.to_dict()`), known only after the loop, before `close`."""
-        self._verdict(t_s, verdict)
+        if self.failure is None:
+            self._guarded(self._verdict, t_s, verdict)
 
-    def close(self, status: str) -> None:
+    def close(self, status: RunStatus) -> None:
         """status: completed, aborted (Ctrl-C, stop) or fault. Safe to call twice."""
-        self._close(status)
+        self._guarded(self._close, status)
+
+    def _guarded(self, hook: Callable[..., None], *args: object) -> None:
+        try:
+            hook(*args)
+        except RECORDER_ERRORS as exc:
+            if self.failure is None:
+                self.failure = RecorderFailure(self._data_t_s, str(exc) or type(exc).__name__, self.where)
 
     def _open(self, info: RunInfo) -> None:
         pass
@@ -77,9 +166,9 @@ class Recorder(ABC):
         pass
 
     def _verdict(self, t_s: float, verdict: Mapping[str, object]) -> None:
-        self._event(Event(t_s, "verdict", verdict_summary(verdict)))
+        self._event(Event(t_s, EventKind.VERDICT, verdict_summary(verdict)))
 
-    def _close(self, status: str) -> None:
+    def _close(self, status: RunStatus) -> None:
         pass
 
 
@@ -91,7 +180,7 @@ def verdict_summary(verdict: Mapping[str, object]) -> str:
     text = f"{head}: {len(checks) - len(failed)}/{len(checks)} checks passed" if isinstance(checks, list) else head
     if failed:
         text += f" (failed: {', '.join(failed)})"
-    if verdict.get("status") not in (None, "completed"):
+    if verdict.get("status") not in (None, RunStatus.COMPLETED):
         text += f"; run {verdict.get('status')}: {verdict.get('reason', '')}"
     return text
 
@@ -103,7 +192,7 @@ class MemoryRecorder(Recorder):
         self.info: RunInfo | None = None
         self.blocks: dict[str, list[Mapping[str, np.ndarray]]] = {name: [] for name in STREAMS}
         self.events: list[Event] = []
-        self.status: str | None = None
+        self.status: RunStatus | None = None
 
     def _open(self, info: RunInfo) -> None:
         self.info = info
@@ -114,7 +203,7 @@ class MemoryRecorder(Recorder):
     def _event(self, event: Event) -> None:
         self.events.append(event)
 
-    def _close(self, status: str) -> None:
+    def _close(self, status: RunStatus) -> None:
         if self.status is None:
             self.status = status
 
@@ -138,43 +227,15 @@ def write_csv(path: str | Path, columns: Mapping[str, np.ndarray]) -> None:
         raise HilbenchError(f"{path}: cannot write CSV ({exc.strerror})") from exc
 
 
-class _Interrupts:
-    depth = 0
-    pending: int | None = None
-
-
-@contextmanager
-def uninterrupted() -> Iterator[None]:
-    """A section a Ctrl-C or SIGTERM must not cut (a block half delivered to the recorders, a file
-    half closed). With `interrupt_handler` installed, a signal arriving inside is raised as
-    KeyboardInterrupt when the outermost section ends; without it, this changes nothing."""
-    _Interrupts.depth += 1
-    try:
-        yield
-    finally:
-        _Interrupts.depth -= 1
-        if _Interrupts.depth == 0 and _Interrupts.pending is not None:
-            _Interrupts.pending = None
-            raise KeyboardInterrupt("interrupted")
-
-
-def interrupt_handler(signum: int, frame: object) -> None:
-    """SIGINT/SIGTERM handler: KeyboardInterrupt now, or at the end of an `uninterrupted` section."""
-    if _Interrupts.depth:
-        _Interrupts.pending = signum
-        return
-    raise KeyboardInterrupt(f"signal {signum}")
-
-
 class BlockBuffer:
     """Rows appended one at a time, handed to the recorders as column blocks."""
 
     def __init__(self, stream: str, recorders: Sequence[Recorder], block_rows: int) -> None:
         self.stream, self.names = stream, STREAMS[stream]
         self.recorders, self.block_rows = recorders, block_rows
-        self.rows: list[tuple[float, ...]] = []
+        self.rows: list[PlantRow | McuRow] = []
 
-    def append(self, row: tuple[float, ...]) -> None:
+    def append(self, row: PlantRow | McuRow) -> None:
         self.rows.append(row)
         if len(self.rows) >= self.block_rows:
             self.flush()

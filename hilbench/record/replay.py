@@ -26,7 +26,7 @@ import numpy as np
 
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError, RecordingError
-from hilbench.record.base import STREAMS, Event
+from hilbench.record.base import STREAMS, Event, EventKind, RecorderFailure
 from hilbench.record.rerun_recorder import (
     DERIVED,
     ENTITY_EVENTS,
@@ -36,12 +36,16 @@ from hilbench.record.rerun_recorder import (
     import_rerun,
     label,
 )
+from hilbench.scenario.status import RunStatus
 
 FOURCC = b"RRF2"
 HEADER_BYTES = 12          # FourCC, 4 version bytes (major, minor, patch, suffix), 4 option bytes
 FRAME_HEADER_BYTES = 16    # u64 kind, u64 payload length, little endian
 FRAME_KINDS_DATA = (1, 2, 3)   # store info, arrow chunk, blueprint activation; 0 ends a stream
-CLOSED_STATUSES = ("completed", "aborted", "fault")
+# Recordings written before the run's target was recorded name it in `controller`: "qemu" was the
+# C firmware in QEMU, "the board's (NAME rig)" a rig's board.
+LEGACY_TARGET_CONTROLLERS = {"qemu": ("c", "qemu")}
+LEGACY_BOARD_PREFIX = "the board's"
 
 
 @dataclass
@@ -52,7 +56,7 @@ class Recording:
     size_bytes: int
     format_version: str
     info: dict[str, Any]
-    status: str                       # completed, aborted, fault; "truncated" if never closed
+    status: RunStatus                 # completed, aborted, fault; truncated if never closed
     truncated: bool
     truncation: str                   # why it is called truncated ("" if complete)
     streams: dict[str, dict[str, np.ndarray]]
@@ -68,9 +72,19 @@ class Recording:
         t = self.streams.get("plant", {}).get("t", np.zeros(0))
         return float(t[-1] - t[0]) if t.size else 0.0
 
+    @property
+    def controller(self) -> str:
+        """The firmware that ran: c, python, or board (a rig's own)."""
+        return _controller_and_target(self.info)[0]
+
+    @property
+    def target(self) -> str:
+        """Where it ran: emulated, qemu, ... or rig."""
+        return _controller_and_target(self.info)[1]
+
     def reason(self) -> str:
         """Why the run ended, as the run said (the event of its status), or why it is truncated."""
-        if self.truncated and self.status not in CLOSED_STATUSES:
+        if self.truncated and not self.status.closed:
             return f"recording truncated: {self.truncation}"
         if self.recorded_verdict and self.recorded_verdict.get("reason"):
             return str(self.recorded_verdict["reason"])
@@ -78,6 +92,17 @@ class Recording:
             if event.kind == self.status:
                 return event.message
         return ""
+
+
+def _controller_and_target(info: Mapping[str, Any]) -> tuple[str, str]:
+    controller = str(info.get("controller") or "")
+    if "target" in info:
+        return controller, str(info["target"])
+    if controller in LEGACY_TARGET_CONTROLLERS:
+        return LEGACY_TARGET_CONTROLLERS[controller]
+    if controller.startswith(LEGACY_BOARD_PREFIX):
+        return "board", "rig"
+    return controller, "emulated"
 
 
 def _version_tuple(text: str) -> tuple[int, ...]:
@@ -208,14 +233,15 @@ def read_recording(path: str | Path) -> Recording:
                sorted(set(STREAMS) | set(order) | {e.split("/", 1)[0] for e in series if "/" in e})
                if name + "/" not in DERIVED}
     truncation = []
-    if status not in CLOSED_STATUSES:
+    closed = RunStatus.of_recording(status)
+    if not closed.closed:
         truncation.append("the run never closed it (killed?)")
     if footer_missing:
         truncation.append("the file has no footer")
     if salvage_note:
         truncation.append(salvage_note)
     recording = Recording(path=path, size_bytes=size, format_version=version, info=info,
-                          status=status if status in CLOSED_STATUSES else "truncated",
+                          status=closed,
                           truncated=bool(truncation), truncation="; ".join(truncation), streams=streams,
                           events=[e for _, e in sorted(events, key=lambda p: p[0])], recorded_verdict=verdict,
                           chunks=len(chunks))
@@ -285,7 +311,7 @@ def reevaluate(recording: Recording, config: BenchConfig | None = None) -> Any:
         raise RecordingError(f"{recording.path}: cannot re-evaluate the verdict: {recording.config_error}")
     metrics = (recording.recorded_verdict or {}).get("metrics", {})
     wall = float(metrics.get("wall_seconds", 0.0)) if isinstance(metrics, Mapping) else 0.0
-    status = recording.status if recording.status in CLOSED_STATUSES else "aborted"
+    status = recording.status if recording.status.closed else RunStatus.ABORTED
     # A rig whose board reports no task telemetry left the MCU checks out of the live verdict.
     if recording.recorded_verdict is not None:
         mcu_observable = "not_observable" not in recording.recorded_verdict
@@ -309,10 +335,11 @@ def same_verdict(recorded: Mapping[str, Any] | None, verdict: Any) -> bool:
 
 def summary(recording: Recording) -> str:
     i = recording.info
+    where = f"rig {i.get('rig')}" if recording.target == "rig" and i.get("rig") else f"target {recording.target}"
     lines = [f"recording: {recording.path} ({recording.size_bytes / 1e6:.2f} MB, rerun format "
              f"{recording.format_version}, {recording.chunks} chunks)",
              f"  config {i.get('config_name')} from {i.get('config_source')}, design {i.get('design_hash')}, "
-             f"controller {i.get('controller')}, {i.get('transport')}, seed {i.get('seed')}",
+             f"controller {recording.controller} on {where}, {i.get('transport')}, seed {i.get('seed')}",
              f"  written by hilbench {i.get('hilbench_version')} with rerun-sdk {i.get('rerun_version')}"]
     for name, cols in recording.streams.items():
         t = cols["t"]
@@ -322,8 +349,8 @@ def summary(recording: Recording) -> str:
     if recording.truncated:
         lines.append(f"  status: TRUNCATED ({recording.truncation}); read what was written")
     else:
-        lines.append(f"  status: {status}" + (f" ({recording.reason()})" if status != "completed" else ""))
-    shown = [e for e in recording.events if e.kind != "verdict"]
+        lines.append(f"  status: {status}" + (f" ({recording.reason()})" if status != RunStatus.COMPLETED else ""))
+    shown = [e for e in recording.events if e.kind != EventKind.VERDICT]
     lines.append(f"  events: {len(recording.events)}")
     for e in shown[:8]:
         lines.append(f"    t = {e.t_s:7.3f} s  {e.kind}: {e.message}")
@@ -392,7 +419,8 @@ def controldesk_struct(recording: Recording) -> dict[str, Any]:
     X = np.empty((1, 1), dtype=[("Name", object), ("Type", object), ("Data", object), ("Unit", object)])
     X[0, 0] = ("Time", "Time", t.reshape(1, -1), "s")
     i = recording.info
-    description = (f"hilbench run of {i.get('config_name')} ({i.get('controller')}, {i.get('transport')}), "
+    description = (f"hilbench run of {i.get('config_name')} ({recording.controller} on {recording.target}, "
+                   f"{i.get('transport')}), "
                    f"design {i.get('design_hash')}, status {recording.status}")
     capture = np.empty((1, 1), dtype=[("Length", object), ("SamplingPeriod", object), ("Status", object)])
     capture[0, 0] = (float(t.size), float(recording.info.get("plant_dt_s", 0.0)), recording.status)
@@ -494,8 +522,9 @@ def redrive(recording: Recording, controller: str | None = None, overrides: Sequ
         config = parse_config(raw, f"{recording.path} (recorded config)", default_name=config.name)
     from hilbench.mcu import CONTROLLERS
 
-    recorded = str(recording.info.get("controller") or "")
-    # A rig run's controller was the board's own: re-drive today's oracle unless told otherwise.
+    recorded = recording.controller
+    # A rig run's controller was the board's own: re-drive today's oracle unless told otherwise. The
+    # re-drive runs on the emulated MCU whatever the recorded target was (QEMU runs the C firmware).
     controller = controller or (recorded if recorded in CONTROLLERS else "python")
     design = design_from_config(config)
     mcu = EmulatedMcu(make_firmware(controller, config, design), config.sensors, config.controller.T)
@@ -525,6 +554,42 @@ def redrive(recording: Recording, controller: str | None = None, overrides: Sequ
     return RedriveResult(controller=controller, plant_rows=n, ticks=len(u_next), recorded_ticks=int(recorded_u.size),
                          max_dac_diff_volts=dac_diff, max_u_next_diff_volts=u_diff, design_hash=design.design_hash,
                          recorded_design_hash=str(recording.info.get("design_hash", "")))
+
+
+def describe_failure(failure: RecorderFailure) -> str:
+    """One line for a recorder that failed mid-run: "disk full: recording cut at 27.7 s (PATH)".
+
+    The time is the last plant sample the file holds (read back, as replay reads a killed run's
+    file), or the last one the recorder was handed if the file cannot be read at all.
+    """
+    import shutil
+
+    path = Path(failure.where) if failure.where else None
+    cut_s = failure.t_s
+    if path is not None:
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                cut_s = recording_cut_s(read_recording(path))
+        except (RecordingError, OSError):
+            pass
+    why = f"recording failed ({failure.error})"
+    if path is not None:
+        try:
+            if shutil.disk_usage(path.parent).free < DISK_FULL_BYTES:
+                why = "disk full"
+        except OSError:
+            pass
+    return f"{why}: recording cut at {cut_s:.1f} s" + (f" ({path})" if path is not None else "")
+
+
+DISK_FULL_BYTES = 1 << 16   # less free space than this where a recording failed: the disk is full
+
+
+def recording_cut_s(recording: Recording) -> float:
+    """The last simulated time the recording holds a plant sample of [s] (0 if none)."""
+    t = recording.streams.get("plant", {}).get("t", np.zeros(0))
+    return float(t[-1]) if t.size else 0.0
 
 
 def view(path: str | Path, mode: str | None = None) -> Any:

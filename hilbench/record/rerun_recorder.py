@@ -26,6 +26,7 @@ import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
 import uuid
 from collections import deque
@@ -35,11 +36,15 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from hilbench.errors import RecordingError
-from hilbench.record.base import STREAMS, Event, Recorder, RunInfo, uninterrupted
+from hilbench.record.base import STREAMS, Event, EventKind, Recorder, RunInfo
+from hilbench.record.interrupts import uninterrupted
+from hilbench.scenario.status import RunStatus
 
 APPLICATION_ID = "hilbench"
 RERUN_VERSION_PIN = "0.41"
 SEND_INTERVAL_S = 0.25          # wall seconds between sends (and flushes): a killed run loses at most this
+FLUSH_TIMEOUT_S = 5.0           # a flush that waits longer (rerun's writer stuck on a full disk) fails the recording
+DEAD_WRITER_WAIT_S = 2.0        # how long finishing the file may take once a flush failed
 LIMITS_INTERVAL_S = 1.0         # the constant +-12 V lines need a point only now and then (and at the end)
 ENTITY_EVENTS = "events"
 ENTITY_INFO = "run/info"
@@ -96,19 +101,19 @@ def config_json(info: RunInfo) -> str:
     """
     import dataclasses
 
-    from hilbench.config.schema import SECTIONS
+    from hilbench.config.schema import MAP_KINDS, SECTIONS, field_kind
 
     raw: dict[str, object] = {"name": info.config_name}
     for section, values in info.config.items():
         if not isinstance(values, Mapping):
             continue
-        kinds = {f.name: str(f.metadata.get("kind", "")) for f in dataclasses.fields(SECTIONS[section])} \
-            if section in SECTIONS else {}
+        maps = {f.name for f in dataclasses.fields(SECTIONS[section]) if field_kind(f)[0] in MAP_KINDS} \
+            if section in SECTIONS else set()
         table: dict[str, object] = {}
         for key, value in values.items():
             if value is None:
                 continue
-            if kinds.get(key, "").rstrip("?").endswith("map"):
+            if key in maps:
                 value = {str(k): v for k, v in value}   # name = value pairs go back to a TOML table
             table[key] = value
         raw[section] = table
@@ -270,6 +275,7 @@ class RerunRecorder(Recorder):
     def __init__(self, path: str | Path, *, overwrite: bool = False, viewer: Viewer | None = None,
                  send_interval_s: float = SEND_INTERVAL_S) -> None:
         self.path = Path(path)
+        self.where = str(self.path)
         self.viewer = viewer
         self.send_interval_s = send_interval_s
         if self.path.is_dir():
@@ -316,22 +322,27 @@ class RerunRecorder(Recorder):
         if self.viewer is not None:
             sinks.append(rr.GrpcSink(self.viewer.url))
         rec.set_sinks(*sinks, default_blueprint=build_blueprint(info))
-        rec.send_recording_name(f"{info.config_name} ({info.controller}, {info.transport})")
+        rec.send_recording_name(f"{info.config_name} ({info.controller} on {info.target}, {info.transport})")
         self._rec = rec
         rec.log(ENTITY_INFO, rr.AnyValues(
             config_name=info.config_name, config_source=info.config_source, design_hash=info.design_hash,
-            controller=info.controller, transport=info.transport, seed=int(info.seed),
+            controller=info.controller, target=info.target, rig=info.rig, transport=info.transport,
+            seed=int(info.seed),
             config_json=config_json(info), plant_dt_s=self._dt, task_period_s=self._task_T,
             streams_json=json.dumps({k: list(v) for k, v in STREAMS.items()}),
             hilbench_version=_hilbench_version(), rerun_version=rr.__version__,
             started_unix_s=time.time()), static=True)
-        rec.log(ENTITY_STATUS, rr.AnyValues(status="running"), static=True)
+        rec.log(ENTITY_STATUS, rr.AnyValues(status=str(RunStatus.RUNNING)), static=True)
         for name, label_text in (("u_min_volts", "u_min bound [V]"), ("u_max_volts", "u_max bound [V]")):
             rec.log(f"limits/{name}", rr.SeriesLines(names=label_text, colors=[200, 60, 60], widths=1.0),
                     static=True)
         # Write the static facts out now, ahead of any data: the batcher orders the chunks of one
         # flush as it likes, and a run killed before its first flush must still say what it was.
-        rec.flush()
+        try:
+            rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
+        except RuntimeError as exc:   # the file sink's writer died (a full disk) or hung
+            self._release_sinks(wait_s=DEAD_WRITER_WAIT_S)
+            raise RecordingError(f"{self.path}: cannot write the recording ({exc})") from exc
         self._last_send = time.perf_counter()
 
     def _record_block(self, stream: str, columns: Mapping[str, np.ndarray]) -> None:
@@ -406,8 +417,9 @@ class RerunRecorder(Recorder):
         if self._rec is None or self._closed:
             return
         rr = self._rr
-        level = {"fault": "ERROR", "aborted": "WARN"}.get(event.kind, "INFO")
-        if event.kind == "verdict" and event.message.startswith("FAIL"):
+        level = {EventKind.FAULT: "ERROR", EventKind.ABORTED: "WARN",
+                 EventKind.RECORDING: "ERROR"}.get(event.kind, "INFO")
+        if event.kind == EventKind.VERDICT and event.message.startswith("FAIL"):
             level = "WARN"
         t = np.array([event.t_s])
         self._rec.send_columns(ENTITY_EVENTS, indexes=[rr.TimeColumn("sim_time", duration=t),
@@ -422,11 +434,11 @@ class RerunRecorder(Recorder):
         self._rec.log(ENTITY_VERDICT, self._rr.AnyValues(verdict_json=json.dumps(verdict, default=float)),
                       static=True)
 
-    def _close(self, status: str) -> None:
+    def _close(self, status: RunStatus) -> None:
         with uninterrupted():   # a second Ctrl-C must not cut the end status and footer off
             self._finish(status)
 
-    def _finish(self, status: str) -> None:
+    def _finish(self, status: RunStatus) -> None:
         if self._closed or self._rec is None:
             self._closed = True
             return
@@ -438,14 +450,42 @@ class RerunRecorder(Recorder):
         self._outbox.extend(self._resolve_estimates(final=True))
         self._drain()
         rr, rec = self._rr, self._rec
-        rec.log(ENTITY_STATUS, rr.AnyValues(status=status, closed_unix_s=time.time()), static=True)
+        rec.log(ENTITY_STATUS, rr.AnyValues(status=str(status), closed_unix_s=time.time()), static=True)
         self._closed = True
         try:
-            rec.flush()
-        finally:
-            # Dropping every sink finishes the file: the footer and manifest are written there.
-            rec.set_sinks()
-            self._rec = None
+            rec.flush(timeout_sec=FLUSH_TIMEOUT_S)   # raises if the writer died (a full disk) or is stuck
+        except RuntimeError:
+            self._release_sinks(wait_s=DEAD_WRITER_WAIT_S)   # a writer that failed its flush will not catch up
+            raise
+        self._release_sinks()
+
+    def _release_sinks(self, wait_s: float = FLUSH_TIMEOUT_S) -> None:
+        """Drop every sink, which finishes the file (its footer and manifest), within `wait_s`.
+
+        In a worker thread: a writer stuck on a full disk must not hang the bench (a daemon thread,
+        so a stuck one does not hold the interpreter's exit either).
+        """
+        rec, self._rec = self._rec, None
+        if rec is None:
+            return
+        errors: list[BaseException] = []
+
+        def release() -> None:
+            try:
+                rec.set_sinks()
+            except Exception as exc:   # re-raised in the bench's thread below
+                errors.append(exc)
+
+        worker = threading.Thread(target=release, name="hilbench-rerun-close", daemon=True)
+        worker.start()
+        worker.join(wait_s)
+        if worker.is_alive():
+            # rerun's exit hook would wait for this stuck writer forever: this process exits without
+            # it (every recording of ours is finished or given up by then).
+            self._rr.unregister_shutdown()
+            raise RecordingError(f"{self.path}: the recording could not be finished within {wait_s:g} s")
+        if errors:
+            raise RecordingError(f"{self.path}: the recording could not be finished ({errors[0]})")
 
     # -- helpers --------------------------------------------------------------------------------
     def _send(self, entity: str, indexes: Sequence[Any], values: np.ndarray, name: str | None) -> None:

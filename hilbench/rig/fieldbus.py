@@ -52,18 +52,18 @@ def pins_for(signals: frozenset[str]) -> tuple[str, ...]:
 class RegisterSpec:
     """Where one pin lives in a Modbus device: `[transports.NAME.registers.PIN]`."""
 
-    kind: str = spec("holding", "str", lambda s: s in REGISTER_KINDS, "one of " + ", ".join(REGISTER_KINDS),
+    kind: str = spec("holding", str, lambda s: s in REGISTER_KINDS, "one of " + ", ".join(REGISTER_KINDS),
                      "coil, discrete (input), input (register) or holding (register)")
-    address: int = spec(0, "int", lambda n: 0 <= n <= 0xFFFF, "a register address in 0..65535",
+    address: int = spec(0, int, lambda n: 0 <= n <= 0xFFFF, "a register address in 0..65535",
                         "protocol address (0-based, as on the wire; 40001 in a manual is holding 0)")
-    type: str = spec("", "str", lambda s: s in REGISTER_TYPES, "one of " + ", ".join(REGISTER_TYPES),
+    type: str = spec("", str, lambda s: s in REGISTER_TYPES, "one of " + ", ".join(REGISTER_TYPES),
                      "bool for coils and discrete inputs; int16/uint16 one register, int32/uint32 two")
-    word_order: str = spec("big", "str", lambda s: s in WORD_ORDERS, '"big" or "little"',
+    word_order: str = spec("big", str, lambda s: s in WORD_ORDERS, '"big" or "little"',
                            "32-bit values: big = high word at the lower address")
-    scale: float = spec(1.0, "float", lambda v: v != 0, "a non-zero number",
+    scale: float = spec(1.0, float, lambda v: v != 0, "a non-zero number",
                         "signal units per count: volts per count for analog pins, 1 for the encoder")
-    offset: float = spec(0.0, "float", None, "", "signal value at count 0 [V]")
-    safe: float = spec(0.0, "float", None, "", "written when the run ends (outputs only) [V or edges]")
+    offset: float = spec(0.0, float, None, "", "signal value at count 0 [V]")
+    safe: float = spec(0.0, float, None, "", "written when the run ends (outputs only) [V or edges]")
 
     @property
     def words(self) -> int:
@@ -84,20 +84,20 @@ class RegisterSpec:
 class ModbusOptions:
     """[transports.NAME] with kind = "modbus": a Modbus TCP or RTU I/O module (DAQ)."""
 
-    protocol: str = spec("tcp", "str", lambda s: s in MODBUS_PROTOCOLS, '"tcp" or "rtu"', "Modbus TCP or RTU")
-    port: str = spec("", "str", None, "", "tcp: HOST:PORT (502 if left out); rtu: the serial device")
-    device_id: int = spec(1, "int", lambda n: 0 <= n <= 247, "a device id in 0..247", "unit / slave id")
-    baudrate: int = spec(115200, "int", _positive, "a baud rate > 0", "rtu: line speed [baud]")
-    parity: str = spec("N", "str", lambda s: s in ("N", "E", "O"), '"N", "E" or "O"', "rtu: parity")
-    stopbits: int = spec(1, "int", lambda n: n in (1, 2), "1 or 2", "rtu: stop bits")
-    timeout_s: float = spec(0.02, "float", _positive, "a time in s > 0", "a request unanswered this long is missed [s]")
-    max_missed_replies: int = spec(3, "int", lambda n: n >= 1, "an integer >= 1",
+    protocol: str = spec("tcp", str, lambda s: s in MODBUS_PROTOCOLS, '"tcp" or "rtu"', "Modbus TCP or RTU")
+    port: str = spec("", str, None, "", "tcp: HOST:PORT (502 if left out); rtu: the serial device")
+    device_id: int = spec(1, int, lambda n: 0 <= n <= 247, "a device id in 0..247", "unit / slave id")
+    baudrate: int = spec(115200, int, _positive, "a baud rate > 0", "rtu: line speed [baud]")
+    parity: str = spec("N", str, lambda s: s in ("N", "E", "O"), '"N", "E" or "O"', "rtu: parity")
+    stopbits: int = spec(1, int, lambda n: n in (1, 2), "1 or 2", "rtu: stop bits")
+    timeout_s: float = spec(0.02, float, _positive, "a time in s > 0", "a request unanswered this long is missed [s]")
+    max_missed_replies: int = spec(3, int, lambda n: n >= 1, "an integer >= 1",
                                    "this many missed ticks in a row end the run as a fault")
-    read_gap: int = spec(8, "int", _non_negative, "an integer >= 0",
+    read_gap: int = spec(8, int, _non_negative, "an integer >= 0",
                          "read across up to this many unused registers to save a request")
-    read_write_multiple: bool = spec(False, "bool", None, "",
+    read_write_multiple: bool = spec(False, bool, None, "",
                                      "one request per tick (function 23) when all pins are holding registers")
-    poll_every: int = spec(1, "int", lambda n: n >= 1, "an integer >= 1",
+    poll_every: int = spec(1, int, lambda n: n >= 1, "an integer >= 1",
                            "exchange with the device every Nth plant tick (hold the values between)")
     registers: Mapping[str, RegisterSpec] = dataclasses.field(default_factory=dict)
 
@@ -171,35 +171,35 @@ def check_modbus(options: ModbusOptions, signals: frozenset[str], where: str, at
 class CanSignalSpec:
     """Where one pin lives on the CAN bus: `[transports.NAME.signals.PIN]`, from the DBC or inline."""
 
-    message: str = spec("", "str", None, "", "DBC message name (with `signal`)")
-    signal: str = spec("", "str", None, "", "DBC signal name")
-    frame_id: int | None = spec(None, "int?", lambda n: 0 <= n <= 0x1FFFFFFF, "an identifier in 0..0x1FFFFFFF",
+    message: str = spec("", str, None, "", "DBC message name (with `signal`)")
+    signal: str = spec("", str, None, "", "DBC signal name")
+    frame_id: int | None = spec(None, int | None, lambda n: 0 <= n <= 0x1FFFFFFF, "an identifier in 0..0x1FFFFFFF",
                                 "inline: the frame's arbitration id")
-    extended: bool = spec(False, "bool", None, "", "inline: 29-bit identifier")
-    start_bit: int = spec(0, "int", lambda n: 0 <= n <= 63, "a bit in 0..63", "inline: first bit (little endian)")
-    length: int = spec(16, "int", lambda n: 1 <= n <= 64, "a length in 1..64 bits", "inline: bits")
-    signed: bool = spec(False, "bool", None, "", "inline: two's complement")
-    byte_order: str = spec("little_endian", "str", lambda s: s in ("little_endian", "big_endian"),
+    extended: bool = spec(False, bool, None, "", "inline: 29-bit identifier")
+    start_bit: int = spec(0, int, lambda n: 0 <= n <= 63, "a bit in 0..63", "inline: first bit (little endian)")
+    length: int = spec(16, int, lambda n: 1 <= n <= 64, "a length in 1..64 bits", "inline: bits")
+    signed: bool = spec(False, bool, None, "", "inline: two's complement")
+    byte_order: str = spec("little_endian", str, lambda s: s in ("little_endian", "big_endian"),
                            '"little_endian" or "big_endian"', "inline: Intel or Motorola bit order")
-    scale: float = spec(1.0, "float", lambda v: v != 0, "a non-zero number", "inline: signal units per count")
-    offset: float = spec(0.0, "float", None, "", "inline: value at count 0")
-    safe: float = spec(0.0, "float", None, "", "sent when the run ends (outputs only) [V or edges]")
+    scale: float = spec(1.0, float, lambda v: v != 0, "a non-zero number", "inline: signal units per count")
+    offset: float = spec(0.0, float, None, "", "inline: value at count 0")
+    safe: float = spec(0.0, float, None, "", "sent when the run ends (outputs only) [V or edges]")
 
 
 @dataclass(frozen=True)
 class CanOptions:
     """[transports.NAME] with kind = "can": a CAN I/O node through python-can."""
 
-    interface: str = spec("socketcan", "str", lambda s: bool(s), "a python-can interface name",
+    interface: str = spec("socketcan", str, lambda s: bool(s), "a python-can interface name",
                           "socketcan, pcan, kvaser, slcan, virtual, ...")
-    channel: str = spec("", "str", lambda s: bool(s), "a channel name", "can0, PCAN_USBBUS1, /dev/ttyACM0@115200, ...")
-    bitrate: int | None = spec(None, "int?", _positive, "a bit rate > 0", "bus bit rate [bit/s] (interfaces that set it)")
-    dbc: str = spec("", "str", None, "", "DBC file with the messages (relative to the rig file)")
-    reply_timeout_s: float = spec(0.005, "float", _positive, "a time in s > 0",
+    channel: str = spec("", str, lambda s: bool(s), "a channel name", "can0, PCAN_USBBUS1, /dev/ttyACM0@115200, ...")
+    bitrate: int | None = spec(None, int | None, _positive, "a bit rate > 0", "bus bit rate [bit/s] (interfaces that set it)")
+    dbc: str = spec("", str, None, "", "DBC file with the messages (relative to the rig file)")
+    reply_timeout_s: float = spec(0.005, float, _positive, "a time in s > 0",
                                   "wait this long for the node's reply frames after sending [s]")
-    max_missed_replies: int = spec(20, "int", lambda n: n >= 1, "an integer >= 1",
+    max_missed_replies: int = spec(20, int, lambda n: n >= 1, "an integer >= 1",
                                    "this many missed replies in a row end the run as a fault")
-    tx_every: int = spec(1, "int", lambda n: n >= 1, "an integer >= 1",
+    tx_every: int = spec(1, int, lambda n: n >= 1, "an integer >= 1",
                          "the bench's frames go out every Nth plant tick (the replies are awaited then)")
     signals: Mapping[str, CanSignalSpec] = dataclasses.field(default_factory=dict)
     dbc_path: str = ""        # `dbc` resolved against the rig file's folder

@@ -21,12 +21,12 @@ TRIGGER_DRIVERS = ("board", "bench")
 class RealtimeConfig:
     """The wall clock of the rig; the period is the bench config's plant.dt."""
 
-    spin_s: float = spec(2e-4, "float", lambda v: 0 <= v <= 0.01, "a time in s in 0..0.01",
+    spin_s: float = spec(2e-4, float, lambda v: 0 <= v <= 0.01, "a time in s in 0..0.01",
                          "sleep until this long before each deadline, then spin [s]")
-    overrun_policy: str = spec("skip", "str", lambda s: s in OVERRUN_POLICIES, '"skip" or "abort"',
+    overrun_policy: str = spec("skip", str, lambda s: s in OVERRUN_POLICIES, '"skip" or "abort"',
                                "a tick that starts after its deadline: skip the missed ticks and go on, or abort")
-    cpu: int | None = spec(None, "int?", _non_negative, "a CPU number >= 0", "pin the loop to this CPU")
-    fifo_priority: int = spec(0, "int", lambda n: 0 <= n <= 99, "an integer in 0..99",
+    cpu: int | None = spec(None, int | None, _non_negative, "a CPU number >= 0", "pin the loop to this CPU")
+    fifo_priority: int = spec(0, int, lambda n: 0 <= n <= 99, "an integer in 0..99",
                               "SCHED_FIFO priority of the loop (0: the normal scheduler)")
 
 
@@ -34,21 +34,26 @@ class RealtimeConfig:
 class TriggerConfig:
     """PA12, active low: who pulls it to start a run."""
 
-    driver: str = spec("board", "str", lambda s: s in TRIGGER_DRIVERS, '"board" or "bench"',
+    driver: str = spec("board", str, lambda s: s in TRIGGER_DRIVERS, '"board" or "bench"',
                        "board: the board pulls PA12 low on `MPC start`; bench: the bench drives it")
-    timeout_s: float = spec(30.0, "float", _positive, "a time in s > 0",
+    timeout_s: float = spec(30.0, float, _positive, "a time in s > 0",
                             "how long to wait for the board's falling edge after `MPC start` [s]")
+
+    @property
+    def driven_by_bench(self) -> bool:
+        """The bench pulls PA12 low itself (its falling edge restarts the plant, its release stops the board)."""
+        return self.driver == "bench"
 
 
 @dataclass(frozen=True)
 class SignalsConfig:
     """Which [transports.NAME] carries each signal."""
 
-    encoder: str = spec("", "str", None, "", "quadrature encoder lines (bench -> board)")
-    potentiometer: str = spec("", "str", None, "", "potentiometer voltage (bench -> board)")
-    dac: str = spec("", "str", None, "", "the board's DAC, the motor command (board -> bench)")
-    trigger: str = spec("", "str", None, "", "PA12 (both ways)")
-    console: str = spec("", "str", None, "", "the board's serial console (`MPC start`); default: the first "
+    encoder: str = spec("", str, None, "", "quadrature encoder lines (bench -> board)")
+    potentiometer: str = spec("", str, None, "", "potentiometer voltage (bench -> board)")
+    dac: str = spec("", str, None, "", "the board's DAC, the motor command (board -> bench)")
+    trigger: str = spec("", str, None, "", "PA12 (both ways)")
+    console: str = spec("", str, None, "", "the board's serial console (`MPC start`); default: the first "
                         "transport with one, trigger's first")
 
 
@@ -56,14 +61,14 @@ class SignalsConfig:
 class SerialShimOptions:
     """[transports.NAME] with kind = "serial_shim" (docs/protocol.md)."""
 
-    port: str = spec("", "str", None, "", "pyserial URL or device: /dev/ttyACM0, socket://127.0.0.1:PORT, loop://")
-    baudrate: int = spec(921600, "int", _positive, "a baud rate > 0", "serial line speed [baud]")
-    hello_timeout_s: float = spec(1.0, "float", _positive, "a time in s > 0", "wait this long for the hello [s]")
-    reply_timeout_s: float = spec(0.005, "float", _positive, "a time in s > 0",
+    port: str = spec("", str, None, "", "pyserial URL or device: /dev/ttyACM0, socket://127.0.0.1:PORT, loop://")
+    baudrate: int = spec(921600, int, _positive, "a baud rate > 0", "serial line speed [baud]")
+    hello_timeout_s: float = spec(1.0, float, _positive, "a time in s > 0", "wait this long for the hello [s]")
+    reply_timeout_s: float = spec(0.005, float, _positive, "a time in s > 0",
                                   "a tick's reply later than this is missed (the previous values are held) [s]")
-    max_missed_replies: int = spec(20, "int", lambda n: n >= 1, "an integer >= 1",
+    max_missed_replies: int = spec(20, int, lambda n: n >= 1, "an integer >= 1",
                                    "this many missed replies in a row end the run as a fault")
-    console_timeout_s: float = spec(1.0, "float", _positive, "a time in s > 0",
+    console_timeout_s: float = spec(1.0, float, _positive, "a time in s > 0",
                                     "wait this long for the board's answer to a console line [s]")
 
 

@@ -15,6 +15,7 @@ import numpy as np
 
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import HilbenchError
+from hilbench.scenario.status import RunStatus
 
 METRIC_NAMES = ("theta_max_abs_rad", "theta_final_abs_rad", "v_track_err_mean_mps", "u_max_abs_volts",
                 "sim_seconds", "wall_seconds", "realtime_factor", "plant_steps", "control_steps", "overruns")
@@ -35,16 +36,16 @@ class Check:
 class Verdict:
     checks: tuple[Check, ...]
     metrics: dict[str, float]
-    status: str = "completed"          # completed, aborted, fault
+    status: RunStatus = RunStatus.COMPLETED
     reason: str = ""
     extra: dict[str, object] = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:
-        return self.status == "completed" and all(c.passed for c in self.checks)
+        return self.status == RunStatus.COMPLETED and all(c.passed for c in self.checks)
 
     def to_dict(self) -> dict[str, object]:
-        return {"verdict": "pass" if self.passed else "fail", "status": self.status, "reason": self.reason,
+        return {"verdict": "pass" if self.passed else "fail", "status": str(self.status), "reason": self.reason,
                 "checks": [asdict(c) for c in self.checks], "metrics": self.metrics, **self.extra}
 
     def write_json(self, path: str | Path) -> None:
@@ -73,13 +74,13 @@ class Verdict:
         if self.extra.get("not_observable"):
             lines.append(f"  not observable on this rig (no board telemetry): {', '.join(self.extra['not_observable'])}")
         head = "PASS" if self.passed else "FAIL"
-        if self.status != "completed":
+        if self.status != RunStatus.COMPLETED:
             head += f" (run {self.status}: {self.reason})"
         return f"verdict: {head}\n" + "\n".join(lines)
 
 
 def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[str, np.ndarray],
-             wall_seconds: float, status: str = "completed", reason: str = "",
+             wall_seconds: float, status: RunStatus = RunStatus.COMPLETED, reason: str = "",
              mcu_observable: bool = True) -> Verdict:
     """Checks with the config's limits on the recorded plant and MCU streams.
 

@@ -1,0 +1,35 @@
+"""Scenario layer: how a run ended (or that it has not), one name for the loop, the verdict and the recordings.
+
+The values are the strings recordings, `--json` files and the docs have always used
+("completed", "aborted", "fault"), so a `RunStatus` compares equal to them and old recordings
+read back as the same member.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+
+
+class RunStatus(StrEnum):
+    RUNNING = "running"       # written when a recording opens: a file still saying this was killed
+    COMPLETED = "completed"   # the scenario ran its whole duration
+    ABORTED = "aborted"       # Ctrl-C, SIGTERM, or the MCU released PA12
+    FAULT = "fault"           # a transport, plant, firmware or bench error ended it
+    TRUNCATED = "truncated"   # replay only: the recording never says how the run ended
+
+    @property
+    def closed(self) -> bool:
+        """A status a run closes its recordings with."""
+        return self in CLOSED_STATUSES
+
+    @classmethod
+    def of_recording(cls, text: object) -> "RunStatus":
+        """The status a recording closed with; TRUNCATED if it never closed (killed, or not ours)."""
+        try:
+            status = cls(str(text))
+        except ValueError:
+            return cls.TRUNCATED
+        return status if status.closed else cls.TRUNCATED
+
+
+CLOSED_STATUSES = frozenset({RunStatus.COMPLETED, RunStatus.ABORTED, RunStatus.FAULT})

@@ -1,0 +1,88 @@
+"""Targets layer: where the firmware runs in lockstep (`hilbench run --target NAME`), by name.
+
+`--controller` says which firmware (c: the C firmware, python: its oracle); `--target` says
+where it runs. A target either supplies a `Firmware` that the emulated MCU runs behind its
+peripheral model and task timer (emulated: the host build or the oracle in this process; qemu:
+the ARM ELF in qemu-system-arm), or a whole lockstep `Transport` (an emulator of the board with
+peripherals of its own). Each entry names its factory as "module:function", imported only
+when the target is chosen, called with (controller, config, design). A real-time rig
+(`--rig`) is not a target: the board runs its own firmware there (hilbench/rig/).
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass
+from enum import Enum
+from typing import TYPE_CHECKING
+
+from hilbench.config.schema import BenchConfig
+from hilbench.errors import ConfigError
+
+if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.design.design import Design
+    from hilbench.io.base import Transport
+
+
+class Supplies(Enum):
+    FIRMWARE = "firmware"     # a Firmware for the emulated MCU (hilbench/mcu/emulated.py)
+    TRANSPORT = "transport"   # a lockstep Transport, opened and powered on
+
+
+@dataclass(frozen=True)
+class Target:
+    factory: str                   # "module:function"(controller, config, design) -> Firmware or Transport
+    supplies: Supplies
+    controllers: tuple[str, ...]   # the --controller values it runs; the first is its default
+    description: str               # what runs where, for the run's first line and --help
+
+
+DEFAULT_TARGET = "emulated"
+TARGETS: dict[str, Target] = {
+    "emulated": Target("hilbench.mcu:make_firmware", Supplies.FIRMWARE, ("c", "python"), "emulated MCU"),
+    "qemu": Target("hilbench.mcu.qemu_firmware:make_qemu_firmware", Supplies.FIRMWARE, ("c",),
+                   "the C firmware's ARM ELF in qemu-system-arm (netduinoplus2, -icount shift=0)"),
+}
+
+
+def target_named(name: str) -> Target:
+    try:
+        return TARGETS[name]
+    except KeyError:
+        raise ConfigError(f"--target {name!r}: unknown target; known: {', '.join(TARGETS)}") from None
+
+
+def check_target(name: str, controller: str | None) -> str:
+    """The controller the target will run (its default if None); exit-2 errors before anything runs."""
+    target = target_named(name)
+    if controller is None:
+        return target.controllers[0]
+    if controller not in target.controllers:
+        known = sorted({c for t in TARGETS.values() for c in t.controllers})
+        if controller not in known:
+            raise ConfigError(f"--controller {controller!r}: unknown controller; known: {', '.join(known)}")
+        raise ConfigError(f"--controller {controller}: --target {name} runs --controller "
+                          f"{' or '.join(target.controllers)} only")
+    return controller
+
+
+def open_target(name: str, controller: str, config: BenchConfig, design: "Design") -> "Transport":
+    """The lockstep Transport of the target `name` running `controller`, powered on."""
+    target = target_named(name)
+    check_target(name, controller)
+    module_name, _, function = target.factory.partition(":")
+    factory = getattr(importlib.import_module(module_name), function)
+    made = factory(controller, config, design)
+    if target.supplies is Supplies.TRANSPORT:
+        return made
+    from hilbench.io.emulated import EmulatedTransport
+    from hilbench.mcu.emulated import EmulatedMcu
+
+    try:
+        return EmulatedTransport(EmulatedMcu(made, config.sensors, config.controller.T))   # powers the MCU on
+    except BaseException:
+        made.close()   # a firmware in a process (QEMU) must not outlive a failed power-on
+        raise
+
+
+__all__ = ["DEFAULT_TARGET", "TARGETS", "Supplies", "Target", "check_target", "open_target", "target_named"]
