@@ -140,6 +140,28 @@ def test_matching_header_given_explicitly_builds_and_runs(config, design, tmp_pa
     assert fw.tick().tick == 1
 
 
+def test_header_does_not_depend_on_where_the_config_came_from(tmp_path):
+    """`hilbench run` and `hilbench run configs/type1_dc.toml` (one design hash) share one header:
+    alternating them must not rewrite it, or make rebuilds the firmware every time."""
+    from pathlib import Path
+
+    packaged = load_config(None)
+    checkout = load_config(Path(__file__).resolve().parents[1] / "configs" / "type1_dc.toml")
+    copy = tmp_path / "renamed_bench.toml"
+    copy.write_text(Path(packaged.source).read_text())
+    elsewhere = load_config(copy)
+    assert packaged.source != checkout.source != elsewhere.source
+    design = design_from_config(packaged)
+    assert design_from_config(checkout).design_hash == design.design_hash == design_from_config(elsewhere).design_hash
+    header = write_header(packaged, design, tmp_path / "mpc_params.h")
+    written = header.stat().st_mtime_ns
+    for config in (checkout, elsewhere, packaged):
+        assert render_header(config, design) == header.read_text()
+        write_header(config, design, header)
+    assert header.stat().st_mtime_ns == written   # untouched: make sees nothing new
+    assert packaged.source not in header.read_text()
+
+
 def test_horizon_that_does_not_fit_the_f446_is_a_design_error():
     config = load_config(overrides=["controller.horizon=150"])
     with pytest.raises(DesignError, match="controller.horizon = 150: .* KB flash"):

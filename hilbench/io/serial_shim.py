@@ -236,7 +236,7 @@ class SerialShimTransport(Transport):
             return frame
         tm = self._telemetry.pop(0)
         return ActuatorFrame(frame.dac_volts, frame.pa12_pulled_low, Telemetry(
-            tick=tm.tick, compute_s=tm.compute_us * 1e-6, qp_iterations=tm.qp_iterations,
+            tick=tm.tick, compute_s=tm.compute_count * 1e-6, qp_iterations=tm.qp_iterations,
             qp_converged=tm.qp_converged, u_next_volts=tm.u_next_volts, phi_rad=tm.phi_rad,
             theta_rad=tm.theta_rad, mu=tm.mu))
 

@@ -41,6 +41,7 @@ from hilbench.design.header import write_header
 from hilbench.errors import FirmwareError
 from hilbench.protocol import frame as fr
 from hilbench.protocol import shim as sp
+from hilbench.scenario.verdict import INSTRUCTION_RATE_HZ   # compute_s = instructions / 180 MHz (1 per cycle)
 from hilbench.mcu.c_firmware import default_build_root, make_firmware_target
 from hilbench.mcu.firmware import Firmware, Telemetry
 from hilbench.mcu.peripherals import Registers
@@ -48,7 +49,6 @@ from hilbench.mcu.peripherals import Registers
 QEMU_ENV = "HILBENCH_QEMU"                 # path of qemu-system-arm, if not the one on PATH
 QEMU_MACHINE = "netduinoplus2"
 ELF_NAME = "firmware.elf"
-INSTRUCTION_RATE_HZ = 180e6                # compute_s = instructions / 180 MHz (1 instruction per cycle)
 
 # The QEMU subset's extensions (firmware/ports/qemu/main.c).
 RUN_TASK = 1 << 1                          # TICK flag: the task period has passed, run the MPC task
@@ -336,9 +336,10 @@ class QemuFirmware(Firmware):
         tm = reply.telemetry
         if tm is None:
             raise self._fail("QEMU firmware: a TICK with RUN_TASK came back without telemetry")
-        return Telemetry(tick=tm.tick, compute_s=tm.compute_us / INSTRUCTION_RATE_HZ, qp_iterations=tm.qp_iterations,
+        instructions = tm.compute_count   # TIM2 at 1 GHz of virtual time under -icount shift=0
+        return Telemetry(tick=tm.tick, compute_s=instructions / INSTRUCTION_RATE_HZ, qp_iterations=tm.qp_iterations,
                          qp_converged=tm.qp_converged, u_next_volts=tm.u_next_volts, phi_rad=tm.phi_rad,
-                         theta_rad=tm.theta_rad, mu=tuple(tm.mu), compute_instructions=tm.compute_us)
+                         theta_rad=tm.theta_rad, mu=tuple(tm.mu), compute_instructions=instructions)
 
     def close(self) -> None:
         """SAFE (best effort), then QEMU stopped by its pid and the sockets closed; safe to call twice."""

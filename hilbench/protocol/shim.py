@@ -50,7 +50,7 @@ _HELLO = struct.Struct("<BB")
 _HELLO_REPLY = struct.Struct("<BBHBBHI")    # major minor caps dac_bits adc_bits vref_mv max_edge_rate_hz, name
 _TICK = struct.Struct("<IiHB")              # t_us encoder_count pot_code flags
 _TICK_REPLY = struct.Struct("<HBHIIi")      # dac_code flags errors t_rx_us t_tx_us encoder_out
-_TELEMETRY = struct.Struct("<IIHB8f")       # tick compute_us qp_iterations qp_converged u_next phi theta mu[5]
+_TELEMETRY = struct.Struct("<IIHB8f")       # tick compute_count qp_iterations qp_converged u_next phi theta mu[5]
 _ERROR = struct.Struct("<BB")               # code, offending request type
 
 
@@ -81,7 +81,8 @@ class TickRequest:
 @dataclass(frozen=True, slots=True)
 class TelemetryBlock:
     tick: int
-    compute_us: int
+    compute_count: int     # the task's compute time: microseconds (section 7, `compute_us`), or its
+                           # instruction count under the QEMU subset (section 10)
     qp_iterations: int
     qp_converged: bool
     u_next_volts: float
@@ -147,7 +148,7 @@ def pack_tick_reply(seq: int, r: TickReply) -> bytes:
                                                             r.t_tx_us & 0xFFFFFFFF, r.encoder_out)
     if r.telemetry is not None:
         tm = r.telemetry
-        out += _TELEMETRY.pack(tm.tick, tm.compute_us, tm.qp_iterations, int(tm.qp_converged), tm.u_next_volts,
+        out += _TELEMETRY.pack(tm.tick, tm.compute_count, tm.qp_iterations, int(tm.qp_converged), tm.u_next_volts,
                                tm.phi_rad, tm.theta_rad, *tm.mu)
     return out
 
