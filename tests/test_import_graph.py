@@ -1,0 +1,66 @@
+"""tools/import_graph.py: the package's imports go one way (issue 11's closing note)."""
+
+from __future__ import annotations
+
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+TOOL = REPO / "tools" / "import_graph.py"
+
+
+def load_tool():
+    spec = importlib.util.spec_from_file_location("import_graph", TOOL)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["import_graph"] = module   # its dataclasses look their module up there
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        del sys.modules["import_graph"]
+    return module
+
+
+def test_the_package_has_no_cycle_and_no_upward_import():
+    run = subprocess.run([sys.executable, str(TOOL)], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "0 error(s)" in run.stdout and "VIOLATION" not in run.stdout and "CYCLE:" not in run.stdout
+    for layer in ("config", "mcu", "io", "targets", "record", "loop", "assemble", "cli"):
+        assert f" {layer} " in run.stdout
+
+
+@pytest.fixture
+def fake_package(tmp_path, monkeypatch):
+    """A tiny hilbench with one upward import (config -> loop) and one circle (loop.a <-> loop.b)."""
+    tool = load_tool()
+    pkg = tmp_path / "hilbench"
+    for sub in ("config", "loop"):
+        (pkg / sub).mkdir(parents=True)
+        (pkg / sub / "__init__.py").write_text("")
+    (pkg / "__init__.py").write_text("")
+    (pkg / "errors.py").write_text("")
+    (pkg / "config" / "schema.py").write_text("from hilbench.errors import *\n"
+                                              "def f():\n    from hilbench.loop import a\n")
+    (pkg / "loop" / "a.py").write_text("from hilbench.loop.b import thing\n")
+    (pkg / "loop" / "b.py").write_text("from . import a\nthing = 1\n")
+    monkeypatch.setattr(tool, "ROOT", tmp_path)
+    return tool
+
+
+def test_an_upward_import_and_a_cycle_fail(fake_package, capsys):
+    assert fake_package.main([]) == 1
+    out = capsys.readouterr().out
+    assert "VIOLATION: hilbench.config.schema -> hilbench.loop.a: upward: layer 'config' imports 'loop'" in out
+    assert "CYCLE: hilbench.loop.a -> hilbench.loop.b" in out   # the relative import counts too
+
+
+def test_known_violations_fail_under_strict():
+    run = subprocess.run([sys.executable, str(TOOL), "--strict"], capture_output=True, text=True, timeout=120)
+    tool = load_tool()
+    if tool.KNOWN or tool.KNOWN_CYCLES:
+        assert run.returncode == 1 and "VIOLATION" in run.stdout
+    else:
+        assert run.returncode == 0
