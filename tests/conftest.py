@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import functools
 import os
 import threading
 import time
@@ -22,14 +23,26 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 
-@pytest.fixture(scope="session")
-def config() -> BenchConfig:
-    return load_config()
+@functools.lru_cache(maxsize=None)
+def _config(overrides: tuple[str, ...]) -> BenchConfig:
+    return load_config(None, overrides)
 
 
-@pytest.fixture(scope="session")
-def design(config: BenchConfig) -> Design:
-    return design_from_config(config)
+@functools.lru_cache(maxsize=None)
+def _design(overrides: tuple[str, ...]) -> Design:
+    return design_from_config(_config(overrides))
+
+
+@pytest.fixture(scope="module")
+def config(request) -> BenchConfig:
+    """The packaged default bench with the test module's BENCH_OVERRIDES (`--set` items), if any:
+    the real-time rig tests set transport_rigs.REALTIME_RUN. Each distinct config is made once."""
+    return _config(tuple(getattr(request.module, "BENCH_OVERRIDES", ())))
+
+
+@pytest.fixture(scope="module")
+def design(request) -> Design:
+    return _design(tuple(getattr(request.module, "BENCH_OVERRIDES", ())))
 
 
 def _children() -> set[int]:

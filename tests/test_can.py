@@ -7,17 +7,17 @@ from __future__ import annotations
 
 import dataclasses
 import re
-import textwrap
 import time
 
 import can
 from can.interfaces.virtual import VirtualBus
 import pytest
-from transport_rigs import CAN_RIG, CONTROLLER, on_virtual_bus
+from textfiles import write
+from transport_rigs import CAN_RIG, CONTROLLER, REALTIME_RUN, on_virtual_bus
+
+BENCH_OVERRIDES = REALTIME_RUN   # the `config` and `design` fixtures (conftest.py)
 
 from hilbench.assemble import run_scenario
-from hilbench.config import load_config
-from hilbench.design import design_from_config
 from hilbench.errors import ConfigError, TransportError
 from hilbench.io.base import SensorFrame
 from hilbench.io.can_bus import CanTransport
@@ -62,16 +62,6 @@ INLINE = """
 """
 
 
-@pytest.fixture(scope="module")
-def config():
-    return load_config(None, ["scenario.duration=1.5"])
-
-
-@pytest.fixture(scope="module")
-def design(config):
-    return design_from_config(config)
-
-
 def eventually(condition, within_s=5.0) -> bool:
     """The node's thread handles the last frame a moment after the bench sent it."""
     give_up = time.monotonic() + within_s
@@ -80,12 +70,6 @@ def eventually(condition, within_s=5.0) -> bool:
             return False
         time.sleep(0.01)
     return True
-
-
-def write(tmp_path, text, name="rig.toml"):
-    path = tmp_path / name
-    path.write_text(textwrap.dedent(text))
-    return path
 
 
 def test_example_rig_loads():

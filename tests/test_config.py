@@ -6,6 +6,7 @@ import math
 from pathlib import Path
 
 import pytest
+from textfiles import write
 
 from hilbench.config import default_config_path, load_config
 from hilbench.errors import ConfigError
@@ -35,12 +36,6 @@ def test_overrides_are_typed_and_applied():
     assert config.scenario.v_ref == ((0.0, 0.0), (5.0, 0.5))
 
 
-def write(tmp_path: Path, text: str) -> Path:
-    path = tmp_path / "bench.toml"
-    path.write_text(text)
-    return path
-
-
 @pytest.mark.parametrize("text, words", [
     ("[robot]\nmc = -1.0\n", ["robot.mc", "kg > 0"]),
     ("[controller]\nT = 0.0\n", ["controller.T", "> 0"]),
@@ -56,7 +51,7 @@ def write(tmp_path: Path, text: str) -> Path:
     ("[controller]\nT = 0.0105\n", ["controller.T", "multiple of plant.dt"]),
 ])
 def test_bad_config_names_the_key(tmp_path, text, words):
-    path = write(tmp_path, text)
+    path = write(tmp_path, text, "bench.toml")
     with pytest.raises(ConfigError) as info:
         load_config(path)
     message = str(info.value)
@@ -92,6 +87,6 @@ def test_a_file_that_sets_nothing_is_the_reference_bench(config, tmp_path):
     """The schema's defaults are the packaged reference: a bench file lists only what it changes."""
     import dataclasses
 
-    empty = load_config(write(tmp_path, 'name = "type1_dc"\n'))
+    empty = load_config(write(tmp_path, 'name = "type1_dc"\n', "bench.toml"))
     for section in ("robot", "controller", "observer", "sensors", "plant", "scenario", "verdict"):
         assert dataclasses.asdict(getattr(empty, section)) == dataclasses.asdict(getattr(config, section)), section

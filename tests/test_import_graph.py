@@ -64,3 +64,21 @@ def test_known_violations_fail_under_strict():
         assert run.returncode == 1 and "VIOLATION" in run.stdout
     else:
         assert run.returncode == 0
+
+
+def test_tools_do_not_import_the_tests():
+    """tools/ are run by hand from a checkout: they use the package, never tests/ through sys.path."""
+    import ast
+
+    test_modules = {p.stem for p in (REPO / "tests").glob("*.py")}
+    for path in sorted((REPO / "tools").glob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                names = [alias.name.split(".")[0] for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and not node.level:
+                names = [(node.module or "").split(".")[0]]
+            else:
+                continue
+            assert not set(names) & test_modules, f"{path.name} imports {set(names) & test_modules} from tests/"
+        assert '"tests"' not in path.read_text(encoding="utf-8"), f"{path.name} puts tests/ on sys.path"

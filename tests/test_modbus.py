@@ -12,12 +12,13 @@ import textwrap
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from transport_rigs import CONTROLLER, MODBUS_RIG
+from textfiles import write
+from transport_rigs import CONTROLLER, MODBUS_RIG, REALTIME_RUN
+
+BENCH_OVERRIDES = REALTIME_RUN   # the `config` and `design` fixtures (conftest.py)
 
 from hilbench.assemble import run_scenario
 from hilbench.cli import main
-from hilbench.config import load_config
-from hilbench.design import design_from_config
 from hilbench.errors import ConfigError
 from hilbench.io.base import SensorFrame
 from hilbench.io.modbus import ModbusTransport, decode, encode, plan_blocks
@@ -54,22 +55,6 @@ ALL_ON_DAQ = """
     kind = "discrete"
     address = 17
 """
-
-
-@pytest.fixture(scope="module")
-def config():
-    return load_config(None, ["scenario.duration=1.5"])
-
-
-@pytest.fixture(scope="module")
-def design(config):
-    return design_from_config(config)
-
-
-def write(tmp_path, text, name="rig.toml"):
-    path = tmp_path / name
-    path.write_text(textwrap.dedent(text))
-    return path
 
 
 # -- encoding and grouping ------------------------------------------------------------------------

@@ -30,6 +30,7 @@ pytestmark = pytest.mark.skipif(
     reason="needs qemu-system-arm and gcc-arm-none-eabi (Debian packages; .ci/run installs them)")
 
 REPO = Path(__file__).resolve().parents[1]
+MID_RUN_BYTES = 20_000   # more than the recording's static facts: the loop's columns are arriving
 
 
 def _alive(pid: int) -> bool:
@@ -156,8 +157,9 @@ def test_close_is_idempotent_and_stops_qemu(config, design):
 def test_no_qemu_outlives_a_killed_bench(tmp_path):
     """SIGKILL the bench mid-run (no finally, no atexit): the kernel stops QEMU (PR_SET_PDEATHSIG)."""
     env = dict(os.environ, PYTHONPATH=str(REPO))
-    bench = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--target", "qemu"], cwd=tmp_path, env=env,
-                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    log = tmp_path / "run.rrd"
+    bench = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--target", "qemu", "--log", str(log)],
+                             cwd=tmp_path, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     qemu_pid = None
     try:
         give_up = time.monotonic() + 120.0
@@ -166,7 +168,17 @@ def test_no_qemu_outlives_a_killed_bench(tmp_path):
             qemu_pid = kids[0] if kids else None
             time.sleep(0.05)
         assert qemu_pid is not None, "the bench never started QEMU"
-        time.sleep(0.5)   # mid-run
+        # Mid-run: the recording holds loop data beyond its static facts (a send of the run's columns).
+        opened_bytes = None
+        while bench.poll() is None and time.monotonic() < give_up:
+            size = log.stat().st_size if log.exists() else 0
+            if opened_bytes is None and size:
+                opened_bytes = size
+            if opened_bytes is not None and size > opened_bytes + MID_RUN_BYTES:
+                break
+            time.sleep(0.02)
+        assert bench.poll() is None and log.exists() and log.stat().st_size > (opened_bytes or 0) + MID_RUN_BYTES, \
+            "the run never got under way"
         bench.send_signal(signal.SIGKILL)
         bench.wait(timeout=10)
         give_up = time.monotonic() + 10.0

@@ -7,7 +7,8 @@ import signal
 import numpy as np
 import pytest
 
-from hilbench.record.base import MCU_COLUMNS, BlockBuffer, MemoryRecorder, interrupt_handler, uninterrupted
+from hilbench.record.base import MCU_COLUMNS, BlockBuffer, MemoryRecorder
+from hilbench.record.interrupts import interrupt_handler, uninterrupted
 
 
 @pytest.fixture

@@ -5,21 +5,15 @@ from __future__ import annotations
 
 import subprocess
 import sys
-import textwrap
 
 import pytest
+from textfiles import write
 from transport_rigs import CONTROLLER, SHIM_RIG
 
 from hilbench.cli import main
 from hilbench.errors import ConfigError
 from hilbench.rig import TRANSPORT_KINDS, load_rig
 from hilbench.rig.schema import SerialShimOptions
-
-
-def write(tmp_path, text):
-    path = tmp_path / "rig.toml"
-    path.write_text(textwrap.dedent(text), encoding="utf-8")
-    return path
 
 
 def test_shipped_rig_parses_with_port_override():

@@ -8,26 +8,16 @@ import contextlib
 import re
 
 import pytest
-from transport_rigs import CONTROLLER, SHIM_RIG, socat_pty_pair
+from transport_rigs import CONTROLLER, REALTIME_RUN, SHIM_RIG, socat_pty_pair
+
+BENCH_OVERRIDES = REALTIME_RUN   # the `config` and `design` fixtures (conftest.py)
 
 from hilbench.assemble import run_scenario
 from hilbench.cli import main
-from hilbench.config import load_config
-from hilbench.design import design_from_config
 from hilbench.errors import TransportError
 from hilbench.io.serial_shim import SerialShimTransport
 from hilbench.io.shim_standin import ShimStandIn, StandInFaults, StandInThread
 from hilbench.rig import load_rig
-
-
-@pytest.fixture(scope="module")
-def config():
-    return load_config(None, ["scenario.duration=1.5"])
-
-
-@pytest.fixture(scope="module")
-def design(config):
-    return design_from_config(config)
 
 
 @contextlib.contextmanager

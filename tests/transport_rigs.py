@@ -11,78 +11,30 @@ within one process, so its stand-in runs in threads here).
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 import os
-import shutil
 import subprocess
-import sys
-import tempfile
-import time
-import uuid
 from pathlib import Path
 from typing import Callable, ContextManager, Iterator
 
 from hilbench.assemble import DEFAULT_CONTROLLER
-from hilbench.rig import RigConfig, load_rig
+from hilbench.rig import RigConfig, load_rig, testing
+from hilbench.rig.testing import on_virtual_bus, socat_pty_pair, stop  # noqa: F401 (the tests use them)
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIM_RIG = ROOT / "configs" / "rigs" / "serial_shim.toml"
 MODBUS_RIG = ROOT / "configs" / "rigs" / "modbus_tcp_daq.toml"
 CAN_RIG = ROOT / "configs" / "rigs" / "can_node.toml"
 CONTROLLER = os.environ.get("HILBENCH_TEST_CONTROLLER", DEFAULT_CONTROLLER)
-
-
-def _stop(proc: subprocess.Popen) -> None:
-    if proc.poll() is None:
-        proc.terminate()
-        try:
-            proc.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-    for stream in (proc.stdout, proc.stderr, proc.stdin):
-        if stream is not None:
-            stream.close()
+# The config of the real-time rig tests (a test module sets BENCH_OVERRIDES = REALTIME_RUN): long
+# enough for the pendulum to settle in wall time, short enough for a shared 2-core CI machine.
+REALTIME_RUN = ("scenario.duration=1.5",)
 
 
 @contextlib.contextmanager
-def socat_pty_pair() -> Iterator[tuple[str, str]]:
-    """Two linked ptys from Debian socat: (board end, bench end)."""
-    if shutil.which("socat") is None:
-        raise RuntimeError("socat is not installed (Debian package socat; .ci/run installs it)")
-    with tempfile.TemporaryDirectory(prefix="hilbench-pty-") as tmp:
-        board, bench = os.path.join(tmp, "board"), os.path.join(tmp, "bench")
-        proc = subprocess.Popen(["socat", f"pty,raw,echo=0,link={board}", f"pty,raw,echo=0,link={bench}"],
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        try:
-            give_up = time.monotonic() + 5
-            while not (os.path.exists(board) and os.path.exists(bench)):
-                if proc.poll() is not None or time.monotonic() > give_up:
-                    raise RuntimeError(f"socat did not create the pty pair: {proc.stderr.read().decode()}")
-                time.sleep(0.01)
-            yield board, bench
-        finally:
-            _stop(proc)
-
-
-@contextlib.contextmanager
-def standin_process(where: list[str], controller: str = CONTROLLER, faults: tuple[str, ...] = (),
-                    overrides: tuple[str, ...] = ()) -> Iterator[tuple[subprocess.Popen, str]]:
-    """`python -m hilbench.io.shim_standin` as a child process; yields (process, its ready line)."""
-    args = [sys.executable, "-m", "hilbench.io.shim_standin", *where, "--controller", controller]
-    for f in faults:
-        args += ["--fault", f]
-    for o in overrides:
-        args += ["--set", o]
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL,
-                            text=True, cwd=ROOT)
-    try:
-        line = proc.stdout.readline().strip()
-        if not line:
-            raise RuntimeError(f"the stand-in board did not start: {proc.stderr.read()}")
-        yield proc, line
-    finally:
-        _stop(proc)
+def standin_process(where: list[str], controller: str = CONTROLLER, **kw) -> Iterator[tuple[subprocess.Popen, str]]:
+    """The shim's stand-in board in a child process (hilbench/rig/testing.py), running the tests' controller."""
+    with testing.standin_process(where, controller, **kw) as started:
+        yield started
 
 
 @contextlib.contextmanager
@@ -98,35 +50,10 @@ def shim_over_pty(**kw) -> Iterator[RigConfig]:
             yield load_rig(SHIM_RIG, port=bench)
 
 
-def with_ports(rig: RigConfig, ports: dict[str, str]) -> RigConfig:
-    """The rig with transport NAME's port set to ports[NAME]."""
-    transports = dict(rig.transports)
-    for name, port in ports.items():
-        spec = transports[name]
-        transports[name] = dataclasses.replace(spec, options=dataclasses.replace(spec.options, port=port))
-    return dataclasses.replace(rig, transports=transports)
-
-
-def on_virtual_bus(rig: RigConfig, name: str = "node") -> RigConfig:
-    """The rig with its CAN transport on a python-can virtual channel of its own (tests run in one process)."""
-    spec = rig.transports[name]
-    options = dataclasses.replace(spec.options, interface="virtual", channel=f"hilbench-{uuid.uuid4().hex[:12]}")
-    return dataclasses.replace(rig, transports={**rig.transports, name: dataclasses.replace(spec, options=options)})
-
-
 @contextlib.contextmanager
 def rig_standin_process(path: Path, controller: str = CONTROLLER) -> Iterator[RigConfig]:
-    """`python -m hilbench.io.rig_standin` for the rig at `path`; yields the rig pointed at it."""
-    proc = subprocess.Popen([sys.executable, "-m", "hilbench.io.rig_standin", "--rig", str(path), "--controller",
-                             controller], stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.PIPE,
-                            text=True, cwd=ROOT)
-    try:
-        line = proc.stdout.readline().split()
-        if not line or line[0] != "READY":
-            raise RuntimeError(f"the rig stand-in did not start: {proc.stderr.read()}")
-        yield with_ports(load_rig(path), dict(item.split("=", 1) for item in line[1:]))
-    finally:
-        _stop(proc)
+    with testing.rig_standin_process(path, controller) as rig:
+        yield rig
 
 
 @contextlib.contextmanager

@@ -28,7 +28,6 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
 
 
 def _wait_for(path: Path, proc: subprocess.Popen) -> None:
@@ -77,7 +76,7 @@ def transport_rtt(url: str, ticks: int) -> np.ndarray:
 
 
 def main() -> int:
-    from transport_rigs import socat_pty_pair, standin_process
+    from hilbench.rig.testing import socat_pty_pair, standin_process
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--ticks", type=int, default=3000)

@@ -35,7 +35,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
+RIGS = ROOT / "configs" / "rigs"
+SHIM_RIG, MODBUS_RIG, CAN_RIG = RIGS / "serial_shim.toml", RIGS / "modbus_tcp_daq.toml", RIGS / "can_node.toml"
 
 FC23_RIG = """
     name = "fc23"
@@ -84,7 +85,7 @@ def member(transport, cls):
 
 
 def main() -> int:
-    from transport_rigs import CAN_RIG, MODBUS_RIG, SHIM_RIG, on_virtual_bus, rig_standin_process
+    from hilbench.rig.testing import on_virtual_bus, rig_standin_process
 
     from hilbench.config import load_config
     from hilbench.io.can_bus import CanTransport

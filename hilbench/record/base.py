@@ -19,7 +19,7 @@ from typing import Callable, Mapping, NamedTuple, Sequence
 import numpy as np
 
 from hilbench.errors import HilbenchError
-from hilbench.record.interrupts import interrupt_handler, uninterrupted
+from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import RunStatus
 
 class PlantRow(NamedTuple):
