@@ -274,3 +274,32 @@ def test_full_disk_while_recording_gives_the_verdict_and_one_line(small_disk, tm
     assert len(lines) == 1 and "disk full: recording cut at" in lines[0], run.stderr
     cut_s = float(lines[0].split("recording cut at ")[1].split(" s")[0])
     assert 0.0 < cut_s < 30.0
+
+
+@pytest.mark.parametrize("info, expected", [
+    ({"controller": "python", "target": "emulated"}, ("python", "emulated")),
+    ({"controller": "c", "target": "qemu"}, ("c", "qemu")),
+    ({"controller": "board", "target": "rig", "rig": "serial_shim"}, ("board", "rig")),
+    # Recordings written before the target was recorded put it into the controller's text.
+    ({"controller": "qemu"}, ("c", "qemu")),
+    ({"controller": "the board's (serial_shim rig)"}, ("board", "rig")),
+    ({"controller": "python"}, ("python", "emulated")),
+])
+def test_replay_reads_controller_and_target_as_names(info, expected):
+    from hilbench.record.replay import _controller_and_target
+
+    assert _controller_and_target(info) == expected
+
+
+def test_a_rig_run_records_the_board_as_its_controller(tmp_path):
+    from hilbench.record.rerun_recorder import RerunRecorder
+    from hilbench.record.replay import read_recording, summary
+    from transport_rigs import shim_over_tcp
+
+    log = tmp_path / "rig.rrd"
+    with shim_over_tcp() as rig:
+        result = run_scenario(load_config(None, ["scenario.duration=0.3"]), rig=rig, recorders=[RerunRecorder(log)])
+    assert result.memory.info.controller == "board" and result.memory.info.rig == "serial_shim"
+    recording = read_recording(log)
+    assert (recording.controller, recording.target) == ("board", "rig")
+    assert "controller board on rig serial_shim" in summary(recording)
