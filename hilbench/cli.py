@@ -13,7 +13,7 @@ import sys
 import time
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable, Iterator, Sequence
+from typing import TYPE_CHECKING, Iterator, Sequence
 
 from hilbench.errors import ConfigError, DesignError, HilbenchError, RecordingError
 
@@ -166,7 +166,6 @@ def _recorders(args: argparse.Namespace,
 def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.assemble import run_scenario
     from hilbench.config import load_config
-    from hilbench.record import write_csv
     from hilbench.record.interrupts import run_scope
     from hilbench.targets import DEFAULT_TARGET, check_target, target_named
 
@@ -203,7 +202,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress,
                                   rig=rig, recorders=recorders, target=target_name)
             progress.done()
-            code = _report_run(args, result, recorder, write_csv)
+            code = _report_run(args, result, recorder)
         if viewer is not None:
             _keep_viewer(viewer)
     finally:
@@ -213,9 +212,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return code
 
 
-def _report_run(args: argparse.Namespace, result: RunResult, recorder: RerunRecorder | None,
-                write_csv: Callable[..., None]) -> int:
+def _report_run(args: argparse.Namespace, result: RunResult, recorder: RerunRecorder | None) -> int:
     """Print the verdict, write --json and --csv, then say what became of the recording."""
+    from hilbench.record import write_csv
+
     for line in result.outcome.details:
         print(line)
     print(result.verdict.report())

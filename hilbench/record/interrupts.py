@@ -58,6 +58,8 @@ def uninterrupted() -> Iterator[None]:
             signum, _State.pending = _State.pending, None
             if not _State.ending:
                 raise Interrupted(signum)
+            if _State.noted is None:   # the run began ending inside the section: note it instead
+                _State.noted = signum
 
 
 @contextmanager

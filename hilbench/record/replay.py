@@ -235,7 +235,7 @@ def read_recording(path: str | Path) -> Recording:
     truncation = []
     closed = RunStatus.of_recording(status)
     if not closed.closed:
-        truncation.append("the run never closed it (killed?)")
+        truncation.append("the run never closed it (killed, or its disk was full?)")
     if footer_missing:
         truncation.append("the file has no footer")
     if salvage_note:
