@@ -274,6 +274,61 @@ def test_full_disk_while_recording_gives_the_verdict_and_one_line(small_disk, tm
     assert len(lines) == 1 and "disk full: recording cut at" in lines[0], run.stderr
     cut_s = float(lines[0].split("recording cut at ")[1].split(" s")[0])
     assert 0.0 < cut_s < 30.0
+    # What was written is readable, and holds the task stream too (it is sent ahead of the plant's).
+    from hilbench.record.replay import read_recording, recording_cut_s
+
+    recording = read_recording(small_disk / "run.rrd")
+    assert recording.truncated and recording_cut_s(recording) == pytest.approx(cut_s, abs=0.05)
+    assert recording.streams["mcu"]["t"].size > 0
+
+
+class StuckRerun:
+    """rerun's recording stream with its file writer stuck (a full disk): set_sinks never returns."""
+
+    def __init__(self) -> None:
+        import threading
+
+        self.release = threading.Event()
+        self.unregistered = False
+
+    def set_sinks(self) -> None:
+        self.release.wait(30)
+
+    def unregister_shutdown(self) -> None:   # (the module's function, on the same stand-in)
+        self.unregistered = True
+
+
+def test_a_stuck_rerun_writer_fails_the_recording_within_the_timeout(tmp_path):
+    """Issue 12.13: finishing the file is bounded; rerun's exit hook is dropped so the process can exit."""
+    import time
+
+    from hilbench.errors import RecordingError
+    from hilbench.record.rerun_recorder import RerunRecorder
+
+    recorder = RerunRecorder(tmp_path / "stuck.rrd")
+    stuck = StuckRerun()
+    recorder._rec, recorder._rr = stuck, stuck
+    started = time.monotonic()
+    try:
+        with pytest.raises(RecordingError, match="could not be finished within 0.2 s"):
+            recorder._release_sinks(wait_s=0.2)
+        assert time.monotonic() - started < 5.0
+        assert stuck.unregistered
+    finally:
+        stuck.release.set()   # let the worker thread end (the leak check looks for it)
+
+
+def test_a_recorder_whose_close_fails_still_leaves_the_verdict(spy_target):
+    class FailingClose(ListRecorder):
+        where = "/full/disk/close.rrd"
+
+        def _close(self, status) -> None:
+            raise RuntimeError("File-writer thread shut down prematurely")
+
+    result = run_scenario(short_config(), controller="python", target="spy", recorders=[FailingClose()])
+    assert result.verdict.passed
+    (failure,) = result.recording_failures
+    assert failure.where == "/full/disk/close.rrd" and failure.t_s == pytest.approx(2.0)
 
 
 @pytest.mark.parametrize("info, expected", [

@@ -368,7 +368,9 @@ class RerunRecorder(Recorder):
         """
         queue = self._queue
         items: list[tuple[str, list[Any], np.ndarray, str | None]] = []
-        for stream in ("plant", *sorted(set(queue) - {"plant"})):
+        # The task stream first: it is small, and a file cut short (a full disk) then still holds it
+        # as far as the plant stream it is compared with.
+        for stream in (*sorted(set(queue) - {"plant"}), "plant"):
             blocks = queue.get(stream)
             if not blocks:
                 continue
