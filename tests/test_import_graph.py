@@ -58,12 +58,12 @@ def test_an_upward_import_and_a_cycle_fail(fake_package, capsys):
 
 
 def test_known_violations_fail_under_strict():
-    run = subprocess.run([sys.executable, str(TOOL), "--strict"], capture_output=True, text=True, timeout=120)
-    tool = load_tool()
-    if tool.KNOWN or tool.KNOWN_CYCLES:
-        assert run.returncode == 1 and "VIOLATION" in run.stdout
-    else:
-        assert run.returncode == 0
+    """Each violation printed as known (KNOWN, until the link branch is merged) is an error with --strict."""
+    plain = subprocess.run([sys.executable, str(TOOL)], capture_output=True, text=True, timeout=120).stdout
+    strict = subprocess.run([sys.executable, str(TOOL), "--strict"], capture_output=True, text=True, timeout=120)
+    known = plain.count("known violation") + plain.count("known cycle")
+    errors = strict.stdout.count("VIOLATION") + strict.stdout.count("CYCLE:")
+    assert errors == known and strict.returncode == (1 if known else 0), strict.stdout
 
 
 def test_tools_do_not_import_the_tests():

@@ -6,7 +6,7 @@
 
 Every `import` in hilbench/ counts, at module level or inside a function (a lazy import is
 still a dependency), and under TYPE_CHECKING. A module belongs to the layer of its longest
-matching prefix in LAYERS; a module may import its own layer and the layers below it, never a
+matching prefix in LAYERS (a module in none is an error: give it a layer); a module may import its own layer and the layers below it, never a
 layer above. FORBIDDEN adds rules the layer order cannot say. A cycle is a strongly connected
 set of modules (Tarjan), whatever their layers.
 
@@ -29,7 +29,8 @@ PACKAGE = "hilbench"
 
 # Bottom first. A layer may import itself and any layer before it in this list.
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    ("errors", ("hilbench.errors",)),
+    ("errors", ("hilbench", "hilbench.errors", "hilbench.frames")),   # the package root matches itself only
+                                                                   # frames.py: the tick's data (the link branch)
     ("config", ("hilbench.config",)),
     ("rig config", ("hilbench.rig.schema", "hilbench.rig.fieldbus")),   # the typed rig TOML, read by io/
     ("model", ("hilbench.model",)),
@@ -48,7 +49,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("record", ("hilbench.record",)),
     ("loop", ("hilbench.loop",)),
     ("assemble", ("hilbench.assemble",)),
-    ("cli", ("hilbench.cli", "hilbench.__main__", "hilbench")),
+    ("cli", ("hilbench.cli", "hilbench.__main__")),
 ]
 
 # (importer prefix, imported prefix, why): imports that the layer order allows but the design does not.
@@ -119,7 +120,8 @@ def layer_of(name: str) -> int:
     best, index = -1, -1
     for i, (_, prefixes) in enumerate(LAYERS):
         for prefix in prefixes:
-            if (name == prefix or name.startswith(prefix + ".")) and len(prefix) > best:
+            inside = name == prefix or (prefix != PACKAGE and name.startswith(prefix + "."))
+            if inside and len(prefix) > best:
                 best, index = len(prefix), i
     if index < 0:
         raise SystemExit(f"import_graph: {name} is in no layer of LAYERS; add it")
