@@ -23,32 +23,34 @@ REPO = Path(__file__).resolve().parents[1]
 SHIM_PROTO_H = REPO / "firmware" / "shim" / "src" / "shim_proto.h"
 QEMU_MAIN_C = REPO / "firmware" / "ports" / "qemu" / "main.c"
 
-# Python value -> the C constant that must equal it.
-SHIM_PAIRS = {
+# Every C constant of the protocol has a Python counterpart of the same name without its prefix
+# (SHIM_TICK -> shim.TICK, QEMU_RUN_TASK -> qemu_firmware.RUN_TASK), except these, and lengths.
+SHIM_SPECIAL = {
     "SHIM_PROTO_MAJOR": shim.PROTOCOL_MAJOR, "SHIM_PROTO_MINOR": shim.PROTOCOL_MINOR,
     "SHIM_MAX_PAYLOAD": frame.MAX_PAYLOAD, "SHIM_MAX_ENCODED": frame.MAX_ENCODED,
-    "SHIM_HELLO": shim.HELLO, "SHIM_TICK": shim.TICK, "SHIM_CONSOLE": shim.CONSOLE, "SHIM_SAFE": shim.SAFE,
-    "SHIM_REPLY": shim.REPLY, "SHIM_ERROR": shim.ERROR,
-    "SHIM_CAP_CONSOLE": shim.CAP_CONSOLE, "SHIM_CAP_TRIGGER_DRIVE": shim.CAP_TRIGGER_DRIVE,
-    "SHIM_CAP_TELEMETRY": shim.CAP_TELEMETRY,
-    "SHIM_DRIVE_PA12_LOW": shim.DRIVE_PA12_LOW,
-    "SHIM_PA12_HIGH": shim.PA12_HIGH, "SHIM_PA12_DRIVEN": shim.PA12_DRIVEN, "SHIM_HAS_TELEMETRY": shim.HAS_TELEMETRY,
-    "SHIM_ERR_ENCODER_RATE": shim.ERR_ENCODER_RATE, "SHIM_ERR_RX_CORRUPT": shim.ERR_RX_CORRUPT,
-    "SHIM_ERR_RX_OVERFLOW": shim.ERR_RX_OVERFLOW, "SHIM_ERR_WATCHDOG": shim.ERR_WATCHDOG,
-    "SHIM_ERR_ADC_STALE": shim.ERR_ADC_STALE, "SHIM_ERR_SEQ_GAP": shim.ERR_SEQ_GAP,
-    "SHIM_E_UNKNOWN_TYPE": shim.E_UNKNOWN_TYPE, "SHIM_E_BAD_LENGTH": shim.E_BAD_LENGTH,
-    "SHIM_E_NO_HELLO": shim.E_NO_HELLO, "SHIM_E_VERSION": shim.E_VERSION,
+    "SHIM_MAX_WIRE": frame.MAX_ENCODED + len(frame.DELIMITER),
     "SHIM_HEAD_LEN": shim._HEAD.size,
     "SHIM_HELLO_LEN": shim._HEAD.size + shim._HELLO.size,
     "SHIM_TICK_LEN": shim._HEAD.size + shim._TICK.size,
     "SHIM_TICK_REPLY_LEN": shim._HEAD.size + shim._TICK_REPLY.size,
 }
-QEMU_PAIRS = {
-    "QEMU_RUN_TASK": qf.RUN_TASK, "QEMU_BOARD_PA12_LOW": qf.BOARD_PA12_LOW, "QEMU_TASK_TIMER_ON": qf.TASK_TIMER_ON,
-    "QEMU_CAP_LOCKSTEP": qf.CAP_LOCKSTEP, "QEMU_E_FAULT": qf.E_FAULT,
-    "QEMU_TELEMETRY_LEN": shim._TELEMETRY.size,
-    "QEMU_INSTRUCTIONS_PER_SECOND": INSTRUCTION_RATE_HZ,
-}
+SHIM_NOT_CONSTANTS = {"SHIM_PROTO_H"}   # the include guard
+QEMU_SPECIAL = {"QEMU_TELEMETRY_LEN": shim._TELEMETRY.size, "QEMU_INSTRUCTIONS_PER_SECOND": INSTRUCTION_RATE_HZ}
+# Python constants of these kinds must all exist in C too (a flag the bench knows, the shim must).
+SHIM_BOTH_WAYS = ("CAP_", "ERR_", "E_")
+
+
+def python_counterparts(c_names: set[str], prefix: str, module: object, special: dict[str, int]) -> dict[str, int]:
+    pairs = {}
+    for name in sorted(c_names):
+        if name in special:
+            pairs[name] = special[name]
+            continue
+        python_name = name.removeprefix(prefix)
+        assert hasattr(module, python_name), f"{name} has no Python counterpart {module.__name__}.{python_name}"
+        pairs[name] = getattr(module, python_name)
+    return pairs
+
 
 _OPS = {ast.LShift: operator.lshift, ast.RShift: operator.rshift, ast.Add: operator.add, ast.Sub: operator.sub,
         ast.Mult: operator.mul, ast.FloorDiv: operator.floordiv, ast.BitOr: operator.or_}
@@ -81,9 +83,9 @@ def defines_of(path: Path) -> dict[str, int]:
 
 
 def test_qemu_port_constants_match_the_bench():
-    defines = defines_of(QEMU_MAIN_C)
-    for name, python_value in QEMU_PAIRS.items():
-        assert name in defines, f"{QEMU_MAIN_C.name} defines no {name}"
+    defines = {name: value for name, value in defines_of(QEMU_MAIN_C).items() if name.startswith("QEMU_")}
+    assert {"QEMU_RUN_TASK", "QEMU_CAP_LOCKSTEP", "QEMU_INSTRUCTIONS_PER_SECOND"} <= set(defines)
+    for name, python_value in python_counterparts(set(defines), "QEMU_", qf, QEMU_SPECIAL).items():
         assert defines[name] == python_value, f"{name}: C {defines[name]}, Python {python_value}"
 
 
@@ -93,16 +95,22 @@ def test_there_is_one_instruction_rate():
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="needs gcc to read shim_proto.h's enums")
 def test_shim_header_constants_match_the_python_protocol(tmp_path):
+    c_names = set(re.findall(r"\bSHIM_[A-Z0-9_]+\b", SHIM_PROTO_H.read_text())) - SHIM_NOT_CONSTANTS
+    assert {"SHIM_TICK", "SHIM_ERR_SEQ_GAP", "SHIM_TICK_REPLY_LEN"} <= c_names
+    pairs = python_counterparts(c_names, "SHIM_", shim, SHIM_SPECIAL)
+    for python_name in dir(shim):
+        if python_name.startswith(SHIM_BOTH_WAYS) and isinstance(getattr(shim, python_name), int):
+            assert f"SHIM_{python_name}" in c_names, f"shim.{python_name} is not in {SHIM_PROTO_H.name}"
     probe = tmp_path / "probe.c"
     probe.write_text('#include <stdio.h>\n#include "shim_proto.h"\nint main(void) {\n'
-                     + "".join(f'    printf("{name} %lld\\n", (long long)({name}));\n' for name in SHIM_PAIRS)
+                     + "".join(f'    printf("{name} %lld\\n", (long long)({name}));\n' for name in pairs)
                      + "    return 0;\n}\n")
     exe = tmp_path / "probe"
     subprocess.run(["gcc", "-std=c11", "-I", str(SHIM_PROTO_H.parent), str(probe), "-o", str(exe)], check=True,
                    capture_output=True, text=True)
     printed = dict(line.split() for line in subprocess.run([str(exe)], check=True, capture_output=True,
                                                             text=True).stdout.splitlines())
-    for name, python_value in SHIM_PAIRS.items():
+    for name, python_value in pairs.items():
         assert int(printed[name]) == python_value, f"{name}: C {printed[name]}, Python {python_value}"
 
 
