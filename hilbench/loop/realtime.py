@@ -171,8 +171,7 @@ class WallClock(Clock):
             raise OverrunError(f"real-time overrun at t = {t_s:.4f} s: the tick started {1e3 * late:.3f} ms after "
                                f"its deadline (period {1e3 * self.period_s:g} ms, overrun policy abort)")
         self.missed_ticks += self.missed
-        # Never report exactly 0.0 on a wall clock: the loop reads a falsy lateness as "lockstep".
-        return late if late > 0.0 else 1e-12
+        return late   # >= 0: the spin ends at or after the deadline (the loop asks `overran`, not this)
 
     def stats(self) -> RealtimeStats:
         late, comp = self._late[:self._n], self._compute[:self._nc]
