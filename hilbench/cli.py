@@ -42,9 +42,12 @@ def build_parser() -> argparse.ArgumentParser:
                      "(its Python oracle; --target emulated only)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
+    from hilbench.targets import DEFAULT_TARGET, TARGETS   # a light module: the names and their factories' paths
+
     run.add_argument("--target", default=None, metavar="NAME",
-                     help="where the firmware runs in lockstep: emulated (the emulated MCU in this process, default) "
-                     "or qemu (the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
+                     help="where the firmware runs in lockstep (default " + DEFAULT_TARGET + "): "
+                     + "; ".join(f"{name}: {t.description}, --controller {' or '.join(t.controllers)}"
+                                 for name, t in TARGETS.items()))
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "

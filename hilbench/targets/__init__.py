@@ -41,7 +41,8 @@ DEFAULT_TARGET = "emulated"
 TARGETS: dict[str, Target] = {
     "emulated": Target("hilbench.mcu:make_firmware", Supplies.FIRMWARE, ("c", "python"), "emulated MCU"),
     "qemu": Target("hilbench.mcu.qemu_firmware:make_qemu_firmware", Supplies.FIRMWARE, ("c",),
-                   "the C firmware's ARM ELF in qemu-system-arm (netduinoplus2, -icount shift=0)"),
+                   "the C firmware's ARM ELF in qemu-system-arm (netduinoplus2, -icount shift=0; instructions "
+                   "per step are reported)"),
 }
 
 
