@@ -18,7 +18,8 @@ from typing import Callable, ContextManager, Iterator
 
 from hilbench.assemble import DEFAULT_CONTROLLER
 from hilbench.rig import RigConfig, load_rig, testing
-from hilbench.rig.testing import on_virtual_bus, socat_pty_pair, stop  # noqa: F401 (the tests use them)
+from hilbench.rig.testing import on_virtual_bus, socat_pty_pair  # noqa: F401 (the tests use them)
+from hilbench.rig.testing import stop as _stop  # noqa: F401 (the tests stop their own children with it)
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIM_RIG = ROOT / "configs" / "rigs" / "serial_shim.toml"
