@@ -29,3 +29,11 @@ class FirmwareError(HilbenchError):
 
 class RecordingError(HilbenchError):
     """A recording cannot be written, read or exported (path, format, truncation)."""
+
+
+class PortUnavailable(ConfigError, TransportError):
+    """A rig's port or device cannot be opened or reached (no such device, connection refused).
+
+    Found before the run starts, like bad input: the CLI exits 2 (it is a ConfigError), and code
+    that handles transport failures still sees a TransportError.
+    """

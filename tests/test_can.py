@@ -21,8 +21,8 @@ from hilbench.design import design_from_config
 from hilbench.errors import ConfigError, TransportError
 from hilbench.io.base import SensorFrame
 from hilbench.io.can_bus import CanTransport
-from hilbench.io.can_standin import CanFaults
-from hilbench.io.rig_standin import RigStandIn
+from hilbench.twins.can import CanFaults
+from hilbench.twins.rig import RigStandIn
 from hilbench.rig import load_rig, open_rig_transport
 
 DBC = CAN_RIG.parent / "can_node.dbc"
@@ -142,7 +142,7 @@ def test_inline_frames_reach_the_board_and_come_back(tmp_path, config, design):
             assert not idle.pa12_pulled_low and idle.dac_volts == pytest.approx(board.dac_volts, abs=1e-4)
             assert node.exchange(SensorFrame(0.001, 0, 1.0, False, bench_drives_pa12_low=True)).pa12_pulled_low
             assert board.bench_drives
-            assert node.round_trips and node.missed == 0
+            assert node.counters.round_trips_s and node.missed == 0
         # closed: the safe frame went out (potentiometer at its safe value, PA12 released)
         assert eventually(lambda: stand_in.fronts["node"].cycles == 3)
         assert board.pot_volts == pytest.approx(1.65, abs=1e-3) and not board.bench_drives
@@ -154,7 +154,7 @@ def test_tx_every_sends_every_nth_tick_and_holds_between(tmp_path, config, desig
         with open_rig_transport(stand_in.rig, config) as node:
             for k in range(20):
                 node.exchange(SensorFrame(k * 1e-3, k, 1.0, True))
-            assert node.frames_sent == 4 * 2 and len(node.round_trips) == 4
+            assert node.frames_sent == 4 * 2 and len(node.counters.round_trips_s) == 4
 
 
 def _run(config, design, faults, **kw):

@@ -19,7 +19,8 @@ from hilbench.config import load_config
 from hilbench.design import design_from_config
 from hilbench.mcu import PythonFirmware, Registers
 from hilbench.mcu.c_firmware import CFirmware
-from hilbench.mcu.firmware import Firmware, Telemetry
+from hilbench.frames import Telemetry
+from hilbench.mcu.firmware import Firmware
 
 # float32 bound on the commanded voltage of every control step (measured max: about 3e-4 V).
 U_PARITY_VOLTS = 1e-3

@@ -21,8 +21,8 @@ from hilbench.design import design_from_config
 from hilbench.errors import ConfigError
 from hilbench.io.base import SensorFrame
 from hilbench.io.modbus import ModbusTransport, decode, encode, plan_blocks
-from hilbench.io.modbus_standin import ModbusFaults
-from hilbench.io.rig_standin import RigStandIn
+from hilbench.twins.modbus import ModbusFaults
+from hilbench.twins.rig import RigStandIn
 from hilbench.rig import load_rig, open_rig_transport
 from hilbench.rig.fieldbus import RegisterSpec
 
@@ -275,7 +275,8 @@ def test_a_completed_run_leaves_the_daq_outputs_safe(config, design):
     assert result.outcome.status == "completed", result.outcome.reason
     assert stand_in.board.pot_volts == pytest.approx(1.65, abs=1e-3)   # the rig's safe value
     summary = next(line for line in result.outcome.details[1].splitlines() if "Modbus" in line)
-    assert re.search(r"round trip median \d+ us p99 \d+ us, [\d.]+ requests per exchange, 0 missed", summary)
+    assert re.search(r"round trip median \d+ us p99 \d+ us, \d+ missed replies, \d+ stale, \d+ corrupt frames "
+                     r"dropped, [\d.]+ requests per exchange", summary)
 
 
 def test_cli_fault_exits_non_zero_naming_the_device(config, design, tmp_path, capsys):
@@ -313,8 +314,8 @@ def _daq_only(rig):
 def test_modbus_rtu_over_a_pty_pair(config, design, tmp_path):
     from transport_rigs import socat_pty_pair
 
-    from hilbench.io.board import StandInBoard
-    from hilbench.io.modbus_standin import ModbusStandIn
+    from hilbench.twins.board import StandInBoard
+    from hilbench.twins.modbus import ModbusStandIn
 
     rig = load_rig(write(tmp_path, ALL_ON_DAQ.replace('port = "127.0.0.1:1"', 'protocol = "rtu"\n    port = "x"\n'
                                                                             '    baudrate = 115200')))

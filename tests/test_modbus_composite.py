@@ -9,7 +9,7 @@ import pytest
 from hilbench.errors import TransportError
 from hilbench.io.base import ActuatorFrame, SensorFrame, Transport
 from hilbench.io.composite import CompositeTransport
-from hilbench.mcu.firmware import Telemetry
+from hilbench.frames import Telemetry
 
 TM = Telemetry(tick=1, compute_s=1e-4, qp_iterations=2, qp_converged=True, u_next_volts=0.5, phi_rad=0.0,
                theta_rad=0.0, mu=(0.0,) * 5)

@@ -97,7 +97,7 @@ def test_transport_modules_are_imported_lazily():
 
 def test_ports_lists_and_probes(capsys):
     from hilbench.config import load_config
-    from hilbench.io.shim_standin import ShimStandIn, StandInThread
+    from hilbench.twins.shim import ShimStandIn, StandInThread
 
     with StandInThread.tcp(ShimStandIn(load_config(), CONTROLLER)) as board:
         assert main(["ports", "--probe", board.url, "--probe", "loop://", "--timeout", "0.2"]) == 0

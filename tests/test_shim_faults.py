@@ -16,7 +16,7 @@ from hilbench.config import load_config
 from hilbench.design import design_from_config
 from hilbench.errors import TransportError
 from hilbench.io.serial_shim import SerialShimTransport
-from hilbench.io.shim_standin import ShimStandIn, StandInFaults, StandInThread
+from hilbench.twins.shim import ShimStandIn, StandInFaults, StandInThread
 from hilbench.rig import load_rig
 
 
@@ -46,9 +46,20 @@ def test_port_that_cannot_be_opened(config, capsys):
     with pytest.raises(TransportError, match="/dev/hilbench-no-such-port: cannot open serial port"):
         SerialShimTransport("/dev/hilbench-no-such-port", config.sensors)
     rc = main(["run", "--rig", str(SHIM_RIG), "--port", "/dev/hilbench-no-such-port", "--duration", "1"])
-    assert rc == 1
+    assert rc == 2   # found before the run starts: bad input, like a wrong key (issue 12 item 8)
     err = capsys.readouterr().err
     assert "/dev/hilbench-no-such-port" in err and "Traceback" not in err
+
+
+def test_refused_connection_exits_2_before_the_run(capsys):
+    import socket
+
+    with socket.create_server(("127.0.0.1", 0)) as s:
+        port = s.getsockname()[1]   # bound, then closed: nothing listens there any more
+    rc = main(["run", "--rig", str(SHIM_RIG), "--port", f"socket://127.0.0.1:{port}", "--duration", "1", "--no-log"])
+    assert rc == 2
+    err = capsys.readouterr().err
+    assert f"socket://127.0.0.1:{port}: cannot open serial port" in err and "Traceback" not in err
 
 
 def test_no_hello_answer(config, design):

@@ -78,6 +78,6 @@ def test_c_engine_speaks_to_the_python_transport(c_shim):
         assert "echo: MPC start" in shim.console("MPC start")
         for k in range(20):
             shim.exchange(SensorFrame(0.002 + k * 0.001, 40, 2.5, True))
-        assert shim.missed == 0 and shim.corrupt == 0 and shim.stale == 0
-        assert len(shim.round_trips) == 22
+        assert shim.counters.missed == 0 and shim.corrupt == 0 and shim.counters.stale == 0
+        assert len(shim.counters.round_trips_s) == 22
         assert shim.safe()

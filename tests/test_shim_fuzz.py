@@ -14,7 +14,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hilbench.protocol import shim as sp
-from hilbench.protocol.frame import MAX_PAYLOAD, FrameDecoder, cobs_encode, crc16_ccitt, decode_frame, encode_frame
+from hilbench.protocol.frame import (MAX_PAYLOAD, MIN_PAYLOAD, FrameDecoder, cobs_encode, crc16_ccitt, decode_frame,
+                                     encode_frame)
 
 FAST = dict(deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 
@@ -51,12 +52,12 @@ def test_arbitrary_bytes_never_raise_and_only_crc_valid_payloads_come_out(batch,
         out = [p for chunk in _chunks(data, cuts) for p in decoder.feed(chunk)]
         assert decoder.frames == len(out)
         for payload in out:
-            assert 1 <= len(payload) <= MAX_PAYLOAD
+            assert MIN_PAYLOAD <= len(payload) <= MAX_PAYLOAD
             assert decode_frame(encode_frame(payload)[:-1]) == payload
 
 
 @settings(max_examples=1_500, **FAST)
-@given(st.lists(st.binary(min_size=1, max_size=MAX_PAYLOAD), min_size=1, max_size=4),
+@given(st.lists(st.binary(min_size=MIN_PAYLOAD, max_size=MAX_PAYLOAD), min_size=1, max_size=4),
        st.lists(st.lists(st.integers(0, 10_000), max_size=6), min_size=10, max_size=10), st.integers(0, 3))
 def test_valid_frames_survive_any_chunking_and_idle_delimiters(payloads, chunkings, idle):
     wire = b"\x00" * idle + b"".join(encode_frame(p) + b"\x00" * idle for p in payloads)
@@ -67,7 +68,7 @@ def test_valid_frames_survive_any_chunking_and_idle_delimiters(payloads, chunkin
 
 
 @settings(max_examples=1_500, **FAST)
-@given(st.binary(min_size=1, max_size=64), st.binary(min_size=1, max_size=64),
+@given(st.binary(min_size=MIN_PAYLOAD, max_size=64), st.binary(min_size=MIN_PAYLOAD, max_size=64),
        st.lists(st.lists(st.tuples(st.integers(0, 10_000), st.integers(1, 255)), min_size=1, max_size=3),
                 min_size=20, max_size=20),
        st.booleans())
@@ -101,7 +102,7 @@ def test_message_parsers_fail_only_with_protocol_error(batch):
 @pytest.fixture(scope="module")
 def standin():
     from hilbench.config import load_config
-    from hilbench.io.shim_standin import ShimStandIn
+    from hilbench.twins.shim import ShimStandIn
     from transport_rigs import CONTROLLER
 
     board = ShimStandIn(load_config(), CONTROLLER)
@@ -119,3 +120,11 @@ def test_standin_answers_any_payload(standin, kind, seq, body):
         kind_out, seq_out = sp.head(reply)
         assert seq_out == seq and kind_out in (kind | sp.REPLY, sp.ERROR)
         assert len(encode_frame(reply)) <= 2 * MAX_PAYLOAD
+
+
+def test_a_payload_shorter_than_the_header_is_a_corrupt_frame():
+    """docs/protocol.md 2: payloads are 3..250 bytes; a good CRC over 1 or 2 bytes is still no message,
+    so the receiver counts it as corrupt (the shim then reports RX_CORRUPT) instead of dropping it silently."""
+    for short in (b"\x02", b"\x02\x01"):
+        decoder = FrameDecoder()
+        assert decoder.feed(encode_frame(short)) == [] and decoder.corrupt == 1

@@ -68,8 +68,8 @@ def socat_pty_pair() -> Iterator[tuple[str, str]]:
 @contextlib.contextmanager
 def standin_process(where: list[str], controller: str = CONTROLLER, faults: tuple[str, ...] = (),
                     overrides: tuple[str, ...] = ()) -> Iterator[tuple[subprocess.Popen, str]]:
-    """`python -m hilbench.io.shim_standin` as a child process; yields (process, its ready line)."""
-    args = [sys.executable, "-m", "hilbench.io.shim_standin", *where, "--controller", controller]
+    """`python -m hilbench.twins.shim` as a child process; yields (process, its ready line)."""
+    args = [sys.executable, "-m", "hilbench.twins.shim", *where, "--controller", controller]
     for f in faults:
         args += ["--fault", f]
     for o in overrides:
@@ -116,8 +116,8 @@ def on_virtual_bus(rig: RigConfig, name: str = "node") -> RigConfig:
 
 @contextlib.contextmanager
 def rig_standin_process(path: Path, controller: str = CONTROLLER) -> Iterator[RigConfig]:
-    """`python -m hilbench.io.rig_standin` for the rig at `path`; yields the rig pointed at it."""
-    proc = subprocess.Popen([sys.executable, "-m", "hilbench.io.rig_standin", "--rig", str(path), "--controller",
+    """`python -m hilbench.twins.rig` for the rig at `path`; yields the rig pointed at it."""
+    proc = subprocess.Popen([sys.executable, "-m", "hilbench.twins.rig", "--rig", str(path), "--controller",
                              controller], stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.PIPE,
                             text=True, cwd=ROOT)
     try:
@@ -138,7 +138,7 @@ def modbus_daq_over_tcp(**kw) -> Iterator[RigConfig]:
 @contextlib.contextmanager
 def can_node_on_virtual_bus(controller: str = CONTROLLER) -> Iterator[RigConfig]:
     from hilbench.config import load_config
-    from hilbench.io.rig_standin import RigStandIn
+    from hilbench.twins.rig import RigStandIn
 
     with RigStandIn(on_virtual_bus(load_rig(CAN_RIG)), load_config(), controller) as stand_in:
         yield stand_in.rig

@@ -34,7 +34,8 @@ from hilbench.config import load_config
 from hilbench.design import design_from_config
 from hilbench.mcu import PythonFirmware, Registers
 from hilbench.mcu.c_firmware import CFirmware
-from hilbench.mcu.firmware import Firmware, Telemetry
+from hilbench.frames import Telemetry
+from hilbench.mcu.firmware import Firmware
 
 
 class Recording(Firmware):

@@ -73,7 +73,7 @@ def transport_rtt(url: str, ticks: int) -> np.ndarray:
         for k in range(ticks):
             shim.exchange(SensorFrame(k * 0.001, k, 1.65, True))
             time.sleep(0.001)
-        return np.array(shim.round_trips)
+        return np.array(shim.counters.round_trips_s)
 
 
 def main() -> int:

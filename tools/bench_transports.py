@@ -13,7 +13,7 @@ started so its task timer runs:
   CAN virtual   CanTransport to the stand-in node on python-can's virtual bus, the example DBC:
                 one frame out, one back
 
-The stand-ins of the shim and Modbus run in a child process (python -m hilbench.io.rig_standin),
+The stand-ins of the shim and Modbus run in a child process (python -m hilbench.twins.rig),
 so the bench side has the process to itself; CAN's virtual bus cannot leave the process, so
 its node runs in a thread here (its cost includes the node's share of this process's GIL).
 Ratios are per-tick medians over the shim's median. Costs are wall time per exchange [us].
@@ -89,7 +89,7 @@ def main() -> int:
     from hilbench.config import load_config
     from hilbench.io.can_bus import CanTransport
     from hilbench.io.modbus import ModbusTransport
-    from hilbench.io.rig_standin import RigStandIn
+    from hilbench.twins.rig import RigStandIn
     from hilbench.io.serial_shim import SerialShimTransport
     from hilbench.rig import load_rig, open_rig_transport
 

@@ -9,30 +9,12 @@ BusABC.recv -> _recv_internal).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
 
 from hilbench.errors import TransportError
-from hilbench.mcu.firmware import Telemetry
+from hilbench.frames import ActuatorFrame, SensorFrame
+from hilbench.protocol.link import LinkCounters
 
-
-@dataclass(frozen=True, slots=True)
-class SensorFrame:
-    """Bench -> MCU at one plant tick."""
-
-    t_s: float
-    encoder_edges: int      # quadrature edges since the position origin (the MCU's counter wraps it)
-    pot_volts: float        # potentiometer voltage, 0..vref
-    pa12_high: bool         # PA12 level on the wire (the bench's pull-up, or pulled low by either side)
-    bench_drives_pa12_low: bool = False   # the bench itself pulls PA12 low (a rig's trigger driver = "bench")
-
-
-@dataclass(frozen=True, slots=True)
-class ActuatorFrame:
-    """MCU -> bench at one plant tick."""
-
-    dac_volts: float            # the motor command on the DAC pin, 0..vref
-    pa12_pulled_low: bool       # the MCU drives PA12 low (it runs the MPC task)
-    telemetry: Telemetry | None = None
+__all__ = ["ActuatorFrame", "SensorFrame", "Transport"]
 
 
 class Transport(ABC):
@@ -40,10 +22,14 @@ class Transport(ABC):
 
     name = "transport"
     reports_telemetry = True   # False: the MCU's task telemetry never comes (a real board behind a shim)
+    has_console = True         # False: `console()` cannot reach the board (a DAQ or CAN node has none)
+    realtime_link = False      # True: a device answers each tick within a deadline (counted in `counters`)
 
     def __init__(self) -> None:
         self._closed = False
         self._pending = False
+        # Every real link counts the same things (protocol/link.py): exchanges, missed, stale, corrupt.
+        self.counters = LinkCounters()
 
     def send(self, frame: SensorFrame) -> None:
         if self._closed:
@@ -73,6 +59,18 @@ class Transport(ABC):
         if self._closed:
             raise TransportError(f"{self.name}: console on a closed transport")
         return self._console(line)
+
+    def summary(self) -> str:
+        """One line (or one per member) for the run's output: ticks, round trips, what was lost.
+        Empty for a lockstep transport, whose every exchange is answered at once."""
+        if not self.realtime_link:
+            return ""
+        extra = self._summary_extra()
+        return self.counters.summary(self.name, self.counters.exchanges) + (f", {extra}" if extra else "")
+
+    def _summary_extra(self) -> str:
+        """What a backend adds to its summary line (requests per exchange, the shim's error bits)."""
+        return ""
 
     def close(self) -> None:
         """Release the port or device; safe to call twice."""

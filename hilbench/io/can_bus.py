@@ -19,7 +19,7 @@ from __future__ import annotations
 import time
 
 from hilbench.config.schema import BenchConfig
-from hilbench.errors import TransportError
+from hilbench.errors import PortUnavailable, TransportError
 from hilbench.io.base import ActuatorFrame, SensorFrame, Transport
 from hilbench.io.can_frames import Layout, build_layout, check_fit
 from hilbench.rig.fieldbus import CanOptions, pins_for
@@ -45,7 +45,7 @@ def open_bus(options: CanOptions) -> "can.BusABC":
     try:
         return can.Bus(interface=options.interface, channel=options.channel, **kw)
     except (can.CanError, OSError, ValueError, ImportError) as exc:
-        raise TransportError(f"{options.describe()}: cannot open the bus ({exc})") from exc
+        raise PortUnavailable(f"{options.describe()}: cannot open the bus ({exc})") from exc
 
 
 class CanTransport(Transport):
@@ -53,6 +53,7 @@ class CanTransport(Transport):
 
     reports_telemetry = False
     has_console = False
+    realtime_link = True
 
     def __init__(self, options: CanOptions, vref_volts: float, signals: frozenset[str],
                  where: str = "can", bus: "can.BusABC | None" = None) -> None:
@@ -69,9 +70,7 @@ class CanTransport(Transport):
         self._awaiting: set[int] = set()
         self._sent_at = 0.0
         self._missed_run = 0
-        self.missed = 0
         self.frames_sent = 0
-        self.round_trips: list[float] = []
 
     def _transmit(self, values: dict[str, float]) -> None:
         for frame in self.layout.tx:
@@ -111,9 +110,11 @@ class CanTransport(Transport):
         self._transmit({"encoder": frame.encoder_edges, "potentiometer": frame.pot_volts,
                         "pa12_drive": float(frame.bench_drives_pa12_low)})
         self._awaiting = set(self._rx_by_id)
+        self.counters.exchanges += 1
 
     def _recv(self, timeout_s: float | None) -> ActuatorFrame:
         bus = self.bus
+        missed = False
         try:
             if not self._awaiting:
                 while (msg := bus.recv(0.0)) is not None:   # a tick without frames of ours: no waiting
@@ -128,16 +129,21 @@ class CanTransport(Transport):
                     if msg is not None:
                         self._take(msg)
                 if self._awaiting:
+                    missed = True
                     self._missed()
                 else:
-                    self.round_trips.append(time.perf_counter() - self._sent_at)
+                    self.counters.round_trips_s.append(time.perf_counter() - self._sent_at)
                     self._missed_run = 0
         except can.CanError as exc:
             raise TransportError(f"{self.device}: receive failed ({exc})") from exc
-        return ActuatorFrame(self.values["dac"], self.values["pa12_level"] < 0.5, None)
+        return ActuatorFrame(self.values["dac"], self.values["pa12_level"] < 0.5, None, reply_missed=missed)
+
+    @property
+    def missed(self) -> int:
+        return self.counters.missed
 
     def _missed(self) -> None:
-        self.missed += 1
+        self.counters.missed += 1
         self._missed_run += 1
         if self._missed_run >= self.options.max_missed_replies:
             raise TransportError(f"{self.device}: no {self._waiting_for()} frame from the node on {self._missed_run} "
@@ -148,12 +154,8 @@ class CanTransport(Transport):
     def _console(self, line: str) -> str:
         return f"({self.device} has no console: type the command on the board's own terminal)"
 
-    def summary(self) -> str:
-        rt = sorted(self.round_trips)
-        med = f"{1e6 * rt[len(rt) // 2]:.0f} us" if rt else "n/a"
-        p99 = f"{1e6 * rt[min(len(rt) - 1, int(0.99 * len(rt)))]:.0f} us" if rt else "n/a"
-        return (f"{self.device}: {self._ticks} ticks, round trip median {med} p99 {p99}, {len(self.layout.tx)} frames "
-                f"out and {len(self.layout.rx)} back per exchange, {self.missed} missed")
+    def _summary_extra(self) -> str:
+        return f"{len(self.layout.tx)} frames out and {len(self.layout.rx)} back per exchange"
 
     def _close(self) -> None:
         try:

@@ -53,9 +53,6 @@ class Layout:
     rx: list[Frame]      # board -> bench
     where: str
 
-    def frame_for(self, pin: str) -> Frame:
-        return next(f for f in self.tx + self.rx if pin in f.pins)
-
 
 def _inline_message(frame_id: int, extended: bool, pins: dict[str, Any], where: str) -> Message:
     signals = []

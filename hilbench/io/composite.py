@@ -38,8 +38,8 @@ class CompositeTransport(Transport):
         self._telemetry = next((t for t in self._ticking if t.reports_telemetry), None)
         self.reports_telemetry = self._telemetry is not None
         by_console = [owner[s] for s in ("trigger", "encoder", "potentiometer", "dac") if s in owner]
-        self._console_member = console or next((t for t in by_console if getattr(t, "has_console", True)),
-                                               self._trigger)
+        self._console_member = console or next((t for t in by_console if t.has_console), self._trigger)
+        self.has_console = self._console_member.has_console
         self.name = " + ".join(t.name for t in self.members)
 
     def _send(self, frame: SensorFrame) -> None:
@@ -50,18 +50,15 @@ class CompositeTransport(Transport):
     def _recv(self, timeout_s: float | None) -> ActuatorFrame:
         replies = {member: member.recv(timeout_s) for member in self._ticking}
         telemetry = replies[self._telemetry].telemetry if self._telemetry is not None else None
-        return ActuatorFrame(replies[self._dac].dac_volts, replies[self._trigger].pa12_pulled_low, telemetry)
+        return ActuatorFrame(replies[self._dac].dac_volts, replies[self._trigger].pa12_pulled_low, telemetry,
+                             reply_missed=any(r.reply_missed for r in replies.values()))
 
     def _console(self, line: str) -> str:
         return self._console_member.console(line)
 
     def summary(self) -> str:
         """One line per member (the loop prints them under the run)."""
-        lines = []
-        for member in self.members:
-            if callable(getattr(member, "summary", None)):
-                lines.append(member.summary())   # type: ignore[attr-defined]
-        return "\n".join(lines)
+        return "\n".join(line for member in self.members if (line := member.summary()))
 
     def _close(self) -> None:
         for member in self.members:

@@ -20,8 +20,7 @@ class EmulatedTransport(Transport):
         mcu.power_on()
 
     def _send(self, frame: SensorFrame) -> None:
-        out = self.mcu.exchange(frame.t_s, frame.encoder_edges, frame.pot_volts, frame.pa12_high)
-        self._reply = ActuatorFrame(out.dac_volts, out.pa12_pulled_low, out.telemetry)
+        self._reply = self.mcu.exchange(frame.t_s, frame.encoder_edges, frame.pot_volts, frame.pa12_high)
 
     def _recv(self, timeout_s: float | None) -> ActuatorFrame:
         assert self._reply is not None
@@ -29,8 +28,7 @@ class EmulatedTransport(Transport):
 
     def _exchange(self, frame: SensorFrame, timeout_s: float | None) -> ActuatorFrame:
         # Lockstep: the answer is there at once; the lockstep run's hot path skips send/recv's bookkeeping.
-        out = self.mcu.exchange(frame.t_s, frame.encoder_edges, frame.pot_volts, frame.pa12_high)
-        return ActuatorFrame(out.dac_volts, out.pa12_pulled_low, out.telemetry)
+        return self.mcu.exchange(frame.t_s, frame.encoder_edges, frame.pot_volts, frame.pa12_high)
 
     def _console(self, line: str) -> str:
         return self.mcu.console(line)

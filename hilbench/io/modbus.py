@@ -20,13 +20,16 @@ cannot be reached. On close the outputs are written to their `safe` values and P
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import struct
+import threading
 import time
 from dataclasses import dataclass
+from typing import Iterator
 
 from hilbench.config.schema import BenchConfig
-from hilbench.errors import ConfigError, TransportError
+from hilbench.errors import ConfigError, PortUnavailable, TransportError
 from hilbench.io.base import ActuatorFrame, SensorFrame, Transport
 from hilbench.rig.fieldbus import ANALOG_PINS, BIT_KINDS, READ_PINS, WRITE_PINS, ModbusOptions, RegisterSpec, pins_for
 
@@ -41,6 +44,38 @@ EXCEPTION_NAMES = {1: "illegal function", 2: "illegal data address", 3: "illegal
                    10: "gateway path unavailable", 11: "gateway target failed to respond"}
 MAX_READ_REGISTERS, MAX_READ_BITS = 125, 2000          # Modbus limits per request
 _PACK = {"int16": ">h", "uint16": ">H", "int32": ">i", "uint32": ">I"}
+
+
+class _QuietClient(logging.Filter):
+    """Drops pymodbus' log records while one of the bench's own client calls runs in this thread.
+
+    pymodbus logs every timeout and stale reply itself through one module logger; the bench
+    reports them once, in its summary. Other pymodbus users in the process (a stand-in server, a
+    user's own client in another thread) keep their log lines: no global level is changed.
+    """
+
+    LOGGER = "pymodbus.logging"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._local = threading.local()
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return not getattr(self._local, "depth", 0)
+
+    @contextlib.contextmanager
+    def active(self) -> Iterator[None]:
+        self._local.depth = getattr(self._local, "depth", 0) + 1
+        try:
+            yield
+        finally:
+            self._local.depth -= 1
+
+    def attach(self) -> None:
+        logging.getLogger(self.LOGGER).addFilter(self)
+
+    def detach(self) -> None:
+        logging.getLogger(self.LOGGER).removeFilter(self)
 
 
 def encode(reg: RegisterSpec, value: float) -> list[int]:
@@ -121,6 +156,7 @@ class ModbusTransport(Transport):
 
     reports_telemetry = False
     has_console = False
+    realtime_link = True
 
     def __init__(self, options: ModbusOptions, vref_volts: float, signals: frozenset[str],
                  where: str = "modbus") -> None:
@@ -143,11 +179,8 @@ class ModbusTransport(Transport):
         self._frame = SensorFrame(0.0, 0, vref_volts / 2, True)
         self._ticks = 0
         self._missed_run = 0
-        self.missed = 0
         self.requests = 0
-        self.round_trips: list[float] = []
-        # pymodbus logs every timeout and stale reply itself; the bench reports them, once.
-        logging.getLogger("pymodbus").setLevel(logging.CRITICAL)
+        self._quiet = _QuietClient()
         if options.protocol == "tcp":
             host, _, port = options.port.rpartition(":") if ":" in options.port else (options.port, "", "502")
             try:
@@ -160,16 +193,22 @@ class ModbusTransport(Transport):
             self.client = ModbusSerialClient(options.port, baudrate=options.baudrate, parity=options.parity,
                                              stopbits=options.stopbits, timeout=options.timeout_s, retries=0,
                                              reconnect_delay=0)
-        if not self.client.connect():
-            self.client.close()
-            raise TransportError(f"{self.device}: cannot connect (nothing listening, wrong port or device "
-                                 f"unplugged)")
+        self._quiet.attach()
+        with self._quiet.active():
+            connected = self.client.connect()
+        if not connected:
+            with self._quiet.active():
+                self.client.close()
+            self._quiet.detach()
+            raise PortUnavailable(f"{self.device}: cannot connect (nothing listening, wrong port or device "
+                                  f"unplugged)")
 
     # -- one request ---------------------------------------------------------------------------
     def _call(self, what: str, block: Block, fn, *args, **kw):
         self.requests += 1
         try:
-            reply = fn(*args, device_id=self.options.device_id, **kw)
+            with self._quiet.active():
+                reply = fn(*args, device_id=self.options.device_id, **kw)
         except ConnectionException as exc:
             raise TransportError(f"{self.device}: connection dropped during the {what} of "
                                  f"{', '.join(block.pins)} ({exc})") from exc
@@ -245,21 +284,24 @@ class ModbusTransport(Transport):
     def _recv(self, timeout_s: float | None) -> ActuatorFrame:
         frame = self._frame
         tick, self._ticks = self._ticks, self._ticks + 1
+        ok = True
         if tick % self.options.poll_every == 0:
+            c = self.counters
+            c.exchanges += 1
             t0 = time.perf_counter()
             ok = self.exchange_values({"encoder": frame.encoder_edges, "potentiometer": frame.pot_volts,
                                        "pa12_drive": float(frame.bench_drives_pa12_low)})
             if ok:
-                self.round_trips.append(time.perf_counter() - t0)
+                c.round_trips_s.append(time.perf_counter() - t0)
                 self._missed_run = 0
             else:
-                self.missed += 1
+                c.missed += 1
                 self._missed_run += 1
                 if self._missed_run >= self.options.max_missed_replies:
                     raise TransportError(f"{self.device}: no reply within {1e3 * self.options.timeout_s:g} ms on "
                                          f"{self._missed_run} ticks in a row ({', '.join(self.pins)}): device "
                                          f"unplugged, hung or too slow for the tick")
-        return ActuatorFrame(self.values["dac"], self.values["pa12_level"] < 0.5, None)
+        return ActuatorFrame(self.values["dac"], self.values["pa12_level"] < 0.5, None, reply_missed=not ok)
 
     def _console(self, line: str) -> str:
         return f"({self.device} has no console: type the command on the board's own terminal)"
@@ -271,13 +313,12 @@ class ModbusTransport(Transport):
         for block in self.writes:
             self._write(block, self._words(block, values))
 
-    def summary(self) -> str:
-        rt = sorted(self.round_trips)
-        med = f"{1e6 * rt[len(rt) // 2]:.0f} us" if rt else "n/a"
-        p99 = f"{1e6 * rt[min(len(rt) - 1, int(0.99 * len(rt)))]:.0f} us" if rt else "n/a"
-        polls = max(1, -(-self._ticks // self.options.poll_every))
-        return (f"{self.device}: {self._ticks} ticks, round trip median {med} p99 {p99}, "
-                f"{self.requests / polls:.2f} requests per exchange, {self.missed} missed")
+    @property
+    def missed(self) -> int:
+        return self.counters.missed
+
+    def _summary_extra(self) -> str:
+        return f"{self.requests / max(1, self.counters.exchanges):.2f} requests per exchange"
 
     def _close(self) -> None:
         try:
@@ -286,7 +327,9 @@ class ModbusTransport(Transport):
         except (TransportError, ModbusException, OSError):
             pass   # the device is gone already; its own watchdog (if any) makes its outputs safe
         finally:
-            self.client.close()
+            with self._quiet.active():
+                self.client.close()
+            self._quiet.detach()
 
 
 def open_transport(options: ModbusOptions, config: BenchConfig, signals: frozenset[str] = frozenset(),

@@ -9,19 +9,21 @@ from hilbench.errors import ConfigError, TransportError
 
 def probe(url: str, baudrate: int, timeout_s: float) -> str:
     """One line: what answers on `url`."""
-    from hilbench.io.serial_shim import FramedPort, hello
+    from hilbench.io.serial_shim import hello, open_link
+    from hilbench.protocol.link import LinkBroken
 
     try:
-        link = FramedPort(url, baudrate)
+        link = open_link(url, baudrate)
     except TransportError as exc:
         return f"cannot open ({exc})"
     try:
-        link.drain()
-        r = hello(link, timeout_s)
+        r = hello(link, url, timeout_s)
         return (f"shim {r.name!r}, protocol {r.major}.{r.minor}, DAC {r.dac_bits} bit, ADC {r.adc_bits} bit, "
                 f"vref {r.vref_mv} mV, max {r.max_edge_rate_hz} edges/s, caps 0x{r.caps:04x}")
     except TransportError as exc:
         return str(exc).removeprefix(f"{url}: ")
+    except LinkBroken as exc:
+        return str(exc)
     finally:
         link.close()
 

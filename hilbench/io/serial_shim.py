@@ -17,15 +17,14 @@ from __future__ import annotations
 import select
 import socket
 import time
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from hilbench.config.schema import BenchConfig, SensorsConfig
-from hilbench.errors import TransportError
+from hilbench.errors import PortUnavailable, TransportError
+from hilbench.frames import ActuatorFrame, SensorFrame, Telemetry
+from hilbench.io.base import Transport
 from hilbench.protocol import shim as sp
-from hilbench.io.base import ActuatorFrame, SensorFrame, Transport
-from hilbench.protocol.frame import FrameDecoder, encode_frame
-from hilbench.mcu.firmware import Telemetry
+from hilbench.protocol.link import ErrorReply, LinkBroken, RequestLink
 
 if TYPE_CHECKING:
     from hilbench.rig.schema import SerialShimOptions
@@ -36,24 +35,12 @@ except ImportError as exc:   # the registry imports this module only when a rig 
     raise TransportError("the serial_shim transport needs pyserial: pip install 'hilbench[serial]'") from exc
 
 
-@dataclass(frozen=True)
-class ShimStats:
-    """What the transport counted over its life."""
-
-    ticks: int
-    corrupt_frames: int
-    stale_replies: int
-    missed_replies: int
-    shim_errors: int            # OR of every reply's error bits
-    round_trip_s: tuple[float, ...]
-
-
 def open_port(url: str, baudrate: int) -> "serial.SerialBase":
     """Open a pyserial URL or device, non-blocking, with TCP_NODELAY on sockets; errors name the port."""
     try:
         port = serial.serial_for_url(url, baudrate=baudrate, timeout=0, write_timeout=1.0)
     except (serial.SerialException, OSError, ValueError) as exc:
-        raise TransportError(f"{url}: cannot open serial port ({exc})") from exc
+        raise PortUnavailable(f"{url}: cannot open serial port ({exc})") from exc
     sock = getattr(port, "_socket", None)
     if sock is not None:
         # Without it a 20-byte request waits for the peer's delayed ACK (~40 ms round trips).
@@ -61,8 +48,8 @@ def open_port(url: str, baudrate: int) -> "serial.SerialBase":
     return port
 
 
-class FramedPort:
-    """A pyserial port carrying shim frames: write a payload, read payloads with a deadline."""
+class SerialStream:
+    """A pyserial port as the link's ByteStream (protocol/link.py)."""
 
     def __init__(self, url: str, baudrate: int) -> None:
         self.url = url
@@ -72,40 +59,28 @@ class FramedPort:
         except Exception:   # loop:// and other in-memory handlers have no descriptor
             self._fd = None
             self.port.timeout = 0.0005
-        self.decoder = FrameDecoder()
-        self._ready: list[bytes] = []
 
-    def write(self, payload: bytes) -> None:
+    def read(self, timeout_s: float) -> bytes:
         try:
-            self.port.write(encode_frame(payload))
+            if self._fd is not None:
+                ready, _, _ = select.select([self._fd], [], [], max(timeout_s, 0.0))
+                if not ready:
+                    return b""
+            return self.port.read(4096)
         except (serial.SerialException, OSError) as exc:
-            raise TransportError(f"{self.url}: write failed, board unplugged or port closed ({exc})") from exc
+            raise LinkBroken(f"read failed, board unplugged or port closed ({exc})") from exc
 
-    def read(self, deadline: float) -> bytes | None:
-        """The next good payload before `deadline` (perf_counter seconds), or None."""
-        while not self._ready:
-            remaining = deadline - time.perf_counter()
-            if remaining <= 0:
-                return None
-            try:
-                if self._fd is not None:
-                    ready, _, _ = select.select([self._fd], [], [], remaining)
-                    if not ready:
-                        return None
-                data = self.port.read(4096)
-            except (serial.SerialException, OSError) as exc:
-                raise TransportError(f"{self.url}: read failed, board unplugged or port closed ({exc})") from exc
-            if data:
-                self._ready.extend(self.decoder.feed(data))
-        return self._ready.pop(0)
+    def write(self, data: bytes) -> None:
+        try:
+            self.port.write(data)
+        except (serial.SerialException, OSError) as exc:
+            raise LinkBroken(f"write failed, board unplugged or port closed ({exc})") from exc
 
     def drain(self) -> None:
         try:
             self.port.reset_input_buffer()
         except (serial.SerialException, OSError):
             pass
-        self._ready.clear()
-        self.decoder.reset()
 
     def close(self) -> None:
         try:
@@ -114,35 +89,84 @@ class FramedPort:
             pass
 
 
-def hello(link: FramedPort, timeout_s: float, seq: int = 0) -> sp.HelloReply:
-    """Send hello until a reply comes (every 0.1 s, the board may be booting); check the version."""
+def open_link(url: str, baudrate: int) -> RequestLink:
+    """The port opened as a request link, with the bytes already in the line discarded."""
+    stream = SerialStream(url, baudrate)
+    link = RequestLink(stream)
+    stream.drain()
+    return link
+
+
+# docs/protocol.md 3.1: the ranges a HELLO reply's fields must lie in (anything else is refused).
+HELLO_RANGES = {"dac_bits": (1, 16), "adc_bits": (1, 16), "vref_mv": (500, 5500),
+                "max_edge_rate_hz": (1, 0xFFFFFFFF)}
+
+
+def check_hello(url: str, reply: sp.HelloReply, raw_name: bytes) -> None:
+    """A HELLO reply the bench can work with, or TransportError naming the port and the field."""
+    if reply.major != sp.PROTOCOL_MAJOR:
+        raise TransportError(f"{url}: the shim speaks protocol {reply.major}.{reply.minor}, hilbench "
+                             f"speaks {sp.PROTOCOL_MAJOR}.{sp.PROTOCOL_MINOR}: update one of them")
+    for name, (lo, hi) in HELLO_RANGES.items():
+        value = getattr(reply, name)
+        if not lo <= value <= hi:
+            raise TransportError(f"{url}: the shim's hello reply says {name} = {value}, expected {lo}..{hi} "
+                                 f"(docs/protocol.md 3.1): not a working shim, refused")
+    if any(b < 0x20 or b > 0x7E for b in raw_name):
+        raise TransportError(f"{url}: the shim's hello reply has the name {raw_name!r}, expected "
+                             f"0..{sp.MAX_NAME_BYTES} printable ASCII bytes "
+                             f"(docs/protocol.md 3.1): refused")
+
+
+def hello(link: RequestLink, url: str, timeout_s: float) -> sp.HelloReply:
+    """Send hello until a reply comes (every 0.1 s, the board may be booting); check what it says.
+
+    A refused reply (another major, a field out of range) gets SAFE sent before the error is raised."""
     deadline = time.perf_counter() + timeout_s
+    seqs: list[int] = []
     while time.perf_counter() < deadline:
-        link.write(sp.pack_hello(seq))
+        seqs.append(link.request(sp.HELLO, sp.pack_hello(0)[3:]))
         resend = min(deadline, time.perf_counter() + 0.1)
-        while (payload := link.read(resend)) is not None:
-            try:
-                kind, got_seq = sp.head(payload)
-                if kind == sp.ERROR and got_seq == seq:
-                    code, _ = sp.unpack_error(payload)
-                    if code == sp.E_VERSION:
-                        raise TransportError(f"{link.url}: the shim refused protocol {sp.PROTOCOL_MAJOR}."
-                                             f"{sp.PROTOCOL_MINOR} (error reply {code}): update the shim firmware")
-                if kind != sp.HELLO | sp.REPLY or got_seq != seq:
-                    continue
-                reply = sp.unpack_hello_reply(payload)
-            except sp.ProtocolError:
-                continue
-            if reply.major != sp.PROTOCOL_MAJOR:
-                raise TransportError(f"{link.url}: the shim speaks protocol {reply.major}.{reply.minor}, hilbench "
-                                     f"speaks {sp.PROTOCOL_MAJOR}.{sp.PROTOCOL_MINOR}: update one of them")
-            return reply
-    raise TransportError(f"{link.url}: no answer to the shim hello within {timeout_s:g} s "
+        try:
+            reply = link.wait(sp.HELLO, seqs, resend, unpack=sp.unpack_hello_reply)
+        except ErrorReply as exc:
+            raise TransportError(f"{url}: the shim answered the hello with error {exc.code} "
+                                 f"({sp.ERROR_CODE_NAMES.get(exc.code, 'unknown code')}): not a 1.x shim") from exc
+        if reply is None:
+            continue
+        info = sp.unpack_hello_reply(reply.payload)
+        try:
+            check_hello(url, info, reply.payload[3 + sp.HELLO_REPLY_FIXED:])
+        except TransportError:
+            _safe(link, 0.1)
+            raise
+        return info
+    if link.counters.malformed:
+        raise TransportError(f"{url}: the shim's hello reply is malformed ({link.counters.malformed} replies of the "
+                             f"wrong length; docs/protocol.md 3.1 gives 15..47 bytes): refused")
+    if link.counters.corrupt:
+        raise TransportError(f"{url}: no valid answer to the shim hello within {timeout_s:g} s, "
+                             f"{link.counters.corrupt} corrupt frames arrived (wrong baud rate or a noisy line)")
+    raise TransportError(f"{url}: no answer to the shim hello within {timeout_s:g} s "
                          f"(not a hilbench shim, wrong baud rate, or the board is not running)")
+
+
+def _safe(link: RequestLink, timeout_s: float) -> bool:
+    """SAFE, and True if the shim confirmed it within timeout_s (best effort: a broken link is False)."""
+    try:
+        seq = link.request(sp.SAFE)
+        return link.wait(sp.SAFE, (seq,), time.perf_counter() + timeout_s) is not None
+    except (LinkBroken, ErrorReply):
+        return False
+
+
+CONSOLE_POLL_S = 0.02   # docs/protocol.md 3.4: poll every 20 ms until the answer holds a newline
 
 
 class SerialShimTransport(Transport):
     """The loop's Transport over a serial shim; opened, greeted and checked in the constructor."""
+
+    realtime_link = True
 
     def __init__(self, url: str, sensors: SensorsConfig, baudrate: int = 921600, hello_timeout_s: float = 1.0,
                  reply_timeout_s: float = 0.005, max_missed_replies: int = 20, console_timeout_s: float = 1.0) -> None:
@@ -152,29 +176,38 @@ class SerialShimTransport(Transport):
         self.reply_timeout_s = reply_timeout_s
         self.max_missed_replies = max_missed_replies
         self.console_timeout_s = console_timeout_s
-        self.link = FramedPort(url, baudrate)
+        self.link = open_link(url, baudrate)
+        self.counters = self.link.counters
         try:
-            self.link.drain()
-            self.info = hello(self.link, hello_timeout_s)
+            self.info = hello(self.link, url, hello_timeout_s)
+        except LinkBroken as exc:
+            self.link.close()
+            raise TransportError(f"{url}: {exc}") from exc
         except BaseException:
             self.link.close()
             raise
         self.reports_telemetry = bool(self.info.caps & sp.CAP_TELEMETRY)
+        self.has_console = bool(self.info.caps & sp.CAP_CONSOLE)
         vref = self.info.vref_mv / 1000.0
         self._pot_scale = ((1 << self.info.dac_bits) - 1) / vref     # volts -> shim DAC code
         self._pot_max = (1 << self.info.dac_bits) - 1
         self._dac_scale = vref / ((1 << self.info.adc_bits) - 1)     # shim ADC code -> volts
         self._seq = 0
-        self._sent_at = 0.0
         self._last = ActuatorFrame(dac_volts=sensors.vref_volts / 2, pa12_pulled_low=False)
         self._missed_run = 0
+        self._run_start = (0, 0)           # (stale, corrupt) when the current streak of missed replies began
         self._telemetry: list[sp.TelemetryBlock] = []
-        self.ticks = self.stale = self.missed = self.shim_errors = 0
-        self.round_trips: list[float] = []
+        self.shim_errors = 0
 
-    def _next_seq(self) -> int:
-        self._seq = (self._seq + 1) & 0xFFFF
-        return self._seq
+    @property
+    def ticks(self) -> int:
+        return self.counters.exchanges
+
+    def _io(self, fn, *args):
+        try:
+            return fn(*args)
+        except LinkBroken as exc:
+            raise TransportError(f"{self.url}: {exc}") from exc
 
     def _send(self, frame: SensorFrame) -> None:
         code = round(frame.pot_volts * self._pot_scale)
@@ -186,50 +219,61 @@ class SerialShimTransport(Transport):
                 raise TransportError(f"{self.url}: this shim cannot drive PA12 (no TRIGGER_DRIVE capability): "
                                      f"set the rig's trigger.driver = \"board\"")
             flags = sp.DRIVE_PA12_LOW
-        payload = sp.pack_tick(self._next_seq(), sp.TickRequest(round(frame.t_s * 1e6), count, code, flags))
+        body = sp.pack_tick(0, sp.TickRequest(round(frame.t_s * 1e6), count, code, flags))[3:]
+        self._seq = self._io(self.link.request, sp.TICK, body)
         self._sent_at = time.perf_counter()
-        self.link.write(payload)
+
+    def _keep_telemetry(self, payload: bytes) -> None:
+        """A stale TICK reply: the board's task telemetry in it is genuine, only late; keep it."""
+        try:
+            kind, _ = sp.head(payload)
+            if kind == sp.TICK | sp.REPLY and (tm := sp.unpack_tick_reply(payload).telemetry) is not None:
+                self._telemetry.append(tm)
+        except sp.ProtocolError:
+            pass
 
     def _recv(self, timeout_s: float | None) -> ActuatorFrame:
         deadline = self._sent_at + (self.reply_timeout_s if timeout_s is None else timeout_s)
-        self.ticks += 1
-        while (payload := self.link.read(deadline)) is not None:
-            try:
-                kind, seq = sp.head(payload)
-                if kind == sp.ERROR and seq == self._seq:
-                    self._refused(payload)
-                if kind != sp.TICK | sp.REPLY:
-                    self.stale += 1
-                    continue
-                reply = sp.unpack_tick_reply(payload)
-            except sp.ProtocolError:
-                self.stale += 1
-                continue
+        c = self.counters
+        c.exchanges += 1
+        try:
+            got = self._io(self.link.wait, sp.TICK, (self._seq,), deadline, sp.unpack_tick_reply,
+                           self._keep_telemetry)
+        except ErrorReply as exc:
+            self._refused(exc)
+        if got is not None:
+            reply = sp.unpack_tick_reply(got.payload)
             if reply.telemetry is not None:
-                # The board's task telemetry is genuine even on a late reply: keep it, one per frame.
                 self._telemetry.append(reply.telemetry)
-            if seq != self._seq:
-                self.stale += 1   # a late reply to a tick we gave up on, a duplicate, or out of order
-                continue
-            self.round_trips.append(time.perf_counter() - self._sent_at)
+            c.round_trips_s.append(got.round_trip_s)
             self._missed_run = 0
             self.shim_errors |= reply.errors
             self._last = ActuatorFrame(reply.dac_code * self._dac_scale, not (reply.flags & sp.PA12_HIGH), None)
             return self._with_telemetry(self._last)
-        self.missed += 1
+        c.missed += 1
+        if self._missed_run == 0:
+            self._run_start = (c.stale, c.corrupt)
         self._missed_run += 1
         if self._missed_run >= self.max_missed_replies:
+            stale, corrupt = c.stale - self._run_start[0], c.corrupt - self._run_start[1]
+            if stale or corrupt:
+                raise TransportError(f"{self.url}: no valid reply from the shim to {self._missed_run} consecutive "
+                                     f"ticks, although frames kept arriving ({corrupt} corrupt, {stale} stale): "
+                                     f"a noisy line, a wrong baud rate, or replies later than the "
+                                     f"{1e3 * self.reply_timeout_s:g} ms reply timeout")
             raise TransportError(f"{self.url}: no reply from the shim to {self._missed_run} consecutive ticks "
-                                 f"(reply timeout {1e3 * self.reply_timeout_s:g} ms): board unplugged or hung")
+                                 f"(reply timeout {1e3 * self.reply_timeout_s:g} ms), nothing arrived: board "
+                                 f"unplugged or hung")
         # Zero-order hold: the board's outputs did not change as far as the bench can tell.
-        return self._with_telemetry(self._last)
+        return self._with_telemetry(ActuatorFrame(self._last.dac_volts, self._last.pa12_pulled_low, None,
+                                                  reply_missed=True))
 
-    def _refused(self, payload: bytes) -> None:
-        code, kind = sp.unpack_error(payload)
-        if code == sp.E_NO_HELLO:
+    def _refused(self, exc: ErrorReply) -> None:
+        if exc.code == sp.E_NO_HELLO:
             raise TransportError(f"{self.url}: the shim restarted mid-run (it asks for a hello again): "
-                                 f"power or reset glitch on the shim board")
-        raise TransportError(f"{self.url}: the shim refused a request of type 0x{kind:02x} (error {code})")
+                                 f"power or reset glitch on the shim board") from exc
+        raise TransportError(f"{self.url}: the shim refused a request of type 0x{exc.request_type:02x} (error "
+                             f"{exc.code}, {sp.ERROR_CODE_NAMES.get(exc.code, 'unknown code')})") from exc
 
     def _with_telemetry(self, frame: ActuatorFrame) -> ActuatorFrame:
         if not self._telemetry:
@@ -238,68 +282,51 @@ class SerialShimTransport(Transport):
         return ActuatorFrame(frame.dac_volts, frame.pa12_pulled_low, Telemetry(
             tick=tm.tick, compute_s=tm.compute_us * 1e-6, qp_iterations=tm.qp_iterations,
             qp_converged=tm.qp_converged, u_next_volts=tm.u_next_volts, phi_rad=tm.phi_rad,
-            theta_rad=tm.theta_rad, mu=tm.mu))
+            theta_rad=tm.theta_rad, mu=tm.mu), frame.reply_missed)
 
     def _console(self, line: str) -> str:
-        if not self.info.caps & sp.CAP_CONSOLE:
+        """Type `line`, then poll every 20 ms; a reply to any of this command's polls counts, however late."""
+        if not self.has_console:
             return "(this shim has no console link: type the command on the board's own terminal)"
-        seq = self._next_seq()
-        self.link.write(sp.pack_console(seq, (line.rstrip("\r\n") + "\n").encode("ascii", "replace")))
-        deadline = time.perf_counter() + self.console_timeout_s
-        text = ""
-        while time.perf_counter() < deadline:
-            payload = self.link.read(min(deadline, time.perf_counter() + 0.02))
-            if payload is None:
-                seq = self._next_seq()
-                self.link.write(sp.pack_console(seq, b""))   # poll for what the board printed since
-                continue
+        text = (line.rstrip("\r\n") + "\n").encode("ascii", "replace")[:sp.MAX_CONSOLE_BYTES]
+        seqs = [self._io(self.link.request, sp.CONSOLE, text)]
+        started = time.perf_counter()
+        deadline = started + self.console_timeout_s
+        next_poll = started + CONSOLE_POLL_S
+        answer = ""
+        while (now := time.perf_counter()) < deadline:
+            if now >= next_poll:
+                seqs.append(self._io(self.link.request, sp.CONSOLE, b""))   # what the board printed since
+                next_poll = now + CONSOLE_POLL_S
             try:
-                kind, got = sp.head(payload)
-            except sp.ProtocolError:
-                continue
-            if kind != sp.CONSOLE | sp.REPLY or got != seq:
-                continue
-            text += payload[3:].decode("ascii", "replace")
-            if "\n" in text:
-                return text
-            seq = self._next_seq()
-            self.link.write(sp.pack_console(seq, b""))
+                reply = self._io(self.link.wait, sp.CONSOLE, seqs, min(deadline, next_poll),
+                                 sp.unpack_console_reply)
+            except ErrorReply as exc:
+                if exc.code == sp.E_UNKNOWN_TYPE:
+                    self.has_console = False
+                    return "(this shim has no console link: type the command on the board's own terminal)"
+                self._refused(exc)
+            if reply is not None:
+                answer += reply.payload[3:].decode("ascii", "replace")
+                if "\n" in answer:
+                    return answer
         raise TransportError(f"{self.url}: the board did not answer {line.strip()!r} on its console within "
                              f"{self.console_timeout_s:g} s")
 
     def safe(self, timeout_s: float = 0.1) -> bool:
         """Ask the shim for its safe outputs (PA12 released, quadrature stopped); True if it confirmed."""
-        seq = self._next_seq()
-        self.link.write(sp.pack_empty(sp.SAFE, seq))
-        deadline = time.perf_counter() + timeout_s
-        while (payload := self.link.read(deadline)) is not None:
-            try:
-                if sp.head(payload) == (sp.SAFE | sp.REPLY, seq):
-                    return True
-            except sp.ProtocolError:
-                continue
-        return False
+        return _safe(self.link, timeout_s)
 
     @property
     def corrupt(self) -> int:
-        return self.link.decoder.corrupt
+        return self.counters.corrupt
 
-    def stats(self) -> ShimStats:
-        return ShimStats(self.ticks, self.corrupt, self.stale, self.missed, self.shim_errors, tuple(self.round_trips))
-
-    def summary(self) -> str:
-        rt = sorted(self.round_trips)
-        med = f"{1e6 * rt[len(rt) // 2]:.0f} us" if rt else "n/a"
-        p99 = f"{1e6 * rt[min(len(rt) - 1, int(0.99 * len(rt)))]:.0f} us" if rt else "n/a"
-        return (f"{self.url}: {self.ticks} ticks, round trip median {med} p99 {p99}, {self.missed} missed replies, "
-                f"{self.stale} stale, {self.corrupt} corrupt frames dropped, shim errors: "
-                f"{sp.describe_errors(self.shim_errors)}")
+    def _summary_extra(self) -> str:
+        return f"shim errors: {sp.describe_errors(self.shim_errors)}"
 
     def _close(self) -> None:
         try:
-            self.safe()
-        except TransportError:
-            pass   # the port is gone already; the shim's watchdog makes its outputs safe by itself
+            self.safe()   # best effort: if the port is gone, the shim's watchdog makes its outputs safe
         finally:
             self.link.close()
 

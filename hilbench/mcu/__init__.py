@@ -10,8 +10,9 @@ from __future__ import annotations
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
 from hilbench.errors import ConfigError
-from hilbench.mcu.emulated import EmulatedMcu, McuOutputs
-from hilbench.mcu.firmware import Firmware, PythonFirmware, Telemetry
+from hilbench.mcu.emulated import EmulatedMcu
+from hilbench.frames import Telemetry
+from hilbench.mcu.firmware import Firmware, PythonFirmware
 from hilbench.mcu.peripherals import Registers
 
 CONTROLLERS = ("c", "python")
@@ -31,5 +32,5 @@ def make_firmware(name: str, config: BenchConfig, design: Design) -> Firmware:
     raise ConfigError(f"--controller {name!r}: unknown controller; known: {', '.join(CONTROLLERS)}")
 
 
-__all__ = ["CONTROLLERS", "EmulatedMcu", "Firmware", "McuOutputs", "PythonFirmware", "Registers", "Telemetry",
+__all__ = ["CONTROLLERS", "EmulatedMcu", "Firmware", "PythonFirmware", "Registers", "Telemetry",
            "make_firmware"]

@@ -26,7 +26,8 @@ from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
 from hilbench.design.header import header_hash, write_header
 from hilbench.errors import FirmwareError
-from hilbench.mcu.firmware import Firmware, Telemetry
+from hilbench.frames import Telemetry
+from hilbench.mcu.firmware import Firmware
 from hilbench.mcu.peripherals import Registers
 
 REPO_ROOT = Path(__file__).resolve().parents[2]

@@ -2,23 +2,15 @@
 
 The bench hands it the wires' signals each plant tick; it latches them into the registers,
 fires the task timer's callback when the timer is due (deadlines from the arming time, never
-accumulated), and reports the DAC output and whether it pulls PA12 low.
+accumulated), and reports the DAC output and whether it pulls PA12 low, as the ActuatorFrame the loop receives.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from hilbench.config.schema import SensorsConfig
-from hilbench.mcu.firmware import Firmware, Telemetry
+from hilbench.frames import ActuatorFrame
+from hilbench.mcu.firmware import Firmware
 from hilbench.mcu.peripherals import PeripheralModel, Registers
-
-
-@dataclass(frozen=True, slots=True)
-class McuOutputs:
-    dac_volts: float
-    pa12_pulled_low: bool
-    telemetry: Telemetry | None   # set on the plant ticks where the MPC task ran
 
 
 class EmulatedMcu:
@@ -43,7 +35,7 @@ class EmulatedMcu:
         self._sync_timer()
         return out
 
-    def exchange(self, t_s: float, encoder_edges: int, pot_volts: float, pa12_high: bool) -> McuOutputs:
+    def exchange(self, t_s: float, encoder_edges: int, pot_volts: float, pa12_high: bool) -> ActuatorFrame:
         self.now_s = t_s
         self.peripherals.latch(self.regs, encoder_edges, pot_volts, pa12_high)
         telemetry = None
@@ -53,7 +45,7 @@ class EmulatedMcu:
                 self._ticks += 1
                 telemetry = self.firmware.tick()
                 self._sync_timer()
-        return McuOutputs(self.peripherals.dac_volts(self.regs), bool(self.regs.pa12_odr_low), telemetry)
+        return ActuatorFrame(self.peripherals.dac_volts(self.regs), bool(self.regs.pa12_odr_low), telemetry)
 
     def _sync_timer(self) -> None:
         """Arm the timer when the firmware enables it, disarm when it stops it."""

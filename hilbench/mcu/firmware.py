@@ -15,30 +15,15 @@ from __future__ import annotations
 import math
 import time
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
 
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
+from hilbench.frames import Telemetry
 from hilbench.mcu.box_qp import BoxQP, shift_status
 from hilbench.mcu.peripherals import Registers
 from hilbench.scenario.reference import StepReference
-
-
-@dataclass(frozen=True, slots=True)
-class Telemetry:
-    """What the firmware reports about one task tick (the lab prints the compute time)."""
-
-    tick: int                 # task ticks since MPC start (1 = first)
-    compute_s: float          # CPU time the tick took, as the firmware measured it
-    qp_iterations: int
-    qp_converged: bool
-    u_next_volts: float       # u1, stored for the next tick
-    phi_rad: float            # measured wheel angle, unwrapped
-    theta_rad: float          # measured pendulum angle
-    mu: tuple[float, ...]     # mu_{k+1|k}: the observer's prediction for the next tick
-    compute_instructions: int = -1   # instructions the tick took (QEMU -icount builds); -1: not counted
 
 
 class Firmware(ABC):

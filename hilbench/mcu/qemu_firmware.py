@@ -39,10 +39,11 @@ from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
 from hilbench.design.header import write_header
 from hilbench.errors import FirmwareError
-from hilbench.protocol import frame as fr
 from hilbench.protocol import shim as sp
+from hilbench.protocol.link import ErrorReply, FdStream, LinkBroken, RequestLink
 from hilbench.mcu.c_firmware import default_build_root, make_firmware_target
-from hilbench.mcu.firmware import Firmware, Telemetry
+from hilbench.frames import Telemetry
+from hilbench.mcu.firmware import Firmware
 from hilbench.mcu.peripherals import Registers
 
 QEMU_ENV = "HILBENCH_QEMU"                 # path of qemu-system-arm, if not the one on PATH
@@ -102,11 +103,8 @@ class QemuFirmware(Firmware):
         self._sock: socket.socket | None = None
         self._stderr = None
         self._dead: str | None = None          # why the firmware can no longer answer
-        self._seq = 0
+        self._link: RequestLink | None = None
         self._task_ticks = 0
-        self._decoder = fr.FrameDecoder()
-        self._pending: list[bytes] = []
-        self.round_trips_s: list[float] = []
         binary = qemu or os.environ.get(QEMU_ENV) or "qemu-system-arm"
         found = shutil.which(binary)
         if found is None:
@@ -153,7 +151,7 @@ class QemuFirmware(Firmware):
                 if time.monotonic() > deadline:
                     raise FirmwareError(f"{self.qemu}: QEMU did not connect to 127.0.0.1:{port} within "
                                         f"{self.start_timeout_s:g} s{self._stderr_tail()}")
-            self._sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            self._link = RequestLink(FdStream.of_socket(self._sock))
         except BaseException:
             self.close()
             raise
@@ -207,52 +205,43 @@ class QemuFirmware(Firmware):
 
     # -- frames --
 
-    def _request(self, payload: bytes, timeout_s: float | None = None, retry: bool = False) -> bytes:
-        """Send one request, return the reply with its type | REPLY and seq. retry: a timeout
-        raises _NoReply (the caller repeats the request) instead of stopping QEMU."""
+    @property
+    def round_trips_s(self) -> list[float]:
+        return self._link.counters.round_trips_s if self._link is not None else []
+
+    def _request(self, kind: int, body: bytes = b"", timeout_s: float | None = None, retry: bool = False,
+                 unpack=None) -> bytes:
+        """Send one request, return its reply (type | REPLY, the same seq), checked by `unpack`.
+        retry: a timeout raises _NoReply (the caller repeats the request) instead of stopping QEMU."""
         if self._dead is not None:
             raise FirmwareError(f"QEMU firmware: not running ({self._dead})")
-        assert self._sock is not None
-        kind, seq = sp.head(payload)
+        assert self._link is not None
         timeout_s = self.reply_timeout_s if timeout_s is None else timeout_s
-        started = time.perf_counter()
+        link = self._link
         try:
-            self._sock.sendall(fr.encode_frame(payload))
-        except OSError as exc:
-            raise self._fail(f"127.0.0.1:{self.port}: cannot write to QEMU's USART2 ({exc.strerror or exc})"
-                             f"{self._exit_note()}") from exc
-        deadline = time.monotonic() + timeout_s
+            seq = link.request(kind, body)
+        except LinkBroken as exc:
+            raise self._fail(f"127.0.0.1:{self.port}: cannot write to QEMU's USART2 ({exc}){self._exit_note()}") from exc
+        deadline = time.perf_counter() + timeout_s
         while True:
-            while self._pending:
-                reply = self._pending.pop(0)
-                if len(reply) < 3:
-                    continue
-                r_kind, r_seq = sp.head(reply)
-                if r_kind == sp.ERROR:
-                    self._on_error(reply, kind)
-                    continue
-                if r_kind == kind | sp.REPLY and r_seq == seq:
-                    self.round_trips_s.append(time.perf_counter() - started)
-                    return reply
-            left = deadline - time.monotonic()
-            if left <= 0:
+            try:
+                # Short waits, so a QEMU that died is noticed within 0.2 s rather than at the deadline.
+                reply = link.wait(kind, (seq,), min(deadline, time.perf_counter() + 0.2), unpack,
+                                  extended_errors=True)
+            except ErrorReply as exc:
+                self._on_error(exc, kind)
+            except LinkBroken as exc:
+                raise self._fail(f"127.0.0.1:{self.port}: QEMU's USART2: {exc}{self._exit_note()}") from exc
+            if reply is not None:
+                link.counters.round_trips_s.append(reply.round_trip_s)
+                return reply.payload
+            if time.perf_counter() >= deadline:
                 if retry:
                     raise _NoReply()
                 raise self._fail(f"QEMU firmware ({self.elf}): no reply to {self._name(kind)} within {timeout_s:g} s "
                                  f"(the firmware hangs or QEMU stalled); QEMU stopped{self._exit_note(0)}")
-            ready, _, _ = select.select([self._sock], [], [], min(left, 0.2))
-            if not ready:
-                if self._proc is not None and self._proc.poll() is not None:
-                    raise self._fail(f"QEMU firmware: QEMU stopped mid-run{self._exit_note()}")
-                continue
-            try:
-                data = self._sock.recv(65536)
-            except OSError as exc:
-                raise self._fail(f"127.0.0.1:{self.port}: reading QEMU's USART2 failed ({exc.strerror or exc})"
-                                 f"{self._exit_note()}") from exc
-            if not data:
-                raise self._fail(f"QEMU closed its USART2 socket mid-run{self._exit_note()}")
-            self._pending.extend(self._decoder.feed(data))
+            if self._proc is not None and self._proc.poll() is not None:
+                raise self._fail(f"QEMU firmware: QEMU stopped mid-run{self._exit_note()}")
 
     def _exit_note(self, wait_s: float = 1.0) -> str:
         """Why the link broke, if QEMU exited (waits up to wait_s for a dying QEMU to be reaped)."""
@@ -270,8 +259,8 @@ class QemuFirmware(Firmware):
     def _name(kind: int) -> str:
         return {sp.HELLO: "HELLO", sp.TICK: "TICK", sp.CONSOLE: "CONSOLE", sp.SAFE: "SAFE"}.get(kind, hex(kind))
 
-    def _on_error(self, reply: bytes, request_kind: int) -> None:
-        body = reply[3:]
+    def _on_error(self, error: ErrorReply, request_kind: int) -> None:
+        body = error.payload[3:]
         if len(body) >= 2 + _FAULT.size and body[0] == E_FAULT:
             pc, cfsr = _FAULT.unpack_from(body, 2)
             what = "HardFault" if cfsr != 0xFFFFFFFF else "unexpected exception or interrupt"
@@ -281,10 +270,6 @@ class QemuFirmware(Firmware):
         raise self._fail(f"QEMU firmware: ERROR {code} to {self._name(request_kind)} (the port speaks the subset of "
                          "docs/protocol.md section 10)")
 
-    def _next_seq(self) -> int:
-        self._seq = (self._seq + 1) & 0xFFFF
-        return self._seq
-
     def _exchange_tick(self, run_task: bool) -> sp.TickReply:
         r = self.regs
         count = r.tim_cnt & 0xFFFFFFFF
@@ -292,10 +277,8 @@ class QemuFirmware(Firmware):
         flags = (0 if r.pa12_idr else sp.DRIVE_PA12_LOW) | (RUN_TASK if run_task else 0)
         request = sp.TickRequest(t_us=(self._task_ticks * self.task_period_us) & 0xFFFFFFFF, encoder_count=count,
                                  pot_code=min(max(r.adc_dr, 0), 0xFFFF), flags=flags)
-        try:
-            reply = sp.unpack_tick_reply(self._request(sp.pack_tick(self._next_seq(), request)))
-        except sp.ProtocolError as exc:
-            raise self._fail(f"QEMU firmware: bad TICK reply ({exc})") from exc
+        reply = sp.unpack_tick_reply(self._request(sp.TICK, sp.pack_tick(0, request)[3:],
+                                                   unpack=sp.unpack_tick_reply))
         r.dac_dhr = reply.dac_code
         r.pa12_odr_low = 1 if reply.flags & BOARD_PA12_LOW else 0
         r.task_timer_en = 1 if reply.flags & TASK_TIMER_ON else 0
@@ -310,7 +293,8 @@ class QemuFirmware(Firmware):
         deadline = time.monotonic() + self.start_timeout_s
         while True:
             try:
-                reply = self._request(sp.pack_hello(self._next_seq()), timeout_s=0.1, retry=True)
+                reply = self._request(sp.HELLO, sp.pack_hello(0)[3:], timeout_s=0.1, retry=True,
+                                      unpack=sp.unpack_hello_reply)
                 break
             except _NoReply:
                 if time.monotonic() > deadline:
@@ -326,7 +310,7 @@ class QemuFirmware(Firmware):
 
     def console(self, line: str) -> str:
         text = (line.rstrip("\r\n") + "\n").encode("utf-8", "replace")[:200]
-        reply = self._request(sp.pack_console(self._next_seq(), text))
+        reply = self._request(sp.CONSOLE, text, unpack=sp.unpack_console_reply)
         self._exchange_tick(run_task=False)   # the command may have changed DAC, PA12, task timer
         return reply[3:].decode("utf-8", "replace")
 
@@ -344,7 +328,7 @@ class QemuFirmware(Firmware):
         """SAFE (best effort), then QEMU stopped by its pid and the sockets closed; safe to call twice."""
         if self._proc is not None and self._dead is None and self._sock is not None:
             try:
-                self._request(sp.pack_empty(sp.SAFE, self._next_seq()), timeout_s=1.0)
+                self._request(sp.SAFE, timeout_s=1.0)
             except FirmwareError:
                 pass
         self._dead = self._dead or "closed"

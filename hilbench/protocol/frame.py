@@ -12,6 +12,7 @@ counted in `corrupt` and dropped (corrupt frames are never fatal on their own).
 
 from __future__ import annotations
 
+MIN_PAYLOAD = 3            # type and seq: a shorter payload is no message, so the frame is corrupt
 MAX_PAYLOAD = 250          # bytes before the CRC; a longer frame is corrupt (keeps buffers bounded)
 MAX_ENCODED = MAX_PAYLOAD + 2 + (MAX_PAYLOAD + 2) // 254 + 1   # COBS of payload + CRC, no delimiter
 DELIMITER = b"\x00"
@@ -89,7 +90,7 @@ def decode_frame(encoded: bytes) -> bytes | None:
     if len(encoded) < 2 or len(encoded) > MAX_ENCODED:
         return None
     raw = cobs_decode(encoded)
-    if raw is None or len(raw) < 3:   # a frame carries at least one payload byte and the CRC
+    if raw is None or len(raw) < MIN_PAYLOAD + 2:   # every message has a 3-byte header, then the CRC
         return None
     payload, crc = raw[:-2], raw[-2] | (raw[-1] << 8)
     if crc16_ccitt(payload) != crc:

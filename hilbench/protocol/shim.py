@@ -1,7 +1,7 @@
 """Protocol layer: the messages of the serial shim protocol, version 1.0 (docs/protocol.md).
 
-Shared by the bench's transport (io/serial_shim.py), the stand-in board (io/shim_standin.py)
-and the QEMU target (mcu/qemu_firmware.py); the shim firmware's C codec
+Shared by the bench's transport (io/serial_shim.py), the shim twin (twins/shim.py), the
+request/reply link (protocol/link.py) and the QEMU target (mcu/qemu_firmware.py); the shim firmware's C codec
 (firmware/shim/src/shim_proto.c) is the other implementation.
 Every payload is `type u8 | seq u16 | body`, little-endian; a reply has the request's type
 with bit 7 set and echoes its sequence number.
@@ -42,8 +42,14 @@ ERROR_NAMES = {ERR_ENCODER_RATE: "encoder rate limit", ERR_RX_CORRUPT: "shim saw
                ERR_RX_OVERFLOW: "shim rx overflow", ERR_WATCHDOG: "shim watchdog fired",
                ERR_ADC_STALE: "stale ADC sample", ERR_SEQ_GAP: "sequence gap"}
 
-# ERROR reply codes.
-E_UNKNOWN_TYPE, E_BAD_LENGTH, E_NO_HELLO, E_VERSION = 1, 2, 3, 4
+# ERROR reply codes (docs/protocol.md 3: the ERROR reply echoes the offending request's seq).
+E_UNKNOWN_TYPE, E_BAD_LENGTH, E_NO_HELLO = 1, 2, 3
+ERROR_CODE_NAMES = {E_UNKNOWN_TYPE: "unknown type", E_BAD_LENGTH: "wrong length for the type",
+                    E_NO_HELLO: "no hello yet"}
+
+HELLO_REPLY_FIXED = 12     # bytes of a HELLO reply body before the name
+MAX_NAME_BYTES = 32        # the name's limit
+MAX_CONSOLE_BYTES = 200    # a CONSOLE body's limit, both ways
 
 _HEAD = struct.Struct("<BH")
 _HELLO = struct.Struct("<BB")
@@ -124,9 +130,11 @@ def pack_hello_reply(seq: int, r: HelloReply) -> bytes:
 
 
 def unpack_hello_reply(payload: bytes) -> HelloReply:
+    """The fields of a HELLO reply; ProtocolError if the body is not 12..44 bytes (a name of 0..32)."""
     body = payload[_HEAD.size:]
-    if len(body) < _HELLO_REPLY.size:
-        raise ProtocolError(f"hello reply body of {len(body)} bytes, expected at least {_HELLO_REPLY.size}")
+    if not _HELLO_REPLY.size <= len(body) <= _HELLO_REPLY.size + MAX_NAME_BYTES:
+        raise ProtocolError(f"hello reply body of {len(body)} bytes, expected {_HELLO_REPLY.size}.."
+                            f"{_HELLO_REPLY.size + MAX_NAME_BYTES}")
     fields = _HELLO_REPLY.unpack_from(body)
     name = body[_HELLO_REPLY.size:].decode("ascii", "replace")
     return HelloReply(*fields, name=name)
@@ -169,7 +177,14 @@ def unpack_tick_reply(payload: bytes) -> TickReply:
 
 
 def pack_console(seq: int, text: bytes, reply: bool = False) -> bytes:
-    return _HEAD.pack(CONSOLE | (REPLY if reply else 0), seq) + text[:200]
+    return _HEAD.pack(CONSOLE | (REPLY if reply else 0), seq) + text[:MAX_CONSOLE_BYTES]
+
+
+def unpack_console_reply(payload: bytes) -> bytes:
+    """The text of a CONSOLE reply; ProtocolError if its body exceeds 200 bytes."""
+    if len(payload) > _HEAD.size + MAX_CONSOLE_BYTES:
+        raise ProtocolError(f"console reply of {len(payload)} bytes, expected at most {_HEAD.size + MAX_CONSOLE_BYTES}")
+    return payload[_HEAD.size:]
 
 
 def pack_empty(kind: int, seq: int) -> bytes:

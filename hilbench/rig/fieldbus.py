@@ -10,8 +10,8 @@ A Modbus DAQ's `[transports.NAME.registers.PIN]` tables and a CAN node's
   pa12_level     board -> bench, PA12 on the wire, true: high
 
 A rig signal maps onto pins (`trigger` -> pa12_level and pa12_drive). Everything here is pure
-Python: nothing imports pymodbus, python-can or cantools until a rig opens the transport, except
-the check of a DBC file's messages and signals, which needs cantools once at load.
+Python: nothing imports pymodbus, python-can or cantools; the check of a DBC file's messages and
+signals (cantools) is the registry's, at load (rig/registry.py), so this module imports no transport.
 """
 
 from __future__ import annotations
@@ -239,6 +239,3 @@ def check_can(options: CanOptions, signals: frozenset[str], where: str, at: str)
             if pin not in options.signals:
                 raise ConfigError(f"{where}: {at}.signals.{pin}: {options.describe()} carries the {signal} "
                                   f"(see [signals]) but has no frame signal for it")
-    from hilbench.io.can_frames import build_layout   # cantools for DBC files; checks names and overlaps
-
-    build_layout(options, pins_for(signals), where=f"{where}: {at}")

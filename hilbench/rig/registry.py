@@ -17,7 +17,8 @@ from typing import Any, Callable
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError
 from hilbench.io.base import Transport
-from hilbench.rig.fieldbus import CanOptions, ModbusOptions, check_can, check_modbus, parse_can, parse_modbus
+from hilbench.rig.fieldbus import (CanOptions, ModbusOptions, check_can, check_modbus, parse_can, parse_modbus,
+                                   pins_for)
 from hilbench.rig.schema import SIGNALS, RigConfig, SerialShimOptions
 
 
@@ -44,8 +45,17 @@ register_transport("serial_shim", TransportKind(SerialShimOptions, "hilbench.io.
                                                 frozenset(SIGNALS), extra="serial"))
 register_transport("modbus", TransportKind(ModbusOptions, "hilbench.io.modbus:open_transport", frozenset(SIGNALS),
                                            extra="modbus", parse=parse_modbus, check=check_modbus))
+def _check_can_frames(options: CanOptions, signals: frozenset[str], where: str, at: str) -> None:
+    """Every pin has a signal (rig/fieldbus.py), then the frames themselves: the DBC's messages and
+    signals exist, inline signals do not overlap (io/can_frames.py, which needs cantools)."""
+    check_can(options, signals, where, at)
+    from hilbench.io.can_frames import build_layout
+
+    build_layout(options, pins_for(signals), where=f"{where}: {at}")
+
+
 register_transport("can", TransportKind(CanOptions, "hilbench.io.can_bus:open_transport", frozenset(SIGNALS),
-                                        extra="can", parse=parse_can, check=check_can))
+                                        extra="can", parse=parse_can, check=_check_can_frames))
 
 
 def carried_by(rig: RigConfig) -> dict[str, frozenset[str]]:

@@ -205,7 +205,8 @@ static void test_engine(void) {
     CHECK(take_replies(r, &rn) == 1 && r[0] == (SHIM_CONSOLE | SHIM_REPLY) && rn == 3 + sizeof line - 1);
     n = tick(p, 5, 7, 10, SHIM_DRIVE_PA12_LOW);
     feed(&app, p, n);
-    take_replies(r, &rn);
+    CHECK(take_replies(r, &rn) == 1);
+    CHECK(!(shim_get_u16(r + 6) & SHIM_ERR_SEQ_GAP)); /* seq 4 was the CONSOLE: one counter, no gap */
     fake_now += SHIM_WATCHDOG_US + 1; /* the bench went away */
     shim_app_poll(&app);
     CHECK(fake_drive == 0 && quad_lag(&app.quad) == 0);
@@ -222,6 +223,17 @@ static void test_engine(void) {
     const uint8_t short_tick[] = {SHIM_TICK, 9, 0, 1};
     feed(&app, short_tick, sizeof short_tick);
     CHECK(take_replies(r, &rn) == 1 && r[0] == SHIM_ERROR && r[3] == SHIM_E_BAD_LENGTH);
+    uint8_t long_console[3 + 201] = {SHIM_CONSOLE, 10, 0};
+    memset(long_console + 3, 'x', 201);
+    feed(&app, long_console, sizeof long_console);
+    CHECK(take_replies(r, &rn) == 1 && r[0] == SHIM_ERROR && r[3] == SHIM_E_BAD_LENGTH && r[4] == SHIM_CONSOLE);
+    const uint8_t safe_with_body[] = {SHIM_SAFE, 11, 0, 1};
+    feed(&app, safe_with_body, sizeof safe_with_body);
+    CHECK(take_replies(r, &rn) == 1 && r[0] == SHIM_ERROR && r[3] == SHIM_E_BAD_LENGTH && r[4] == SHIM_SAFE);
+    uint32_t corrupt = app.dec.corrupt;
+    const uint8_t two[] = {SHIM_TICK, 12};   /* shorter than the header: a corrupt frame, not silence */
+    feed(&app, two, sizeof two);
+    CHECK(take_replies(r, &rn) == 0 && app.dec.corrupt == corrupt + 1);
 }
 
 int main(void) {

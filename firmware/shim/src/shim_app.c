@@ -59,9 +59,6 @@ static void on_tick(shim_app *app, const uint8_t *p, size_t n, uint16_t seq, uin
         send_error(app, seq, SHIM_E_BAD_LENGTH, SHIM_TICK);
         return;
     }
-    if (app->have_seq && seq != (uint16_t)(app->last_seq + 1u)) app->errors |= SHIM_ERR_SEQ_GAP;
-    app->have_seq = 1;
-    app->last_seq = seq;
     /* The previous command was not reached within one bench period: the edge-rate cap bites. */
     if (app->ticking && quad_lag(&app->quad) != 0) app->errors |= SHIM_ERR_ENCODER_RATE;
     int32_t count = (int32_t)shim_get_u32(p + 7);
@@ -97,6 +94,10 @@ static void on_tick(shim_app *app, const uint8_t *p, size_t n, uint16_t seq, uin
 
 static void on_console(shim_app *app, const uint8_t *p, size_t n, uint16_t seq) {
     uint8_t r[SHIM_HEAD_LEN + 200];
+    if (n > SHIM_HEAD_LEN + 200u) {
+        send_error(app, seq, SHIM_E_BAD_LENGTH, SHIM_CONSOLE);
+        return;
+    }
     if (n > SHIM_HEAD_LEN) app->hal->console_write(p + SHIM_HEAD_LEN, n - SHIM_HEAD_LEN);
     r[0] = SHIM_CONSOLE | SHIM_REPLY;
     shim_put_u16(r + 1, seq);
@@ -105,7 +106,7 @@ static void on_console(shim_app *app, const uint8_t *p, size_t n, uint16_t seq) 
 }
 
 void shim_app_handle(shim_app *app, const uint8_t *p, size_t n, uint32_t t_rx_us) {
-    if (n < SHIM_HEAD_LEN) return;
+    if (n < SHIM_HEAD_LEN) return; /* the decoder already counted it corrupt (payloads are 3..250 bytes) */
     uint8_t type = p[0];
     uint16_t seq = shim_get_u16(p + 1);
     if (type == SHIM_HELLO) {
@@ -116,6 +117,11 @@ void shim_app_handle(shim_app *app, const uint8_t *p, size_t n, uint32_t t_rx_us
         send_error(app, seq, SHIM_E_NO_HELLO, type);
         return;
     }
+    /* One seq counter covers every request type (docs/protocol.md 3): a CONSOLE or SAFE between
+     * two TICKs is no gap, a request that never arrived is. */
+    if (app->have_seq && seq != (uint16_t)(app->last_seq + 1u)) app->errors |= SHIM_ERR_SEQ_GAP;
+    app->have_seq = 1;
+    app->last_seq = seq;
     switch (type) {
     case SHIM_TICK: on_tick(app, p, n, seq, t_rx_us); break;
     case SHIM_CONSOLE:
@@ -123,6 +129,10 @@ void shim_app_handle(shim_app *app, const uint8_t *p, size_t n, uint32_t t_rx_us
         else send_error(app, seq, SHIM_E_UNKNOWN_TYPE, type);
         break;
     case SHIM_SAFE: {
+        if (n != SHIM_HEAD_LEN) {
+            send_error(app, seq, SHIM_E_BAD_LENGTH, SHIM_SAFE);
+            break;
+        }
         uint8_t r[SHIM_HEAD_LEN] = {SHIM_SAFE | SHIM_REPLY, 0, 0};
         shim_put_u16(r + 1, seq);
         shim_app_safe(app);

@@ -81,7 +81,8 @@ int shim_decoder_push(shim_decoder *d, uint8_t byte, uint8_t *out) {
     size_t len = d->len;
     d->len = 0;
     int n = (len >= 2) ? shim_cobs_decode(d->buf, len, out) : -1;
-    if (n < 3 || shim_crc16(out, (size_t)n - 2) != shim_get_u16(out + n - 2)) {
+    /* At least the 3-byte header and the CRC: a shorter payload is no message (corrupt, not silent). */
+    if (n < (int)SHIM_HEAD_LEN + 2 || shim_crc16(out, (size_t)n - 2) != shim_get_u16(out + n - 2)) {
         d->corrupt++;
         return 0;
     }

@@ -24,9 +24,11 @@ enum shim_errors {
     SHIM_ERR_ENCODER_RATE = 1u << 0, SHIM_ERR_RX_CORRUPT = 1u << 1, SHIM_ERR_RX_OVERFLOW = 1u << 2,
     SHIM_ERR_WATCHDOG = 1u << 3, SHIM_ERR_ADC_STALE = 1u << 4, SHIM_ERR_SEQ_GAP = 1u << 5,
 };
-enum shim_error_code { SHIM_E_UNKNOWN_TYPE = 1, SHIM_E_BAD_LENGTH = 2, SHIM_E_NO_HELLO = 3, SHIM_E_VERSION = 4 };
+/* The ERROR reply echoes the offending request's seq. (Code 4 is not used: a shim answers every
+ * HELLO with its own version and refuses later requests of another major with code 3.) */
+enum shim_error_code { SHIM_E_UNKNOWN_TYPE = 1, SHIM_E_BAD_LENGTH = 2, SHIM_E_NO_HELLO = 3 };
 
-#define SHIM_HEAD_LEN 3u           /* type u8, seq u16 */
+#define SHIM_HEAD_LEN 3u           /* type u8, seq u16: also the shortest payload */
 #define SHIM_HELLO_LEN (SHIM_HEAD_LEN + 2u)
 #define SHIM_TICK_LEN (SHIM_HEAD_LEN + 11u)
 #define SHIM_TICK_REPLY_LEN (SHIM_HEAD_LEN + 17u)

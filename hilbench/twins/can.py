@@ -1,7 +1,7 @@
 """I/O layer (test support): a stand-in CAN I/O node on a python-can bus, wired to the emulated board.
 
 It plays the node of a CAN rig with the rig's own frames (hilbench/io/can_frames.py): each of the
-bench's frames drives the board's pins (hilbench/io/board.py); when the last of them in a cycle
+bench's frames drives the board's pins (hilbench/twins/board.py); when the last of them in a cycle
 has come, it answers with its own frames (the board's DAC, PA12). python-can's `virtual`
 interface connects buses within one process only, so it serves from a thread.
 
@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import can
 
-from hilbench.io.board import StandInBoard
+from hilbench.twins.board import StandInBoard
 from hilbench.io.can_frames import build_layout
 from hilbench.rig.fieldbus import CanOptions, pins_for
 

@@ -2,7 +2,7 @@
 
 It plays the I/O module of a Modbus rig: the register map is the rig's own (the DAQ's manual,
 in hilbench/rig/fieldbus.py terms), a write to an output pin drives the board's pin
-(hilbench/io/board.py) and a read of an input pin samples the board's DAC or PA12 at that
+(hilbench/twins/board.py) and a read of an input pin samples the board's DAC or PA12 at that
 instant. It serves Modbus TCP on 127.0.0.1 (or RTU on a pty) from a thread with its own asyncio loop (pymodbus
 3.16: SimDevice with an `action` hook, ModbusTcpServer). Addresses outside the map's blocks are
 invalid, so a wrong map gets the exception reply a real module gives (2, illegal data address).
@@ -23,7 +23,7 @@ from pymodbus.server import ModbusSerialServer, ModbusTcpServer
 from pymodbus.simulator import SimData, SimDevice
 from pymodbus.simulator.simutils import DataType
 
-from hilbench.io.board import StandInBoard
+from hilbench.twins.board import StandInBoard
 from hilbench.io.modbus import decode, encode
 from hilbench.rig.fieldbus import BIT_KINDS, READ_PINS, WRITE_PINS, ModbusOptions, pins_for
 

@@ -18,7 +18,7 @@ from collections import deque
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design, design_from_config
 from hilbench.mcu import make_firmware
-from hilbench.mcu.firmware import Telemetry
+from hilbench.frames import Telemetry
 from hilbench.mcu.peripherals import PeripheralModel, Registers
 
 

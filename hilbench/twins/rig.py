@@ -1,28 +1,34 @@
-"""I/O layer (test support): a whole rig's stand-in, one emulated board behind every front a rig names.
+"""Twins: a whole rig's twin, one emulated board behind every front a rig names.
 
 For a rig file, `RigStandIn` builds one `StandInBoard` (the MCU running `controller`, its task
-timer in wall time) and wires to it a stand-in for each transport, on the signals the rig gives
-that transport: the serial shim on a TCP socket (shim_standin.py), a Modbus DAQ as a pymodbus
-server (modbus_standin.py), a CAN node on the rig's python-can channel (can_standin.py). `rig` is
-the rig with its ports pointed at them. As a process (everything but CAN: python-can's virtual
-bus does not leave the process):
+timer in wall time) and wires to it a twin for each transport, on the signals the rig gives
+that transport: the serial shim on a TCP socket (twins/shim.py), a Modbus DAQ as a pymodbus
+server (twins/modbus.py), a CAN node on the rig's python-can channel (twins/can.py). `rig` is
+the rig with its ports pointed at them. By hand, until Ctrl-C (or SIGTERM, or the end of a piped
+stdin), serving connection after connection:
 
-  python -m hilbench.io.rig_standin --rig configs/rigs/modbus_tcp_daq.toml [--controller c]
+  python -m hilbench.twins.rig --rig configs/rigs/modbus_tcp_daq.toml [--controller c]
+  python -m hilbench.twins.rig --rig my_can_node.toml   # can_node.toml with channel = "vcan0"
 
-prints `READY NAME=PORT ...` and serves until stdin closes or it is terminated.
+prints `READY NAME=PORT ...`: pass each as `hilbench run --rig ... --port NAME=PORT`. A CAN node
+serves on the rig's own interface and channel (a Linux vcan0, a USB adapter); python-can's
+`virtual` interface does not leave the process, so it is refused here.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 import signal
+import stat
 import sys
+import threading
 from typing import Any, Mapping
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
-from hilbench.io.board import StandInBoard
+from hilbench.twins.board import StandInBoard
 from hilbench.rig.registry import carried_by
 from hilbench.rig.schema import RigConfig
 
@@ -43,18 +49,18 @@ class RigStandIn:
                 spec = rig.transports[name]
                 kw = {"faults": faults[name]} if name in faults else {}
                 if spec.kind == "serial_shim":
-                    from hilbench.io.shim_standin import ShimStandIn, StandInThread
+                    from hilbench.twins.shim import ShimStandIn, StandInThread
 
                     front = StandInThread.tcp(ShimStandIn(config, controller, design, board=self.board,
                                                           wired=signals, **kw))
                     port = front.url
                 elif spec.kind == "modbus":
-                    from hilbench.io.modbus_standin import ModbusStandIn
+                    from hilbench.twins.modbus import ModbusStandIn
 
                     front = ModbusStandIn(self.board, spec.options, signals, **kw)
                     port = front.url
                 elif spec.kind == "can":
-                    from hilbench.io.can_standin import CanStandIn
+                    from hilbench.twins.can import CanStandIn
 
                     front = CanStandIn(self.board, spec.options, signals, **kw)
                     port = None
@@ -86,23 +92,31 @@ def main(argv: list[str] | None = None) -> int:
     from hilbench.config import load_config
     from hilbench.rig import load_rig
 
-    parser = argparse.ArgumentParser(prog="python -m hilbench.io.rig_standin",
-                                     description="A rig's stand-in: the emulated board behind its transports.")
-    parser.add_argument("--rig", required=True, help="rig TOML (its CAN transports need the in-process stand-in)")
+    parser = argparse.ArgumentParser(prog="python -m hilbench.twins.rig",
+                                     description="A rig's twin: the emulated board behind its transports, until "
+                                                 "Ctrl-C.")
+    parser.add_argument("--rig", required=True, help="rig TOML (configs/rigs/*.toml)")
     parser.add_argument("--config", help="bench TOML (default: the packaged type1_dc.toml)")
     parser.add_argument("--set", dest="overrides", action="append", default=[])
-    parser.add_argument("--controller", default="python", help="firmware the emulated MCU runs")
+    parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
     args = parser.parse_args(argv)
     sys.setswitchinterval(2e-4)   # the fronts must not wait 5 ms for the task thread's GIL
     rig = load_rig(args.rig)
-    if any(spec.kind == "can" for spec in rig.transports.values()):
-        parser.error("--rig: a CAN transport's virtual bus does not leave the process; use RigStandIn in-process")
-    signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
+    for name, spec in rig.transports.items():
+        if spec.kind == "can" and spec.options.interface == "virtual":
+            parser.error(f"--rig: transports.{name}: python-can's virtual bus does not leave the process; "
+                         f"serve the node on a real channel (interface = \"socketcan\", channel = \"vcan0\")")
+    done = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: done.set())
     with RigStandIn(rig, load_config(args.config, args.overrides), args.controller) as stand_in:
-        ports = " ".join(f"{name}={stand_in.rig.transports[name].options.port}" for name in stand_in.fronts)
-        print(f"READY {ports}", flush=True)
+        ports = " ".join(f"{name}={stand_in.rig.transports[name].options.port}" for name in stand_in.fronts
+                         if stand_in.rig.transports[name].kind != "can")
+        print(f"READY {ports}".rstrip(), flush=True)
         try:
-            sys.stdin.read()   # until the parent closes our stdin
+            if stat.S_ISFIFO(os.fstat(0).st_mode):   # a parent's pipe: its end is ours too
+                threading.Thread(target=lambda: (sys.stdin.read(), done.set()), daemon=True).start()
+            while not done.wait(0.2):
+                pass
         except KeyboardInterrupt:
             pass
     return 0
