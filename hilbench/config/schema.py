@@ -162,6 +162,16 @@ class VerdictConfig:
                                        "mean |v - v_ref| over the run [m/s]")
     u_tolerance_volts: float = spec(1e-6, "float", _non_negative, "a voltage in V >= 0",
                                     "allowed excess of |u| over the controller bounds [V]")
+    # Real-time rigs (0 in lockstep): a run that lost its pace fails, each as a fraction of the run.
+    rt_overrun_fraction_max: float = spec(0.01, "float", lambda v: 0 <= v <= 1, "a fraction in 0..1",
+                                          "largest share of plant ticks whose deadline had passed when the "
+                                          "loop came to them")
+    missed_tick_fraction_max: float = spec(0.01, "float", lambda v: 0 <= v <= 1, "a fraction in 0..1",
+                                           "largest share of the run's plant ticks skipped because the wall "
+                                           "clock had passed them")
+    missed_reply_fraction_max: float = spec(0.01, "float", lambda v: 0 <= v <= 1, "a fraction in 0..1",
+                                            "largest share of ticks whose reply did not come within the "
+                                            "transport's reply timeout (values held)")
 
 
 @dataclass(frozen=True)

@@ -99,15 +99,7 @@ class Bench:
 
     def _details(self) -> tuple[str, ...]:
         """One summary line from the clock and one from the transport, where they offer one."""
-        lines = []
-        for part in (self.clock, self.transport):
-            if callable(getattr(part, "summary", None)):
-                lines.append(part.summary())   # type: ignore[union-attr]
-            elif callable(getattr(part, "stats", None)):
-                stats = part.stats()   # type: ignore[union-attr]
-                if hasattr(stats, "report"):
-                    lines.append(stats.report())
-        return tuple(lines)
+        return tuple(line for line in (self.clock.summary(), self.transport.summary()) if line)
 
     def _wait_for_trigger(self, state: tuple[float, ...]) -> tuple[float, ...]:
         """Exchange idle frames at t = 0 until the MCU pulls PA12 low, then restart the plant.
@@ -177,7 +169,7 @@ class Bench:
             reply = exchange(SensorFrame(t, edges, pot_volts, pa12_high, bench_low))
             u = armature_volts(reply.dac_volts)
             plant_row((t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high), late,
-                       overrun))
+                       overrun, float(reply.reply_missed)))
             tm = reply.telemetry
             if tm is not None:
                 mcu_row((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,

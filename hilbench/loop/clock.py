@@ -28,6 +28,11 @@ class Clock(ABC):
     def stop(self) -> None:
         """Undo what start() changed (CPU pinning, scheduler); safe to call twice."""
 
+    def summary(self) -> str:
+        """A line for the run's output (empty in lockstep). Lateness, overruns and missed ticks are the
+        verdict's (scenario/verdict.py, from the recorded columns): said once, not here."""
+        return ""
+
 
 class VirtualClock(Clock):
     """Lockstep: no waiting, no lateness; the run is deterministic."""

@@ -52,11 +52,11 @@ class RealtimeStats:
     notes: tuple[str, ...]
 
     def report(self) -> str:
+        """The loop's own work per tick and the scheduling notes. Lateness, overruns and missed ticks
+        are printed once, by the verdict (from the recorded columns, so replay says the same)."""
         us = 1e6
-        return (f"real time: {self.ticks} ticks, lateness p50 {us * self.lateness_p50_s:.2f} us, "
-                f"p99 {us * self.lateness_p99_s:.1f} us, max {us * self.lateness_max_s:.1f} us; compute p50 "
-                f"{us * self.compute_p50_s:.1f} us, p99 {us * self.compute_p99_s:.1f} us, max "
-                f"{us * self.compute_max_s:.1f} us; {self.overruns} overruns, {self.missed_ticks} missed ticks"
+        return (f"real time: {self.ticks} ticks, loop compute p50 {us * self.compute_p50_s:.1f} us, p99 "
+                f"{us * self.compute_p99_s:.1f} us, max {us * self.compute_max_s:.1f} us"
                 + "".join(f"\n  note: {n}" for n in self.notes))
 
 
@@ -173,6 +173,9 @@ class WallClock(Clock):
         self.missed_ticks += self.missed
         # Never report exactly 0.0 on a wall clock: the loop reads a falsy lateness as "lockstep".
         return late if late > 0.0 else 1e-12
+
+    def summary(self) -> str:
+        return self.stats().report()
 
     def stats(self) -> RealtimeStats:
         late, comp = self._late[:self._n], self._compute[:self._nc]

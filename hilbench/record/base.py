@@ -4,7 +4,8 @@ The loop buffers samples and hands recorders whole blocks of columns (numpy arra
 second, so a recorder never pays per-sample costs. Two streams: `plant` at the plant rate and
 `mcu` at the task rate (one row per MPC tick). On a real-time rig the plant stream also says how
 late each tick woke (`lateness_s`, 0 in lockstep) and whether its deadline had passed before the
-loop came to it (`rt_overrun`, 0 or 1).
+loop came to it (`rt_overrun`, 0 or 1), and whether the transport's reply missed its deadline
+(`reply_missed`, 0 or 1: the tick held the previous values).
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ import numpy as np
 from hilbench.errors import HilbenchError
 
 PLANT_COLUMNS = ("t", "v", "omega", "x", "theta", "current", "v_ref", "u_volts", "encoder_count", "pot_volts",
-                 "dac_volts", "pa12_high", "lateness_s", "rt_overrun")
+                 "dac_volts", "pa12_high", "lateness_s", "rt_overrun", "reply_missed")
 MCU_COLUMNS = ("t", "tick", "compute_s", "qp_iterations", "qp_converged", "u_next_volts", "phi_meas", "theta_meas",
                "mu_v", "mu_omega", "mu_x", "mu_theta", "mu_current", "compute_instructions")
 STREAMS: dict[str, Sequence[str]] = {"plant": PLANT_COLUMNS, "mcu": MCU_COLUMNS}

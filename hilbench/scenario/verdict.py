@@ -63,9 +63,12 @@ class Verdict:
                      f"{m['sim_seconds']:.2f} s simulated in {m['wall_seconds']:.2f} s "
                      f"({m['realtime_factor']:.1f}x real time), {m['overruns']:.0f} overruns")
         if m.get("lateness_s_max", 0.0) > 0.0:
+            # The run's one lateness summary (the clock's own line gives the loop's compute only).
             lines.append(f"  real-time lateness p50 {1e6 * m['lateness_s_p50']:.2f} us, p99 "
                          f"{1e6 * m['lateness_s_p99']:.1f} us, max {1e6 * m['lateness_s_max']:.1f} us; "
-                         f"{m['rt_overruns']:.0f} real-time overruns (included above)")
+                         f"{m['rt_overruns']:.0f} real-time overruns (included above), "
+                         f"{m.get('missed_ticks', 0.0):.0f} missed ticks, {m.get('missed_replies', 0.0):.0f} "
+                         f"missed replies")
         if "compute_instructions_max" in m:
             lines.append(f"  MPC step: p50 {m['compute_instructions_p50']:.0f}, max {m['compute_instructions_max']:.0f} "
                          f"instructions (an instruction count under QEMU -icount, not a cycle count; "
@@ -103,6 +106,11 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
     rt_overruns = int(np.count_nonzero(plant["rt_overrun"])) if "rt_overrun" in plant else 0
     overruns = compute_overruns + rt_overruns
     not_converged = int(np.count_nonzero(mcu["qp_converged"] == 0))
+    # Real-time pace, each as a fraction of the run: ticks the wall clock skipped (no rows for them),
+    # ticks started after their deadline, ticks whose reply missed its deadline (values held).
+    plant_ticks = int(round(sim_seconds / config.plant.dt)) + 1
+    missed_ticks = max(0, plant_ticks - int(t.size))
+    replies_missed = int(np.count_nonzero(plant["reply_missed"])) if "reply_missed" in plant else 0
     expected_ticks = int(np.floor(sim_seconds / c.T + 1e-9))
     metrics = {
         "theta_max_abs_rad": float(np.max(np.abs(theta))),
@@ -122,6 +130,11 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
         "compute_s_max": float(np.max(compute)) if control_steps else 0.0,
         "compute_s_p50": float(np.median(compute)) if control_steps else 0.0,
         "qp_iterations_max": float(np.max(mcu["qp_iterations"])) if control_steps else 0.0,
+        "missed_ticks": float(missed_ticks),
+        "missed_replies": float(replies_missed),
+        "rt_overrun_fraction": rt_overruns / t.size,
+        "missed_tick_fraction": missed_ticks / plant_ticks,
+        "missed_reply_fraction": replies_missed / t.size,
     }
     # QEMU builds count instructions per step (-icount): an instruction count, not a cycle count.
     instructions = mcu["compute_instructions"] if "compute_instructions" in mcu else np.zeros(0)
@@ -144,6 +157,15 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
         Check("compute_in_period", compute_overruns == 0, metrics["compute_s_max"], c.T,
               "longest MPC task compute time [s] against the period"),
         Check("qp_converged", not_converged == 0, not_converged, 0, "ticks whose QP hit the iteration cap"),
+        Check("rt_overruns", metrics["rt_overrun_fraction"] <= v_cfg.rt_overrun_fraction_max,
+              metrics["rt_overrun_fraction"], v_cfg.rt_overrun_fraction_max,
+              "share of ticks started after their real-time deadline"),
+        Check("missed_ticks", metrics["missed_tick_fraction"] <= v_cfg.missed_tick_fraction_max,
+              metrics["missed_tick_fraction"], v_cfg.missed_tick_fraction_max,
+              "share of the run's ticks the wall clock skipped"),
+        Check("missed_replies", metrics["missed_reply_fraction"] <= v_cfg.missed_reply_fraction_max,
+              metrics["missed_reply_fraction"], v_cfg.missed_reply_fraction_max,
+              "share of ticks without a reply in time (values held)"),
     )
     extra: dict[str, object] = {}
     if not mcu_observable:
