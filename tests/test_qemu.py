@@ -91,3 +91,22 @@ def test_recording_is_closed_completed(config, design):
     assert result.outcome.status == "completed"
     assert rec.status == "completed"
     assert rec.columns("mcu")["compute_instructions"].size == 50
+
+
+def test_no_seq_gap_after_a_console_request(config, design):
+    """docs/protocol.md 3: one seq counter covers every request type, so the TICK after a CONSOLE is
+    no gap (the port flagged SEQ_GAP on every tick after a console command before)."""
+    from hilbench.mcu.peripherals import Registers
+    from hilbench.mcu.qemu_firmware import QemuFirmware
+    from hilbench.protocol import shim as sp
+
+    firmware = QemuFirmware(config, design)
+    try:
+        firmware.power_on(Registers())
+        # power_on ended with a TICK; now a CONSOLE and the next TICK.
+        answer = firmware._request(sp.CONSOLE, b"MPC start\n", unpack=sp.unpack_console_reply)
+        assert b"started" in answer.lower()
+        reply = firmware._exchange_tick(run_task=False)
+        assert not reply.errors & sp.ERR_SEQ_GAP
+    finally:
+        firmware.close()

@@ -49,6 +49,7 @@ static mpc_app_t app;
 static shim_decoder dec;
 static uint32_t corrupt_seen;
 static int have_seq;
+static uint16_t pending_errors;   /* SEQ_GAP seen on any request since the last TICK reply */
 static uint16_t last_seq;
 
 /* The port's registers: inputs from the last TICK, outputs the application wrote. */
@@ -166,12 +167,8 @@ static void on_hello(uint16_t seq)
 static void on_tick(const uint8_t *req, uint16_t seq, uint32_t t_rx)
 {
     uint8_t p[SHIM_TICK_REPLY_LEN + QEMU_TELEMETRY_LEN];
-    uint16_t errors = 0;
-    if (have_seq && seq != (uint16_t)(last_seq + 1u)) {
-        errors |= SHIM_ERR_SEQ_GAP;
-    }
-    have_seq = 1;
-    last_seq = seq;
+    uint16_t errors = pending_errors;
+    pending_errors = 0u;
     if (dec.corrupt != corrupt_seen) {
         corrupt_seen = dec.corrupt;
         errors |= SHIM_ERR_RX_CORRUPT;
@@ -273,6 +270,15 @@ static void on_payload(const uint8_t *payload, size_t n, uint32_t t_rx)
 {
     const uint8_t type = payload[0];
     const uint16_t seq = shim_get_u16(&payload[1]);
+    /* One seq counter covers every request type (docs/protocol.md 3): a CONSOLE between two TICKs
+     * is no gap. A HELLO restarts the tracking (on_hello). */
+    if (type != SHIM_HELLO) {
+        if (have_seq && seq != (uint16_t)(last_seq + 1u)) {
+            pending_errors |= SHIM_ERR_SEQ_GAP;
+        }
+        have_seq = 1;
+        last_seq = seq;
+    }
     switch (type) {
     case SHIM_HELLO:
         if (n != SHIM_HELLO_LEN) {
