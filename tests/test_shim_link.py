@@ -392,3 +392,32 @@ def test_the_shim_twin_by_hand_serves_connection_after_connection_until_ctrl_c(c
                 assert "MPC stopped" in shim.console("MPC stop")
         proc.send_signal(signal.SIGINT)
         assert proc.wait(timeout=10) == 0
+
+
+def test_the_modbus_twin_by_hand_serves_connection_after_connection_until_ctrl_c(config):
+    import signal
+    import subprocess
+    import sys
+
+    from transport_rigs import MODBUS_RIG, ROOT, _stop
+
+    from hilbench.io.base import SensorFrame
+    from hilbench.io.modbus import ModbusTransport
+
+    proc = subprocess.Popen([sys.executable, "-m", "hilbench.twins.modbus", "--rig", str(MODBUS_RIG), "--controller",
+                             CONTROLLER], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    try:
+        line = proc.stdout.readline().split()
+        assert line and line[0] == "READY", proc.stderr.read()
+        name, _, url = line[1].partition("=")
+        options = load_rig(MODBUS_RIG).transports[name].options
+        import dataclasses
+
+        for _ in range(2):
+            with ModbusTransport(dataclasses.replace(options, port=url, timeout_s=1.0), config.sensors.vref_volts,
+                                 frozenset(("potentiometer", "dac"))) as daq:
+                assert 0.0 <= daq.exchange(SensorFrame(0.0, 0, 1.0, True)).dac_volts <= config.sensors.vref_volts
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(timeout=10) == 0
+    finally:
+        _stop(proc)

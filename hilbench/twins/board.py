@@ -1,4 +1,4 @@
-"""I/O layer (test support): the emulated board under test, with its pins, for stand-in I/O fronts.
+"""Twins: the emulated board under test, with its pins, behind the shim, Modbus and CAN twins.
 
 One `StandInBoard` is the MCU running `controller` with its peripherals and registers, its 100 Hz
 task timer in wall time in its own thread (deadlines from the arming instant, as the interrupt

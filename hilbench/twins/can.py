@@ -1,4 +1,4 @@
-"""I/O layer (test support): a stand-in CAN I/O node on a python-can bus, wired to the emulated board.
+"""Twins: the CAN I/O node twin on a python-can bus, wired to the emulated board.
 
 It plays the node of a CAN rig with the rig's own frames (hilbench/io/can_frames.py): each of the
 bench's frames drives the board's pins (hilbench/twins/board.py); when the last of them in a cycle
@@ -7,6 +7,11 @@ interface connects buses within one process only, so it serves from a thread.
 
 It misbehaves on purpose (`CanFaults`): silence, or an error frame of a given SocketCAN class
 (0x40 bus-off, 0x80 bus error, ...) in place of its answer, after a number of cycles.
+
+By hand, until Ctrl-C, on the rig's own interface and channel (a Linux vcan0, a USB adapter;
+python-can's in-process `virtual` bus cannot reach a bench in another process):
+
+  python -m hilbench.twins.can --rig my_can_node.toml [--transport node]
 """
 
 from __future__ import annotations
@@ -86,3 +91,54 @@ class CanStandIn:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+    import signal
+    import sys
+
+    from hilbench.config import load_config
+    from hilbench.rig import load_rig
+    from hilbench.rig.registry import carried_by
+
+    parser = argparse.ArgumentParser(prog="python -m hilbench.twins.can",
+                                     description="A CAN I/O node twin on the rig's bus, wired to an emulated board; "
+                                                 "until Ctrl-C.")
+    parser.add_argument("--rig", required=True, help="rig TOML whose CAN transport's frames to serve")
+    parser.add_argument("--transport", help="the rig's CAN transport (default: its only one)")
+    parser.add_argument("--config", help="bench TOML (default: the packaged type1_dc.toml)")
+    parser.add_argument("--set", dest="overrides", action="append", default=[])
+    parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
+    args = parser.parse_args(argv)
+    rig = load_rig(args.rig)
+    names = [n for n, spec in rig.transports.items() if spec.kind == "can"]
+    name = args.transport or (names[0] if len(names) == 1 else "")
+    if name not in names:
+        parser.error(f"--transport: expected one of the rig's CAN transports: {', '.join(names) or 'none'}")
+    options = rig.transports[name].options
+    if options.interface == "virtual":
+        parser.error(f"--rig: transports.{name}: python-can's virtual bus does not leave the process; serve the "
+                     f"node on a real channel (interface = \"socketcan\", channel = \"vcan0\")")
+    sys.setswitchinterval(2e-4)
+    board = StandInBoard(load_config(args.config, args.overrides), args.controller).start()
+    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    try:
+        try:
+            node = CanStandIn(board, options, carried_by(rig).get(name, frozenset()))
+        except (can.CanError, OSError, ValueError) as exc:
+            print(f"{options.describe()}: cannot open the bus ({exc})", file=sys.stderr)
+            return 2
+        with node:
+            print(f"READY {name}={options.describe()}", flush=True)
+            try:
+                signal.pause()
+            except KeyboardInterrupt:
+                pass
+    finally:
+        board.close()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

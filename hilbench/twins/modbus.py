@@ -1,4 +1,4 @@
-"""I/O layer (test support): a stand-in Modbus DAQ, a pymodbus server wired to the emulated board.
+"""Twins: the Modbus DAQ twin, a pymodbus server wired to the emulated board.
 
 It plays the I/O module of a Modbus rig: the register map is the rig's own (the DAQ's manual,
 in hilbench/rig/fieldbus.py terms), a write to an output pin drives the board's pin
@@ -9,6 +9,11 @@ invalid, so a wrong map gets the exception reply a real module gives (2, illegal
 
 It misbehaves on purpose (`ModbusFaults`): an exception reply, silence (timeouts), a dropped
 connection, each after a number of requests.
+
+By hand, until Ctrl-C (a board of its own; the rig's other transports are not served, see
+twins/rig.py for a whole rig):
+
+  python -m hilbench.twins.modbus --rig configs/rigs/modbus_tcp_daq.toml [--transport daq] [--tcp 127.0.0.1:PORT]
 """
 
 from __future__ import annotations
@@ -44,8 +49,9 @@ class ModbusStandIn:
     """A Modbus TCP server on 127.0.0.1 whose registers are the board's pins: `with ModbusStandIn(...) as daq:`."""
 
     def __init__(self, board: StandInBoard, options: ModbusOptions, signals: frozenset[str] | None = None,
-                 faults: ModbusFaults = ModbusFaults(), serial_port: str | None = None) -> None:
-        """Modbus TCP on 127.0.0.1 (any free port), or RTU on `serial_port` (a pty's board end)."""
+                 faults: ModbusFaults = ModbusFaults(), serial_port: str | None = None, tcp_port: int = 0) -> None:
+        """Modbus TCP on 127.0.0.1 (`tcp_port`, 0: any free port), or RTU on `serial_port` (a pty's board end)."""
+        self.tcp_port = tcp_port
         self.board = board
         self.serial_port = serial_port
         self.options = options
@@ -141,7 +147,7 @@ class ModbusStandIn:
         async def main() -> None:
             try:
                 if self.serial_port is None:
-                    self._server = ModbusTcpServer(self._device(), address=("127.0.0.1", 0), trace_pdu=self._count)
+                    self._server = ModbusTcpServer(self._device(), address=("127.0.0.1", self.tcp_port), trace_pdu=self._count)
                 else:
                     self._server = ModbusSerialServer(self._device(), port=self.serial_port, framer=FramerType.RTU,
                                                       baudrate=self.options.baudrate, parity=self.options.parity,
@@ -177,3 +183,50 @@ class ModbusStandIn:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+    import signal
+    import sys
+
+    from hilbench.config import load_config
+    from hilbench.rig import load_rig
+    from hilbench.rig.registry import carried_by
+
+    parser = argparse.ArgumentParser(prog="python -m hilbench.twins.modbus",
+                                     description="A Modbus DAQ twin on 127.0.0.1, wired to an emulated board; until "
+                                                 "Ctrl-C.")
+    parser.add_argument("--rig", required=True, help="rig TOML whose Modbus transport's register map to serve")
+    parser.add_argument("--transport", help="the rig's Modbus transport (default: its only one)")
+    parser.add_argument("--tcp", metavar="127.0.0.1:PORT", default="127.0.0.1:0", help="where to listen (port 0: any)")
+    parser.add_argument("--config", help="bench TOML (default: the packaged type1_dc.toml)")
+    parser.add_argument("--set", dest="overrides", action="append", default=[])
+    parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
+    args = parser.parse_args(argv)
+    host, _, port = args.tcp.rpartition(":")
+    if host != "127.0.0.1" or not port.isdigit():
+        parser.error("--tcp: expected 127.0.0.1:PORT (the twin binds 127.0.0.1 only)")
+    rig = load_rig(args.rig)
+    names = [n for n, spec in rig.transports.items() if spec.kind == "modbus"]
+    name = args.transport or (names[0] if len(names) == 1 else "")
+    if name not in names:
+        parser.error(f"--transport: expected one of the rig's Modbus transports: {', '.join(names) or 'none'}")
+    sys.setswitchinterval(2e-4)
+    board = StandInBoard(load_config(args.config, args.overrides), args.controller).start()
+    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    try:
+        with ModbusStandIn(board, rig.transports[name].options, carried_by(rig).get(name),
+                           tcp_port=int(port)) as daq:
+            print(f"READY {name}={daq.url}", flush=True)
+            try:
+                signal.pause()
+            except KeyboardInterrupt:
+                pass
+    finally:
+        board.close()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
