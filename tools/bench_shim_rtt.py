@@ -98,9 +98,9 @@ def main() -> int:
             proc.wait()
         with socat_pty_pair() as (board, bench):
             with standin_process(["--device", board]):
-                rows.append(("Python stand-in, pty", transport_rtt(bench, args.ticks)))
+                rows.append(("shim twin, pty", transport_rtt(bench, args.ticks)))
         with standin_process(["--tcp", "127.0.0.1:0"]) as (_, line):
-            rows.append(("Python stand-in, TCP", transport_rtt(line.split()[1], args.ticks)))
+            rows.append(("shim twin, TCP", transport_rtt(line.split()[1], args.ticks)))
     floor = np.median(rows[0][1])
     print(f"shim protocol round trip, {args.ticks} ticks each, one a millisecond (median, p99, max in us)")
     for name, rtt in rows:

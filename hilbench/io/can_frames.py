@@ -4,7 +4,7 @@
 (bench -> board pins) and frames to wait for (board -> bench pins). A DBC message or signal that
 is not there, inline signals that overlap in their frame, a frame that would carry pins both
 ways or a signal too narrow for its pin's range are ConfigErrors naming the file, the message
-and the signal. The CAN transport and its stand-in node share the layout, so both ends encode
+and the signal. The CAN transport and its twin node (twins/can.py) share the layout, so both ends encode
 alike. cantools is imported here, when a rig chooses a CAN transport.
 """
 

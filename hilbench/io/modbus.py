@@ -50,7 +50,7 @@ class _QuietClient(logging.Filter):
     """Drops pymodbus' log records while one of the bench's own client calls runs in this thread.
 
     pymodbus logs every timeout and stale reply itself through one module logger; the bench
-    reports them once, in its summary. Other pymodbus users in the process (a stand-in server, a
+    reports them once, in its summary. Other pymodbus users in the process (a twin server, a
     user's own client in another thread) keep their log lines: no global level is changed.
     """
 

@@ -3,7 +3,7 @@
 The shim is a small MCU board (firmware/shim/, a Nucleo-F446RE) wired to the board under test:
 it turns each TICK request into quadrature edges, a potentiometer voltage and the PA12 level, and
 answers with the board's DAC voltage it sampled. Any pyserial URL works: `/dev/ttyACM0`,
-`socket://127.0.0.1:PORT` (the stand-in board), `loop://` (tests).
+`socket://127.0.0.1:PORT` (the shim twin, hilbench/twins/shim.py), `loop://` (tests).
 
 Faults never leave the port in a bad state and always name it: a port that cannot be opened,
 no hello answer or another protocol major version, the port lost mid-run, a reply that never

@@ -3,7 +3,7 @@
 A frame on the wire is COBS(payload || CRC-16/CCITT-FALSE(payload), little-endian) followed by
 one 0x00 delimiter. COBS removes every zero from the encoded bytes, so a receiver that loses
 bytes or starts listening mid-stream resynchronises at the next zero. The transport, the
-stand-in board and the firmware's C codec (firmware/shim/src/shim_proto.c) implement the same
+shim twin and the firmware's C codec (firmware/shim/src/shim_proto.c) implement the same
 rules; this module is shared by the first two.
 
 The decoder never raises on bad input: a frame whose COBS encoding, length or CRC is wrong is

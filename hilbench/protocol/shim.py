@@ -22,7 +22,7 @@ ERROR = 0xFF
 # Capability bits of the hello reply.
 CAP_CONSOLE = 1 << 0       # CONSOLE frames reach the board's serial console
 CAP_TRIGGER_DRIVE = 1 << 1  # the shim can drive PA12 low (TICK flag DRIVE_PA12_LOW)
-CAP_TELEMETRY = 1 << 2     # TICK replies may carry the board's task telemetry (stand-in boards)
+CAP_TELEMETRY = 1 << 2     # TICK replies may carry the board's task telemetry (the shim twin)
 
 # TICK request flags.
 DRIVE_PA12_LOW = 1 << 0
