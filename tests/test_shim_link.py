@@ -172,9 +172,10 @@ def test_twin_watchdog_makes_outputs_safe_and_says_so(greeted):
     standin = greeted()
     _tick(standin, 1, flags=sp.DRIVE_PA12_LOW)
     assert standin.board.bench_drives
-    standin.poll(time.perf_counter() + 0.05)
+    ticked = standin._last_tick_s   # the twin's clock of the last TICK: the test sets the time itself
+    standin.poll(ticked + 0.05)
     assert standin.board.bench_drives   # 50 ms: not yet
-    standin.poll(time.perf_counter() + 0.2)
+    standin.poll(ticked + 0.2)
     assert not standin.board.bench_drives   # trigger released by the twin itself
     assert _tick(standin, 2).errors & sp.ERR_WATCHDOG
 
