@@ -9,7 +9,8 @@ framing, or a payload that is not a valid message of its type), raises `ErrorRep
 answering one of its requests, and keeps the counters and the round-trip summary.
 
 Users: the serial shim transport (io/serial_shim.py), the QEMU firmware (mcu/qemu_firmware.py)
-and, on the answering side, the shim twin (twins/shim.py), which uses `FramedLink` alone.
+and, on the answering side, the shim twin (twins/shim.py), which serves an `FdStream` (a socket
+or a pty end) with the same frame codec.
 `LinkCounters` is also what the Modbus and CAN transports count into (through io/base.py), so
 every transport's summary line reads the same.
 """

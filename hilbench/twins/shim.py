@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import select
 import signal
 import socket
 import sys
@@ -37,6 +36,7 @@ from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
 from hilbench.protocol import shim as sp
 from hilbench.protocol.frame import FrameDecoder, encode_frame
+from hilbench.protocol.link import FdStream, LinkBroken
 from hilbench.twins.board import StandInBoard
 
 SHIM_DAC_BITS = SHIM_ADC_BITS = 12
@@ -88,17 +88,7 @@ class _Unplugged(Exception):
     pass
 
 
-@dataclass
-class _Link:
-    """A byte stream with a descriptor: a pty end or an accepted TCP connection."""
-
-    fd: int
-    recv: Callable[[int], bytes]
-    send: Callable[[bytes], None]
-    close: Callable[[], None]
-
-
-def _pty_link(path: str) -> _Link:
+def _pty_link(path: str) -> FdStream:
     import termios
     import tty
 
@@ -107,18 +97,17 @@ def _pty_link(path: str) -> _Link:
     return _fd_link(fd)
 
 
-def _fd_link(fd: int) -> _Link:
+def _fd_link(fd: int) -> FdStream:
     def send(data: bytes) -> None:
         view = memoryview(data)
         while view:
             view = view[os.write(fd, view):]
 
-    return _Link(fd, lambda n: os.read(fd, n), send, lambda: os.close(fd))
+    return FdStream(fd, lambda n: os.read(fd, n), send, lambda: os.close(fd))
 
 
-def _socket_link(conn: socket.socket) -> _Link:
-    conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-    return _Link(conn.fileno(), conn.recv, conn.sendall, conn.close)
+def _socket_link(conn: socket.socket) -> FdStream:
+    return FdStream.of_socket(conn)
 
 
 def _toward(position: int, target: int, max_edges: int) -> int:
@@ -337,26 +326,26 @@ class ShimStandIn:
         if self.owns_board:
             self.board.close()
 
-    def serve(self, link: _Link, stop: threading.Event) -> None:
+    def serve(self, link: FdStream, stop: threading.Event) -> None:
         """Answer requests on `link` until `stop` is set or the link closes; the link is closed then."""
         try:
             while not stop.is_set():
-                ready, _, _ = select.select([link.fd], [], [], 0.01)
-                self.poll()
-                if not ready:
-                    continue
                 try:
-                    data = link.recv(4096)
-                except OSError:
-                    break
+                    data = link.read(0.01)
+                except LinkBroken:
+                    break   # the bench closed the link, or the line is gone
+                self.poll()
                 if not data:
-                    break   # the bench closed the link
+                    continue
                 try:
                     replies = self.receive(data)
                 except _Unplugged:
                     return
-                for wire in replies:
-                    link.send(wire)
+                try:
+                    for wire in replies:
+                        link.write(wire)
+                except LinkBroken:
+                    break
         finally:
             link.close()
 
@@ -364,7 +353,7 @@ class ShimStandIn:
 class StandInThread:
     """A shim twin serving from a thread, link after link: `with StandInThread.tcp(...) as board:`."""
 
-    def __init__(self, standin: ShimStandIn, open_link: Callable[[threading.Event], _Link | None],
+    def __init__(self, standin: ShimStandIn, open_link: Callable[[threading.Event], FdStream | None],
                  url: str, close_listener: Callable[[], None] = lambda: None) -> None:
         self.standin = standin
         self.url = url
@@ -393,7 +382,7 @@ class StandInThread:
         server.settimeout(0.05)
         port = server.getsockname()[1]
 
-        def accept(stop: threading.Event) -> _Link | None:
+        def accept(stop: threading.Event) -> FdStream | None:
             while not stop.is_set():
                 try:
                     conn, _ = server.accept()
@@ -421,7 +410,7 @@ class StandInThread:
         self.close()
 
 
-def _open_pty() -> tuple[_Link, str, int]:
+def _open_pty() -> tuple[FdStream, str, int]:
     """A pty of our own: (the twin's end, the path the bench opens, the bench end's fd we hold open so
     that a bench closing its end does not end the link: connection after connection)."""
     import termios
