@@ -1,19 +1,19 @@
 #!/usr/bin/env python3
-"""Benchmark: the per-tick cost of each rig transport against its stand-in, beside the serial shim.
+"""Benchmark: the per-tick cost of each rig transport against its twin, beside the serial shim.
 
 Measured side by side in one run, one tick a millisecond like the loop, each as the bench's
 transport sees it (exchange(): send the tick's frame, wait for the reply), the board's MPC
 started so its task timer runs:
 
-  serial shim   SerialShimTransport to the Python stand-in board on TCP (the reference)
-  Modbus TCP    ModbusTransport to the stand-in DAQ (pymodbus server), the example rig's map:
+  serial shim   SerialShimTransport to the shim twin on TCP (the reference)
+  Modbus TCP    ModbusTransport to the DAQ twin (pymodbus server), the example rig's map:
                 potentiometer write (holding 0) + DAC read (input 0): 2 requests a tick, fewer
                 when the potentiometer code did not change
   Modbus FC23   the same pins as holding registers, one read/write-multiple request a tick
-  CAN virtual   CanTransport to the stand-in node on python-can's virtual bus, the example DBC:
+  CAN virtual   CanTransport to the CAN node twin on python-can's virtual bus, the example DBC:
                 one frame out, one back
 
-The stand-ins of the shim and Modbus run in a child process (python -m hilbench.twins.rig),
+The twins of the shim and Modbus run in a child process (python -m hilbench.twins.rig),
 so the bench side has the process to itself; CAN's virtual bus cannot leave the process, so
 its node runs in a thread here (its cost includes the node's share of this process's GIL).
 Ratios are per-tick medians over the shim's median. Costs are wall time per exchange [us].
@@ -121,7 +121,7 @@ def main() -> int:
         measure("CAN virtual (node in-process)", stand_in.rig, CanTransport, "1 frame out, 1 back")
 
     ref = np.median(rows[0][1])
-    print(f"per-tick cost of each transport against its stand-in, {args.ticks} ticks each, one a millisecond "
+    print(f"per-tick cost of each transport against its twin, {args.ticks} ticks each, one a millisecond "
           f"(median, p99, max in us)")
     for label, cost, extra in rows:
         print(f"  {label:32} median {1e6 * np.median(cost):6.0f}  p99 {1e6 * np.quantile(cost, 0.99):6.0f}  "
