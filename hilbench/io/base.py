@@ -66,7 +66,7 @@ class Transport(ABC):
         if not self.realtime_link:
             return ""
         extra = self._summary_extra()
-        return self.counters.summary(self.name, self.counters.exchanges) + (f", {extra}" if extra else "")
+        return self.counters.summary(self.name) + (f", {extra}" if extra else "")
 
     def _summary_extra(self) -> str:
         """What a backend adds to its summary line (requests per exchange, the shim's error bits)."""

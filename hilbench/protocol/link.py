@@ -107,10 +107,11 @@ class LinkCounters:
             return "round trip n/a"
         return f"round trip median {1e6 * _quantile(rt, 0.5):.0f} us p99 {1e6 * _quantile(rt, 0.99):.0f} us"
 
-    def summary(self, name: str, ticks: int) -> str:
-        """The line a run prints under its verdict, the same for every transport."""
-        return (f"{name}: {ticks} ticks, {self.round_trip_text()}, {self.missed} missed replies, {self.stale} stale, "
-                f"{self.corrupt} corrupt frames dropped")
+    def summary(self, name: str) -> str:
+        """The line a run prints under its verdict, the same for every transport. An exchange is a
+        tick that talked to the device (a Modbus `poll_every` or CAN `tx_every` skips the others)."""
+        return (f"{name}: {self.exchanges} exchanges, {self.round_trip_text()}, {self.missed} missed replies, "
+                f"{self.stale} stale, {self.corrupt} corrupt frames dropped")
 
 
 class FramedLink:
