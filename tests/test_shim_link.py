@@ -422,3 +422,27 @@ def test_the_modbus_twin_by_hand_serves_connection_after_connection_until_ctrl_c
         assert proc.wait(timeout=10) == 0
     finally:
         _stop(proc)
+
+
+def test_the_rig_twin_by_hand_serves_its_shim_again_and_stops_on_ctrl_c(config):
+    import signal
+    import subprocess
+    import sys
+
+    from transport_rigs import MODBUS_RIG, ROOT, _stop
+
+    proc = subprocess.Popen([sys.executable, "-m", "hilbench.twins.rig", "--rig", str(MODBUS_RIG), "--controller",
+                             CONTROLLER], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, cwd=ROOT)
+    try:
+        line = proc.stdout.readline().split()
+        assert line and line[0] == "READY", proc.stderr.read()
+        ports = dict(item.split("=", 1) for item in line[1:])
+        for _ in range(2):   # the shim front takes connection after connection
+            with SerialShimTransport(ports["shim"], config.sensors, hello_timeout_s=5.0) as shim:
+                assert shim.info.name == "hilbench stand-in"
+        assert proc.poll() is None   # a closed stdin does not end it: only Ctrl-C or SIGTERM
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(timeout=10) == 0
+    finally:
+        _stop(proc)
