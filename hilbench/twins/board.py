@@ -22,6 +22,11 @@ from hilbench.frames import Telemetry
 from hilbench.mcu.peripherals import PeripheralModel, Registers
 
 
+def sigterm_as_ctrl_c(signum: int, frame: object) -> None:
+    """A twin run by hand stops the same way on SIGTERM (a parent, systemd) as on Ctrl-C."""
+    raise KeyboardInterrupt
+
+
 class StandInBoard:
     """The emulated MCU and its pins; `start()` runs its task timer, `close()` powers it off."""
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import can
 
-from hilbench.twins.board import StandInBoard
+from hilbench.twins.board import StandInBoard, sigterm_as_ctrl_c
 from hilbench.io.can_frames import build_layout
 from hilbench.rig.fieldbus import CanOptions, pins_for
 
@@ -122,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
                      f"node on a real channel (interface = \"socketcan\", channel = \"vcan0\")")
     sys.setswitchinterval(2e-4)
     board = StandInBoard(load_config(args.config, args.overrides), args.controller).start()
-    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    signal.signal(signal.SIGTERM, sigterm_as_ctrl_c)
     try:
         try:
             node = CanStandIn(board, options, carried_by(rig).get(name, frozenset()))

@@ -28,7 +28,7 @@ from pymodbus.server import ModbusSerialServer, ModbusTcpServer
 from pymodbus.simulator import SimData, SimDevice
 from pymodbus.simulator.simutils import DataType
 
-from hilbench.twins.board import StandInBoard
+from hilbench.twins.board import StandInBoard, sigterm_as_ctrl_c
 from hilbench.io.modbus import decode, encode
 from hilbench.rig.fieldbus import BIT_KINDS, READ_PINS, WRITE_PINS, ModbusOptions, pins_for
 
@@ -214,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--transport: expected one of the rig's Modbus transports: {', '.join(names) or 'none'}")
     sys.setswitchinterval(2e-4)
     board = StandInBoard(load_config(args.config, args.overrides), args.controller).start()
-    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    signal.signal(signal.SIGTERM, sigterm_as_ctrl_c)
     try:
         with ModbusStandIn(board, rig.transports[name].options, carried_by(rig).get(name),
                            tcp_port=int(port)) as daq:

@@ -37,7 +37,7 @@ from hilbench.design.design import Design
 from hilbench.protocol import shim as sp
 from hilbench.protocol.frame import FrameDecoder, encode_frame
 from hilbench.protocol.link import FdStream, LinkBroken
-from hilbench.twins.board import StandInBoard
+from hilbench.twins.board import StandInBoard, sigterm_as_ctrl_c
 
 SHIM_DAC_BITS = SHIM_ADC_BITS = 12
 MAX_EDGE_RATE_HZ = 100_000
@@ -447,7 +447,7 @@ def main(argv: list[str] | None = None) -> int:
     sys.setswitchinterval(2e-4)   # the protocol thread must not wait 5 ms for the task thread's GIL
     config = load_config(args.config, args.overrides)
     faults = StandInFaults.parse(args.fault)
-    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    signal.signal(signal.SIGTERM, sigterm_as_ctrl_c)
     stop = threading.Event()
     try:
         if args.tcp:
