@@ -17,7 +17,7 @@ from __future__ import annotations
 import select
 import socket
 import time
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Callable, TypeVar
 
 from hilbench.config.schema import BenchConfig, SensorsConfig
 from hilbench.errors import PortUnavailable, TransportError
@@ -28,6 +28,8 @@ from hilbench.protocol.link import ErrorReply, LinkBroken, RequestLink
 
 if TYPE_CHECKING:
     from hilbench.rig.schema import SerialShimOptions
+
+_T = TypeVar("_T")
 
 try:
     import serial
@@ -203,7 +205,8 @@ class SerialShimTransport(Transport):
     def ticks(self) -> int:
         return self.counters.exchanges
 
-    def _io(self, fn, *args):
+    def _io(self, fn: Callable[..., _T], *args: Any) -> _T:
+        """fn(*args) on the link; a broken line becomes a TransportError naming the port."""
         try:
             return fn(*args)
         except LinkBroken as exc:
@@ -240,7 +243,7 @@ class SerialShimTransport(Transport):
             got = self._io(self.link.wait, sp.TICK, (self._seq,), deadline, sp.unpack_tick_reply,
                            self._keep_telemetry)
         except ErrorReply as exc:
-            self._refused(exc)
+            raise self._refused(exc) from exc
         if got is not None:
             reply = sp.unpack_tick_reply(got.payload)
             if reply.telemetry is not None:
@@ -268,12 +271,13 @@ class SerialShimTransport(Transport):
         return self._with_telemetry(ActuatorFrame(self._last.dac_volts, self._last.pa12_pulled_low, None,
                                                   reply_missed=True))
 
-    def _refused(self, exc: ErrorReply) -> None:
+    def _refused(self, exc: ErrorReply) -> TransportError:
+        """The fault an ERROR reply to a TICK, CONSOLE or SAFE is (docs/protocol.md 8)."""
         if exc.code == sp.E_NO_HELLO:
-            raise TransportError(f"{self.url}: the shim restarted mid-run (it asks for a hello again): "
-                                 f"power or reset glitch on the shim board") from exc
-        raise TransportError(f"{self.url}: the shim refused a request of type 0x{exc.request_type:02x} (error "
-                             f"{exc.code}, {sp.ERROR_CODE_NAMES.get(exc.code, 'unknown code')})") from exc
+            return TransportError(f"{self.url}: the shim restarted mid-run (it asks for a hello again): "
+                                  f"power or reset glitch on the shim board")
+        return TransportError(f"{self.url}: the shim refused a request of type 0x{exc.request_type:02x} (error "
+                              f"{exc.code}, {sp.ERROR_CODE_NAMES.get(exc.code, 'unknown code')})")
 
     def _with_telemetry(self, frame: ActuatorFrame) -> ActuatorFrame:
         if not self._telemetry:
@@ -305,7 +309,7 @@ class SerialShimTransport(Transport):
                 if exc.code == sp.E_UNKNOWN_TYPE:
                     self.has_console = False
                     return "(this shim has no console link: type the command on the board's own terminal)"
-                self._refused(exc)
+                raise self._refused(exc) from exc
             if reply is not None:
                 answer += reply.payload[3:].decode("ascii", "replace")
                 if "\n" in answer:
