@@ -223,6 +223,7 @@ class QemuFirmware(Firmware):
         except LinkBroken as exc:
             raise self._fail(f"127.0.0.1:{self.port}: cannot write to QEMU's USART2 ({exc}){self._exit_note()}") from exc
         deadline = time.perf_counter() + timeout_s
+        malformed = link.counters.malformed
         while True:
             try:
                 # Short waits, so a QEMU that died is noticed within 0.2 s rather than at the deadline.
@@ -235,6 +236,9 @@ class QemuFirmware(Firmware):
             if reply is not None:
                 link.counters.round_trips_s.append(reply.round_trip_s)
                 return reply.payload
+            if link.counters.malformed != malformed:   # lockstep: a damaged reply is a firmware bug, say so now
+                raise self._fail(f"QEMU firmware ({self.elf}): a malformed reply to {self._name(kind)} (wrong length "
+                                 f"for its type, docs/protocol.md section 10); QEMU stopped")
             if time.perf_counter() >= deadline:
                 if retry:
                     raise _NoReply()
