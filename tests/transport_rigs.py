@@ -66,7 +66,7 @@ def modbus_daq_over_tcp(**kw) -> Iterator[RigConfig]:
 @contextlib.contextmanager
 def can_node_on_virtual_bus(controller: str = CONTROLLER) -> Iterator[RigConfig]:
     from hilbench.config import load_config
-    from hilbench.io.rig_standin import RigStandIn
+    from hilbench.twins.rig import RigStandIn
 
     with RigStandIn(on_virtual_bus(load_rig(CAN_RIG)), load_config(), controller) as stand_in:
         yield stand_in.rig

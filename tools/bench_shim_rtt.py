@@ -72,7 +72,7 @@ def transport_rtt(url: str, ticks: int) -> np.ndarray:
         for k in range(ticks):
             shim.exchange(SensorFrame(k * 0.001, k, 1.65, True))
             time.sleep(0.001)
-        return np.array(shim.round_trips)
+        return np.array(shim.counters.round_trips_s)
 
 
 def main() -> int:
@@ -97,9 +97,9 @@ def main() -> int:
             proc.wait()
         with socat_pty_pair() as (board, bench):
             with standin_process(["--device", board]):
-                rows.append(("Python stand-in, pty", transport_rtt(bench, args.ticks)))
+                rows.append(("shim twin, pty", transport_rtt(bench, args.ticks)))
         with standin_process(["--tcp", "127.0.0.1:0"]) as (_, line):
-            rows.append(("Python stand-in, TCP", transport_rtt(line.split()[1], args.ticks)))
+            rows.append(("shim twin, TCP", transport_rtt(line.split()[1], args.ticks)))
     floor = np.median(rows[0][1])
     print(f"shim protocol round trip, {args.ticks} ticks each, one a millisecond (median, p99, max in us)")
     for name, rtt in rows:

@@ -57,16 +57,9 @@ FORBIDDEN: list[tuple[str, str, str]] = [
     ("hilbench.io", "hilbench.mcu.firmware", "io/ must not import the firmware oracle"),
 ]
 
-# (importer, imported): violations the `link` branch (issue 11 items 3-4) removes.
-KNOWN: set[tuple[str, str]] = {
-    ("hilbench.io.base", "hilbench.mcu.firmware"),           # Telemetry moves out of mcu/firmware.py
-    ("hilbench.io.serial_shim", "hilbench.mcu.firmware"),    # Telemetry, ditto
-    ("hilbench.io.board", "hilbench.mcu.firmware"),          # the stand-in board moves to twins/
-    ("hilbench.io.rig_standin", "hilbench.rig.registry"),    # the rig stand-in moves to twins/
-    ("hilbench.io.rig_standin", "hilbench.rig"),
-    ("hilbench.rig.fieldbus", "hilbench.io.can_frames"),     # the io/can_frames <-> rig/fieldbus circle
-}
-KNOWN_CYCLES: list[frozenset[str]] = [frozenset({"hilbench.io.can_frames", "hilbench.rig.fieldbus"})]
+# (importer, imported): violations tolerated for now (none: keep it that way).
+KNOWN: set[tuple[str, str]] = set()
+KNOWN_CYCLES: list[frozenset[str]] = []
 
 
 @dataclass(frozen=True)

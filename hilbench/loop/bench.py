@@ -29,7 +29,7 @@ from hilbench.config.schema import BenchConfig
 from hilbench.errors import HilbenchError, TransportError
 from hilbench.io.base import SensorFrame, Transport
 from hilbench.loop.clock import Clock, VirtualClock, wall_seconds
-from hilbench.io.base import Telemetry
+from hilbench.frames import Telemetry
 from hilbench.plants.base import Plant
 from hilbench.record.base import BlockBuffer, EventKind, McuRow, PlantRow, Recorder
 from hilbench.record.interrupts import interrupt_reason, noted_signal, run_ending, run_scope, signal_name
@@ -107,15 +107,7 @@ class Bench:
 
     def _details(self) -> tuple[str, ...]:
         """One summary line from the clock and one from the transport, where they offer one."""
-        lines = []
-        for part in (self.clock, self.transport):
-            if callable(getattr(part, "summary", None)):
-                lines.append(part.summary())   # type: ignore[union-attr]
-            elif callable(getattr(part, "stats", None)):
-                stats = part.stats()   # type: ignore[union-attr]
-                if hasattr(stats, "report"):
-                    lines.append(stats.report())
-        return tuple(lines)
+        return tuple(line for line in (self.clock.summary(), self.transport.summary()) if line)
 
     def _wait_for_trigger(self, state: tuple[float, ...]) -> tuple[float, ...]:
         """Exchange idle frames at t = 0 until the MCU pulls PA12 low, then restart the plant.
@@ -186,7 +178,7 @@ class Bench:
             reply = exchange(SensorFrame(t, edges, pot_volts, pa12_high, bench_low))
             u = armature_volts(reply.dac_volts)
             plant_row(PlantRow(t, *state, v_ref(t), u, edges, pot_volts, reply.dac_volts, float(pa12_high), late,
-                               overrun))
+                               overrun, float(reply.reply_missed)))
             tm = reply.telemetry
             if tm is not None:
                 mcu_row(mcu_row_of(t, tm))

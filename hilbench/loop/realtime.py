@@ -52,11 +52,11 @@ class RealtimeStats:
     notes: tuple[str, ...]
 
     def report(self) -> str:
+        """The loop's own work per tick and the scheduling notes. Lateness, overruns and missed ticks
+        are printed once, by the verdict (from the recorded columns, so replay says the same)."""
         us = 1e6
-        return (f"real time: {self.ticks} ticks, lateness p50 {us * self.lateness_p50_s:.2f} us, "
-                f"p99 {us * self.lateness_p99_s:.1f} us, max {us * self.lateness_max_s:.1f} us; compute p50 "
-                f"{us * self.compute_p50_s:.1f} us, p99 {us * self.compute_p99_s:.1f} us, max "
-                f"{us * self.compute_max_s:.1f} us; {self.overruns} overruns, {self.missed_ticks} missed ticks"
+        return (f"real time: {self.ticks} ticks, loop compute p50 {us * self.compute_p50_s:.1f} us, p99 "
+                f"{us * self.compute_p99_s:.1f} us, max {us * self.compute_max_s:.1f} us"
                 + "".join(f"\n  note: {n}" for n in self.notes))
 
 
@@ -172,6 +172,9 @@ class WallClock(Clock):
                                f"its deadline (period {1e3 * self.period_s:g} ms, overrun policy abort)")
         self.missed_ticks += self.missed
         return late   # >= 0: the spin ends at or after the deadline (the loop asks `overran`, not this)
+
+    def summary(self) -> str:
+        return self.stats().report()
 
     def stats(self) -> RealtimeStats:
         late, comp = self._late[:self._n], self._compute[:self._nc]

@@ -4,7 +4,8 @@ The loop buffers samples and hands recorders whole blocks of columns (numpy arra
 second, so a recorder never pays per-sample costs. Two streams: `plant` at the plant rate and
 `mcu` at the task rate (one row per MPC tick). On a real-time rig the plant stream also says how
 late each tick woke (`lateness_s`, 0 in lockstep) and whether its deadline had passed before the
-loop came to it (`rt_overrun`, 0 or 1).
+loop came to it (`rt_overrun`, 0 or 1), and whether the transport's reply missed its deadline
+(`reply_missed`, 0 or 1: the tick held the previous values).
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ class PlantRow(NamedTuple):
     pa12_high: float       # PA12 level on the wire (1 = high)
     lateness_s: float      # how late a real-time tick woke (0 in lockstep) [s]
     rt_overrun: float      # 1: the tick's deadline had passed before the loop came to it
+    reply_missed: float    # 1: the transport's reply missed its deadline (the tick held the previous values)
 
 
 class McuRow(NamedTuple):

@@ -24,8 +24,8 @@ from hilbench.rig.load import load_rig
 from hilbench.rig.schema import RigConfig
 
 # The stand-ins' modules (run with python -m).
-SHIM_STANDIN = "hilbench.io.shim_standin"
-RIG_STANDIN = "hilbench.io.rig_standin"
+SHIM_STANDIN = "hilbench.twins.shim"
+RIG_STANDIN = "hilbench.twins.rig"
 _PACKAGE_ROOT = Path(__file__).resolve().parents[2]   # the folder holding this hilbench package
 
 

@@ -1,4 +1,4 @@
-"""I/O layer (test support): the emulated board under test, with its pins, for stand-in I/O fronts.
+"""Twins: the emulated board under test, with its pins, behind the shim, Modbus and CAN twins.
 
 One `StandInBoard` is the MCU running `controller` with its peripherals and registers, its 100 Hz
 task timer in wall time in its own thread (deadlines from the arming instant, as the interrupt
@@ -18,8 +18,13 @@ from collections import deque
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design, design_from_config
 from hilbench.mcu import make_firmware
-from hilbench.mcu.firmware import Telemetry
+from hilbench.frames import Telemetry
 from hilbench.mcu.peripherals import PeripheralModel, Registers
+
+
+def sigterm_as_ctrl_c(signum: int, frame: object) -> None:
+    """A twin run by hand stops the same way on SIGTERM (a parent, systemd) as on Ctrl-C."""
+    raise KeyboardInterrupt
 
 
 class StandInBoard:
