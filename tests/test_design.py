@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import scipy.integrate
@@ -171,3 +173,24 @@ def test_cli_design_writes_the_named_arrays(tmp_path, capsys):
 def test_cli_design_bad_override_exits_2(capsys):
     assert main(["design", "--set", "robot.mc=-1"]) == 2
     assert "robot.mc" in capsys.readouterr().err
+
+
+def test_the_memory_summary_agrees_with_the_fit_check(capsys):
+    """One estimate: the summary of a design that fits says so in flash and RAM shares below 100 %,
+    and a design the header refuses is reported with the same numbers as the refusal."""
+    from hilbench.design.header import render_header
+
+    assert main(["design", "--set", "controller.horizon=100"]) == 0
+    printed = capsys.readouterr().out
+    assert "const matrices" in printed and "flash" in printed and "fits the STM32F446" in printed
+    shares = [float(s) for s in re.findall(r"\(([\d.]+) %", printed)]
+    assert len(shares) == 2 and all(0 < s < 100 for s in shares), printed
+
+    config = load_config(overrides=["controller.horizon=126"])
+    design = design_from_config(config)
+    memory = design.firmware_memory()
+    assert not memory.fits
+    assert "does NOT fit" in design.summary() and memory.report() in design.summary()
+    with pytest.raises(DesignError) as refused:
+        render_header(config, design)
+    assert memory.report() in str(refused.value)

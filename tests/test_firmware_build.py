@@ -135,3 +135,25 @@ def test_stm32f446_elf_boots_to_its_clock_setup_in_qemu(tmp_path):
         proc.wait(timeout=10)
         proc.stdin.close()
         proc.stdout.close()
+
+
+@arm
+@pytest.mark.parametrize("horizon, general_inequalities", [(1, False), (20, False), (20, True), (100, False)])
+def test_the_designs_memory_estimate_bounds_the_linkers_figures(tmp_path, horizon, general_inequalities):
+    """`Design.firmware_memory` (what `design` prints and the fit check uses) is the linker's figure
+    of `make -C firmware arm` rounded up by at most 3 KB, never below it."""
+    from hilbench.config import load_config
+    from hilbench.design import design_from_config
+    from hilbench.design.header import write_header
+
+    config = load_config(overrides=[f"controller.horizon={horizon}"])
+    design = design_from_config(config)
+    header = write_header(config, design, tmp_path / "gen" / "mpc_params.h", general_inequalities=general_inequalities)
+    done = make("arm", tmp_path, f"PARAMS={header}")
+    assert done.returncode == 0, done.stdout + done.stderr
+    match = re.search(r"STM32F446 flash: (\d+) of 524288 bytes .*RAM: (\d+) of 131072 bytes", done.stdout)
+    assert match, done.stdout
+    flash, ram = int(match.group(1)), int(match.group(2))
+    estimate = design.firmware_memory(general_inequalities)
+    assert flash <= estimate.flash_bytes <= flash + 3 * 1024, (flash, estimate)
+    assert ram <= estimate.ram_bytes <= ram + 3 * 1024, (ram, estimate)

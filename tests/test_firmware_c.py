@@ -141,8 +141,8 @@ def test_matching_header_given_explicitly_builds_and_runs(config, design, tmp_pa
 
 
 def test_horizon_that_does_not_fit_the_f446_is_a_design_error():
-    config = load_config(overrides=["controller.horizon=150"])
-    with pytest.raises(DesignError, match="controller.horizon = 150: .* KB flash"):
+    config = load_config(overrides=["controller.horizon=127"])
+    with pytest.raises(DesignError, match="controller.horizon = 127: .*flash .* KB of 512 KB"):
         render_header(config, design_from_config(config))
 
 
@@ -186,8 +186,8 @@ def test_emulated_mcu_ticks_the_c_firmware_at_the_task_rate(config, design):
 
 
 def test_cli_run_with_a_horizon_too_long_for_the_f446_is_a_usage_error(capsys):
-    assert main(["run", "--set", "controller.horizon=150", "--duration", "0.1"]) == 2
-    assert "controller.horizon = 150" in capsys.readouterr().err
+    assert main(["run", "--set", "controller.horizon=127", "--duration", "0.1"]) == 2
+    assert "controller.horizon = 127" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("T", [0.01, 0.005, 0.003, 0.0125])

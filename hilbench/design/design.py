@@ -24,7 +24,37 @@ from hilbench.model.robot import RobotModel
 # The arrays `hilbench design --out` writes, in this order (the MATLAB script's names).
 NPZ_NAMES = ("A B Cr Dr Cm Dm T N Ad Bd Qo Ro Lo Qy Ru Az Bz Qz Sz Rz Qf H Gamma Nx Nu Lineq mineq").split()
 
+F446_FLASH_BYTES = 512 * 1024
 F446_RAM_BYTES = 128 * 1024
+# What the firmware needs besides the sizes counted in `firmware_memory` (code, vector table,
+# stack, console and frame buffers), calibrated against `make -C firmware arm` (arm-none-eabi-size)
+# so the estimate is never below the linker's figures and at most ~3 KB above them
+# (tests/test_firmware_build.py checks that for several horizons).
+FIRMWARE_FLASH_OVERHEAD_BYTES = 10 * 1024
+FIRMWARE_RAM_OVERHEAD_BYTES = 11 * 1024
+
+
+@dataclass(frozen=True)
+class FirmwareMemory:
+    """What the C firmware built from a design takes on the STM32F446 [bytes].
+
+    The matrices (H, H^-1, Gamma, the observer, the reference steps) are `const float` arrays, so
+    they live in flash; RAM holds the QP workspace, the observer state, the stack and buffers.
+    """
+
+    flash_bytes: int
+    ram_bytes: int
+
+    @property
+    def fits(self) -> bool:
+        return self.flash_bytes <= F446_FLASH_BYTES and self.ram_bytes <= F446_RAM_BYTES
+
+    def report(self) -> str:
+        """One line: flash and RAM use as bytes and as a share of the F446's."""
+        return (f"flash {self.flash_bytes / 1024:.1f} KB of {F446_FLASH_BYTES // 1024} KB "
+                f"({100 * self.flash_bytes / F446_FLASH_BYTES:.1f} %; the const matrices H, H^-1, Gamma, observer), "
+                f"RAM {self.ram_bytes / 1024:.1f} KB of {F446_RAM_BYTES // 1024} KB "
+                f"({100 * self.ram_bytes / F446_RAM_BYTES:.1f} %; QP workspace, stack, buffers)")
 
 
 @dataclass(frozen=True)
@@ -75,10 +105,20 @@ class Design:
         """Write the arrays named in NPZ_NAMES (scalars as 0-d arrays)."""
         np.savez(path, **{name: np.asarray(getattr(self, name)) for name in NPZ_NAMES})
 
-    def float32_bytes(self) -> dict[str, int]:
-        """What H and Gamma (and the observer) take in the MCU's RAM as float32."""
-        return {"H": self.H.size * 4, "Gamma": self.Gamma.size * 4,
-                "observer": (self.Ad.size + self.Bd.size + self.Lo.size + self.Cm.size) * 4}
+    def firmware_memory(self, general_inequalities: bool = False) -> FirmwareMemory:
+        """The one estimate of what the C firmware of this design takes on the F446.
+
+        `hilbench design` prints it and the firmware header refuses a design that does not fit by
+        it. Flash: the const float32 arrays of mpc_params.h (Gamma, H and H^-1, the observer, Nx
+        and the reference, and with general inequalities Lineq, mineq, the dual matrix and rows).
+        RAM: the MPC state's k, g, u and bounds and the QP solver's N x N and N-vector workspace.
+        """
+        n = self.N
+        m = self.Lineq.shape[0] if general_inequalities else 0
+        flash = 4 * (self.Gamma.size + 2 * self.H.size + self.Ad.size + self.Bd.size + self.Lo.size
+                     + self.Nx.size + 8 + m * m + 2 * m * n + m + n) + FIRMWARE_FLASH_OVERHEAD_BYTES
+        ram = 4 * (n * n + 8 * n + self.Gamma.shape[1] + 4 * self.nx + m * m + 9 * m) + FIRMWARE_RAM_OVERHEAD_BYTES
+        return FirmwareMemory(flash_bytes=flash, ram_bytes=ram)
 
     def poles(self) -> dict[str, np.ndarray]:
         """Open-loop (continuous, rad/s), observer and unconstrained closed-loop (discrete) poles."""
@@ -90,8 +130,7 @@ class Design:
     def summary(self) -> str:
         """A readable report of poles, conditioning and memory."""
         poles = self.poles()
-        mem = self.float32_bytes()
-        total = sum(mem.values())
+        memory = self.firmware_memory()
 
         def fmt(values: np.ndarray) -> str:
             values = sorted(values, key=lambda z: (-abs(z), z.real))
@@ -105,8 +144,9 @@ class Design:
             f"  closed-loop poles, unconstrained (z): {fmt(poles['closed_loop'])}",
             f"  observer gain Lo: max |entry| {np.max(np.abs(self.Lo)):.4g}",
             f"  cond(H) = {np.linalg.cond(self.H):.4g}",
-            f"  float32 RAM: H {mem['H']} B, Gamma {mem['Gamma']} B, observer {mem['observer']} B, "
-            f"total {total} B = {100 * total / F446_RAM_BYTES:.1f} % of the F446's {F446_RAM_BYTES // 1024} KB",
+            f"  C firmware on the STM32F446: {memory.report()}",
+            "  " + ("fits the STM32F446" if memory.fits else
+                    "does NOT fit the STM32F446: `design --header` and the C firmware refuse it; shorten the horizon"),
         ]
         return "\n".join(lines)
 

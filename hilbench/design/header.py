@@ -22,15 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
-from hilbench.design.design import Design, design_hash
+from hilbench.design.design import F446_FLASH_BYTES, F446_RAM_BYTES, Design, design_hash
 from hilbench.errors import DesignError, HilbenchError
-
-F446_FLASH_BYTES = 512 * 1024
-F446_RAM_BYTES = 128 * 1024
-# What the firmware needs besides the generated matrices (code, vectors, stack, buffers), measured
-# from the ARM build with N = 20 and rounded up; the header refuses designs that cannot fit.
-FIRMWARE_FLASH_OVERHEAD_BYTES = 24 * 1024
-FIRMWARE_RAM_OVERHEAD_BYTES = 12 * 1024
 
 HASH_PATTERN = re.compile(r'^#define MPC_DESIGN_HASH "([0-9a-f]+)"', re.MULTILINE)
 
@@ -96,16 +89,6 @@ def position_state(design: Design) -> tuple[int, float] | None:
     return None
 
 
-def memory_estimate(design: Design, general_inequalities: bool = False) -> dict[str, int]:
-    """Bytes the firmware needs on the F446: const matrices in flash, QP workspace in RAM."""
-    n = design.N
-    m = design.Lineq.shape[0] if general_inequalities else 0
-    flash = 4 * (design.Gamma.size + 2 * design.H.size + design.Ad.size + design.Bd.size + design.Lo.size
-                 + design.Nx.size + 8 + m * m + 2 * m * n + m + n) + FIRMWARE_FLASH_OVERHEAD_BYTES
-    ram = 4 * (n * n + 8 * n + design.Gamma.shape[1] + 4 * design.nx + m * m + 9 * m) + FIRMWARE_RAM_OVERHEAD_BYTES
-    return {"flash": flash, "ram": ram}
-
-
 def feasible_point(Lineq: np.ndarray, mineq: np.ndarray) -> np.ndarray:
     """A strictly feasible u of Lineq u <= mineq (the Chebyshev centre, by LP), for the firmware's
     fallback: it never returns an infeasible u, whatever its dual solve did."""
@@ -130,12 +113,10 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
     """
     if design.design_hash != design_hash(config):
         raise DesignError("firmware header: the design was not made from this config (design hash differs)")
-    mem = memory_estimate(design, general_inequalities)
-    if mem["flash"] > F446_FLASH_BYTES or mem["ram"] > F446_RAM_BYTES:
+    memory = design.firmware_memory(general_inequalities)
+    if not memory.fits:
         raise DesignError(
-            f"controller.horizon = {design.N}: the firmware would need about {mem['flash'] // 1024} KB flash and "
-            f"{mem['ram'] // 1024} KB RAM, the STM32F446 has {F446_FLASH_BYTES // 1024} KB and "
-            f"{F446_RAM_BYTES // 1024} KB; shorten the horizon")
+            f"controller.horizon = {design.N}: the firmware would need {memory.report()}; shorten the horizon")
     s, c = config.sensors, config.controller
     nx, nz, ny = design.nx, design.nz, design.Cm.shape[0]
     N = design.N
