@@ -161,12 +161,12 @@ def _recorders(args: argparse.Namespace,
 
 def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.assemble import DEFAULT_CONTROLLER, run_scenario
-    from hilbench.config import load_config
+    from hilbench.config import check_duration, load_config
     from hilbench.record import write_csv
 
     config = load_config(args.config, args.overrides)
-    if args.duration is not None and args.duration <= 0:
-        raise ConfigError(f"--duration: expected seconds > 0, got {args.duration}")
+    if args.duration is not None:
+        check_duration(config, args.duration, "--duration")
     controller = args.controller or DEFAULT_CONTROLLER
     if args.target == "qemu":
         if args.controller is not None or args.rig:

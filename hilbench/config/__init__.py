@@ -1,6 +1,6 @@
 """Configuration layer: TOML bench files parsed once into typed, validated objects."""
 
-from hilbench.config.load import apply_override, default_config_path, load_config, parse_config
+from hilbench.config.load import apply_override, check_duration, default_config_path, load_config, parse_config
 from hilbench.config.schema import (
     BenchConfig,
     ControllerConfig,
@@ -15,5 +15,5 @@ from hilbench.config.schema import (
 __all__ = [
     "BenchConfig", "ControllerConfig", "ObserverConfig", "PlantConfig", "RobotConfig",
     "ScenarioConfig", "SensorsConfig", "VerdictConfig",
-    "apply_override", "default_config_path", "load_config", "parse_config",
+    "apply_override", "check_duration", "default_config_path", "load_config", "parse_config",
 ]

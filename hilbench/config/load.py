@@ -8,15 +8,45 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import reprlib
 import tomllib
 from importlib import resources
 from pathlib import Path
 from typing import Any, Iterable
 
-from hilbench.config.schema import PLANT_SIGNALS, SECTIONS, BenchConfig, Matrix
+from hilbench.config.schema import (BOUNDS, MAX_PLANT_STEPS, MAX_TEXT_CHARS, PLANT_SIGNALS, SECTIONS,
+                                    SIZE_BOUNDS, BenchConfig, Matrix)
 from hilbench.errors import ConfigError
 
 DEFAULT_CONFIG_NAME = "type1_dc.toml"
+COMMAND_LINE_PATH_KEYS = ("plant.path", "plant.build_from")
+NONE_WORDS = ("", "none", "None")   # what an optional key takes to mean "not set"
+
+_SHOWN = reprlib.Repr()
+_SHOWN.maxlevel, _SHOWN.maxstring, _SHOWN.maxother, _SHOWN.maxlong = 3, 60, 60, 40
+
+
+def shown(value: Any) -> str:
+    """A value as an error message quotes it: repr (control characters escaped), cut to ~60
+    characters and 3 levels of nesting, so a 1 MB string or a 3000-deep table is not echoed whole."""
+    return _SHOWN.repr(value)
+
+
+def _name(key: str) -> str:
+    """A TOML key as it appears in a message: as is when printable, else escaped and cut."""
+    return key if key.isprintable() and len(key) <= 60 else shown(key)
+
+
+def _toml(text: str, where: str) -> dict[str, Any]:
+    """tomllib.loads, with its non-TOML failures (a too deep nesting, a too long integer) as ConfigError."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{where}: not valid TOML: {exc}") from exc
+    except RecursionError:
+        raise ConfigError(f"{where}: not a usable config: arrays or tables nested too deeply") from None
+    except ValueError as exc:   # an integer of more than 4300 digits
+        raise ConfigError(f"{where}: not a usable config: {shown(str(exc))}") from None
 
 
 def default_config_path() -> Path:
@@ -34,10 +64,7 @@ def load_config(path: str | Path | None = None, overrides: Iterable[str] = ()) -
         raise ConfigError(f"{where}: no such config file") from None
     except OSError as exc:
         raise ConfigError(f"{where}: cannot read config file ({exc.strerror})") from exc
-    try:
-        raw = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{where}: not valid TOML: {exc}") from exc
+    raw = _toml(text, where)
     for item in overrides:
         apply_override(raw, item, where)
     return parse_config(raw, where, default_name=path.stem)
@@ -48,12 +75,14 @@ def apply_override(raw: dict[str, Any], item: str, where: str) -> None:
     key, sep, value_text = item.partition("=")
     section, dot, name = key.strip().partition(".")
     if not sep or not dot or not section or not name:
-        raise ConfigError(f"--set {item!r}: expected section.key=value, e.g. controller.horizon=15")
+        raise ConfigError(f"--set {shown(item)}: expected section.key=value, e.g. controller.horizon=15")
     if section not in SECTIONS:
-        raise ConfigError(f"--set {item!r}: unknown section [{section}]; known: {', '.join(SECTIONS)}")
+        raise ConfigError(f"--set {shown(item)}: unknown section [{_name(section)}]; known: {', '.join(SECTIONS)}")
     try:
-        value = tomllib.loads(f"v = {value_text.strip()}")["v"]
-    except tomllib.TOMLDecodeError:
+        value = _toml(f"v = {value_text.strip()}", f"--set {_name(key.strip())}")["v"]
+    except ConfigError as exc:
+        if "not valid TOML" not in str(exc):
+            raise
         value = value_text.strip()
     table = raw.setdefault(section, {})
     if not isinstance(table, dict):
@@ -62,7 +91,11 @@ def apply_override(raw: dict[str, Any], item: str, where: str) -> None:
     for sub in tables:
         table = table.setdefault(sub, {})
         if not isinstance(table, dict):
-            raise ConfigError(f"--set {item!r}: {section}.{sub} is not a table")
+            raise ConfigError(f"--set {shown(item)}: {section}.{_name(sub)} is not a table")
+    if key.strip() in COMMAND_LINE_PATH_KEYS and isinstance(value, str) and value not in NONE_WORDS:
+        # A path typed on the command line is relative to the working directory (as the shell's
+        # completion shows it), not to the config file's folder as the same key in the file is.
+        value = str(Path.cwd() / value)
     table[leaf] = value
 
 
@@ -70,10 +103,11 @@ def parse_config(raw: dict[str, Any], where: str, default_name: str = "bench") -
     """Validate a raw TOML dict into a BenchConfig; `where` names the source in errors."""
     unknown = sorted(set(raw) - set(SECTIONS) - {"name"})
     if unknown:
-        raise ConfigError(f"{where}: unknown section or key {unknown[0]!r}; known sections: {', '.join(SECTIONS)}")
+        raise ConfigError(f"{where}: unknown section or key {shown(unknown[0])}; known sections: {', '.join(SECTIONS)}")
     name = raw.get("name", default_name)
-    if not isinstance(name, str) or not name:
-        raise ConfigError(f"{where}: name: expected a non-empty string")
+    if not isinstance(name, str) or not name or not name.isprintable() or len(name) > 200:
+        raise ConfigError(f"{where}: name: expected a non-empty line of at most 200 printable characters, "
+                          f"got {shown(name)}")
     sections = {sec: _parse_section(cls, raw.get(sec, {}), where, sec) for sec, cls in SECTIONS.items()}
     config = BenchConfig(name=name, source=where, **sections)
     _check_cross_fields(config, where)
@@ -86,7 +120,7 @@ def _parse_section(cls: type, table: Any, where: str, section: str) -> Any:
     fields = {f.name: f for f in dataclasses.fields(cls)}
     unknown = sorted(set(table) - set(fields))
     if unknown:
-        raise ConfigError(f"{where}: {section}.{unknown[0]}: unknown key; known keys: {', '.join(fields)}")
+        raise ConfigError(f"{where}: {section}.{_name(unknown[0])}: unknown key; known keys: {', '.join(fields)}")
     values = {}
     for key, value in table.items():
         f = fields[key]
@@ -94,62 +128,125 @@ def _parse_section(cls: type, table: Any, where: str, section: str) -> Any:
         parsed = _convert(value, f.metadata["kind"], at)
         check = f.metadata["check"]
         if parsed is not None and check is not None and not check(parsed):
-            raise ConfigError(f"{at}: expected {f.metadata['expect']}, got {value!r}")
+            raise ConfigError(f"{at}: expected {f.metadata['expect']}, got {shown(value)}")
+        if parsed is not None:
+            check_bounds(f"{section}.{key}", parsed, at)
         values[key] = parsed
     return cls(**values)
+
+
+def check_bounds(key: str, value: Any, at: str) -> None:
+    """The one place where BOUNDS and SIZE_BOUNDS (schema.py) are enforced for `section.key`."""
+    limit = SIZE_BOUNDS.get(key)
+    if limit is not None and len(value) > limit:
+        raise ConfigError(f"{at}: expected at most {limit} entries, got {len(value)}")
+    if key == "scenario.v_ref":
+        for column, bound_key in ((0, "scenario.v_ref.t_s"), (1, "scenario.v_ref.v_mps")):
+            for row in value:
+                _check_bound(bound_key, row[column], at)
+        return
+    if key not in BOUNDS:
+        return
+    if isinstance(value, tuple):   # a matrix: each entry
+        for row in value:
+            for entry in row:
+                _check_bound(key, entry, at)
+    else:
+        _check_bound(key, value, at)
+
+
+def _check_bound(key: str, value: float, at: str) -> None:
+    bound = BOUNDS[key]
+    if not bound.holds(value):
+        raise ConfigError(f"{at}: expected {bound.expect()} ({bound.reason}), got {shown(value)}")
+
+
+def check_duration(config: BenchConfig, duration_s: Any, where: str) -> float:
+    """A run length (scenario.duration or `--duration`): finite, > 0, within its bound and within
+    the most plant steps a run may keep in memory."""
+    if isinstance(duration_s, bool) or not isinstance(duration_s, (int, float)) or not math.isfinite(duration_s) \
+            or duration_s <= 0:
+        raise ConfigError(f"{where}: expected a duration in s > 0 (a finite number), got {shown(duration_s)}")
+    _check_bound("scenario.duration", duration_s, where)
+    steps = duration_s / config.plant.dt
+    if steps > MAX_PLANT_STEPS:
+        raise ConfigError(f"{where}: {duration_s:g} s at plant.dt = {config.plant.dt:g} s is {steps:.3g} plant steps; "
+                          f"a run keeps every step in memory (112 B each) and may have at most {MAX_PLANT_STEPS:,}: "
+                          "shorten the run or lengthen plant.dt")
+    return float(duration_s)
 
 
 def _convert(value: Any, kind: str, at: str) -> Any:
     optional = kind.endswith("?")
     kind = kind.rstrip("?")
-    if optional and value in ("", "none", "None"):
+    if optional and value in NONE_WORDS:
         return None
     if kind == "float":
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"{at}: expected a number, got {value!r}")
+            raise ConfigError(f"{at}: expected a number, got {shown(value)}")
         if not math.isfinite(value):
-            raise ConfigError(f"{at}: expected a finite number, got {value!r}")
+            raise ConfigError(f"{at}: expected a finite number, got {shown(value)}")
         return float(value)
     if kind == "int":
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(f"{at}: expected an integer, got {value!r}")
+            raise ConfigError(f"{at}: expected an integer, got {shown(value)}")
         return value
     if kind == "bool":
         if not isinstance(value, bool):
-            raise ConfigError(f"{at}: expected true or false, got {value!r}")
+            raise ConfigError(f"{at}: expected true or false, got {shown(value)}")
         return value
     if kind == "str":
         if not isinstance(value, str):
-            raise ConfigError(f"{at}: expected a string, got {value!r}")
+            raise ConfigError(f"{at}: expected a string, got {shown(value)}")
+        if len(value) > MAX_TEXT_CHARS or not value.isprintable():
+            raise ConfigError(f"{at}: expected a line of at most {MAX_TEXT_CHARS} printable characters, "
+                              f"got {shown(value)}")
         return value
     if kind == "matrix":
         return _matrix(value, at)
     if kind in ("strmap", "valuemap"):
         return _mapping(value, kind, at)
     if kind == "steps":
-        steps = _matrix(value, at, allow_diagonal=False)
-        if any(len(row) != 2 for row in steps) or not steps:
-            raise ConfigError(f"{at}: expected a list of [t_s, value] pairs, got {value!r}")
-        times = [row[0] for row in steps]
-        if times != sorted(times) or times[0] < 0:
-            raise ConfigError(f"{at}: step times must be >= 0 and increasing, got {times}")
-        return steps
+        return _steps(value, at)
     raise AssertionError(f"unknown config kind {kind}")
 
 
 def _mapping(value: Any, kind: str, at: str) -> tuple[tuple[str, Any], ...]:
     """A TOML table of names to strings (strmap) or to numbers and booleans (valuemap), in file order."""
     if not isinstance(value, dict):
-        raise ConfigError(f"{at}: expected a table of name = value, got {value!r}")
+        raise ConfigError(f"{at}: expected a table of name = value, got {shown(value)}")
     pairs = []
     for name, item in value.items():
+        if not name.isprintable() or len(name) > 200:
+            raise ConfigError(f"{at}.{_name(name)}: expected a variable name of printable characters")
         if kind == "strmap" and (not isinstance(item, str) or not item):
-            raise ConfigError(f"{at}.{name}: expected a variable name (a string), got {item!r}")
+            raise ConfigError(f"{at}.{name}: expected a variable name (a string), got {shown(item)}")
+        if kind == "strmap" and (not item.isprintable() or len(item) > 200):
+            raise ConfigError(f"{at}.{name}: expected a variable name of printable characters, got {shown(item)}")
         if kind == "valuemap" and (not isinstance(item, (bool, int, float))
                                    or (isinstance(item, float) and not math.isfinite(item))):
-            raise ConfigError(f"{at}.{name}: expected a finite number or true/false, got {item!r}")
+            raise ConfigError(f"{at}.{name}: expected a finite number or true/false, got {shown(item)}")
+        if kind == "valuemap" and isinstance(item, int) and not isinstance(item, bool) and not -2**63 <= item < 2**63:
+            raise ConfigError(f"{at}.{name}: expected an integer an FMU can hold (64 bits at most), got {shown(item)}")
         pairs.append((name, item))
     return tuple(pairs)
+
+
+def _steps(value: Any, at: str) -> Matrix:
+    """Reference steps: a non-empty list of [t_s, value] pairs of finite numbers, times increasing from >= 0."""
+    expected = "a list of [t_s, v_mps] pairs, e.g. [[0.0, 0.0], [10.0, 1.0]]"
+    if not isinstance(value, list) or not value:
+        raise ConfigError(f"{at}: expected {expected}, got {shown(value)}")
+    steps = []
+    for i, row in enumerate(value):
+        if not isinstance(row, list) or len(row) != 2 or any(
+                isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) for x in row):
+            raise ConfigError(f"{at}: step {i}: expected a [t_s, v_mps] pair of finite numbers, got {shown(row)}")
+        steps.append((float(row[0]), float(row[1])))
+    times = [t for t, _ in steps]
+    if times != sorted(times) or times[0] < 0:
+        raise ConfigError(f"{at}: step times must be >= 0 and increasing, got {shown(times)}")
+    return tuple(steps)
 
 
 def _matrix(value: Any, at: str, allow_diagonal: bool = True) -> Matrix:
@@ -157,14 +254,14 @@ def _matrix(value: Any, at: str, allow_diagonal: bool = True) -> Matrix:
 
     def number(x: Any) -> float:
         if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-            raise ConfigError(f"{at}: expected finite numbers, got {x!r}")
+            raise ConfigError(f"{at}: expected finite numbers, got {shown(x)}")
         return float(x)
 
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return ((number(value),),)
     if isinstance(value, list) and value and all(not isinstance(v, list) for v in value):
         if not allow_diagonal:
-            raise ConfigError(f"{at}: expected a list of rows, got {value!r}")
+            raise ConfigError(f"{at}: expected a list of rows, got {shown(value)}")
         diag = [number(v) for v in value]
         return tuple(tuple(d if i == j else 0.0 for j in range(len(diag))) for i, d in enumerate(diag))
     if isinstance(value, list) and value and all(isinstance(v, list) for v in value):
@@ -172,7 +269,7 @@ def _matrix(value: Any, at: str, allow_diagonal: bool = True) -> Matrix:
         if len({len(row) for row in rows}) != 1:
             raise ConfigError(f"{at}: rows of different lengths")
         return rows
-    raise ConfigError(f"{at}: expected a number, a list (diagonal) or a list of rows, got {value!r}")
+    raise ConfigError(f"{at}: expected a number, a list (diagonal) or a list of rows, got {shown(value)}")
 
 
 def _check_cross_fields(config: BenchConfig, where: str) -> None:
@@ -198,6 +295,7 @@ def _check_cross_fields(config: BenchConfig, where: str) -> None:
         raise ConfigError(f"{where}: plant.path: expected the .fmu file (relative to the config file) for kind = \"fmu\"")
     if config.scenario.v_ref[0][0] != 0.0:
         raise ConfigError(f"{where}: scenario.v_ref: the first step must start at t = 0")
+    check_duration(config, config.scenario.duration, f"{where}: scenario.duration")
 
 
 def _shape(m: Matrix) -> tuple[int, int]:

@@ -116,9 +116,10 @@ class PlantConfig:
                      "plant backend")
     dt: float = spec(0.001, "float", _positive, "a step in s > 0", "plant integration step [s] (the FMU's communication step)")
     seed: int = spec(0, "int", None, "", "seed of every random source of a run (sensor noise)")
-    path: str | None = spec(None, "str?", lambda s: bool(s), "a file name", "kind = fmu: the .fmu file, relative to the config file")
+    path: str | None = spec(None, "str?", lambda s: bool(s), "a file name", "kind = fmu: the .fmu file, relative to the config file (given with --set: to the working directory)")
     build_from: str | None = spec(None, "str?", lambda s: bool(s), "a folder name",
-                                  "kind = fmu: FMU source folder (fmus/<name>), relative to the config file; the run "
+                                  "kind = fmu: FMU source folder (fmus/<name>), relative to the config file (given with --set: "
+                                  "to the working directory); the run "
                                   "builds `path` from it when `path` is missing or older than its sources")
     fmi_version: int = spec(2, "int", lambda n: n in (2, 3), "2 or 3", "kind = fmu: FMI version built from build_from")
     map: StrMap = spec((), "strmap", None, "",
@@ -157,7 +158,10 @@ class VerdictConfig:
     theta_max_abs_rad: float = spec(0.35, "float", _positive, "an angle in rad > 0",
                                     "the pendulum never leans further than this [rad]")
     theta_final_abs_rad: float = spec(0.02, "float", _positive, "an angle in rad > 0",
-                                      "largest |theta| over the last second of the run [rad]")
+                                      "largest |theta| over the run's last theta_settle_window_s [rad]")
+    theta_settle_window_s: float = spec(1.0, "float", _positive, "a duration in s > 0",
+                                        "theta_settled looks at this last part of the run [s]; a run shorter "
+                                        "than twice it is too short to judge settling (the check says so)")
     v_track_err_mean_mps: float = spec(0.1, "float", _positive, "a speed in m/s > 0",
                                        "mean |v - v_ref| over the run [m/s]")
     u_tolerance_volts: float = spec(1e-6, "float", _non_negative, "a voltage in V >= 0",
@@ -188,3 +192,89 @@ SECTIONS: dict[str, type] = {
     "scenario": ScenarioConfig,
     "verdict": VerdictConfig,
 }
+
+
+# ---------------------------------------------------------------------------------------------
+# Bounds: every size and rate a config can ask for, with the reason for its limit. `load.py`
+# checks them in one place (after the kind and `check` of each field), before anything is
+# designed, built or run, so an input that would blow up memory, time or the C build is refused
+# with exit 2. Keys are "section.key"; a matrix's bound applies to each entry, and
+# "scenario.v_ref.t_s" / ".v_mps" to the two columns of the reference steps.
+
+
+@dataclass(frozen=True)
+class Bound:
+    """Inclusive limits of a number (None: no limit on that side) and why they are there."""
+
+    min: float | None
+    max: float | None
+    reason: str
+
+    def holds(self, value: float) -> bool:
+        return (self.min is None or value >= self.min) and (self.max is None or value <= self.max)
+
+    def expect(self) -> str:
+        if self.min is not None and self.max is not None:
+            return f"a value in [{self.min:g}, {self.max:g}]"
+        return f"a value >= {self.min:g}" if self.min is not None else f"a value <= {self.max:g}"
+
+
+MAX_DURATION_S = 3600.0
+MAX_PLANT_STEPS = 5_000_000
+MAX_HORIZON = 128
+MAX_TEXT_CHARS = 4096
+MAX_TABLE_ENTRIES = 1000
+
+_ROBOT = "a bench-top robot's parameter; far outside it the model's products (e.g. mp*l^2) overflow or underflow"
+_VOLTS = "the firmware holds volts as float32; +-1000 V is beyond any lab amplifier"
+_WEIGHT = "a weight beyond 1e12 leaves the float32 firmware's QP no significant digits"
+BOUNDS: dict[str, Bound] = {
+    "robot.mc": Bound(1e-6, 1e3, _ROBOT),
+    "robot.mp": Bound(1e-6, 1e3, _ROBOT),
+    "robot.l": Bound(1e-6, 100.0, _ROBOT),
+    "robot.J": Bound(None, 1e3, _ROBOT),
+    "robot.dc": Bound(None, 1e6, _ROBOT),
+    "robot.dp": Bound(None, 1e6, _ROBOT),
+    "robot.r": Bound(1e-6, 10.0, _ROBOT),
+    "robot.K": Bound(1e-6, 100.0, _ROBOT),
+    "robot.N": Bound(1e-6, 1e4, _ROBOT),
+    "robot.R": Bound(1e-6, 1e6, _ROBOT),
+    "robot.L": Bound(1e-6, 100.0, _ROBOT),
+    "robot.g": Bound(1e-6, 100.0, _ROBOT),
+    "controller.T": Bound(1e-4, 1.0, "the MCU task runs at 1 Hz to 10 kHz (the lab's is 100 Hz)"),
+    "controller.horizon": Bound(1, MAX_HORIZON, "the firmware's const H, H^-1 and Gamma take ~32 N^2 bytes: "
+                                "beyond 128 they can never fit the STM32F446's 512 KB flash"),
+    "controller.Qy": Bound(-1e12, 1e12, _WEIGHT),
+    "controller.Ru": Bound(-1e12, 1e12, _WEIGHT),
+    "controller.u_min": Bound(-1e3, 1e3, _VOLTS),
+    "controller.u_max": Bound(-1e3, 1e3, _VOLTS),
+    "controller.qp_max_iter": Bound(1, 100_000, "the firmware counts iterations in a C int, and 1e5 "
+                                    "iterations of an N = 128 QP already take far longer than a task period"),
+    "observer.Qo": Bound(-1e12, 1e12, _WEIGHT),
+    "observer.Ro": Bound(-1e12, 1e12, _WEIGHT),
+    "sensors.encoder_counts_per_rev": Bound(1, 1 << 20, "quadrature encoders stop well below 2^20 events per "
+                                            "revolution, and the firmware's rad per count is a float32"),
+    "sensors.pot_range_deg": Bound(None, 180.0, "the potentiometer spans at most +-180 degrees of theta"),
+    "sensors.vref_volts": Bound(None, 50.0, "an ADC/DAC reference voltage; beyond 50 V it is no MCU's"),
+    "sensors.motor_volts_min": Bound(-1e3, 1e3, _VOLTS),
+    "sensors.motor_volts_max": Bound(-1e3, 1e3, _VOLTS),
+    "sensors.pot_noise_volts": Bound(None, 10.0, "noise larger than 10 V rms swamps any ADC reference"),
+    "plant.dt": Bound(1e-6, 1.0, "a plant step of at least 1 us: the bench keeps every step in memory and "
+                      "takes microseconds per step"),
+    "plant.seed": Bound(0, 2**63 - 1, "numpy's random generators take a non-negative 64-bit seed"),
+    "scenario.duration": Bound(None, MAX_DURATION_S, "one hour at most: a run is kept in memory "
+                               f"(at most {MAX_PLANT_STEPS:,} plant steps, 112 B each)"),
+    "scenario.x0": Bound(-1e3, 1e3, "a start position of a cart on a lab track [m]"),
+    "scenario.v_ref.t_s": Bound(0.0, MAX_DURATION_S, "a step time within the longest run; the firmware holds "
+                                "it as an int32 task tick"),
+    "scenario.v_ref.v_mps": Bound(-100.0, 100.0, "a cart velocity reference [m/s] the float32 firmware previews"),
+    "verdict.theta_settle_window_s": Bound(None, MAX_DURATION_S, "a window within the longest run"),
+}
+"""Numeric bounds, keyed by "section.key"."""
+
+SIZE_BOUNDS: dict[str, int] = {
+    "scenario.v_ref": MAX_TABLE_ENTRIES,
+    "plant.parameters": MAX_TABLE_ENTRIES,
+    "plant.map": MAX_TABLE_ENTRIES,
+}
+"""Most entries a list or table may have (each is written into the firmware header or an FMU call)."""

@@ -177,7 +177,21 @@ def quantisation_noise(config: BenchConfig) -> np.ndarray:
 
 
 def design_from_config(config: BenchConfig) -> Design:
-    """Discretise, design the observer and the MPC, and check the result is usable."""
+    """Discretise, design the observer and the MPC, and check the result is usable.
+
+    A floating-point overflow or invalid operation anywhere in the design (parameters the schema's
+    bounds allow but whose combination is numerically hopeless) is a DesignError, not a numpy
+    RuntimeWarning followed by a design of NaNs.
+    """
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            return _design(config)
+    except (FloatingPointError, np.linalg.LinAlgError, ValueError, OverflowError) as exc:
+        raise DesignError(f"controller: cannot design from these [robot], [controller] and [observer] values "
+                          f"({exc}); check them for extreme magnitudes") from None
+
+
+def _design(config: BenchConfig) -> Design:
     c = config.controller
     lin = RobotModel(config.robot).linearise()
     Ad, Bd = zoh(lin.A, lin.B, c.T)
