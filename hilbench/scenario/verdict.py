@@ -19,7 +19,6 @@ from hilbench.errors import HilbenchError
 METRIC_NAMES = ("theta_max_abs_rad", "theta_final_abs_rad", "v_track_err_mean_mps", "u_max_abs_volts",
                 "sim_seconds", "wall_seconds", "realtime_factor", "plant_steps", "control_steps", "overruns")
 INSTRUCTION_RATE_HZ = 180e6   # instruction counts shown as the time they would take at 180 MHz, 1 per cycle
-SETTLE_WINDOW_S = 1.0   # theta_final is the largest |theta| over the run's last second
 
 
 @dataclass(frozen=True)
@@ -29,6 +28,7 @@ class Check:
     value: float
     limit: float
     description: str
+    judged: bool = True     # False: the run cannot tell (too short); `passed` is then True and the report says why
 
 
 @dataclass(frozen=True)
@@ -56,7 +56,7 @@ class Verdict:
     def report(self) -> str:
         lines = []
         for c in self.checks:
-            mark = "PASS" if c.passed else "FAIL"
+            mark = "SKIP" if not c.judged else "PASS" if c.passed else "FAIL"
             lines.append(f"  [{mark}] {c.name:<22} {c.value:>12.6g}  (limit {c.limit:g})  {c.description}")
         m = self.metrics
         lines.append(f"  {m['plant_steps']:.0f} plant steps, {m['control_steps']:.0f} control steps, "
@@ -94,7 +94,11 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
                        metrics={name: 0.0 for name in METRIC_NAMES}, status=status, reason=reason or "no samples")
     theta, v, v_ref, u = plant["theta"], plant["v"], plant["v_ref"], plant["u_volts"]
     sim_seconds = float(t[-1] - t[0])
-    final = t >= t[-1] - SETTLE_WINDOW_S
+    window_s = v_cfg.theta_settle_window_s
+    final = t >= t[-1] - window_s
+    # Settling needs a run that first moves and then rests: at least twice the window, else the
+    # "last part" is most of the run and the check would judge the start-up transient.
+    settle_judged = sim_seconds >= 2 * window_s - 1e-9
     compute = mcu["compute_s"]
     control_steps = int(mcu["t"].size)
     compute_overruns = int(np.count_nonzero(compute > c.T))
@@ -135,8 +139,11 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
               "the MCU ran the MPC task every period from the trigger on"),
         Check("theta_bounded", metrics["theta_max_abs_rad"] <= v_cfg.theta_max_abs_rad,
               metrics["theta_max_abs_rad"], v_cfg.theta_max_abs_rad, "max |theta| over the run [rad]"),
-        Check("theta_settled", metrics["theta_final_abs_rad"] <= v_cfg.theta_final_abs_rad,
-              metrics["theta_final_abs_rad"], v_cfg.theta_final_abs_rad, "max |theta| over the last second [rad]"),
+        Check("theta_settled", (metrics["theta_final_abs_rad"] <= v_cfg.theta_final_abs_rad) or not settle_judged,
+              metrics["theta_final_abs_rad"], v_cfg.theta_final_abs_rad,
+              f"max |theta| over the last {window_s:g} s [rad]" if settle_judged else
+              f"not judged: the run ({sim_seconds:.3g} s) is shorter than twice the settle window "
+              f"(verdict.theta_settle_window_s = {window_s:g} s)", judged=settle_judged),
         Check("v_tracking", metrics["v_track_err_mean_mps"] <= v_cfg.v_track_err_mean_mps,
               metrics["v_track_err_mean_mps"], v_cfg.v_track_err_mean_mps, "mean |v - v_ref| [m/s]"),
         Check("u_within_bounds", u_ok, metrics["u_max_abs_volts"], max(abs(c.u_min), abs(c.u_max)),
