@@ -2,7 +2,8 @@
 arguments, call assemble/design/replay, print.
 
 Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a fault,
-2 bad usage, configuration or design input.
+2 bad usage, configuration or design input, or an output file that cannot be written (checked
+before any work; a write that fails later, e.g. on a full disk, also exits 2).
 """
 
 from __future__ import annotations
@@ -11,11 +12,13 @@ import argparse
 import signal
 import sys
 import time
+import warnings
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Iterator, Sequence
 
-from hilbench.errors import ConfigError, DesignError, HilbenchError, RecordingError
+from hilbench.errors import ConfigError, DesignError, HilbenchError, OutputError, RecordingError
+from hilbench.outputs import check_writable
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.record.base import Recorder
@@ -149,6 +152,8 @@ def _recorders(args: argparse.Namespace,
     path = Path(args.log) if args.log else default_log_path(config_name)
     if args.no_log:
         raise ConfigError("--view needs a recording; drop --no-log")
+    if not (path.exists() and not args.force):   # an existing one is refused by the recorder, with its advice
+        check_writable(path, "recording", create_parents=True)
     recorder = RerunRecorder(path, overwrite=args.force)   # refuses an existing file before anything runs
     viewer = None
     if args.view:
@@ -167,6 +172,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     config = load_config(args.config, args.overrides)
     if args.duration is not None:
         check_duration(config, args.duration, "--duration")
+    for output, what in ((args.json, "verdict JSON"), (args.csv, "signals CSV")):
+        if output:
+            check_writable(output, what)
     controller = args.controller or DEFAULT_CONTROLLER
     if args.target == "qemu":
         if args.controller is not None or args.rig:
@@ -288,6 +296,10 @@ def _cmd_design(args: argparse.Namespace) -> int:
     from hilbench.design import design_from_config
 
     config = load_config(args.config, args.overrides)
+    if args.out:
+        check_writable(args.out, "design arrays")
+    if args.header:
+        check_writable(args.header, "firmware header", create_parents=True)
     design = design_from_config(config)
     print(f"hilbench design: {config.name} ({config.source})")
     print(design.summary())
@@ -295,7 +307,7 @@ def _cmd_design(args: argparse.Namespace) -> int:
         try:
             design.save_npz(args.out)
         except OSError as exc:
-            raise HilbenchError(f"{args.out}: cannot write design ({exc.strerror})") from exc
+            raise OutputError(f"{args.out}: cannot write the design arrays ({exc.strerror or exc})") from None
         print(f"design arrays written to {args.out}")
     if args.header:
         from hilbench.design.header import write_header
@@ -324,6 +336,7 @@ def _cmd_fmu(args: argparse.Namespace) -> int:
 
     source = Path(args.source) if args.source else reference_source_dir()
     out = Path(args.out) if args.out else Path("build") / "fmu" / f"{source.name}_fmi{args.fmi}.fmu"
+    check_writable(out, "FMU", create_parents=True)
     print(f"hilbench fmu build: FMI {args.fmi}.0 co-simulation FMU {build_fmu(source, args.fmi, out)} from {source}")
     return EXIT_PASS
 
@@ -339,15 +352,33 @@ def _cmd_ports(args: argparse.Namespace) -> int:
 COMMANDS = {"run": _cmd_run, "replay": _cmd_replay, "design": _cmd_design, "fmu": _cmd_fmu, "ports": _cmd_ports}
 
 
+MESSAGE_MAX_CHARS = 4000
+
+
+def _printable(message: str) -> str:
+    """An error message as the terminal gets it: control characters (but line breaks) escaped, so
+    a name from a file cannot move the cursor or retitle the window, and at most MESSAGE_MAX_CHARS."""
+    text = "".join(ch if ch == "\n" or ch.isprintable() else repr(ch)[1:-1] for ch in message)
+    return text if len(text) <= MESSAGE_MAX_CHARS else text[:MESSAGE_MAX_CHARS] + f" ... ({len(text):,} characters)"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    with warnings.catch_warnings():
+        # numpy's and scipy's RuntimeWarnings (overflow, invalid value) are not for the user: the
+        # config's bounds and the design's checks turn what matters into errors.
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _main(args)
+
+
+def _main(args: argparse.Namespace) -> int:
     try:
         return COMMANDS[args.command](args)
-    except (ConfigError, DesignError, RecordingError) as exc:
-        print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
+    except (ConfigError, DesignError, RecordingError, OutputError) as exc:
+        print(f"hilbench {args.command}: error: {_printable(str(exc))}", file=sys.stderr)
         return EXIT_USAGE
     except HilbenchError as exc:
-        print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
+        print(f"hilbench {args.command}: error: {_printable(str(exc))}", file=sys.stderr)
         return EXIT_FAIL
     except KeyboardInterrupt:
         print(f"hilbench {args.command}: interrupted", file=sys.stderr)

@@ -102,8 +102,10 @@ class Design:
         return self.Az.shape[0]
 
     def save_npz(self, path: str | Path) -> None:
-        """Write the arrays named in NPZ_NAMES (scalars as 0-d arrays)."""
-        np.savez(path, **{name: np.asarray(getattr(self, name)) for name in NPZ_NAMES})
+        """Write the arrays named in NPZ_NAMES (scalars as 0-d arrays) to exactly `path` (numpy would
+        append .npz to a name without it)."""
+        with open(path, "wb") as handle:
+            np.savez(handle, **{name: np.asarray(getattr(self, name)) for name in NPZ_NAMES})
 
     def firmware_memory(self, general_inequalities: bool = False) -> FirmwareMemory:
         """The one estimate of what the C firmware of this design takes on the F446.

@@ -23,7 +23,7 @@ import numpy as np
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import F446_FLASH_BYTES, F446_RAM_BYTES, Design, design_hash
-from hilbench.errors import DesignError, HilbenchError
+from hilbench.errors import DesignError, OutputError
 
 HASH_PATTERN = re.compile(r'^#define MPC_DESIGN_HASH "([0-9a-f]+)"', re.MULTILINE)
 
@@ -236,7 +236,7 @@ def write_header(config: BenchConfig, design: Design, path: str | Path, general_
         tmp.write_text(text)
         tmp.replace(path)   # never leave a half-written header for make to pick up
     except OSError as exc:
-        raise HilbenchError(f"{path}: cannot write the firmware header ({exc.strerror})") from exc
+        raise OutputError(f"{path}: cannot write the firmware header ({exc.strerror or exc})") from None
     return path
 
 

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Sequence
 from xml.etree import ElementTree
 
-from hilbench.errors import ConfigError
+from hilbench.errors import ConfigError, OutputError
 
 FMI_VERSIONS = (2, 3)
 BINARY_DIRS = {2: "linux64", 3: "x86_64-linux"}   # fmpy.platform, fmpy.platform_tuple on x86_64 Linux
@@ -100,21 +100,34 @@ def build_fmu(source_dir: str | Path, fmi_version: int, out_path: str | Path,
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
             raise FmuBuildError(f"{source_dir}: compiling FMI {fmi_version}.0 FMU failed:\n{proc.stderr.strip()}")
+        _write_fmu(out_path, md, so, f"binaries/{BINARY_DIRS[fmi_version]}/{identifier}.so", shipped)
+    return out_path
+
+
+def _write_fmu(out_path: Path, model_description: Path, binary: Path, binary_member: str,
+               shipped: Sequence[Path]) -> None:
+    """Zip the FMU atomically at `out_path`, mode 0644 (readable by all, as any built file)."""
+    partial: str | None = None
+    try:
         out_path.parent.mkdir(parents=True, exist_ok=True)
         # A uniquely named partial file in the target folder: two runs building at once never
         # see each other's half-written zip, and os.replace is atomic within a file system.
         fd, partial = tempfile.mkstemp(prefix=f".{out_path.name}.", suffix=".partial", dir=out_path.parent)
-        try:
-            with os.fdopen(fd, "wb") as raw, zipfile.ZipFile(raw, "w", zipfile.ZIP_DEFLATED) as zf:
-                zf.write(md, "modelDescription.xml")
-                zf.write(so, f"binaries/{BINARY_DIRS[fmi_version]}/{identifier}.so")
-                for p in shipped:
-                    zf.write(p, f"sources/{p.name}")
-            os.replace(partial, out_path)
-        except BaseException:
+        os.fchmod(fd, 0o644)   # mkstemp makes it 0600, which other users (CI, a lab account) could not read
+        with os.fdopen(fd, "wb") as raw, zipfile.ZipFile(raw, "w", zipfile.ZIP_DEFLATED) as zf:
+            zf.write(model_description, "modelDescription.xml")
+            zf.write(binary, binary_member)
+            for p in shipped:
+                zf.write(p, f"sources/{p.name}")
+        os.replace(partial, out_path)
+    except OSError as exc:
+        if partial is not None:
             Path(partial).unlink(missing_ok=True)
-            raise
-    return out_path
+        raise OutputError(f"{out_path}: cannot write the FMU ({exc.strerror or exc})") from None
+    except BaseException:
+        if partial is not None:
+            Path(partial).unlink(missing_ok=True)
+        raise
 
 
 def ensure_built(fmu_path: Path, source_dir: Path, fmi_version: int, force: bool = False) -> bool:

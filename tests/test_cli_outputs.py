@@ -1,0 +1,100 @@
+"""Output files and command-line paths (issue 12 items 12 and 20): every output path of `run`,
+`design` and `fmu build` is checked before any work; a write failure is one line and exit 2
+everywhere; built FMUs are 0644; a --set path is relative to the working directory; no progress
+lines in a log."""
+
+from __future__ import annotations
+
+import os
+import stat
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hilbench.cli import main
+from hilbench.config import load_config
+from hilbench.plants.fmu import resolve_fmu_path
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture
+def readonly_dir(tmp_path):
+    """A folder not even root can write to: a read-only tmpfs (skipped where mounting is not allowed)."""
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(folder)],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.skip(f"cannot mount a read-only tmpfs here ({done.stderr.strip()})")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", str(folder)], check=True)
+
+
+def one_error_line(err: str, command: str) -> str:
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"hilbench {command}: error: "), err
+    assert "Traceback" not in err
+    return lines[0]
+
+
+@pytest.mark.parametrize("option", ["--json", "--csv", "--log"])
+def test_run_checks_every_output_path_before_it_starts(tmp_path, readonly_dir, capsys, option):
+    for bad in (readonly_dir / "out", tmp_path / "a-file" / "out", tmp_path):
+        (tmp_path / "a-file").write_text("")
+        args = ["run", "--duration", "0.1", option, str(bad)] + ([] if option == "--log" else ["--no-log"])
+        assert main(args) == 2, bad
+        captured = capsys.readouterr()
+        line = one_error_line(captured.err, "run")
+        assert str(bad) in line
+        assert "hilbench run:" not in captured.out   # refused before the run started
+
+
+def test_run_write_failure_after_the_run_is_one_line_exit_2(capsys):
+    """/dev/full: opens, then every write fails with ENOSPC (a full disk)."""
+    for option in ("--json", "--csv"):
+        assert main(["run", "--no-log", "--duration", "0.1", option, "/dev/full"]) == 2
+        captured = capsys.readouterr()
+        assert "verdict: " in captured.out   # the verdict is out before the write fails
+        assert "No space left on device" in one_error_line(captured.err, "run")
+
+
+def test_design_outputs_are_checked_before_the_design(tmp_path, readonly_dir, capsys):
+    for option in ("--out", "--header"):
+        assert main(["design", option, str(readonly_dir / "x")]) == 2
+        captured = capsys.readouterr()
+        assert "Read-only file system" in one_error_line(captured.err, "design")
+        assert captured.out == ""
+    # /dev/full: a full disk (only --out: the header is written beside its path and moved over it).
+    assert main(["design", "--out", "/dev/full"]) == 2
+    assert "No space left on device" in one_error_line(capsys.readouterr().err, "design")
+    assert not Path("/dev/full.npz").exists()
+
+
+def test_fmu_build_out_that_cannot_be_written_is_one_line_exit_2(tmp_path, readonly_dir, capsys):
+    (tmp_path / "a-file").write_text("")
+    for bad in (readonly_dir / "robot.fmu", tmp_path / "a-file" / "robot.fmu", tmp_path):
+        assert main(["fmu", "build", "--out", str(bad)]) == 2
+        assert str(bad) in one_error_line(capsys.readouterr().err, "fmu")
+    assert os.listdir(readonly_dir) == []
+
+
+def test_built_fmus_are_readable_by_everyone(tmp_path):
+    out = tmp_path / "robot.fmu"
+    assert main(["fmu", "build", "--out", str(out)]) == 0
+    assert stat.S_IMODE(out.stat().st_mode) == 0o644
+
+
+def test_a_set_path_is_relative_to_the_working_directory(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    config = load_config(REPO / "configs" / "type1_dc_fmu.toml", ["plant.path=robot.fmu", "plant.build_from=src"])
+    fmu, source = resolve_fmu_path(config)
+    assert fmu == tmp_path / "robot.fmu" and source == tmp_path / "src"
+    # In the file, the same key stays relative to the file's folder.
+    fmu, source = resolve_fmu_path(load_config(REPO / "configs" / "type1_dc_fmu.toml"))
+    assert fmu == REPO / "configs" / "../build/fmu/type1_dc_fmi2.fmu" and source == REPO / "configs" / "../fmus/type1_dc"
+
