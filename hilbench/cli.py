@@ -98,7 +98,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 class _ProgressLine:
-    """Shows progress on stderr once a run has taken more than a second."""
+    """Shows progress on stderr, when it is a terminal, once a run has taken more than a second.
+
+    Only on a terminal: the line is redrawn in place there, while in a log (stderr a file or a
+    pipe) progress lines are noise, and a first one at t = 0 would say the run had not moved.
+    """
 
     def __init__(self) -> None:
         self.started = time.perf_counter()
@@ -107,17 +111,18 @@ class _ProgressLine:
         self.shown = False
 
     def __call__(self, t_s: float, duration_s: float) -> None:
+        if not self.tty:
+            return
         now = time.perf_counter()
-        if now - self.started < 1.0 or now - self.last < (0.25 if self.tty else 2.0):
+        if now - self.started < 1.0 or now - self.last < 0.25:
             return
         self.last = now
         self.shown = True
-        end = "\r" if self.tty else "\n"
-        print(f"  t = {t_s:6.2f} / {duration_s:.2f} s ({100 * t_s / duration_s:3.0f} %)", end=end, file=sys.stderr,
+        print(f"  t = {t_s:6.2f} / {duration_s:.2f} s ({100 * t_s / duration_s:3.0f} %)", end="\r", file=sys.stderr,
               flush=True)
 
     def done(self) -> None:
-        if self.shown and self.tty:
+        if self.shown:
             print(file=sys.stderr)
 
 

@@ -98,3 +98,16 @@ def test_a_set_path_is_relative_to_the_working_directory(tmp_path, monkeypatch):
     fmu, source = resolve_fmu_path(load_config(REPO / "configs" / "type1_dc_fmu.toml"))
     assert fmu == REPO / "configs" / "../build/fmu/type1_dc_fmi2.fmu" and source == REPO / "configs" / "../fmus/type1_dc"
 
+
+def test_no_progress_lines_when_stderr_is_not_a_terminal(monkeypatch, capsys):
+    """stderr a log file or a pipe: no 't = 0.00 / 30.00 s (0 %)' lines, however long the run takes
+    (the first used to come at t = 0 when the firmware build had taken more than a second)."""
+    from hilbench import cli
+
+    clock = iter([0.0, 5.0, 10.0, 15.0, 20.0])
+    monkeypatch.setattr(cli.time, "perf_counter", lambda: next(clock))
+    progress = cli._ProgressLine()
+    for t_s in (0.0, 10.0, 20.0):
+        progress(t_s, 30.0)
+    progress.done()
+    assert capsys.readouterr().err == ""
