@@ -16,6 +16,7 @@ from hilbench.errors import ConfigError
 from hilbench.plants import make_plant
 from hilbench.plants.base import PlantError
 from hilbench.plants.fmu import FmuPlant
+from hilbench.plants.fmu_isolated import IsolatedFmuPlant
 from hilbench.plants.native import NativeRobotPlant
 
 
@@ -90,7 +91,7 @@ def test_config_robot_and_initial_conditions_reach_the_fmu(fmus, fmi):
                         "robot.L=0.004")
     plant = make_plant(config)
     try:
-        assert isinstance(plant, FmuPlant)
+        assert isinstance(plant, IsolatedFmuPlant)   # an FMU the bench did not build: in a worker process
         assert plant.reset(0) == (0.0, 0.0, 0.25, -0.1, 0.0)
         native = NativeRobotPlant(config.robot, config.scenario)
         assert steps(plant, 200) == steps(native, 200)

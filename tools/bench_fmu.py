@@ -3,9 +3,12 @@
 
 Each plant is stepped N times at dt = 1 ms with a changing voltage (set input + doStep + read
 five outputs through fmpy for the FMUs); the plants take turns in R rounds so that machine noise
-hits them alike, and the medians per step are printed with their ratio to native. Also shown:
-the FMU's bare fmi2DoStep through ctypes (no fmpy wrapper, no set/get), the floor of what a
-Python host pays per FMU call. Then the whole default scenario with each plant, for scale.
+hits them alike, and the medians per step are printed with their ratio to native. The FMUs run
+in the bench's process (plant.isolate = false) and isolated in a worker process (the default
+for an FMU the bench did not build); the isolated/in-process ratio of each FMI version is
+printed from the same rounds. Also shown: the FMU's bare fmi2DoStep through ctypes (no fmpy
+wrapper, no set/get), the floor of what a Python host pays per FMU call. Then the whole default
+scenario with each plant, for scale.
 
     .venv/bin/python tools/bench_fmu.py [--steps 20000] [--rounds 7]
 """
@@ -25,6 +28,7 @@ from hilbench.assemble import run_scenario  # noqa: E402
 from hilbench.config import load_config  # noqa: E402
 from hilbench.fmu.build import build_fmu, reference_source_dir  # noqa: E402
 from hilbench.plants.fmu import FmuPlant  # noqa: E402
+from hilbench.plants.fmu_isolated import IsolatedFmuPlant  # noqa: E402
 from hilbench.plants.native import NativeRobotPlant  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -50,9 +54,14 @@ def main() -> int:
         plants["native"] = NativeRobotPlant(native_cfg.robot, native_cfg.scenario)
         for fmi, name in ((2, "type1_dc_fmu.toml"), (3, "type1_dc_fmu3.toml")):
             fmu = build_fmu(reference_source_dir(), fmi, Path(tmp) / f"t{fmi}.fmu")
-            cfg = load_config(REPO / "configs" / name, [f"plant.path={fmu}", "plant.build_from=none"])
+            cfg = load_config(REPO / "configs" / name, [f"plant.path={fmu}", "plant.build_from=none",
+                                                        "plant.isolate=false"])
             plants[f"fmu FMI {fmi}.0"] = FmuPlant(cfg)
             plant_cfgs[f"fmu FMI {fmi}.0"] = cfg
+            isolated = load_config(REPO / "configs" / name, [f"plant.path={fmu}", "plant.build_from=none",
+                                                             "plant.isolate=true"])
+            plants[f"fmu FMI {fmi}.0 isol."] = IsolatedFmuPlant(isolated)
+            plant_cfgs[f"fmu FMI {fmi}.0 isol."] = isolated
         bare = plants["fmu FMI 2.0"]
         times: dict[str, list[float]] = {name: [] for name in [*plants, "bare fmi2DoStep"]}
         try:
@@ -81,6 +90,10 @@ def main() -> int:
     for name, ts in times.items():
         med = statistics.median(ts)
         print(f"  {name:<18} {med * 1e6:9.2f} {min(ts) * 1e6:9.2f} {med / native:9.2f}")
+    for fmi in (2, 3):
+        ratios = [iso / inproc for iso, inproc in zip(times[f"fmu FMI {fmi}.0 isol."], times[f"fmu FMI {fmi}.0"])]
+        print(f"  FMI {fmi}.0 isolated / in-process per step: median {statistics.median(ratios):.2f}x "
+              f"(+{(statistics.median(times[f'fmu FMI {fmi}.0 isol.']) - statistics.median(times[f'fmu FMI {fmi}.0'])) * 1e6:.1f} us)")
     native_run = statistics.median(runs["native"])
     print(f"whole default scenario (30 s simulated, Python MPC, lockstep), median of {args.runs} runs")
     print(f"  {'plant':<18} {'wall s':>9} {'x native':>9}")

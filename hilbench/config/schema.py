@@ -128,6 +128,14 @@ class PlantConfig:
     robot_parameters: bool = spec(True, "bool", None, "",
                                   "kind = fmu: set the FMU parameters named like [robot]'s symbols and scenario "
                                   "theta0, x0 from this config (false for an FMU that has other parameters)")
+    isolate: bool | None = spec(None, "bool?", None, "",
+                                "kind = fmu: run the FMU's binary in a worker process behind a per-step watchdog, so "
+                                "its crash, exit or hang is a fault of the run; default: true unless the bench builds "
+                                "the FMU itself from build_from; false: in the bench's process (faster, for a "
+                                "trusted FMU)")
+    step_timeout_s: float = spec(5.0, "float", _positive, "a duration in s > 0",
+                                 "kind = fmu, isolated: the watchdog; a step or reset that takes longer is a fault "
+                                 "and the worker is killed [s]")
     parameters: ValueMap = spec((), "valuemap", None, "",
                                 "kind = fmu: start values of FMU variables, set before initialisation (after "
                                 "robot_parameters, so they win); --set plant.parameters.NAME=VALUE")
@@ -261,6 +269,7 @@ BOUNDS: dict[str, Bound] = {
     "sensors.pot_noise_volts": Bound(None, 10.0, "noise larger than 10 V rms swamps any ADC reference"),
     "plant.dt": Bound(1e-6, 1.0, "a plant step of at least 1 us: the bench keeps every step in memory and "
                       "takes microseconds per step"),
+    "plant.step_timeout_s": Bound(1e-3, MAX_DURATION_S, "a watchdog between 1 ms and the longest run"),
     "plant.seed": Bound(0, 2**63 - 1, "numpy's random generators take a non-negative 64-bit seed"),
     "scenario.duration": Bound(None, MAX_DURATION_S, "one hour at most: a run is kept in memory "
                                f"(at most {MAX_PLANT_STEPS:,} plant steps, 112 B each)"),

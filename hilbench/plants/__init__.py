@@ -13,6 +13,10 @@ def make_plant(config: BenchConfig) -> Plant:
 
         return NativeRobotPlant(config.robot, config.scenario)
     if config.plant.kind == "fmu":
+        from hilbench.plants.fmu_isolated import IsolatedFmuPlant, should_isolate
+
+        if should_isolate(config):
+            return IsolatedFmuPlant(config)   # the FMU's binary in a worker process, behind a watchdog
         from hilbench.plants.fmu import FmuPlant   # imports fmpy only now
 
         return FmuPlant(config)

@@ -121,7 +121,9 @@ def _setter_type(fmi_type: str, fmi: int) -> str:
 class FmuPlant(Plant):
     """A co-simulation FMU stepped at plant.dt; outputs in the Plant's state order."""
 
-    def __init__(self, config: BenchConfig) -> None:
+    def __init__(self, config: BenchConfig, unzip_dir: str | None = None) -> None:
+        """unzip_dir: an empty folder to extract a .fmu into, owned (and removed) by the caller
+        (IsolatedFmuPlant's worker); by default a temporary folder of this object's own."""
         self.path, source = resolve_fmu_path(config)
         if source is not None:
             ensure_built(self.path, source, config.plant.fmi_version)
@@ -143,10 +145,12 @@ class FmuPlant(Plant):
         self._initialised = False
         self._failed = False
         # An unzipped FMU folder is used in place; a .fmu is extracted to a folder of our own.
-        self._owned_dir = not self.path.is_dir()
-        self._unzipdir = tempfile.mkdtemp(prefix="hilbench-fmu-") if self._owned_dir else str(self.path)
+        extract = not self.path.is_dir()
+        self._owned_dir = extract and unzip_dir is None
+        self._unzipdir = (str(self.path) if not extract else unzip_dir if unzip_dir is not None
+                          else tempfile.mkdtemp(prefix="hilbench-fmu-"))
         try:
-            if self._owned_dir:
+            if extract:
                 import fmpy
 
                 try:
