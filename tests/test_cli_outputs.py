@@ -111,3 +111,9 @@ def test_no_progress_lines_when_stderr_is_not_a_terminal(monkeypatch, capsys):
         progress(t_s, 30.0)
     progress.done()
     assert capsys.readouterr().err == ""
+
+
+def test_a_set_path_of_none_still_means_not_set(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    config = load_config(REPO / "configs" / "type1_dc_fmu.toml", ["plant.build_from=none"])
+    assert config.plant.build_from is None
