@@ -6,7 +6,9 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import warnings
+from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -139,3 +141,49 @@ def test_fuzzed_numbers_give_a_config_or_design_error_never_a_traceback_or_warni
             design_from_config(config)
         except DesignError:
             pass
+
+
+def test_docs_list_every_bound_with_its_reason():
+    """docs/configuration.md is the contract: each bound's key, limits and reason are in its table."""
+    from hilbench.config.schema import _number
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "configuration.md").read_text()
+    for key, bound in BOUNDS.items():
+        low = "" if bound.min is None else _number(bound.min)
+        high = "" if bound.max is None else _number(bound.max)
+        assert f"| `{key}` | {low} | {high} | {bound.reason} |" in text, key
+
+
+def test_the_readme_cites_only_files_in_the_repository():
+    repo = Path(__file__).resolve().parents[1]
+    readme = (repo / "README.md").read_text()
+    for name in re.findall(r"`([\w./-]+\.(?:md|toml|py|c|h|ld|sh))`", readme):
+        if "<" in name or name.startswith(("runs/", "build/")) or "/" not in name and not name.endswith(".md"):
+            continue
+        candidates = [repo / name, *(p for p in repo.glob(f"**/{name}") if ".venv" not in p.parts)]
+        assert any(p.exists() for p in candidates), name
+
+
+TOML_VALUES = st.recursive(
+    st.one_of(st.booleans(), st.integers(min_value=-2**70, max_value=2**70), st.floats(),
+              st.text(max_size=30), st.sampled_from(["none", "fmu", "x" * 5000, "\x1b[2J"])),
+    lambda inner: st.one_of(st.lists(inner, max_size=4), st.dictionaries(st.text(max_size=8), inner, max_size=3)),
+    max_leaves=12)
+ALL_KEYS = [(section, f.name) for section, cls in SECTIONS.items() for f in dataclasses.fields(cls)]
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.dictionaries(st.sampled_from(ALL_KEYS), TOML_VALUES, min_size=1, max_size=4))
+def test_fuzzed_tables_give_a_config_or_a_short_config_error(values):
+    """Any value of any type at any key: a config, or a ConfigError of one short printable line."""
+    from hilbench.config import parse_config
+
+    raw: dict = {}
+    for (section, key), value in values.items():
+        raw.setdefault(section, {})[key] = value
+    try:
+        parse_config(raw, "fuzz.toml")
+    except ConfigError as exc:
+        message = str(exc)
+        assert message.startswith("fuzz.toml") and "\n" not in message and message.isprintable()
+        assert len(message) < 600, message

@@ -35,7 +35,7 @@ def _finite(value: float) -> bool:
 
 @dataclass(frozen=True)
 class RobotConfig:
-    """The Type I robot: cart-pendulum driven through a wheel by a geared DC motor (DESIGN.md)."""
+    """The Type I robot: cart-pendulum driven through a wheel by a geared DC motor (docs/configuration.md)."""
 
     mc: float = spec(1.0, "float", _positive, "a mass in kg > 0", "cart mass with motor, gearbox, wheels [kg]")
     mp: float = spec(0.2, "float", _positive, "a mass in kg > 0", "pendulum mass [kg]")
@@ -223,8 +223,13 @@ class Bound:
 
     def expect(self) -> str:
         if self.min is not None and self.max is not None:
-            return f"a value in [{self.min:g}, {self.max:g}]"
-        return f"a value >= {self.min:g}" if self.min is not None else f"a value <= {self.max:g}"
+            return f"a value in [{_number(self.min)}, {_number(self.max)}]"
+        return f"a value >= {_number(self.min)}" if self.min is not None else f"a value <= {_number(self.max)}"
+
+
+def _number(x: float | None) -> str:
+    """A limit as written in messages and docs/configuration.md: integers exactly, floats short."""
+    return str(x) if isinstance(x, int) else f"{x:g}"
 
 
 MAX_DURATION_S = 3600.0
