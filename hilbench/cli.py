@@ -39,9 +39,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="run the scenario against the emulated MCU and print the verdict")
     _add_config_arguments(run)
-    run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration)")
+    run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration; "
+                     "at most 3600 s and 5 000 000 plant steps)")
     run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: c (the C firmware, default) or python (the oracle)")
-    run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
+    run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON "
+                     "(every output path is checked before the run starts)")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
     run.add_argument("--target", choices=("emulated", "qemu"), default="emulated",
                      help="where the firmware runs in lockstep: emulated (the emulated MCU, default) or qemu "
@@ -80,7 +82,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     design = sub.add_parser("design", help="design the observer and the MPC and print a summary")
     _add_config_arguments(design)
-    design.add_argument("--out", metavar="PATH", help="write the design arrays to an .npz file")
+    design.add_argument("--out", metavar="PATH", help="write the design arrays to this .npz file")
     design.add_argument("--header", metavar="PATH", help="write the firmware's C header (mpc_params.h)")
 
     fmu = sub.add_parser("fmu", help="build the reference robot FMU, or describe any FMU")

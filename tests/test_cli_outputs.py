@@ -9,6 +9,7 @@ import os
 import stat
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
@@ -117,3 +118,19 @@ def test_a_set_path_of_none_still_means_not_set(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     config = load_config(REPO / "configs" / "type1_dc_fmu.toml", ["plant.build_from=none"])
     assert config.plant.build_from is None
+
+
+def test_numpy_runtime_warnings_never_reach_the_user(monkeypatch, capsys):
+    import numpy as np
+
+    from hilbench import cli
+
+    def overflowing(args):
+        np.float64(1e308) * np.float64(10.0)   # RuntimeWarning: overflow encountered
+        return 0
+
+    monkeypatch.setitem(cli.COMMANDS, "design", overflowing)
+    with warnings.catch_warnings(record=True) as shown:
+        warnings.simplefilter("always")
+        assert main(["design"]) == 0
+    assert not [w for w in shown if issubclass(w.category, RuntimeWarning)]
