@@ -210,7 +210,9 @@ def test_run_view_streams_live_to_a_loopback_web_viewer_and_stops_it_on_ctrl_c(t
         if proc.poll() is None:
             proc.kill()
             proc.communicate()
-    assert proc.returncode == 1 and "Traceback" not in err   # 0.5 s cannot settle: verdict fails
+    # 0.5 s is too short to judge settling (theta_settled: SKIP), so the verdict passes; Ctrl-C
+    # only stopped the viewer, the exit code is the verdict's.
+    assert proc.returncode == 0 and "Traceback" not in err
     import socket
 
     with socket.socket() as probe:   # the viewer we started is gone with its port

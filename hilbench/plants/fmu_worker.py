@@ -82,7 +82,7 @@ def serve(request_fd: int, reply_fd: int) -> int:
             if op == OP_QUIT:
                 return 0
             try:
-                outputs = plant._reset(None) if op == OP_RESET else plant._step(t_s, dt_s, u_volts)
+                outputs = plant.reset(None) if op == OP_RESET else plant.step(t_s, dt_s, u_volts)
             except PlantError as exc:
                 _write(reply_fd, error_record(KIND_PLANT, str(exc)))
                 continue
