@@ -145,3 +145,23 @@ def test_the_fmus_own_errors_keep_their_wording_through_the_worker(tmp_path):
     finally:
         plant.close()
     assert hilbench_temp_dirs() == set()
+
+
+def test_a_worker_that_cannot_start_is_refused_before_the_run_with_its_last_words(tmp_path, monkeypatch):
+    """A worker that dies while loading (here: its Python cannot import hilbench's worker) is exit 2
+    with the worker's own last line, and leaves nothing behind."""
+    from hilbench.errors import ConfigError
+
+    fmu = build(tmp_path, 2)
+    monkeypatch.setattr(sys, "executable", str(tmp_path / "no-such-python"))
+    with pytest.raises(ConfigError, match="cannot start the FMU's worker process"):
+        make_plant(fmu_config(fmu, 2))
+    monkeypatch.undo()
+    fake = tmp_path / "fake-python"
+    fake.write_text("#!/bin/sh\necho 'ModuleNotFoundError: no fmpy here' >&2\nexit 3\n")
+    fake.chmod(0o755)
+    monkeypatch.setattr(sys, "executable", str(fake))
+    with pytest.raises(ConfigError, match=r"worker process died while loading the FMU \(exited with status 3\); "
+                                          r"its last words: ModuleNotFoundError: no fmpy here"):
+        make_plant(fmu_config(fmu, 2))
+    assert hilbench_temp_dirs() == set()

@@ -84,6 +84,9 @@ class IsolatedFmuPlant(Plant):
                 [sys.executable, "-m", "hilbench.plants.fmu_worker", str(request_r), str(reply_w)],
                 pass_fds=(request_r, reply_w), stdin=subprocess.DEVNULL, stdout=log, stderr=log,
                 env=env, preexec_fn=_set_pdeathsig)
+        except OSError as exc:
+            raise ConfigError(f"{self.path}: cannot start the FMU's worker process {sys.executable} "
+                              f"({exc.strerror or exc}); plant.isolate = false runs the FMU in-process") from None
         finally:
             log.close()
             os.close(request_r)
@@ -157,7 +160,19 @@ class IsolatedFmuPlant(Plant):
                 how = f"killed by signal {-code}"
         else:
             how = f"exited with status {code}"
-        return PlantError(f"{self.path}: the FMU's worker process died while {doing} ({how})")
+        return PlantError(f"{self.path}: the FMU's worker process died while {doing} ({how}){self._last_words()}")
+
+    def _last_words(self) -> str:
+        """The last line the worker (or the FMU) wrote to its log, if any, cut and escaped."""
+        try:
+            lines = (Path(self._tmp) / "worker.log").read_bytes()[-4096:].decode("utf-8", "replace").splitlines()
+        except OSError:
+            return ""
+        last = next((line.strip() for line in reversed(lines) if line.strip()), "")
+        if not last:
+            return ""
+        last = "".join(ch if ch.isprintable() else repr(ch)[1:-1] for ch in last)
+        return f"; its last words: {last[:200]}"
 
     def _error(self, doing: str, as_config: bool = False) -> Exception:
         head = self._receive(1 + LENGTH.size, self.step_timeout_s, doing)
