@@ -134,3 +134,17 @@ def test_numpy_runtime_warnings_never_reach_the_user(monkeypatch, capsys):
         warnings.simplefilter("always")
         assert main(["design"]) == 0
     assert not [w for w in shown if issubclass(w.category, RuntimeWarning)]
+
+
+def test_replay_mat_to_an_unwritable_place_gives_the_reason(tmp_path, readonly_dir, capsys):
+    log = tmp_path / "run.rrd"
+    assert main(["run", "--duration", "1", "--log", str(log)]) == 0
+    capsys.readouterr()
+    for target in (readonly_dir / "capture", readonly_dir / "capture.mat", Path("/dev/full")):
+        assert main(["replay", str(log), "--mat", str(target)]) == 2
+        line = one_error_line(capsys.readouterr().err, "replay")
+        assert str(target) in line and "Reader needs file name" not in line
+        assert "Read-only file system" in line or "No space left on device" in line, line
+    out = tmp_path / "capture"   # written under exactly the name given (scipy would add .mat)
+    assert main(["replay", str(log), "--mat", str(out)]) == 0
+    assert out.is_file() and not (tmp_path / "capture.mat").exists()

@@ -407,7 +407,10 @@ def export_mat(recording: Recording, path: str | Path) -> str:
     _writable(path, "MAT")
     name = _matlab_name(path.stem)
     try:
-        scipy.io.savemat(path, {name: controldesk_struct(recording)}, oned_as="row", do_compression=True)
+        # Our own open: scipy's would append .mat to the name and replace the OS's reason
+        # (read-only, permission, full disk) with "Reader needs file name or open file-like object".
+        with open(path, "wb") as handle:
+            scipy.io.savemat(handle, {name: controldesk_struct(recording)}, oned_as="row", do_compression=True)
     except OSError as exc:
         raise RecordingError(f"{path}: cannot write MAT ({exc.strerror or exc})") from exc
     return name
