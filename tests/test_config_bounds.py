@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from hilbench.cli import main
 from hilbench.config import load_config
-from hilbench.config.schema import BOUNDS, SECTIONS, SIZE_BOUNDS
+from hilbench.config.schema import BOUNDS, SECTIONS, SIZE_BOUNDS, field_kind
 from hilbench.design import design_from_config
 from hilbench.errors import ConfigError, DesignError
 
@@ -115,8 +115,8 @@ def test_a_malformed_v_ref_has_its_own_wording():
         assert "diagonal" not in str(refused.value) and "rows" not in str(refused.value)
 
 
-NUMERIC_KEYS = [(section, f.name, f.metadata["kind"]) for section, cls in SECTIONS.items()
-                for f in dataclasses.fields(cls) if f.metadata["kind"] in ("float", "float?", "int")]
+NUMERIC_KEYS = [(section, f.name, field_kind(f)[0]) for section, cls in SECTIONS.items()
+                for f in dataclasses.fields(cls) if field_kind(f)[0] in (float, int)]
 ANY_NUMBER = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(min_value=-2**70, max_value=2**70),
                        st.sampled_from([0, -1, 1e-300, 1e-9, 1e-6, 1e300, 2**62, 1e12, 5000, 1e-12]))
 
@@ -126,7 +126,7 @@ ANY_NUMBER = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.intege
 def test_fuzzed_numbers_give_a_config_or_design_error_never_a_traceback_or_warning(changes):
     raw_overrides = []
     for (section, name, kind), number in changes:
-        if kind == "int" and isinstance(number, float) and math.isfinite(number):
+        if kind is int and isinstance(number, float) and math.isfinite(number):
             number = int(number) if abs(number) < 2**70 else 2**70
         text = repr(number) if not isinstance(number, float) or math.isfinite(number) else \
             ("nan" if math.isnan(number) else "inf" if number > 0 else "-inf")

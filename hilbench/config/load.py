@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from hilbench.config.schema import (BOUNDS, MAX_PLANT_STEPS, MAX_TEXT_CHARS, PLANT_SIGNALS, SECTIONS,
-                                    SIZE_BOUNDS, BenchConfig, Matrix)
+                                    SIZE_BOUNDS, BenchConfig, Matrix, Steps, StrMap, ValueMap, field_kind)
 from hilbench.errors import ConfigError
 
 DEFAULT_CONFIG_NAME = "type1_dc.toml"
@@ -125,7 +125,8 @@ def _parse_section(cls: type, table: Any, where: str, section: str) -> Any:
     for key, value in table.items():
         f = fields[key]
         at = f"{where}: {section}.{key}"
-        parsed = _convert(value, f.metadata["kind"], at)
+        kind, optional = field_kind(f)
+        parsed = None if optional and value in NONE_WORDS else _convert(value, kind, at)
         check = f.metadata["check"]
         if parsed is not None and check is not None and not check(parsed):
             raise ConfigError(f"{at}: expected {f.metadata['expect']}, got {shown(value)}")
@@ -176,42 +177,39 @@ def check_duration(config: BenchConfig, duration_s: Any, where: str) -> float:
     return float(duration_s)
 
 
-def _convert(value: Any, kind: str, at: str) -> Any:
-    optional = kind.endswith("?")
-    kind = kind.rstrip("?")
-    if optional and value in NONE_WORDS:
-        return None
-    if kind == "float":
+def _convert(value: Any, kind: Any, at: str) -> Any:
+    """The TOML value as the field's kind (schema.py: float, int, bool, str, Matrix, Steps, StrMap, ValueMap)."""
+    if kind is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(f"{at}: expected a number, got {shown(value)}")
         if not math.isfinite(value):
             raise ConfigError(f"{at}: expected a finite number, got {shown(value)}")
         return float(value)
-    if kind == "int":
+    if kind is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ConfigError(f"{at}: expected an integer, got {shown(value)}")
         return value
-    if kind == "bool":
+    if kind is bool:
         if not isinstance(value, bool):
             raise ConfigError(f"{at}: expected true or false, got {shown(value)}")
         return value
-    if kind == "str":
+    if kind is str:
         if not isinstance(value, str):
             raise ConfigError(f"{at}: expected a string, got {shown(value)}")
         if len(value) > MAX_TEXT_CHARS or not value.isprintable():
             raise ConfigError(f"{at}: expected a line of at most {MAX_TEXT_CHARS} printable characters, "
                               f"got {shown(value)}")
         return value
-    if kind == "matrix":
-        return _matrix(value, at)
-    if kind in ("strmap", "valuemap"):
-        return _mapping(value, kind, at)
-    if kind == "steps":
+    if kind is Steps:
         return _steps(value, at)
-    raise AssertionError(f"unknown config kind {kind}")
+    if kind == Matrix:
+        return _matrix(value, at)
+    if kind == StrMap or kind == ValueMap:
+        return _mapping(value, kind == StrMap, at)
+    raise AssertionError(f"config kind {kind!r} has no parser")
 
 
-def _mapping(value: Any, kind: str, at: str) -> tuple[tuple[str, Any], ...]:
+def _mapping(value: Any, strings: bool, at: str) -> tuple[tuple[str, Any], ...]:
     """A TOML table of names to strings (strmap) or to numbers and booleans (valuemap), in file order."""
     if not isinstance(value, dict):
         raise ConfigError(f"{at}: expected a table of name = value, got {shown(value)}")
@@ -219,14 +217,14 @@ def _mapping(value: Any, kind: str, at: str) -> tuple[tuple[str, Any], ...]:
     for name, item in value.items():
         if not name.isprintable() or len(name) > 200:
             raise ConfigError(f"{at}.{_name(name)}: expected a variable name of printable characters")
-        if kind == "strmap" and (not isinstance(item, str) or not item):
+        if strings and (not isinstance(item, str) or not item):
             raise ConfigError(f"{at}.{name}: expected a variable name (a string), got {shown(item)}")
-        if kind == "strmap" and (not item.isprintable() or len(item) > 200):
+        if strings and (not item.isprintable() or len(item) > 200):
             raise ConfigError(f"{at}.{name}: expected a variable name of printable characters, got {shown(item)}")
-        if kind == "valuemap" and (not isinstance(item, (bool, int, float))
+        if not strings and (not isinstance(item, (bool, int, float))
                                    or (isinstance(item, float) and not math.isfinite(item))):
             raise ConfigError(f"{at}.{name}: expected a finite number or true/false, got {shown(item)}")
-        if kind == "valuemap" and isinstance(item, int) and not isinstance(item, bool) and not -2**63 <= item < 2**63:
+        if not strings and isinstance(item, int) and not isinstance(item, bool) and not -2**63 <= item < 2**63:
             raise ConfigError(f"{at}.{name}: expected an integer an FMU can hold (64 bits at most), got {shown(item)}")
         pairs.append((name, item))
     return tuple(pairs)
