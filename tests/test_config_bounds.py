@@ -187,3 +187,12 @@ def test_fuzzed_tables_give_a_config_or_a_short_config_error(values):
         message = str(exc)
         assert message.startswith("fuzz.toml") and "\n" not in message and message.isprintable()
         assert len(message) < 600, message
+
+
+def test_a_rig_toml_nested_too_deeply_or_with_a_huge_integer_is_exit_2(tmp_path, capsys):
+    for name, text in {"deep": "a = " + "[" * 3000 + "]" * 3000, "digits": "a = " + "7" * 100_001}.items():
+        rig = tmp_path / f"{name}.toml"
+        rig.write_text(text)
+        assert main(["run", "--no-log", "--rig", str(rig)]) == 2
+        err = capsys.readouterr().err
+        assert str(rig) in err and "Traceback" not in err and len(err) < 400

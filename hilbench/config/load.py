@@ -37,7 +37,7 @@ def _name(key: str) -> str:
     return key if key.isprintable() and len(key) <= 60 else shown(key)
 
 
-def _toml(text: str, where: str) -> dict[str, Any]:
+def read_toml(text: str, where: str) -> dict[str, Any]:
     """tomllib.loads, with its non-TOML failures (a too deep nesting, a too long integer) as ConfigError."""
     try:
         return tomllib.loads(text)
@@ -64,7 +64,7 @@ def load_config(path: str | Path | None = None, overrides: Iterable[str] = ()) -
         raise ConfigError(f"{where}: no such config file") from None
     except OSError as exc:
         raise ConfigError(f"{where}: cannot read config file ({exc.strerror})") from exc
-    raw = _toml(text, where)
+    raw = read_toml(text, where)
     for item in overrides:
         apply_override(raw, item, where)
     return parse_config(raw, where, default_name=path.stem)
@@ -79,7 +79,7 @@ def apply_override(raw: dict[str, Any], item: str, where: str) -> None:
     if section not in SECTIONS:
         raise ConfigError(f"--set {shown(item)}: unknown section [{_name(section)}]; known: {', '.join(SECTIONS)}")
     try:
-        value = _toml(f"v = {value_text.strip()}", f"--set {_name(key.strip())}")["v"]
+        value = read_toml(f"v = {value_text.strip()}", f"--set {_name(key.strip())}")["v"]
     except ConfigError as exc:
         if "not valid TOML" not in str(exc):
             raise

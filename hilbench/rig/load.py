@@ -6,11 +6,10 @@ Errors name the file and the key and say what was expected, like the bench confi
 from __future__ import annotations
 
 import dataclasses
-import tomllib
 from pathlib import Path
 from typing import Any, Sequence
 
-from hilbench.config.load import _parse_section
+from hilbench.config.load import _parse_section, read_toml
 from hilbench.errors import ConfigError
 from hilbench.rig.registry import TRANSPORT_KINDS
 from hilbench.rig.schema import SIGNALS, RealtimeConfig, RigConfig, SignalsConfig, TransportSpec, TriggerConfig
@@ -22,13 +21,12 @@ def load_rig(path: str | Path, port: str | Sequence[str] | None = None) -> RigCo
     """Parse the rig at `path`; `port` (--port, repeatable) sets the port of its one transport, or NAME=URL."""
     where = str(path)
     try:
-        raw = tomllib.loads(Path(path).read_text(encoding="utf-8"))
+        text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ConfigError(f"{where}: no such rig file") from None
     except OSError as exc:
         raise ConfigError(f"{where}: cannot read rig file ({exc.strerror})") from exc
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{where}: not valid TOML: {exc}") from exc
+    raw = read_toml(text, where)   # too deep nesting or too long integers too: one ConfigError
     return parse_rig(raw, where, Path(path).stem, port)
 
 
