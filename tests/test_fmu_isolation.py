@@ -71,16 +71,17 @@ def hilbench_temp_dirs() -> set[str]:
 @pytest.mark.parametrize("kind", list(HOSTILE))
 def test_a_hostile_fmu_is_a_fault_of_the_run_with_one_line(hostile, kind, tmp_path, capsys):
     report = tmp_path / "verdict.json"
+    # The watchdog only needs to be short for the endless step; the others keep the default 5 s.
+    watchdog = ["--set", "plant.step_timeout_s=2"] if kind == "endless" else []
     code = cli.main(["run", str(FMU_CONFIGS[2]), "--set", f"plant.path={hostile[kind]}", "--set",
-                     "plant.build_from=none", "--set", "plant.step_timeout_s=1", "--duration", "0.2", "--no-log",
-                     "--json", str(report)])
+                     "plant.build_from=none", *watchdog, "--duration", "0.2", "--no-log", "--json", str(report)])
     out = capsys.readouterr().out
     assert code == 1
     lines = [line for line in out.splitlines() if "worker process" in line]
     assert len(lines) == 1, out
     assert str(hostile[kind]) in lines[0] and f"in step {HOSTILE_AT_STEP} (t = 0.0490 s)" in lines[0]
     how = {"exit0": "exited with status 0", "segfault": "killed by SIGSEGV", "abort": "killed by SIGABRT",
-           "endless": "did not finish within 1 s"}[kind]
+           "endless": "did not finish within 2 s"}[kind]
     assert how in lines[0]
     verdict = json.loads(report.read_text())
     assert verdict["verdict"] == "fail" and verdict["status"] == "fault"
