@@ -2,7 +2,8 @@
 arguments, call assemble/design/replay, print.
 
 Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a fault,
-2 bad usage, configuration or design input.
+2 bad usage, configuration or design input, or an output file that cannot be written (checked
+before any work; a write that fails later, e.g. on a full disk, also exits 2).
 """
 
 from __future__ import annotations
@@ -11,11 +12,13 @@ import argparse
 import signal
 import sys
 import time
+import warnings
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Iterator, Sequence
 
-from hilbench.errors import ConfigError, DesignError, HilbenchError, RecordingError
+from hilbench.errors import ConfigError, DesignError, HilbenchError, OutputError, RecordingError
+from hilbench.outputs import check_writable
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.assemble import RunResult
@@ -37,10 +40,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="run the scenario against the emulated MCU and print the verdict")
     _add_config_arguments(run)
-    run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration)")
+    run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration; "
+                     "at most 3600 s and 5 000 000 plant steps)")
     run.add_argument("--controller", default=None, help="which firmware runs: c (the C firmware, default) or python "
                      "(its Python oracle; --target emulated only)")
-    run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
+    run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON "
+                     "(every output path is checked before the run starts)")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
     from hilbench.targets import DEFAULT_TARGET, TARGETS   # a light module: the names and their factories' paths
 
@@ -82,7 +87,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     design = sub.add_parser("design", help="design the observer and the MPC and print a summary")
     _add_config_arguments(design)
-    design.add_argument("--out", metavar="PATH", help="write the design arrays to an .npz file")
+    design.add_argument("--out", metavar="PATH", help="write the design arrays to this .npz file")
     design.add_argument("--header", metavar="PATH", help="write the firmware's C header (mpc_params.h)")
 
     fmu = sub.add_parser("fmu", help="build the reference robot FMU, or describe any FMU")
@@ -100,7 +105,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 class _ProgressLine:
-    """Shows progress on stderr once a run has taken more than a second."""
+    """Shows progress on stderr, when it is a terminal, once a run has taken more than a second.
+
+    Only on a terminal: the line is redrawn in place there, while in a log (stderr a file or a
+    pipe) progress lines are noise, and a first one at t = 0 would say the run had not moved.
+    """
 
     def __init__(self) -> None:
         self.started = time.perf_counter()
@@ -109,17 +118,18 @@ class _ProgressLine:
         self.shown = False
 
     def __call__(self, t_s: float, duration_s: float) -> None:
+        if not self.tty:
+            return
         now = time.perf_counter()
-        if now - self.started < 1.0 or now - self.last < (0.25 if self.tty else 2.0):
+        if now - self.started < 1.0 or now - self.last < 0.25:
             return
         self.last = now
         self.shown = True
-        end = "\r" if self.tty else "\n"
-        print(f"  t = {t_s:6.2f} / {duration_s:.2f} s ({100 * t_s / duration_s:3.0f} %)", end=end, file=sys.stderr,
+        print(f"  t = {t_s:6.2f} / {duration_s:.2f} s ({100 * t_s / duration_s:3.0f} %)", end="\r", file=sys.stderr,
               flush=True)
 
     def done(self) -> None:
-        if self.shown and self.tty:
+        if self.shown:
             print(file=sys.stderr)
 
 
@@ -156,6 +166,8 @@ def _recorders(args: argparse.Namespace,
     path = Path(args.log) if args.log else default_log_path(config_name)
     if args.no_log:
         raise ConfigError("--view needs a recording; drop --no-log")
+    if not (path.exists() and not args.force):   # an existing one is refused by the recorder, with its advice
+        check_writable(path, "recording", create_parents=True)
     recorder = RerunRecorder(path, overwrite=args.force)   # refuses an existing file before anything runs
     viewer = None
     if args.view:
@@ -168,13 +180,16 @@ def _recorders(args: argparse.Namespace,
 
 def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.assemble import run_scenario
-    from hilbench.config import load_config
+    from hilbench.config import check_duration, load_config
     from hilbench.record.interrupts import run_scope
     from hilbench.targets import DEFAULT_TARGET, check_target, target_named
 
     config = load_config(args.config, args.overrides)
-    if args.duration is not None and args.duration <= 0:
-        raise ConfigError(f"--duration: expected seconds > 0, got {args.duration}")
+    if args.duration is not None:
+        check_duration(config, args.duration, "--duration")
+    for output, what in ((args.json, "verdict JSON"), (args.csv, "signals CSV")):
+        if output:
+            check_writable(output, what)
     rig = None
     target_name = args.target or DEFAULT_TARGET
     controller = None
@@ -314,6 +329,10 @@ def _cmd_design(args: argparse.Namespace) -> int:
     from hilbench.design import design_from_config
 
     config = load_config(args.config, args.overrides)
+    if args.out:
+        check_writable(args.out, "design arrays")
+    if args.header:
+        check_writable(args.header, "firmware header", create_parents=True)
     design = design_from_config(config)
     print(f"hilbench design: {config.name} ({config.source})")
     print(design.summary())
@@ -321,7 +340,7 @@ def _cmd_design(args: argparse.Namespace) -> int:
         try:
             design.save_npz(args.out)
         except OSError as exc:
-            raise HilbenchError(f"{args.out}: cannot write design ({exc.strerror})") from exc
+            raise OutputError(f"{args.out}: cannot write the design arrays ({exc.strerror or exc})") from None
         print(f"design arrays written to {args.out}")
     if args.header:
         from hilbench.design.header import write_header
@@ -350,6 +369,7 @@ def _cmd_fmu(args: argparse.Namespace) -> int:
 
     source = Path(args.source) if args.source else reference_source_dir()
     out = Path(args.out) if args.out else Path("build") / "fmu" / f"{source.name}_fmi{args.fmi}.fmu"
+    check_writable(out, "FMU", create_parents=True)
     print(f"hilbench fmu build: FMI {args.fmi}.0 co-simulation FMU {build_fmu(source, args.fmi, out)} from {source}")
     return EXIT_PASS
 
@@ -365,15 +385,33 @@ def _cmd_ports(args: argparse.Namespace) -> int:
 COMMANDS = {"run": _cmd_run, "replay": _cmd_replay, "design": _cmd_design, "fmu": _cmd_fmu, "ports": _cmd_ports}
 
 
+MESSAGE_MAX_CHARS = 4000
+
+
+def _printable(message: str) -> str:
+    """An error message as the terminal gets it: control characters (but line breaks) escaped, so
+    a name from a file cannot move the cursor or retitle the window, and at most MESSAGE_MAX_CHARS."""
+    text = "".join(ch if ch == "\n" or ch.isprintable() else repr(ch)[1:-1] for ch in message)
+    return text if len(text) <= MESSAGE_MAX_CHARS else text[:MESSAGE_MAX_CHARS] + f" ... ({len(text):,} characters)"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    with warnings.catch_warnings():
+        # numpy's and scipy's RuntimeWarnings (overflow, invalid value) are not for the user: the
+        # config's bounds and the design's checks turn what matters into errors.
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _main(args)
+
+
+def _main(args: argparse.Namespace) -> int:
     try:
         return COMMANDS[args.command](args)
-    except (ConfigError, DesignError, RecordingError) as exc:
-        print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
+    except (ConfigError, DesignError, RecordingError, OutputError) as exc:
+        print(f"hilbench {args.command}: error: {_printable(str(exc))}", file=sys.stderr)
         return EXIT_USAGE
     except HilbenchError as exc:
-        print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
+        print(f"hilbench {args.command}: error: {_printable(str(exc))}", file=sys.stderr)
         return EXIT_FAIL
     except KeyboardInterrupt as exc:
         from hilbench.record.interrupts import interrupt_reason

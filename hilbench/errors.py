@@ -37,3 +37,7 @@ class PortUnavailable(ConfigError, TransportError):
     Found before the run starts, like bad input: the CLI exits 2 (it is a ConfigError), and code
     that handles transport failures still sees a TransportError.
     """
+
+
+class OutputError(HilbenchError):
+    """An output file (JSON, CSV, log, header, FMU, MAT) cannot be written: read-only folder, full disk."""

@@ -19,7 +19,7 @@ from typing import Callable, Mapping, NamedTuple, Sequence
 
 import numpy as np
 
-from hilbench.errors import HilbenchError
+from hilbench.errors import HilbenchError, OutputError
 from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import RunStatus
 
@@ -226,7 +226,7 @@ def write_csv(path: str | Path, columns: Mapping[str, np.ndarray]) -> None:
             writer.writerow(names)
             writer.writerows(zip(*(np.asarray(columns[n]).tolist() for n in names)))
     except OSError as exc:
-        raise HilbenchError(f"{path}: cannot write CSV ({exc.strerror})") from exc
+        raise OutputError(f"{path}: cannot write the CSV ({exc.strerror or exc})") from None
 
 
 class BlockBuffer:
