@@ -29,3 +29,7 @@ class FirmwareError(HilbenchError):
 
 class RecordingError(HilbenchError):
     """A recording cannot be written, read or exported (path, format, truncation)."""
+
+
+class OutputError(HilbenchError):
+    """An output file (JSON, CSV, log, header, FMU, MAT) cannot be written: read-only folder, full disk."""
