@@ -265,3 +265,68 @@ def test_limit_lines_span_the_whole_run(recorded):
         ts = [p[0] for p in points]
         assert min(ts) == 0.0 and max(ts) == pytest.approx(t_end)
         assert {p[1] for p in points} == ({-12.0} if "min" in entity else {12.0})
+
+
+def _viewer_of(bench_pid: int) -> int:
+    """The pid of the rerun viewer the bench started (its only child)."""
+    from processes import children_of
+
+    children = children_of(bench_pid)
+    assert len(children) == 1, children
+    return children.pop()
+
+
+def _gone(pid: int, within_s: float) -> bool:
+    import os
+    import time
+
+    deadline = time.monotonic() + within_s
+    while time.monotonic() < deadline:
+        try:
+            with open(f"/proc/{pid}/stat", encoding="ascii") as f:
+                if f.read().rsplit(")", 1)[1].split()[0] == "Z":
+                    return True
+        except FileNotFoundError:
+            return True
+        time.sleep(0.05)
+    return False
+
+
+@pytest.mark.parametrize("command", ["run", "replay"])
+def test_a_web_viewer_dies_with_a_sigkilled_bench(tmp_path, recorded, command):
+    """SIGKILL gives the bench no chance to stop its viewer: the kernel must (PR_SET_PDEATHSIG)."""
+    import os
+    import signal
+    import time
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    args = (["run", "--duration", "3000", "--view", "--log", str(tmp_path / "live.rrd")] if command == "run"
+            else ["replay", str(recorded[0]), "--view"])
+    proc = subprocess.Popen([sys.executable, "-m", "hilbench", *args], cwd=tmp_path, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    viewer_pid = None
+    try:
+        deadline = time.monotonic() + 120
+        text = ""
+        while time.monotonic() < deadline and "viewer: http://127.0.0.1:" not in text:
+            line = proc.stdout.readline()
+            if not line:
+                break
+            text += line
+        assert "viewer: http://127.0.0.1:" in text, text
+        port = int(text.split("viewer: http://127.0.0.1:")[1].split("/")[0])
+        viewer_pid = _viewer_of(proc.pid)
+        proc.kill()
+        proc.wait(timeout=30)
+        assert _gone(viewer_pid, 10.0), "the viewer outlived the SIGKILLed bench"
+        import socket
+
+        with socket.socket() as probe:
+            assert probe.connect_ex(("127.0.0.1", port)) != 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        proc.stdout.close()
+        if viewer_pid is not None and not _gone(viewer_pid, 0.0):
+            os.kill(viewer_pid, signal.SIGKILL)   # the test must not leak it, even when it fails

@@ -19,6 +19,7 @@ rerun is imported lazily here, only when a recording is actually made.
 
 from __future__ import annotations
 
+import ctypes
 import json
 import os
 import re
@@ -171,10 +172,28 @@ def _limits(info: RunInfo | None) -> tuple[float, float]:
     return -12.0, 12.0
 
 
+PR_SET_PDEATHSIG = 1
+
+
+def _die_with_parent(parent_pid: int) -> Any:
+    """A preexec_fn: the kernel SIGKILLs the child when the bench dies (Linux), even by SIGKILL,
+    as QEMU's runner does; a bench that died before the call is caught by the parent check."""
+    def preexec() -> None:
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+        except (OSError, AttributeError):
+            return
+        if os.getppid() != parent_pid:
+            os._exit(1)
+    return preexec
+
+
 class Viewer:
     """A rerun viewer process bound to 127.0.0.1: native where there is a display, else the web viewer.
 
-    The SDK streams to it over gRPC (`url`); `web_url` is what a browser opens in web mode.
+    The SDK streams to it over gRPC (`url`); `web_url` is what a browser opens in web mode. A web
+    viewer dies with the bench, however the bench ends (PR_SET_PDEATHSIG); a native window is the
+    user's to close and outlives it.
     """
 
     def __init__(self, mode: str, grpc_port: int, web_port: int | None, process: subprocess.Popen[bytes]) -> None:
@@ -205,7 +224,8 @@ class Viewer:
             # Its own session: stop() ends the viewer and anything it spawned as one group.
             process = subprocess.Popen(cls.command(mode, grpc_port, web_port, paths), env=env,
                                        stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                                       stderr=subprocess.PIPE, start_new_session=True)
+                                       stderr=subprocess.PIPE, start_new_session=True,
+                                       preexec_fn=_die_with_parent(os.getpid()) if mode == "web" else None)
         except OSError as exc:
             raise RecordingError(f"cannot start the rerun viewer ({exc})") from exc
         viewer = cls(mode, grpc_port, web_port, process)
