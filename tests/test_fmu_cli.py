@@ -80,3 +80,46 @@ def test_fmu_configs_build_into_the_ignored_build_folder():
         text = path.read_text()
         assert 'path = "../build/fmu/' in text and 'build_from = "../fmus/type1_dc"' in text
     assert os.path.isdir(REPO / "fmus" / "type1_dc" / "src")
+
+
+def _with_member(src, dst, info: zipfile.ZipInfo, data: bytes = b"x"):
+    """A copy of an FMU with one more zip member, written exactly as `info` says."""
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w") as zout:
+        for name in zin.namelist():
+            zout.writestr(name, zin.read(name))
+        zout.writestr(info, data)
+    return dst
+
+
+@pytest.mark.parametrize("kind", ["absolute", "dotdot", "symlink"])
+def test_fmu_info_refuses_what_run_refuses_members_that_leave_the_fmu(tmp_path, capsys, kind):
+    """Absolute-path, `..` and symlink members: `fmu info` and the FMU plant refuse them alike, exit 2."""
+    import stat
+
+    from hilbench.errors import ConfigError
+    from hilbench.fmu.info import describe
+
+    fmu = build(tmp_path, 2)
+    if kind == "symlink":
+        info = zipfile.ZipInfo("resources/link")
+        info.external_attr = (stat.S_IFLNK | 0o777) << 16
+        bad = _with_member(fmu, tmp_path / "bad.fmu", info, b"/etc/passwd")
+    else:
+        bad = _with_member(fmu, tmp_path / "bad.fmu",
+                           zipfile.ZipInfo("/tmp/evil.txt" if kind == "absolute" else "resources/../../evil.txt"))
+    assert cli.main(["fmu", "info", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert f"{bad}: refused: member" in err and err.count("\n") == 1 and "Traceback" not in err
+    with pytest.raises(ConfigError, match="refused: member"):
+        describe(bad)   # what the FMU plant calls before it extracts anything
+
+
+def test_an_unzipped_fmu_folder_with_a_symlink_is_refused(tmp_path, capsys):
+    fmu = build(tmp_path, 2)
+    folder = tmp_path / "unzipped"
+    with zipfile.ZipFile(fmu) as zf:
+        zf.extractall(folder)
+    (folder / "resources").mkdir(exist_ok=True)
+    os.symlink("/etc/passwd", folder / "resources" / "passwd")
+    assert cli.main(["fmu", "info", str(folder)]) == 2
+    assert "is a symbolic link" in capsys.readouterr().err

@@ -232,3 +232,31 @@ def test_a_stream_cut_in_its_first_send_still_has_every_column():
     assert set(mcu) == set(MCU_COLUMNS)
     assert np.array_equal(mcu["tick"], np.arange(1.0, 11.0)) and np.allclose(mcu["t"], steps * 0.001)
     assert mcu["qp_converged"].size == 10 and np.all(np.isnan(mcu["qp_converged"]))
+
+
+def test_a_fifo_or_a_device_is_refused_not_read(tmp_path):
+    """A FIFO would block the reader forever: anything but a regular file is refused at once."""
+    fifo = tmp_path / "pipe.rrd"
+    os.mkfifo(fifo)
+    for path in (fifo, Path("/dev/null")):
+        out = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(path)], cwd=tmp_path,
+                             capture_output=True, text=True, timeout=60)   # fails a reader that blocks
+        assert out.returncode == EXIT_USAGE, out.stdout + out.stderr
+        assert "not a regular file" in out.stderr and out.stderr.count("\n") == 1
+
+
+def test_rerun_log_lines_do_not_reach_the_user(tmp_path):
+    """rerun's Rust side logs (ANSI-coloured even into a pipe) when a sink fails, e.g. a viewer that
+    went away; hilbench turns that off when it imports rerun (HILBENCH_RERUN_LOG brings it back)."""
+    script = ("from hilbench.record.rerun_recorder import import_rerun, free_port\n"
+              "rr = import_rerun()\n"
+              "rec = rr.RecordingStream('hilbench')\n"
+              "rec.set_sinks(rr.GrpcSink(f'rerun+http://127.0.0.1:{free_port()}/proxy'))\n"
+              "rec.log('x', rr.Scalars(1.0))\n"
+              "rec.set_sinks()\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("RUST_LOG", "HILBENCH_RERUN_LOG")}
+    quiet = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, env=env)
+    assert quiet.returncode == 0 and quiet.stderr == "", quiet.stderr
+    loud = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
+                          env={**env, "HILBENCH_RERUN_LOG": "warn"})
+    assert "re_grpc_client" in loud.stderr   # the test sees the lines it says are gone

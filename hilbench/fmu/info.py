@@ -7,6 +7,7 @@ both to refuse an FMU it cannot run with one clear message, before it instantiat
 
 from __future__ import annotations
 
+import stat
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -84,6 +85,7 @@ def describe(path: str | Path) -> FmuInfo:
     path = Path(path)
     if not path.exists():
         raise ConfigError(f"{path}: no such FMU")
+    check_members(path)
     try:
         from fmpy import read_model_description
     except ImportError as exc:
@@ -108,6 +110,33 @@ def describe(path: str | Path) -> FmuInfo:
         binaries=binaries, platforms=platforms, variables=variables,
         units=tuple(u.name for u in md.unitDefinitions), generation_tool=md.generationTool,
         step_size=float(step) if step not in (None, "") else None)
+
+
+def check_members(path: Path) -> None:
+    """Refuse an FMU with a member that could land outside its folder when it is unpacked: an
+    absolute path, a drive letter or backslash (fmpy's own refusal at extraction, found here
+    before anything reads it, so `fmu info` and `run` refuse the same FMUs), a `..` component,
+    or a symbolic link (inside a zip, or in an unzipped FMU folder)."""
+    if path.is_dir():
+        for member in sorted(path.rglob("*")):
+            if member.is_symlink():
+                raise ConfigError(f"{path}: refused: member {member.relative_to(path).as_posix()!r} "
+                                  f"is a symbolic link")
+        return
+    try:
+        with zipfile.ZipFile(path) as zf:
+            entries = zf.infolist()
+    except (OSError, zipfile.BadZipFile) as exc:
+        raise ConfigError(f"{path}: not a valid FMU: not a zip file ({exc})") from exc
+    for entry in entries:
+        name = entry.filename
+        if name.startswith("/") or ":" in name or "\\" in name:
+            raise ConfigError(f"{path}: refused: member {name!r} is an absolute path (or has a drive letter or "
+                              f"backslash); an FMU's members are relative paths")
+        if ".." in name.split("/"):
+            raise ConfigError(f"{path}: refused: member {name!r} leaves the FMU folder (a '..' component)")
+        if stat.S_ISLNK(entry.external_attr >> 16):
+            raise ConfigError(f"{path}: refused: member {name!r} is a symbolic link")
 
 
 def _members(path: Path) -> list[str]:

@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import stat
 import struct
 import tempfile
 import warnings
@@ -90,6 +91,13 @@ def check_header(path: Path) -> tuple[str, int]:
         raise RecordingError(f"{path}: no such recording")
     if path.is_dir():
         raise RecordingError(f"{path}: is a directory, expected an .rrd recording")
+    try:
+        mode = path.stat().st_mode
+    except OSError as exc:
+        raise RecordingError(f"{path}: cannot read the recording ({exc.strerror})") from exc
+    if not stat.S_ISREG(mode):
+        # A FIFO or a device would block the reader or never end: only a file is a recording.
+        raise RecordingError(f"{path}: not a regular file (a FIFO, socket or device), expected an .rrd recording")
     try:
         with open(path, "rb") as handle:
             head = handle.read(HEADER_BYTES)

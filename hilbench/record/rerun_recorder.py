@@ -78,8 +78,21 @@ def label(column: str) -> str:
     return column
 
 
+RERUN_LOG_ENV = "HILBENCH_RERUN_LOG"   # rerun's own log filter (RUST_LOG syntax); off unless set
+_USER_RUST_LOG: str | None = None
+
+
 def import_rerun() -> Any:
-    """Import rerun-sdk (about 0.5 s), with a clear message when it is missing or the wrong version."""
+    """Import rerun-sdk (about 0.5 s), with a clear message when it is missing or the wrong version.
+
+    rerun's Rust side logs to stderr (with ANSI colours even into a file or pipe) about things
+    hilbench reports itself; its filter is read once, at the first import, from RUST_LOG: it is
+    off unless $HILBENCH_RERUN_LOG asks for a level (e.g. `warn`) to debug rerun itself.
+    """
+    global _USER_RUST_LOG
+    if "rerun" not in sys.modules:
+        _USER_RUST_LOG = os.environ.get("RUST_LOG")
+        os.environ["RUST_LOG"] = os.environ.get(RERUN_LOG_ENV) or "off"
     try:
         import rerun
     except ImportError as exc:
@@ -220,6 +233,9 @@ class Viewer:
         grpc_port = free_port()
         web_port = free_port() if mode == "web" else None
         env = dict(os.environ, RERUN_ANALYTICS="0")   # no first-run analytics banner or upload
+        env.pop("RUST_LOG", None)   # the viewer logs as the user set it: its last line explains a failed start
+        if _USER_RUST_LOG is not None:
+            env["RUST_LOG"] = _USER_RUST_LOG
         try:
             # Its own session: stop() ends the viewer and anything it spawned as one group.
             process = subprocess.Popen(cls.command(mode, grpc_port, web_port, paths), env=env,
