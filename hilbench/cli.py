@@ -244,6 +244,10 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         print(verdict.report())
         if recording.recorded_verdict is None:
             print("recorded verdict: none (the run did not finish); re-evaluated from the recorded signals")
+        elif recording.is_damaged:
+            print(f"recorded verdict: {str(recording.recorded_verdict.get('verdict', '?')).upper()}; not compared: "
+                  f"the recording is damaged, the re-evaluated verdict covers only its intact rows")
+            code = EXIT_FAIL
         elif replay.same_verdict(recording.recorded_verdict, verdict):
             print(f"recorded verdict: {recording.recorded_verdict.get('verdict', '?').upper()}, the same")
         else:

@@ -97,6 +97,10 @@ def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
     assert plant["t"].size > 1000 and all(v.size == plant["t"].size for v in plant.values())
     verdict = replay.reevaluate(rec)
     assert not verdict.passed and verdict.status == "aborted" and "truncated" in verdict.reason
+    # The MCU stream is sent after the plant stream, so a kill leaves it behind: the MCU checks
+    # compare over the time both streams cover, and the task ran every period of it.
+    ran = next(c for c in verdict.checks if c.name == "controller_ran")
+    assert ran.passed, ran
     out = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True, text=True,
                          timeout=120)
     assert out.returncode == EXIT_FAIL and "TRUNCATED" in out.stdout and "Traceback" not in out.stderr

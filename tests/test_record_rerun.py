@@ -321,8 +321,13 @@ def test_a_web_viewer_dies_with_a_sigkilled_bench(tmp_path, recorded, command):
         assert _gone(viewer_pid, 10.0), "the viewer outlived the SIGKILLed bench"
         import socket
 
-        with socket.socket() as probe:
-            assert probe.connect_ex(("127.0.0.1", port)) != 0
+        deadline = time.monotonic() + 10.0   # a killed process's other threads close its sockets a moment later
+        while True:
+            with socket.socket() as probe:
+                if probe.connect_ex(("127.0.0.1", port)) != 0:
+                    break
+            assert time.monotonic() < deadline, f"127.0.0.1:{port} still listens after the viewer died"
+            time.sleep(0.05)
     finally:
         if proc.poll() is None:
             proc.kill()

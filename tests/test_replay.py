@@ -260,3 +260,150 @@ def test_rerun_log_lines_do_not_reach_the_user(tmp_path):
     loud = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
                           env={**env, "HILBENCH_RERUN_LOG": "warn"})
     assert "re_grpc_client" in loud.stderr   # the test sees the lines it says are gone
+
+
+# -- damaged recordings: block checksums (issue 12, items 9 and 15) --------------------------------
+
+def _damaged(log: Path, tmp_path: Path, name: str, edit) -> Path:
+    data = bytearray(log.read_bytes())
+    edit(data)
+    path = tmp_path / name
+    path.write_bytes(bytes(data))
+    return path
+
+
+def _kept_rows_are_the_recorded_ones(rec, intact) -> None:
+    """Whatever a damaged file still yields is bit-exact what the run recorded at those times."""
+    for stream in ("plant", "mcu"):
+        good, got = intact.streams[stream], rec.streams[stream]
+        rows = np.searchsorted(good["t"], got["t"])
+        assert np.array_equal(good["t"][rows], got["t"])
+        for column, values in got.items():
+            assert np.array_equal(good[column][rows], values, equal_nan=True), (stream, column)
+
+
+def _damaged_spans(rec, stream: str) -> list[tuple[float, float]]:
+    return rec.damaged.get(stream, [])
+
+
+def test_an_intact_recording_says_its_blocks_match_their_checksums(log):
+    out = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True, text=True,
+                         timeout=120)
+    assert "integrity: every block matches it" in out.stdout and out.returncode == EXIT_PASS
+    rec = replay.read_recording(log)
+    assert rec.checksums and not rec.is_damaged and not rec.unverified
+
+
+def test_zeroed_64k_in_the_middle_is_reported_as_damaged_time_ranges_and_the_rest_is_kept(log, tmp_path, capsys):
+    intact = replay.read_recording(log)
+    middle = log.stat().st_size // 2
+    path = _damaged(log, tmp_path, "zeroed.rrd", lambda d: d.__setitem__(slice(middle, middle + 65536), bytes(65536)))
+    assert main(["replay", str(path)]) == EXIT_FAIL
+    out = capsys.readouterr().out
+    assert "integrity: DAMAGED" in out and "the same" not in out and "not compared: the recording is damaged" in out
+    rec = replay.read_recording(path)
+    assert rec.is_damaged and rec.damaged
+    spans = [s for stream in rec.damaged.values() for s in stream]
+    assert all(b - a <= 2.0 for a, b in spans), spans   # a 64 KB hole costs a block or two, not the run
+    plant = rec.streams["plant"]
+    assert plant["t"].size >= 30001 - 3000
+    first_lost = min(a for a, _ in spans)
+    assert np.count_nonzero(plant["t"] < first_lost - 1e-9) == int(round(first_lost / 0.001))   # all frames before
+    assert plant["t"][-1] == pytest.approx(30.0)   # and the frames after it
+    _kept_rows_are_the_recorded_ones(rec, intact)
+
+
+def test_one_flipped_bit_in_a_value_drops_exactly_its_block(log, tmp_path, capsys):
+    intact = replay.read_recording(log)
+    t = intact.streams["plant"]["t"]
+    row = int(np.searchsorted(t, 15.0005))
+    data = log.read_bytes()
+    # the ten x values from that row on, as the file holds them (float64, little endian)
+    needle = intact.streams["plant"]["x"][row:row + 10].astype("<f8").tobytes()
+    at = data.find(needle)
+    assert at > 0, "plant/x is not stored uncompressed: the test cannot aim its bit flip"
+    path = _damaged(log, tmp_path, "flipped.rrd", lambda d: d.__setitem__(at + 3, d[at + 3] ^ 0x04))
+    assert main(["replay", str(path)]) == EXIT_FAIL
+    out = capsys.readouterr().out
+    assert "integrity: DAMAGED" in out and "plant t = " in out
+    rec = replay.read_recording(path)
+    (a, b), = rec.damaged["plant"]
+    assert a <= t[row] <= b and b - a <= 1.0
+    assert rec.streams["plant"]["t"].size == 30001 - int(round((b - a) / 0.001)) - 1
+    assert not rec.damaged.get("mcu")
+    _kept_rows_are_the_recorded_ones(rec, intact)
+
+
+def test_a_destroyed_frame_header_mid_file_loses_that_frame_only(log, tmp_path):
+    intact = replay.read_recording(log)
+    data = log.read_bytes()
+    frames = [f for f in replay.scan_frames(data).frames if f[1] == 2]
+    offset = frames[len(frames) // 2][0]
+    path = _damaged(log, tmp_path, "header.rrd", lambda d: d.__setitem__(slice(offset, offset + 16), bytes(16)))
+    rec = replay.read_recording(path)
+    assert rec.damaged_bytes > 0 and rec.is_damaged
+    assert sum(v["t"].size for v in rec.streams.values()) >= 30001 + 3000 - 1001   # at most one block lost
+    _kept_rows_are_the_recorded_ones(rec, intact)
+
+
+def test_random_damage_never_yields_altered_rows(log, tmp_path):
+    """Zeroed or bit-flipped anywhere past its first frames: the file is read, the damage is
+    reported, and every row it still yields is the recorded one."""
+    from hilbench.errors import RecordingError
+
+    intact = replay.read_recording(log)
+    data = log.read_bytes()
+    rng = np.random.default_rng(12)
+    for i, at in enumerate(rng.integers(200_000, len(data) - 100, size=8).tolist()):
+        def edit(d, at=at, i=i):
+            if i % 2:
+                d[at] ^= 1 << (i % 8)
+            else:
+                d[at:at + 4096] = bytes(len(d[at:at + 4096]))
+        path = _damaged(log, tmp_path, f"random{i}.rrd", edit)
+        try:
+            rec = replay.read_recording(path)
+        except RecordingError as exc:
+            pytest.fail(f"damage at {at} lost the whole recording: {exc}")
+        _kept_rows_are_the_recorded_ones(rec, intact)
+
+
+def test_a_half_file_says_what_it_knows(log, tmp_path):
+    """Cut in half: the wall time is unknown, not 'infx real time'; the MCU checks of an emulated
+    run are not 'not observable on this rig'; controller_ran compares over the time both streams
+    cover (the MCU stream is sent after the plant stream, so it lags)."""
+    data = log.read_bytes()
+    for name, size in (("half.rrd", len(data) // 2), ("start.rrd", 400_000)):
+        path = tmp_path / name
+        path.write_bytes(data[:size])
+        out = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(path)], capture_output=True,
+                             text=True, timeout=120)
+        assert out.returncode == EXIT_FAIL and "TRUNCATED" in out.stdout, out.stdout + out.stderr
+        assert "inf" not in out.stdout and "wall time not recorded" in out.stdout
+        assert "not observable on this rig" not in out.stdout
+        rec = replay.read_recording(path)
+        verdict = replay.reevaluate(rec)
+        checks = {c.name: c for c in verdict.checks}
+        if rec.streams["mcu"]["t"].size:
+            assert checks["controller_ran"].passed, checks["controller_ran"]
+        else:
+            assert "controller_ran" not in checks and "not in the recording (cut before any MCU row)" in out.stdout
+        assert verdict.metrics["overruns"] == 0
+
+
+def test_a_column_never_recorded_is_not_counted_as_overruns(log):
+    """A kill in a stream's first send leaves a column NaN on every row: rt_overrun NaN is not 1."""
+    rec = replay.read_recording(log)
+    plant = rec.streams["plant"]
+    plant["rt_overrun"] = np.full(plant["t"].size, np.nan)
+    plant["lateness_s"] = np.full(plant["t"].size, np.nan)
+    verdict = replay.reevaluate(rec)
+    assert verdict.metrics["overruns"] == 0 and verdict.metrics["lateness_s_max"] == 0
+
+
+def test_the_event_count_is_the_number_of_events_listed(log, capsys):
+    main(["replay", str(log)])
+    out = capsys.readouterr().out
+    count = int(out.split("events: ")[1].split()[0])
+    listed = [line for line in out.splitlines() if line.startswith("    t = ")]
+    assert count == len(listed) == 3

@@ -30,6 +30,7 @@ from hilbench.errors import ConfigError, RecordingError
 from hilbench.record.base import STREAMS, Event
 from hilbench.record.rerun_recorder import (
     DERIVED,
+    ENTITY_DIGEST,
     ENTITY_EVENTS,
     ENTITY_INFO,
     ENTITY_STATUS,
@@ -63,6 +64,14 @@ class Recording:
     config: BenchConfig | None = None
     config_error: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
+    checksums: bool = False            # the recording carries block digests (and they were checked)
+    damaged: dict[str, list[tuple[float, float]]] = field(default_factory=dict)     # stream -> [t0, t1] s lost
+    unverified: dict[str, list[tuple[float, float]]] = field(default_factory=dict)  # stream -> [t0, t1] s unchecked
+    damaged_bytes: int = 0             # bytes of the file that are no frame or did not decode
+
+    @property
+    def is_damaged(self) -> bool:
+        return bool(self.damaged or self.damaged_bytes)
 
     @property
     def duration_s(self) -> float:
@@ -142,43 +151,158 @@ def _first(rb: Any, column: str) -> Any:
     return value[0] if isinstance(value, list) and value else value
 
 
-def _chunks(path: Path) -> tuple[list[Any], bool, str]:
-    """All chunks of the file; (chunks, footer missing, salvage note)."""
-    import_rerun()
+# A frame's payload opens with its store id (protobuf field 1: kind, then the id string): where a
+# damaged header broke the chain of frame lengths, the next frame is found by this pattern.
+FRAME_RESYNC = re.compile(rb"\n[\x00-\x7f]\x08[\x01-\x03]\x12")
+FRAMES_PER_TRY = 16        # frames decoded together when a file is damaged (a bad try is bisected)
+FOOTER_TRAILER_MAX = 64    # bytes a finished file holds after its end-of-stream frame's payload
+
+
+@dataclass(frozen=True)
+class FrameScan:
+    """The frames of a file walked by their headers: (offset, kind, payload length) each; byte
+    ranges that are no frame (damage); the bytes of an incomplete last frame."""
+
+    frames: list[tuple[int, int, int]]
+    skipped: list[tuple[int, int]]
+    cut_bytes: int
+    ended: bool = False      # the end-of-stream frame (and footer) is there
+
+
+def scan_frames(data: bytes) -> FrameScan:
+    """Walk the frame headers; past a header that cannot be one, resynchronise on the next frame."""
+    frames: list[tuple[int, int, int]] = []
+    skipped: list[tuple[int, int]] = []
+    offset, size = 0, len(data)
+    while offset < size:
+        if data[offset:offset + 4] == FOURCC:
+            if offset + HEADER_BYTES > size:
+                return FrameScan(frames, skipped, size - offset)
+            offset += HEADER_BYTES
+            continue
+        if offset + FRAME_HEADER_BYTES <= size:
+            kind, length = struct.unpack_from("<QQ", data, offset)
+            end = offset + FRAME_HEADER_BYTES + length
+            if kind in FRAME_KINDS_DATA and end <= size:
+                frames.append((offset, kind, length))
+                offset = end
+                continue
+            if kind == 0 and end <= size and size - end <= FOOTER_TRAILER_MAX:
+                return FrameScan(frames, skipped, 0, ended=True)   # end of stream, then the footer
+        resync = _next_frame(data, offset)
+        if resync is None:
+            # Nothing whole follows: the tail of a killed writer (or damage to the very end).
+            tail = size - offset
+            if frames and offset + FRAME_HEADER_BYTES <= size and \
+                    struct.unpack_from("<Q", data, offset)[0] in FRAME_KINDS_DATA:
+                return FrameScan(frames, skipped, tail)
+            skipped.append((offset, size))
+            return FrameScan(frames, skipped, 0)
+        skipped.append((offset, resync))
+        offset = resync
+    return FrameScan(frames, skipped, 0)
+
+
+def _next_frame(data: bytes, after: int) -> int | None:
+    for match in FRAME_RESYNC.finditer(data, after + 1):
+        start = match.start() - FRAME_HEADER_BYTES
+        if start <= after:
+            continue
+        kind, length = struct.unpack_from("<QQ", data, start)
+        if kind in FRAME_KINDS_DATA and start + FRAME_HEADER_BYTES + length <= len(data):
+            return start
+    return None
+
+
+def _read_rrd(path: Path) -> list[Any]:
     from rerun.chunk import RrdReader
 
+    return list(RrdReader(path).stream())
+
+
+def _decode_frames(data: bytes, frames: Sequence[tuple[int, int, int]], lead: bytes, part: Path) -> tuple[
+        list[Any], list[tuple[int, int, int]]]:
+    """Chunks of these frames (file header and store frames `lead` in front); frames that do not
+    decode are found by bisection and returned apart."""
+    part.write_bytes(lead + b"".join(data[o:o + FRAME_HEADER_BYTES + n] for o, _, n in frames))
+    try:
+        return _read_rrd(part), []
+    except (RuntimeError, ValueError, OSError):
+        if len(frames) == 1:
+            return [], list(frames)
+    half = len(frames) // 2
+    a, bad_a = _decode_frames(data, frames[:half], lead, part)
+    b, bad_b = _decode_frames(data, frames[half:], lead, part)
+    return a + b, bad_a + bad_b
+
+
+@dataclass
+class _Read:
+    chunks: list[Any]
+    footer_missing: bool
+    truncation: str          # how the end was cut ("" if it was not)
+    damaged_bytes: int       # bytes in the middle that are no frame or do not decode
+    damaged_frames: int
+
+
+def _chunks(path: Path) -> _Read:
+    """Every chunk that decodes. An intact file is read in one go; a damaged one frame by frame,
+    skipping the frames that are damaged and keeping every other one, before and after them."""
+    import_rerun()
+    data = path.read_bytes()
+    scan = scan_frames(data)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        try:
-            chunks = list(RrdReader(path).stream())
-            note = ""
-        except (RuntimeError, ValueError, OSError) as exc:
-            prefix, cut = salvage_frames(path)
-            if len(prefix) <= HEADER_BYTES:
-                raise RecordingError(f"{path}: not a readable rerun recording ({exc})") from exc
-            with tempfile.TemporaryDirectory(prefix="hilbench-salvage-") as tmp:
-                part = Path(tmp) / "prefix.rrd"
-                part.write_bytes(prefix)
-                try:
-                    chunks = list(RrdReader(part).stream())
-                except (RuntimeError, ValueError, OSError) as exc2:
-                    raise RecordingError(f"{path}: not a readable rerun recording ({exc2})") from exc2
-            note = f"its last frame is incomplete ({cut} bytes cut off)"
-    footer_missing = any("no footer" in str(w.message) for w in caught)
-    return chunks, footer_missing, note
+        if not scan.skipped and not scan.cut_bytes:
+            try:
+                chunks = _read_rrd(path)
+                return _Read(chunks, any("no footer" in str(w.message) for w in caught), "", 0, 0)
+            except (RuntimeError, ValueError, OSError):
+                pass   # a frame whose header is fine but whose payload is not: read frame by frame
+        stores = [f for f in scan.frames if f[1] == 1]
+        data_frames = [f for f in scan.frames if f[1] == 2]
+        with tempfile.TemporaryDirectory(prefix="hilbench-salvage-") as tmp:
+            part = Path(tmp) / "part.rrd"
+            lead = data[:HEADER_BYTES]
+            good_stores = []
+            for store in stores:
+                _, bad = _decode_frames(data, [store], lead, part)
+                if not bad:
+                    good_stores.append(store)
+            lead += b"".join(data[o:o + FRAME_HEADER_BYTES + n] for o, _, n in good_stores)
+            chunks: list[Any] = []
+            bad_frames: list[tuple[int, int, int]] = []
+            for i in range(0, len(data_frames), FRAMES_PER_TRY):
+                got, bad = _decode_frames(data, data_frames[i:i + FRAMES_PER_TRY], lead, part)
+                chunks += got
+                bad_frames += bad
+    if not good_stores and stores:
+        raise RecordingError(f"{path}: damaged at its start: the frames that open its store do not decode, "
+                             f"so nothing after them can be read")
+    if not chunks and len(data) > HEADER_BYTES:
+        raise RecordingError(f"{path}: not a readable rerun recording (no frame of it decodes)")
+    truncation = f"its last frame is incomplete ({scan.cut_bytes} bytes cut off)" if scan.cut_bytes else ""
+    damaged = sum(b - a for a, b in scan.skipped) + sum(FRAME_HEADER_BYTES + n for _, _, n in bad_frames)
+    return _Read(chunks, not scan.ended, truncation, damaged, len(bad_frames) + len(scan.skipped))
 
 
 def read_recording(path: str | Path) -> Recording:
-    """Read a hilbench .rrd (complete, aborted or truncated) into column dicts and metadata."""
+    """Read a hilbench .rrd (complete, aborted, truncated or damaged) into column dicts and metadata.
+
+    Every column block is checked against the digest the recorder wrote after sending it
+    (`/run/digest`, CRC-32 per block): a block that fails is dropped, and `damaged` names the
+    time ranges of each stream that are missing or were dropped; the rest is kept.
+    """
     path = Path(path)
     version, size = check_header(path)
-    chunks, footer_missing, salvage_note = _chunks(path)
+    read = _chunks(path)
     info: dict[str, Any] = {}
     status = ""
     verdict: dict[str, Any] | None = None
     events: list[tuple[int, Event]] = []
     series: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {}
-    for chunk in chunks:
+    digests: list[str] = []
+    for chunk in read.chunks:
         entity = chunk.entity_path.lstrip("/")
         rb = chunk.to_record_batch()
         names = set(rb.schema.names)
@@ -190,6 +314,9 @@ def read_recording(path: str | Path) -> Recording:
             elif entity == ENTITY_VERDICT and "verdict_json" in names:
                 verdict = json.loads(str(_first(rb, "verdict_json")))
             continue
+        if entity == ENTITY_DIGEST and "digest_json" in names:
+            digests += [text[0] if isinstance(text, list) else str(text) for text in rb.column("digest_json").to_pylist()]
+            continue
         if entity == ENTITY_EVENTS and "TextLog:text" in names:
             t_ns = rb.column("sim_time").cast("int64").to_numpy(zero_copy_only=False)
             for i, text in enumerate(rb.column("TextLog:text").to_pylist()):
@@ -200,14 +327,18 @@ def read_recording(path: str | Path) -> Recording:
         if "Scalars:scalars" in names and "step" in names:
             steps = rb.column("step").to_numpy(zero_copy_only=False).astype(np.int64)
             values = rb.column("Scalars:scalars").flatten().to_numpy(zero_copy_only=False).astype(np.float64)
-            if values.size == steps.size:
+            if values.size == steps.size and steps.size:
                 series.setdefault(entity, []).append((steps, values))
     if not info:
-        if footer_missing or salvage_note:
+        if read.damaged_bytes:
+            raise RecordingError(f"{path}: damaged where it says what produced it (no {ENTITY_INFO}; "
+                                 f"{read.damaged_bytes} bytes do not decode)")
+        if read.footer_missing or read.truncation:
             raise RecordingError(f"{path}: truncated before it says what produced it (no {ENTITY_INFO}; "
                                  f"the run was killed as it started?)")
         raise RecordingError(f"{path}: a rerun recording, but not one hilbench wrote (no {ENTITY_INFO} static data)")
     dt = float(info.get("plant_dt_s", 0.001))
+    checked = _verify(series, digests) if info.get("integrity") else None
     try:
         order = json.loads(str(info.get("streams_json", "{}")))
     except json.JSONDecodeError:
@@ -218,19 +349,121 @@ def read_recording(path: str | Path) -> Recording:
     truncation = []
     if status not in CLOSED_STATUSES:
         truncation.append("the run never closed it (killed?)")
-    if footer_missing:
+    if read.footer_missing:
         truncation.append("the file has no footer")
-    if salvage_note:
-        truncation.append(salvage_note)
+    if read.truncation:
+        truncation.append(read.truncation)
     recording = Recording(path=path, size_bytes=size, format_version=version, info=info,
                           status=status if status in CLOSED_STATUSES else "truncated",
                           truncated=bool(truncation), truncation="; ".join(truncation), streams=streams,
                           events=[e for _, e in sorted(events, key=lambda p: p[0])], recorded_verdict=verdict,
-                          chunks=len(chunks))
+                          chunks=len(read.chunks))
     recording.extra["estimation_error"] = _stream("estimation_error", series, dt, ())
     recording.extra["codes"] = _stream("codes", series, dt, ())
+    recording.checksums = checked is not None
+    recording.damaged_bytes = read.damaged_bytes
+    period = float(info.get("task_period_s", 0.01))
+    strides = {"plant": 1, "mcu": max(1, int(round(period / dt)))}
+    for name, stride in strides.items():
+        if name not in streams:
+            continue
+        dropped = checked.damaged.get(name, []) if checked is not None else []
+        ranges = _merge(dropped + _gaps(np.rint(streams[name]["t"] / dt).astype(np.int64), stride,
+                                        checked.spans.get(name) if checked is not None else None))
+        if ranges:
+            recording.damaged[name] = [(a * dt, b * dt) for a, b in ranges]
+        if checked is not None and checked.unverified.get(name):
+            present = np.rint(streams[name]["t"] / dt).astype(np.int64)
+            kept = []
+            for a, b in _merge(checked.unverified[name]):
+                inside = present[(present >= a) & (present <= b)]
+                if inside.size:
+                    kept.append((int(inside[0]) * dt, int(inside[-1]) * dt))
+            if kept:
+                recording.unverified[name] = kept
+    if checked is not None and checked.bad_digests:
+        recording.extra["bad_digests"] = checked.bad_digests
     recording.config, recording.config_error = _rebuild_config(path, info)
     return recording
+
+
+@dataclass
+class _Verified:
+    damaged: dict[str, list[tuple[int, int]]]       # stream -> step ranges of blocks dropped or lost
+    unverified: dict[str, list[tuple[int, int]]]    # stream -> step ranges of blocks with no digest
+    spans: dict[str, tuple[int, int]]               # stream -> first and last step the digests vouch for
+    bad_digests: int                                # digest rows that do not parse
+
+
+def _verify(series: dict[str, list[tuple[np.ndarray, np.ndarray]]], digests: Sequence[str]) -> _Verified:
+    """Keep (in place) the blocks whose CRC matches their digest, and those no digest covers."""
+    from hilbench.record.rerun_recorder import block_crc
+
+    expected: dict[tuple[str, int, int], tuple[int, int]] = {}   # (entity, first, rows) -> (last, crc)
+    covered: dict[str, list[tuple[int, int]]] = {}
+    bad = 0
+    for text in digests:
+        try:
+            blocks = json.loads(text)["blocks"]
+            parsed = [(str(e), int(a), int(b), int(n), int(c)) for e, a, b, n, c in blocks]
+        except (ValueError, KeyError, TypeError):
+            bad += 1
+            continue
+        for entity, first, last, rows, crc in parsed:
+            expected[(entity, first, rows)] = (last, crc)
+            covered.setdefault(entity, []).append((first, last))
+    out = _Verified({}, {}, {}, bad)
+    seen: set[tuple[str, int, int]] = set()
+    for entity, parts in series.items():
+        stream = entity.split("/", 1)[0]
+        kept = []
+        for steps, values in parts:
+            key = (entity, int(steps[0]), int(steps.size))
+            if key in expected:
+                if block_crc(steps, values) == expected[key][1] and int(steps[-1]) == expected[key][0]:
+                    kept.append((steps, values))
+                    seen.add(key)
+                continue
+            lo, hi = int(steps.min()), int(steps.max())
+            if any(a <= hi and lo <= b for a, b in covered.get(entity, ())):
+                continue   # no digest of its own, yet inside blocks that have one: altered steps
+            kept.append((steps, values))
+            out.unverified.setdefault(stream, []).append((int(steps[0]), int(steps[-1])))
+        series[entity] = kept
+    for key, (last, _crc) in expected.items():
+        entity, first, _rows = key
+        stream = entity.split("/", 1)[0]
+        a, b = out.spans.get(stream, (first, last))
+        out.spans[stream] = (min(a, first), max(b, last))
+        if key not in seen:
+            out.damaged.setdefault(stream, []).append((first, last))
+    return out
+
+
+def _gaps(steps: np.ndarray, stride: int, span: tuple[int, int] | None) -> list[tuple[int, int]]:
+    """Step ranges a regular stream (one row every `stride` steps) is missing, within the span the
+    digests vouch for (the run's own first and last row otherwise)."""
+    if steps.size == 0:
+        return [span] if span is not None else []
+    gaps = []
+    jumps = np.nonzero(np.diff(steps) > stride)[0]
+    gaps += [(int(steps[i]) + stride, int(steps[i + 1]) - stride) for i in jumps]
+    if span is not None:
+        if span[0] < steps[0]:
+            gaps.append((span[0], int(steps[0]) - stride))
+        if span[1] > steps[-1]:
+            gaps.append((int(steps[-1]) + stride, span[1]))
+    return gaps
+
+
+def _merge(ranges: Sequence[tuple[int, int]]) -> list[tuple[int, int]]:
+    out: list[tuple[int, int]] = []
+    for a, b in sorted(ranges):
+        if out and a <= out[-1][1] + 1:
+            out[-1] = (out[-1][0], max(out[-1][1], b))
+        else:
+            out.append((a, b))
+    return out
 
 
 def _stream(name: str, series: Mapping[str, list[tuple[np.ndarray, np.ndarray]]], dt: float,
@@ -294,13 +527,39 @@ def reevaluate(recording: Recording, config: BenchConfig | None = None) -> Any:
     metrics = (recording.recorded_verdict or {}).get("metrics", {})
     wall = float(metrics.get("wall_seconds", 0.0)) if isinstance(metrics, Mapping) else 0.0
     status = recording.status if recording.status in CLOSED_STATUSES else "aborted"
-    # A rig whose board reports no task telemetry left the MCU checks out of the live verdict.
+    plant, mcu = dict(recording.streams["plant"]), dict(recording.streams["mcu"])
+    for column in OPTIONAL_PLANT_COLUMNS:
+        if column in plant and plant[column].size and np.all(np.isnan(plant[column])):
+            del plant[column]   # never recorded (a kill cut the stream's first send): not 25 200 overruns
+    observable = mcu_observable(recording)
+    not_recorded = False
+    if recording.truncated and status == "aborted" and observable:
+        # A killed run's MCU stream lags its plant stream (it is sent after it): compare over the
+        # time both cover, or, if the cut came before any MCU row, leave the MCU checks out.
+        if mcu["t"].size == 0:
+            not_recorded = True
+        else:
+            plant = {k: v[plant["t"] <= mcu["t"][-1] + 1e-9] for k, v in plant.items()}
+            if plant["t"].size:
+                mcu = {k: v[mcu["t"] <= plant["t"][-1] + 1e-9] for k, v in mcu.items()}
+    verdict = evaluate(config, plant, mcu, wall, status, recording.reason(),
+                       mcu_observable=observable and not not_recorded)
+    if not_recorded:
+        verdict.extra["not_recorded"] = verdict.extra.pop("not_observable")
+    return verdict
+
+
+OPTIONAL_PLANT_COLUMNS = ("lateness_s", "rt_overrun")   # the verdict reads them only when present
+
+
+def mcu_observable(recording: Recording) -> bool:
+    """Could the run see the board's task? An emulated or QEMU run always could; a rig's board only
+    with telemetry. The live verdict says so; a killed run's recording tells by its target."""
     if recording.recorded_verdict is not None:
-        mcu_observable = "not_observable" not in recording.recorded_verdict
-    else:
-        mcu_observable = recording.streams["mcu"]["t"].size > 0
-    return evaluate(config, recording.streams["plant"], recording.streams["mcu"], wall, status, recording.reason(),
-                    mcu_observable=mcu_observable)
+        return "not_observable" not in recording.recorded_verdict
+    target = str(recording.info.get("target", ""))
+    on_rig = target == "rig" or str(recording.info.get("controller", "")).startswith("the board's")
+    return not on_rig or recording.streams["mcu"]["t"].size > 0
 
 
 def same_verdict(recorded: Mapping[str, Any] | None, verdict: Any) -> bool:
@@ -331,13 +590,43 @@ def summary(recording: Recording) -> str:
         lines.append(f"  status: TRUNCATED ({recording.truncation}); read what was written")
     else:
         lines.append(f"  status: {status}" + (f" ({recording.reason()})" if status != "completed" else ""))
-    shown = [e for e in recording.events if e.kind != "verdict"]
-    lines.append(f"  events: {len(recording.events)}")
+    lines += integrity_lines(recording)
+    shown = [e for e in recording.events if e.kind != "verdict"]   # the verdict is printed below
+    lines.append(f"  events: {len(shown)}" + (" (and the verdict)" if len(shown) < len(recording.events) else ""))
     for e in shown[:8]:
         lines.append(f"    t = {e.t_s:7.3f} s  {e.kind}: {e.message}")
     if len(shown) > 8:
         lines.append(f"    ... {len(shown) - 8} more")
     return "\n".join(lines)
+
+
+def _spans(ranges: Mapping[str, Sequence[tuple[float, float]]]) -> str:
+    return "; ".join(f"{stream} " + ", ".join(f"t = {a:.3f} .. {b:.3f} s" for a, b in spans)
+                     for stream, spans in ranges.items())
+
+
+def integrity_lines(recording: Recording) -> list[str]:
+    """What the block checksums say: intact, or exactly which time ranges are gone."""
+    if not recording.checksums:
+        lines = ["  integrity: no block checksums (written by an older hilbench): damage inside a block "
+                 "would go unnoticed"]
+    elif recording.is_damaged:
+        lines = [f"  integrity: DAMAGED ({recording.damaged_bytes} bytes do not decode)" if not recording.damaged else
+                 f"  integrity: DAMAGED, lost (or failing their checksum, dropped): {_spans(recording.damaged)}"]
+        if recording.damaged and recording.damaged_bytes:
+            lines.append(f"    {recording.damaged_bytes} bytes of the file do not decode; every other block "
+                         f"matches its checksum and is kept")
+        elif recording.damaged:
+            lines.append("    every other block matches its checksum and is kept")
+        else:
+            lines.append("    no signal rows are lost (the damage hit other data); every block matches its checksum")
+    else:
+        lines = ["  integrity: every block " + ("that has its checksum " if recording.unverified else "")
+                 + "matches it"]
+    if recording.unverified:
+        lines.append(f"  not verified (their checksum is not in the file; the run was cut): "
+                     f"{_spans(recording.unverified)}")
+    return lines
 
 
 # -- exports -------------------------------------------------------------------------------------

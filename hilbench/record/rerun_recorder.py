@@ -12,7 +12,9 @@ ones it knows and shows the rest in an "Other signals" panel.
 What else goes in: events as text logs on `/events`, the run's static facts (`RunInfo`, with the
 config as JSON so `hilbench replay` can rebuild it with `parse_config`) on `/run/info`, the status
 the run closed with on `/run/status` (written last: a file without it was killed), the verdict
-on `/run/verdict`; derived signals the layout needs: `/estimation_error/<state>` (the observer's
+on `/run/verdict`; after every send, a digest on `/run/digest` (the CRC-32 of each column block
+sent, with its entity, first and last step and row count: `block_crc`), so `hilbench replay`
+finds exactly which blocks a damaged file lost or altered and keeps the rest; derived signals the layout needs: `/estimation_error/<state>` (the observer's
 mu(k+1|k) against the plant state one period later), `/codes/adc_code|dac_code`, `/limits/*`.
 rerun is imported lazily here, only when a recording is actually made.
 """
@@ -29,6 +31,7 @@ import subprocess
 import sys
 import time
 import uuid
+import zlib
 from collections import deque
 from pathlib import Path
 from typing import Any, Mapping, Sequence
@@ -46,7 +49,10 @@ ENTITY_EVENTS = "events"
 ENTITY_INFO = "run/info"
 ENTITY_STATUS = "run/status"
 ENTITY_VERDICT = "run/verdict"
+ENTITY_DIGEST = "run/digest"     # one row per send: the CRC-32 of every column block it carried
+INTEGRITY = "crc32-per-send/1"   # /run/info says which digests the recording carries
 DERIVED = ("limits/", "estimation_error/", "codes/")   # entities the recorder adds, not loop columns
+BLOCK_MAX_S = 1.0               # simulated seconds per column block at most: the unit a damaged file loses
 TAIL_MAX_ROWS = 10_000            # plant rows kept for the estimation error, at most
 ESTIMATE_PREFIX = "mu_"          # mcu columns mu_<state> are the observer's mu_{k+1|k} of plant column <state>
 
@@ -127,6 +133,16 @@ def config_json(info: RunInfo) -> str:
             table[key] = value
         raw[section] = table
     return json.dumps(raw)
+
+
+def block_crc(steps: np.ndarray, values: np.ndarray) -> int:
+    """CRC-32 of one column block as the file holds it: its steps (int64) then its values (float64),
+    little endian. The recorder writes it for every block it sends; replay recomputes it."""
+    crc = zlib.crc32(np.ascontiguousarray(steps, dtype="<i8").tobytes())
+    return zlib.crc32(np.ascontiguousarray(values, dtype="<f8").tobytes(), crc)
+
+
+_Item = tuple[str, list[Any], np.ndarray, Any, "str | None"]   # entity, indexes, steps, values, label
 
 
 def _entity(stream: str, column: str) -> str:
@@ -323,7 +339,7 @@ class RerunRecorder(Recorder):
         self._last_limits = -np.inf
         self._limits_t_end = self._plant_t_end = -np.inf
         self._queue: dict[str, list[Mapping[str, np.ndarray]]] = {}
-        self._outbox: deque[tuple[str, list[Any], np.ndarray, str | None]] = deque()
+        self._outbox: deque[_Item] = deque()
         self._labelled: set[str] = set()
         # Observer check: mcu rows wait until the plant row at t + T (what mu_{k+1|k} predicts) arrives.
         self._pending_mcu: list[Mapping[str, np.ndarray]] = []
@@ -331,6 +347,7 @@ class RerunRecorder(Recorder):
         self._last_mcu_t = -np.inf
         self.blocks_sent = 0
         self.sends = 0
+        self._digests = 0
 
     # -- Recorder hooks -------------------------------------------------------------------------
     def _open(self, info: RunInfo) -> None:
@@ -360,7 +377,7 @@ class RerunRecorder(Recorder):
             config_json=config_json(info), plant_dt_s=self._dt, task_period_s=self._task_T,
             streams_json=json.dumps({k: list(v) for k, v in STREAMS.items()}),
             hilbench_version=_hilbench_version(), rerun_version=rr.__version__,
-            started_unix_s=time.time()), static=True)
+            started_unix_s=time.time(), integrity=INTEGRITY), static=True)
         rec.log(ENTITY_STATUS, rr.AnyValues(status="running"), static=True)
         for name, label_text in (("u_min_volts", "u_min bound [V]"), ("u_max_volts", "u_max bound [V]")):
             rec.log(f"limits/{name}", rr.SeriesLines(names=label_text, colors=[200, 60, 60], widths=1.0),
@@ -392,7 +409,7 @@ class RerunRecorder(Recorder):
         sends what is left. (At worst one column is sent twice; the reader drops duplicates.)
         """
         queue = self._queue
-        items: list[tuple[str, list[Any], np.ndarray, str | None]] = []
+        items: list[_Item] = []
         for stream in ("plant", *sorted(set(queue) - {"plant"})):
             blocks = queue.get(stream)
             if not blocks:
@@ -403,18 +420,22 @@ class RerunRecorder(Recorder):
             if t.size == 0:
                 continue
             step = np.rint(t / self._dt).astype(np.int64)
-            rr = self._rr
-            indexes = [rr.TimeColumn("sim_time", duration=t), rr.TimeColumn("step", sequence=step)]
-            for column, values in columns.items():
-                if column != "t":
-                    items.append((_entity(stream, column), indexes, values, label(column)))
+            period = self._dt if stream == "plant" else self._task_T if stream == "mcu" else self._dt
+            rows = max(1, int(round(BLOCK_MAX_S / period)))
+            for lo in range(0, t.size, rows):
+                piece = slice(lo, lo + rows)
+                indexes = self._indexes(t[piece], step[piece])
+                for column, values in columns.items():
+                    if column != "t":
+                        items.append((_entity(stream, column), indexes, step[piece], values[piece], label(column)))
+                if stream == "plant":
+                    items.extend(self._code_items({k: v[piece] for k, v in columns.items()}, indexes, step[piece]))
             if stream == "plant":
                 self._plant_t_end = float(t[-1])
                 now = time.perf_counter()
                 if now - self._last_limits >= LIMITS_INTERVAL_S:
                     self._last_limits, self._limits_t_end = now, float(t[-1])
                     items.extend(self._limit_items(t, step))
-                items.extend(self._code_items(columns, indexes))
                 old = self._plant_tail
                 self._plant_tail = {k: np.concatenate([old[k], v]) if k in old else v
                                     for k, v in columns.items() if k == "t" or k in STATE_UNITS}
@@ -425,13 +446,26 @@ class RerunRecorder(Recorder):
             self.blocks_sent += len(blocks)
         items.extend(self._resolve_estimates(final=False))
         self._trim_plant_tail()
-        self._outbox.extend(items)
+        self._outbox.extend(self._sealed(items))
         self._queue = {}
         self.sends += 1
         self._drain()
         # Start a flush a few times a second, so a killed run keeps what was sent, but do not wait
         # for it: waiting made the loop pay for rerun's encoding and the file write.
         self._rec.flush(timeout_sec=0.0)
+
+    def _sealed(self, items: list[_Item]) -> list[_Item]:
+        """The items, then the digest of their blocks (sent after them: a digest in the file vouches
+        for blocks that went out before it)."""
+        if not items:
+            return items
+        blocks = [[entity, int(steps[0]), int(steps[-1]), int(steps.size), block_crc(steps, values)]
+                  for entity, _, steps, values, _ in items if steps.size]
+        last = max(int(steps[-1]) for _, _, steps, _, _ in items if steps.size)
+        step = np.array([last], dtype=np.int64)
+        digest = json.dumps({"send": self._digests, "blocks": blocks})
+        self._digests += 1
+        return [*items, (ENTITY_DIGEST, self._indexes(step * self._dt, step), step, digest, None)]
 
     def _drain(self) -> None:
         while self._outbox:
@@ -468,10 +502,12 @@ class RerunRecorder(Recorder):
             return
         self._drain()            # what an interrupted send left
         self._send_queued()
+        last: list[_Item] = []
         if self._plant_t_end > self._limits_t_end:   # the limit lines run to the end of the run
             t_end = np.array([self._plant_t_end])
-            self._outbox.extend(self._limit_items(t_end, np.rint(t_end / self._dt).astype(np.int64)))
-        self._outbox.extend(self._resolve_estimates(final=True))
+            last.extend(self._limit_items(t_end, np.rint(t_end / self._dt).astype(np.int64)))
+        last.extend(self._resolve_estimates(final=True))
+        self._outbox.extend(self._sealed(last))
         self._drain()
         rr, rec = self._rr, self._rec
         rec.log(ENTITY_STATUS, rr.AnyValues(status=status, closed_unix_s=time.time()), static=True)
@@ -484,8 +520,11 @@ class RerunRecorder(Recorder):
             self._rec = None
 
     # -- helpers --------------------------------------------------------------------------------
-    def _send(self, entity: str, indexes: Sequence[Any], values: np.ndarray, name: str | None) -> None:
+    def _send(self, entity: str, indexes: Sequence[Any], steps: np.ndarray, values: Any, name: str | None) -> None:
         rr, rec = self._rr, self._rec
+        if entity == ENTITY_DIGEST:
+            rec.send_columns(entity, indexes=indexes, columns=rr.AnyValues.columns(digest_json=[values]))
+            return
         if name is not None and entity not in self._labelled:
             rec.log(entity, rr.SeriesLines(names=name), static=True)
             self._labelled.add(entity)
@@ -497,8 +536,7 @@ class RerunRecorder(Recorder):
         rr = self._rr
         return [rr.TimeColumn("sim_time", duration=t), rr.TimeColumn("step", sequence=step)]
 
-    def _code_items(self, columns: Mapping[str, np.ndarray], indexes: list[Any]) -> list[tuple[str, list[Any],
-                                                                                               np.ndarray, str]]:
+    def _code_items(self, columns: Mapping[str, np.ndarray], indexes: list[Any], step: np.ndarray) -> list[_Item]:
         """The converter codes the MCU sees (ADC) and writes (DAC), as its peripherals quantise them."""
         sensors = self._info.config.get("sensors", {}) if self._info is not None else {}
         if not isinstance(sensors, Mapping):
@@ -509,14 +547,14 @@ class RerunRecorder(Recorder):
             if column in columns:
                 full = (1 << int(sensors.get(bits_key, 12))) - 1
                 code = np.clip(np.rint(columns[column] / vref * full), 0, full)
-                items.append((f"codes/{name}", indexes, code, f"{name.replace('_', ' ')} [0..{full}]"))
+                items.append((f"codes/{name}", indexes, step, code, f"{name.replace('_', ' ')} [0..{full}]"))
         return items
 
-    def _limit_items(self, t: np.ndarray, step: np.ndarray) -> list[tuple[str, list[Any], np.ndarray, None]]:
+    def _limit_items(self, t: np.ndarray, step: np.ndarray) -> list[_Item]:
         """The +-12 V bounds as lines: two points per window are enough for a straight line."""
         u_min, u_max = _limits(self._info)
         ends = np.array([0, t.size - 1]) if t.size > 1 else np.array([0])
-        return [(f"limits/{name}", self._indexes(t[ends], step[ends]), np.full(ends.size, value), None)
+        return [(f"limits/{name}", self._indexes(t[ends], step[ends]), step[ends], np.full(ends.size, value), None)
                 for name, value in (("u_min_volts", u_min), ("u_max_volts", u_max))]
 
     def _trim_plant_tail(self) -> None:
@@ -532,10 +570,10 @@ class RerunRecorder(Recorder):
         keep[:-TAIL_MAX_ROWS] = False   # no telemetry at all (a transport without it): stay bounded
         self._plant_tail = {k: v[keep] for k, v in tail.items()}
 
-    def _resolve_estimates(self, final: bool) -> list[tuple[str, list[Any], np.ndarray, str]]:
+    def _resolve_estimates(self, final: bool) -> list[_Item]:
         """mu_{k+1|k} - state(t_k + T) for the mcu rows whose target plant row has arrived."""
         tail = self._plant_tail
-        items: list[tuple[str, list[Any], np.ndarray, str]] = []
+        items: list[_Item] = []
         if not self._pending_mcu or "t" not in tail or tail["t"].size == 0:
             if final:
                 self._pending_mcu = []
@@ -550,13 +588,14 @@ class RerunRecorder(Recorder):
         found &= plant_steps[idx] == target[ready]
         if np.any(found):
             t = pending["t"][ready][found]
-            indexes = self._indexes(t, np.rint(t / self._dt).astype(np.int64))
+            steps = np.rint(t / self._dt).astype(np.int64)
+            indexes = self._indexes(t, steps)
             for column in pending:
                 state = column[len(ESTIMATE_PREFIX):]
                 if column == "t" or state not in tail:
                     continue
                 err = pending[column][ready][found] - tail[state][idx[found]]
-                items.append((f"estimation_error/{state}", indexes, err,
+                items.append((f"estimation_error/{state}", indexes, steps, err,
                               f"{state} error μ − {state} [{STATE_UNITS.get(state, '-')}]"))
         keep = ~ready
         self._pending_mcu = [] if final or not np.any(keep) else [{k: v[keep] for k, v in pending.items()}]

@@ -59,9 +59,11 @@ class Verdict:
             mark = "PASS" if c.passed else "FAIL"
             lines.append(f"  [{mark}] {c.name:<22} {c.value:>12.6g}  (limit {c.limit:g})  {c.description}")
         m = self.metrics
+        timing = (f"{m['sim_seconds']:.2f} s simulated in {m['wall_seconds']:.2f} s ({m['realtime_factor']:.1f}x "
+                  f"real time)" if m["wall_seconds"] > 0 else f"{m['sim_seconds']:.2f} s simulated (wall time "
+                  f"not recorded)")
         lines.append(f"  {m['plant_steps']:.0f} plant steps, {m['control_steps']:.0f} control steps, "
-                     f"{m['sim_seconds']:.2f} s simulated in {m['wall_seconds']:.2f} s "
-                     f"({m['realtime_factor']:.1f}x real time), {m['overruns']:.0f} overruns")
+                     f"{timing}, {m['overruns']:.0f} overruns")
         if m.get("lateness_s_max", 0.0) > 0.0:
             lines.append(f"  real-time lateness p50 {1e6 * m['lateness_s_p50']:.2f} us, p99 "
                          f"{1e6 * m['lateness_s_p99']:.1f} us, max {1e6 * m['lateness_s_max']:.1f} us; "
@@ -72,6 +74,8 @@ class Verdict:
                          f"{1e6 * m['compute_s_max_at_180mhz_1ipc']:.1f} us at 180 MHz if 1 instruction per cycle)")
         if self.extra.get("not_observable"):
             lines.append(f"  not observable on this rig (no board telemetry): {', '.join(self.extra['not_observable'])}")
+        if self.extra.get("not_recorded"):   # a replayed recording cut before its MCU stream was written
+            lines.append(f"  not in the recording (cut before any MCU row): {', '.join(self.extra['not_recorded'])}")
         head = "PASS" if self.passed else "FAIL"
         if self.status != "completed":
             head += f" (run {self.status}: {self.reason})"
