@@ -65,9 +65,12 @@ def build_parser() -> argparse.ArgumentParser:
                         help="feed the recorded sensor stream to the current controller, compare its commands")
     replay.add_argument("--controller", default=None, help="firmware for --redrive (default: the recorded one)")
     replay.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
-                        help="for --redrive: override a value of the recorded config (repeatable)")
-    replay.add_argument("--tolerance", type=float, default=1e-6, metavar="VOLTS",
-                        help="--redrive fails when a command differs by more than this (default 1e-6 V)")
+                        help="for --redrive: override a value of the recorded config (repeatable); the "
+                        "redrive then shows how far the changed design departs from the recorded commands, "
+                        "without a pass/fail")
+    replay.add_argument("--tolerance", type=int, default=1, metavar="CODES",
+                        help="--redrive fails when a command differs by more than this many DAC codes "
+                        "(default 1: the bound the C firmware and the Python oracle keep)")
 
     ports = sub.add_parser("ports", help="list serial ports and say which answer the shim's hello")
     ports.add_argument("--probe", action="append", default=[], metavar="URL",
@@ -269,17 +272,26 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         replay.export_png(recording, args.png)
         print(f"state plots written to {args.png}")
     if args.redrive:
+        if args.tolerance < 0:
+            raise ConfigError(f"--tolerance: expected a number of DAC codes >= 0, got {args.tolerance}")
         result = replay.redrive(recording, controller=args.controller, overrides=args.overrides)
         print(result.report())
-        worst = max(result.max_dac_diff_volts, result.max_u_next_diff_volts)
         if result.plant_rows == 0:
             print("redrive: FAIL (the recording holds no sensor frames to redrive)")
             code = EXIT_FAIL
-        elif worst > args.tolerance or result.ticks != result.recorded_ticks:
-            print(f"redrive: FAIL (difference {worst:.3g} V > tolerance {args.tolerance:g} V or tick count differs)")
+        elif args.overrides:
+            # A what-if: the recorded run used another design, so a difference is the answer, not a failure.
+            print(f"redrive: the design with {' '.join(args.overrides)} departs from the recorded commands by up "
+                  f"to {result.max_dac_diff_codes} DAC codes ({result.max_dac_diff_volts:.3g} V) on "
+                  f"{result.dac_frames_differing} of {result.plant_rows} frames")
+        elif result.worst_codes > args.tolerance or result.ticks != result.recorded_ticks:
+            why = (f"tick count {result.ticks} != recorded {result.recorded_ticks}"
+                   if result.ticks != result.recorded_ticks else
+                   f"difference {result.worst_codes:.3g} DAC codes > tolerance {args.tolerance}")
+            print(f"redrive: FAIL ({why})")
             code = EXIT_FAIL
         else:
-            print(f"redrive: PASS (within {args.tolerance:g} V)")
+            print(f"redrive: PASS (within {args.tolerance} DAC code{'s' if args.tolerance != 1 else ''})")
     if args.view:
         viewer = replay.view(recording.path)
         print(f"viewer: {viewer.web_url or 'native viewer'}", flush=True)

@@ -91,15 +91,31 @@ def test_png_export_is_an_image(log, tmp_path):
 def test_redrive_with_the_same_controller_matches_exactly(log, capsys):
     assert main(["replay", str(log), "--redrive"]) == EXIT_PASS
     out = capsys.readouterr().out
-    assert "3000 ticks (recorded 3000)" in out and "DAC 0 V, u1 0 V" in out
+    assert "3000 ticks (recorded 3000)" in out and "DAC 0 codes (0 V, 0 frames differ), u1 0.00 codes" in out
+    assert "redrive: PASS (within 1 DAC code)" in out
 
 
-def test_redrive_reports_a_changed_controller(log, capsys):
-    assert main(["replay", str(log), "--redrive", "--set", "controller.Qy=20.0"]) == EXIT_FAIL
+def test_redrive_with_the_python_oracle_against_the_c_firmware_is_within_one_dac_code(log, capsys):
+    """The C firmware (float32) and the Python oracle (float64) keep the parity bound, one DAC code:
+    the default tolerance is that bound, in codes, not 1e-6 V."""
+    assert main(["replay", str(log), "--redrive", "--controller", "python"]) == EXIT_PASS
+    out = capsys.readouterr().out
+    assert "redrive: PASS (within 1 DAC code)" in out
+    result = replay.redrive(replay.read_recording(log), controller="python")
+    assert result.max_dac_diff_codes <= replay.PARITY_DAC_CODES and result.max_dac_diff_volts < 0.01
+    assert main(["replay", str(log), "--redrive", "--tolerance", "-1"]) == EXIT_USAGE
+
+
+def test_redrive_of_a_changed_design_shows_how_far_it_departs_without_failing(log, capsys):
+    """The README's `--redrive --set controller.Qy=20`: a what-if, not a failure."""
+    assert main(["replay", str(log), "--redrive", "--set", "controller.Qy=20.0"]) == EXIT_PASS
     out = capsys.readouterr().out
     result = replay.redrive(replay.read_recording(log), overrides=["controller.Qy=20.0"])
     assert result.max_dac_diff_volts > 0.01 and result.design_hash != result.recorded_design_hash
-    assert "redrive: FAIL" in out
+    assert result.max_dac_diff_codes > 1 and result.dac_frames_differing > 0
+    assert "redrive: FAIL" not in out and "redrive: PASS" not in out
+    assert (f"redrive: the design with controller.Qy=20.0 departs from the recorded commands by up to "
+            f"{result.max_dac_diff_codes} DAC codes") in out
 
 
 def test_replay_never_writes_into_the_recording(log, tmp_path):

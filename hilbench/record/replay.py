@@ -752,13 +752,22 @@ def export_png(recording: Recording, path: str | Path) -> None:
 
 # -- re-drive ------------------------------------------------------------------------------------
 
+PARITY_DAC_CODES = 1   # the C firmware and the Python oracle may differ by one DAC code (float32 vs float64)
+
+
 @dataclass(frozen=True)
 class RedriveResult:
+    """How far a re-driven controller's commands are from the recorded ones, in DAC codes (the
+    unit the MCU commands in) and in volts."""
+
     controller: str
     plant_rows: int
     ticks: int
     recorded_ticks: int
+    max_dac_diff_codes: int          # |DAC code - recorded code|, largest over the sensor frames
+    dac_frames_differing: int        # sensor frames whose DAC code differs at all
     max_dac_diff_volts: float
+    max_u_next_diff_codes: float     # u1 (armature volts) difference in DAC codes of the drive's span
     max_u_next_diff_volts: float
     design_hash: str
     recorded_design_hash: str
@@ -768,7 +777,13 @@ class RedriveResult:
             f"design {self.design_hash} (recorded {self.recorded_design_hash})"
         return (f"redrive: controller {self.controller}, {same}: {self.plant_rows} sensor frames, "
                 f"{self.ticks} ticks (recorded {self.recorded_ticks}); largest difference to the recorded "
-                f"commands: DAC {self.max_dac_diff_volts:.3g} V, u1 {self.max_u_next_diff_volts:.3g} V")
+                f"commands: DAC {self.max_dac_diff_codes} codes ({self.max_dac_diff_volts:.3g} V, "
+                f"{self.dac_frames_differing} frames differ), u1 {self.max_u_next_diff_codes:.2f} codes "
+                f"({self.max_u_next_diff_volts:.3g} V)")
+
+    @property
+    def worst_codes(self) -> float:
+        return max(float(self.max_dac_diff_codes), self.max_u_next_diff_codes)
 
 
 def redrive(recording: Recording, controller: str | None = None, overrides: Sequence[str] = ()) -> RedriveResult:
@@ -818,9 +833,18 @@ def redrive(recording: Recording, controller: str | None = None, overrides: Sequ
     recorded_u = m.get("u_next_volts", np.zeros(0))
     k = min(len(u_next), recorded_u.size)
     u_diff = float(np.max(np.abs(np.asarray(u_next[:k]) - recorded_u[:k]))) if k else 0.0
+    # Codes as the MCU wrote them: the DAC register's code behind each recorded DAC voltage.
+    sensors = config.sensors
+    dac_full = (1 << sensors.dac_bits) - 1
+    code_diff = np.abs(np.rint(dac / sensors.vref_volts * dac_full) - np.rint(p["dac_volts"] / sensors.vref_volts
+                                                                                 * dac_full)) if n else np.zeros(0)
+    volts_per_code = (sensors.motor_volts_max - sensors.motor_volts_min) / dac_full
     dac_diff = float(np.max(np.abs(dac - p["dac_volts"]))) if n else 0.0
     return RedriveResult(controller=controller, plant_rows=n, ticks=len(u_next), recorded_ticks=int(recorded_u.size),
-                         max_dac_diff_volts=dac_diff, max_u_next_diff_volts=u_diff, design_hash=design.design_hash,
+                         max_dac_diff_codes=int(np.max(code_diff)) if n else 0,
+                         dac_frames_differing=int(np.count_nonzero(code_diff)),
+                         max_dac_diff_volts=dac_diff, max_u_next_diff_codes=u_diff / volts_per_code,
+                         max_u_next_diff_volts=u_diff, design_hash=design.design_hash,
                          recorded_design_hash=str(recording.info.get("design_hash", "")))
 
 
