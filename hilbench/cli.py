@@ -15,7 +15,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Iterator, Sequence
 
-from hilbench.errors import ConfigError, DesignError, HilbenchError, RecordingError
+from hilbench.errors import ConfigError, DesignError, HilbenchError, OutputError, RecordingError
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.record.base import Recorder
@@ -236,6 +236,8 @@ def _keep_viewer(viewer: Viewer) -> None:
 def _cmd_replay(args: argparse.Namespace) -> int:
     from hilbench.record import replay
 
+    replay.check_export_paths({"verdict JSON": args.json, "CSV": args.csv, "MAT capture": args.mat,
+                               "PNG plots": args.png})   # before any work: exit 2 with one line
     recording = replay.read_recording(args.log)
     print(replay.summary(recording))
     code = EXIT_PASS
@@ -359,7 +361,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return COMMANDS[args.command](args)
-    except (ConfigError, DesignError, RecordingError) as exc:
+    except (ConfigError, DesignError, RecordingError, OutputError) as exc:
         print(f"hilbench {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except HilbenchError as exc:

@@ -198,9 +198,37 @@ def test_a_file_cut_mid_frame_is_read_up_to_the_cut_and_called_truncated(log, tm
 
 
 def test_unwritable_export_paths(log, tmp_path, capsys):
-    _usage_error(["replay", str(log), "--csv", str(tmp_path / "no" / "dir" / "x.csv")], capsys, "cannot write CSV")
-    _usage_error(["replay", str(log), "--mat", str(tmp_path)], capsys, "is a directory, cannot write MAT")
-    _usage_error(["replay", str(log), "--png", str(tmp_path / "missing" / "x.png")], capsys, "cannot write PNG")
+    _usage_error(["replay", str(log), "--csv", str(tmp_path / "no" / "dir" / "x.csv")], capsys,
+                 "cannot write the CSV")
+    _usage_error(["replay", str(log), "--mat", str(tmp_path)], capsys, "is a folder, expected the MAT capture file")
+    _usage_error(["replay", str(log), "--png", str(tmp_path / "missing" / "x.png")], capsys,
+                 "cannot write the PNG plots")
+
+
+@pytest.fixture
+def readonly_dir(tmp_path):
+    """A folder not even root can write to: a read-only tmpfs (skipped where mounting is not allowed)."""
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(folder)],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.skip(f"cannot mount a read-only tmpfs here ({done.stderr.strip()})")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", str(folder)], check=True)
+
+
+@pytest.mark.parametrize("option", ["--json", "--csv", "--mat", "--png"])
+def test_replay_write_failures_are_one_line_and_exit_2(log, readonly_dir, capsys, option):
+    """A read-only folder (found before replay reads anything) and a full disk (/dev/full: every
+    write fails with ENOSPC) give one line of ours and the exit code of every other write failure."""
+    _usage_error(["replay", str(log), option, str(readonly_dir / "out")], capsys, "cannot write the")
+    assert main(["replay", str(log), option, "/dev/full"]) == EXIT_USAGE
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "/dev/full: cannot write the" in err and "No space left on device" in err, err
+    assert "Reader needs file name" not in err and "Traceback" not in err
 
 
 def test_frame_scanner_keeps_only_whole_frames(tmp_path):

@@ -18,7 +18,7 @@ from typing import Iterator, Mapping, Sequence
 
 import numpy as np
 
-from hilbench.errors import HilbenchError
+from hilbench.errors import OutputError
 
 PLANT_COLUMNS = ("t", "v", "omega", "x", "theta", "current", "v_ref", "u_volts", "encoder_count", "pot_volts",
                  "dac_volts", "pa12_high", "lateness_s", "rt_overrun")
@@ -135,7 +135,7 @@ def write_csv(path: str | Path, columns: Mapping[str, np.ndarray]) -> None:
             writer.writerow(names)
             writer.writerows(zip(*(np.asarray(columns[n]).tolist() for n in names)))
     except OSError as exc:
-        raise HilbenchError(f"{path}: cannot write CSV ({exc.strerror})") from exc
+        raise OutputError(f"{path}: cannot write the CSV ({exc.strerror or exc})") from None
 
 
 class _Interrupts:

@@ -12,6 +12,7 @@ Exports: CSV (the run CSV's plant columns), MAT shaped like a dSPACE ControlDesk
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import re
@@ -19,14 +20,15 @@ import stat
 import struct
 import tempfile
 import warnings
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Iterator, Mapping, Sequence
 
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
-from hilbench.errors import ConfigError, RecordingError
+from hilbench.errors import ConfigError, OutputError, RecordingError
 from hilbench.record.base import STREAMS, Event
 from hilbench.record.rerun_recorder import (
     DERIVED,
@@ -632,23 +634,57 @@ def integrity_lines(recording: Recording) -> list[str]:
 # -- exports -------------------------------------------------------------------------------------
 
 def _writable(path: Path, what: str) -> None:
+    """Refuse an export path that cannot take a `what` file now (OutputError, exit 2): a folder, a
+    missing folder, a folder that is read-only. Nothing is left behind by the probe."""
     if path.is_dir():
-        raise RecordingError(f"{path}: is a directory, cannot write {what}")
-    if not path.parent.exists():
-        raise RecordingError(f"{path}: cannot write {what} (no directory {path.parent})")
+        raise OutputError(f"{path}: is a folder, expected the {what} file to write")
+    folder = path.parent
+    if not folder.is_dir():
+        raise OutputError(f"{path}: cannot write the {what} ({folder}: "
+                          f"{'is not a folder' if folder.exists() else 'no such folder'})")
+    try:
+        if path.exists():
+            with open(path, "ab"):
+                pass
+        else:
+            with tempfile.TemporaryFile(dir=folder):
+                pass
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
+
+
+def check_export_paths(paths: Mapping[str, str | os.PathLike[str] | None]) -> None:
+    """Every export path `replay` was given ({what: path}), checked before it reads anything."""
+    for what, path in paths.items():
+        if path is not None:
+            _writable(Path(path), what)
+
+
+@contextmanager
+def _written(path: Path, what: str) -> Iterator[None]:
+    """A write that fails (a full disk) is OutputError, and leaves no half-written regular file."""
+    existed = path.exists()
+    try:
+        yield
+    except OSError as exc:
+        if path.is_file() and not existed:
+            path.unlink(missing_ok=True)
+        raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
 
 
 def export_csv(recording: Recording, path: str | Path) -> None:
     """The plant stream's columns, as `hilbench run --csv` writes them."""
     from hilbench.record.base import write_csv
-    from hilbench.errors import HilbenchError
 
     path = Path(path)
     _writable(path, "CSV")
+    existed = path.exists()
     try:
         write_csv(path, recording.streams["plant"])
-    except HilbenchError as exc:
-        raise RecordingError(str(exc)) from exc
+    except OutputError:
+        if path.is_file() and not existed:
+            path.unlink(missing_ok=True)   # no half-written CSV left behind
+        raise
 
 
 def _matlab_name(text: str) -> str:
@@ -701,12 +737,12 @@ def export_mat(recording: Recording, path: str | Path) -> str:
     import scipy.io
 
     path = Path(path)
-    _writable(path, "MAT")
+    _writable(path, "MAT capture")
     name = _matlab_name(path.stem)
-    try:
-        scipy.io.savemat(path, {name: controldesk_struct(recording)}, oned_as="row", do_compression=True)
-    except OSError as exc:
-        raise RecordingError(f"{path}: cannot write MAT ({exc.strerror or exc})") from exc
+    with _written(path, "MAT capture"):
+        # Our own file object: given a path it cannot open, scipy says only "Reader needs file name".
+        with open(path, "wb") as handle:
+            scipy.io.savemat(handle, {name: controldesk_struct(recording)}, oned_as="row", do_compression=True)
     return name
 
 
@@ -718,7 +754,7 @@ def export_png(recording: Recording, path: str | Path) -> None:
     import matplotlib.pyplot as plt
 
     path = Path(path)
-    _writable(path, "PNG")
+    _writable(path, "PNG plots")
     p = recording.streams["plant"]
     panels = [("theta", "pendulum angle θ [rad]"), ("v", "cart velocity v [m/s]"), ("x", "cart position x [m]"),
               ("omega", "pendulum rate ω [rad/s]"), ("current", "motor current i [A]"),
@@ -743,11 +779,14 @@ def export_png(recording: Recording, path: str | Path) -> None:
                  f"{' (truncated)' if recording.truncated else ''}", fontsize=10)
     fig.tight_layout()
     try:
-        fig.savefig(path, dpi=100)
-    except OSError as exc:
-        raise RecordingError(f"{path}: cannot write PNG ({exc.strerror or exc})") from exc
+        image = io.BytesIO()
+        fig.savefig(image, format="png", dpi=100)
     finally:
         plt.close(fig)
+    with _written(path, "PNG plots"):
+        # Written by us: matplotlib's own file writing lost a full disk's ENOSPC.
+        with open(path, "wb") as handle:
+            handle.write(image.getvalue())
 
 
 # -- re-drive ------------------------------------------------------------------------------------

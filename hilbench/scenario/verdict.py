@@ -14,7 +14,7 @@ from typing import Mapping
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
-from hilbench.errors import HilbenchError
+from hilbench.errors import OutputError
 
 METRIC_NAMES = ("theta_max_abs_rad", "theta_final_abs_rad", "v_track_err_mean_mps", "u_max_abs_volts",
                 "sim_seconds", "wall_seconds", "realtime_factor", "plant_steps", "control_steps", "overruns")
@@ -51,7 +51,7 @@ class Verdict:
         try:
             Path(path).write_text(json.dumps(self.to_dict(), indent=2) + "\n", encoding="utf-8")
         except OSError as exc:
-            raise HilbenchError(f"{path}: cannot write JSON ({exc.strerror})") from exc
+            raise OutputError(f"{path}: cannot write the verdict JSON ({exc.strerror or exc})") from None
 
     def report(self) -> str:
         lines = []
