@@ -53,12 +53,12 @@ def finish(proc: subprocess.Popen[str]) -> tuple[int, str, str]:
     return proc.returncode, out, err
 
 
-def assert_complete_and_aborted(log: Path) -> replay.Recording:
+def assert_complete_and_aborted(log: Path, reason: str) -> replay.Recording:
     with warnings.catch_warnings():
         warnings.simplefilter("error")   # a footer-less file would warn here
         rec = replay.read_recording(log)
     assert rec.status == "aborted" and not rec.truncated, rec.truncation
-    assert "interrupted" in rec.reason()
+    assert rec.reason() == reason
     kinds = [e.kind for e in rec.events]
     assert {"start", "stop", "aborted"} <= set(kinds) and kinds[-1] == "verdict"
     plant, mcu = rec.streams["plant"], rec.streams["mcu"]
@@ -69,16 +69,18 @@ def assert_complete_and_aborted(log: Path) -> replay.Recording:
     return rec
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
-def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_path, sig):
+@pytest.mark.parametrize("sig, reason", [(signal.SIGINT, "interrupted (Ctrl-C)"),
+                                         (signal.SIGTERM, "terminated (SIGTERM)")], ids=["SIGINT", "SIGTERM"])
+def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_path, sig, reason):
+    """Each signal is reported as itself: a SIGTERM is not "interrupted (Ctrl-C)"."""
     proc, log = start_run(tmp_path)
     os.kill(proc.pid, sig)
     code, out, err = finish(proc)
     assert code == EXIT_FAIL, out + err
     assert "Traceback" not in err
-    assert "verdict: FAIL (run aborted: interrupted (Ctrl-C))" in out
+    assert f"verdict: FAIL (run aborted: {reason})" in out
     assert "(aborted)" in out
-    assert_complete_and_aborted(log)
+    assert_complete_and_aborted(log, reason)
     replayed = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True,
                               text=True, timeout=120)
     assert replayed.returncode == EXIT_FAIL and "status: aborted" in replayed.stdout
@@ -99,8 +101,11 @@ def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
     assert not verdict.passed and verdict.status == "aborted" and "truncated" in verdict.reason
     # The MCU stream is sent after the plant stream, so a kill leaves it behind: the MCU checks
     # compare over the time both streams cover, and the task ran every period of it.
-    ran = next(c for c in verdict.checks if c.name == "controller_ran")
-    assert ran.passed, ran
+    if rec.streams["mcu"]["t"].size:
+        ran = next(c for c in verdict.checks if c.name == "controller_ran")
+        assert ran.passed, ran
+    else:   # killed before the first MCU block reached the file: not judged, not failed
+        assert "controller_ran" in verdict.extra["not_recorded"]
     out = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True, text=True,
                          timeout=120)
     assert out.returncode == EXIT_FAIL and "TRUNCATED" in out.stdout and "Traceback" not in out.stderr

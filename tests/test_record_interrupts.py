@@ -52,3 +52,13 @@ def test_nested_sections_raise_once_at_the_outermost_end(handler_installed):
     assert reached == ["inner", "outer"]
     with uninterrupted():   # nothing pending any more
         pass
+
+
+def test_the_reason_names_the_signal(handler_installed):
+    from hilbench.record.base import interrupt_reason
+
+    with pytest.raises(KeyboardInterrupt) as caught:
+        with uninterrupted():
+            signal.raise_signal(signal.SIGTERM)
+    assert interrupt_reason(caught.value) == "terminated (SIGTERM)"
+    assert interrupt_reason(KeyboardInterrupt()) == "interrupted (Ctrl-C)"

@@ -27,7 +27,7 @@ from hilbench.errors import HilbenchError, TransportError
 from hilbench.io.base import SensorFrame, Transport
 from hilbench.loop.clock import Clock, VirtualClock, wall_seconds
 from hilbench.plants.base import Plant
-from hilbench.record.base import BlockBuffer, Recorder, RunInfo
+from hilbench.record.base import BlockBuffer, Recorder, RunInfo, interrupt_reason
 from hilbench.scenario.reference import StepReference
 from hilbench.sensors.signals import SensorSuite
 
@@ -87,8 +87,8 @@ class Bench:
             state = self._wait_for_trigger(state)
             self.clock.start()
             status, reason, t = self._loop(state, steps, dt, plant_buf, mcu_buf)
-        except KeyboardInterrupt:
-            status, reason, t = "aborted", "interrupted (Ctrl-C)", self.t_s
+        except KeyboardInterrupt as exc:
+            status, reason, t = "aborted", interrupt_reason(exc), self.t_s
         except HilbenchError as exc:
             status, reason, t = "fault", str(exc), self.t_s
         finally:

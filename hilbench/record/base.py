@@ -10,6 +10,7 @@ loop came to it (`rt_overrun`, 0 or 1).
 from __future__ import annotations
 
 import csv
+import signal
 from abc import ABC, abstractmethod
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -143,6 +144,27 @@ class _Interrupts:
     pending: int | None = None
 
 
+class Interrupted(KeyboardInterrupt):
+    """A Ctrl-C or SIGTERM that stops a run, with the signal it came from."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(f"signal {signum}")
+        self.signum = signum
+
+
+def interrupt_reason(exc: BaseException) -> str:
+    """Why a run stopped, as the run reports it: Ctrl-C (SIGINT, or a bare KeyboardInterrupt) or the
+    signal by name (`terminated (SIGTERM)`)."""
+    signum = getattr(exc, "signum", signal.SIGINT)
+    if signum == signal.SIGINT:
+        return "interrupted (Ctrl-C)"
+    try:
+        name = signal.Signals(signum).name
+    except ValueError:
+        name = f"signal {signum}"
+    return f"terminated ({name})"
+
+
 @contextmanager
 def uninterrupted() -> Iterator[None]:
     """A section a Ctrl-C or SIGTERM must not cut (a block half delivered to the recorders, a file
@@ -154,8 +176,8 @@ def uninterrupted() -> Iterator[None]:
     finally:
         _Interrupts.depth -= 1
         if _Interrupts.depth == 0 and _Interrupts.pending is not None:
-            _Interrupts.pending = None
-            raise KeyboardInterrupt("interrupted")
+            signum, _Interrupts.pending = _Interrupts.pending, None
+            raise Interrupted(signum)
 
 
 def interrupt_handler(signum: int, frame: object) -> None:
@@ -163,7 +185,7 @@ def interrupt_handler(signum: int, frame: object) -> None:
     if _Interrupts.depth:
         _Interrupts.pending = signum
         return
-    raise KeyboardInterrupt(f"signal {signum}")
+    raise Interrupted(signum)
 
 
 class BlockBuffer:
