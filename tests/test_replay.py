@@ -187,8 +187,8 @@ def test_a_file_cut_mid_frame_is_read_up_to_the_cut_and_called_truncated(log, tm
     data = log.read_bytes()
     path = tmp_path / "cut.rrd"
     path.write_bytes(data[: len(data) // 2 + 7])   # almost surely inside a frame
-    prefix, cut = replay.salvage_frames(path)
-    assert 0 < cut < 2_000_000 and prefix[:4] == b"RRF2"
+    scan = replay.scan_frames(path.read_bytes())
+    assert 0 < scan.cut_bytes < 2_000_000 and not scan.skipped and scan.frames
     assert main(["replay", str(path)]) == EXIT_FAIL
     out = capsys.readouterr().out
     assert "TRUNCATED" in out and "last frame is incomplete" in out
@@ -236,9 +236,21 @@ def test_frame_scanner_keeps_only_whole_frames(tmp_path):
     for payload in (b"a" * 5, b"b" * 9):
         frames += struct.pack("<QQ", 2, len(payload)) + payload
     path = tmp_path / "f.rrd"
-    path.write_bytes(frames + struct.pack("<QQ", 2, 100) + b"c" * 10)
-    prefix, cut = replay.salvage_frames(path)
-    assert prefix == frames and cut == 26
+    scan = replay.scan_frames(frames + struct.pack("<QQ", 2, 100) + b"c" * 10)
+    assert [(offset, kind, n) for offset, kind, n in scan.frames] == [(12, 2, 5), (33, 2, 9)]
+    assert scan.cut_bytes == 26 and not scan.skipped and not scan.ended
+
+
+def test_frame_scanner_skips_a_destroyed_header_and_finds_the_next_frame():
+    """Frames after a damaged one are found again by their payload's opening (the store id)."""
+    store_id = b"\n4\x08\x02\x12$" + b"r" * 36
+    head = b"RRF2" + bytes([0, 41, 0, 0, 1, 2, 0, 0])
+    good = [store_id + bytes([i]) * 20 for i in range(3)]
+    frames = [struct.pack("<QQ", 2, len(p)) + p for p in good]
+    data = head + frames[0] + b"\xff" * 16 + good[1] + frames[2]   # the second frame's header destroyed
+    scan = replay.scan_frames(data)
+    assert [o for o, _, _ in scan.frames] == [12, 12 + 2 * len(frames[0])]
+    assert scan.skipped == [(12 + len(frames[0]), 12 + 2 * len(frames[0]))] and scan.cut_bytes == 0
 
 
 def test_a_recording_cut_anywhere_is_read_or_refused_cleanly(log, tmp_path):
@@ -342,9 +354,12 @@ def test_zeroed_64k_in_the_middle_is_reported_as_damaged_time_ranges_and_the_res
     intact = replay.read_recording(log)
     middle = log.stat().st_size // 2
     path = _damaged(log, tmp_path, "zeroed.rrd", lambda d: d.__setitem__(slice(middle, middle + 65536), bytes(65536)))
-    assert main(["replay", str(path)]) == EXIT_FAIL
+    assert main(["replay", str(path), "--json", str(tmp_path / "v.json")]) == EXIT_FAIL
     out = capsys.readouterr().out
     assert "integrity: DAMAGED" in out and "the same" not in out and "not compared: the recording is damaged" in out
+    import json
+
+    assert json.loads((tmp_path / "v.json").read_text())["damaged_s"]
     rec = replay.read_recording(path)
     assert rec.is_damaged and rec.damaged
     spans = [s for stream in rec.damaged.values() for s in stream]

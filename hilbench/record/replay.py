@@ -3,7 +3,9 @@
 `read_recording` streams the chunks with `rerun.chunk.RrdReader` and rebuilds the loop's column
 dicts (`STREAMS`), the run's static facts and its events. A recording whose status was never
 closed, whose footer is missing, or whose last frame was cut (a killed run) is read as far as it
-goes and marked truncated. Times are rebuilt from the `step` timeline (t = step * plant.dt, as the
+goes and marked truncated. A damaged file is read frame by frame (`scan_frames` walks the frame
+headers and resynchronises past a broken one): every block is checked against the CRC-32 digest
+the recorder wrote, and what is lost is named by stream and time range (`Recording.damaged`). Times are rebuilt from the `step` timeline (t = step * plant.dt, as the
 loop computes them), so the re-evaluated verdict sees the very floats the live run saw.
 
 Exports: CSV (the run CSV's plant columns), MAT shaped like a dSPACE ControlDesk capture
@@ -127,25 +129,6 @@ def check_header(path: Path) -> tuple[str, int]:
         raise RecordingError(f"{path}: written by rerun {version}, newer than the installed rerun-sdk "
                              f"{rr.__version__}; install a rerun-sdk of at least {head[4]}.{head[5]} to read it")
     return version, size
-
-
-def salvage_frames(path: Path) -> tuple[bytes, int]:
-    """The longest prefix of whole frames (a killed writer can leave half a frame), and the bytes cut."""
-    data = path.read_bytes()
-    offset, good = 0, 0
-    while offset + FRAME_HEADER_BYTES <= len(data) or data[offset:offset + 4] == FOURCC:
-        if data[offset:offset + 4] == FOURCC:
-            if offset + HEADER_BYTES > len(data):
-                break
-            offset += HEADER_BYTES
-            good = offset
-            continue
-        kind, length = struct.unpack_from("<QQ", data, offset)
-        end = offset + FRAME_HEADER_BYTES + length
-        if kind not in FRAME_KINDS_DATA or end > len(data):
-            break
-        offset = good = end
-    return data[:good], len(data) - good
 
 
 def _first(rb: Any, column: str) -> Any:
@@ -548,6 +531,8 @@ def reevaluate(recording: Recording, config: BenchConfig | None = None) -> Any:
                        mcu_observable=observable and not not_recorded)
     if not_recorded:
         verdict.extra["not_recorded"] = verdict.extra.pop("not_observable")
+    if recording.damaged:   # `replay --json` says what the verdict could not see
+        verdict.extra["damaged_s"] = {stream: [[a, b] for a, b in spans] for stream, spans in recording.damaged.items()}
     return verdict
 
 
