@@ -466,3 +466,28 @@ def test_the_event_count_is_the_number_of_events_listed(log, capsys):
     count = int(out.split("events: ")[1].split()[0])
     listed = [line for line in out.splitlines() if line.startswith("    t = ")]
     assert count == len(listed) == 3
+
+
+def test_a_damaged_recorded_config_is_not_used(tmp_path, capsys, monkeypatch):
+    """The config's text carries its own CRC-32: a config whose text does not match it (damage that
+    still parses, e.g. a changed limit) is reported, not used to judge the run. (The static info is
+    compressed in the file, so the test writes a checksum that does not match instead of aiming a
+    bit flip.)"""
+    import zlib
+
+    from hilbench.assemble import run_scenario
+    from hilbench.config import load_config
+    from hilbench.record import rerun_recorder
+
+    class DamagedConfigCrc:
+        @staticmethod
+        def crc32(data, value=0):
+            real = zlib.crc32(data, value)
+            return real ^ 1 if bytes(data[:8]) == b'{"name":' else real
+
+    path = tmp_path / "config.rrd"
+    with monkeypatch.context() as patch:
+        patch.setattr(rerun_recorder, "zlib", DamagedConfigCrc)
+        run_scenario(load_config(), duration_s=0.3, recorders=[rerun_recorder.RerunRecorder(path)])
+    assert main(["replay", str(path)]) == EXIT_FAIL
+    assert "verdict: cannot re-evaluate (the recorded config fails its checksum" in capsys.readouterr().out

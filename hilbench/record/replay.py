@@ -22,6 +22,7 @@ import stat
 import struct
 import tempfile
 import warnings
+import zlib
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -487,6 +488,9 @@ def _rebuild_config(path: Path, info: Mapping[str, Any]) -> tuple[BenchConfig | 
     text = info.get("config_json")
     if not text:
         return None, "the recording has no config"
+    crc = info.get("config_json_crc32")
+    if crc is not None and zlib.crc32(str(text).encode()) != int(crc):
+        return None, "the recorded config fails its checksum (the file is damaged there)"
     try:
         raw = json.loads(str(text))
         return parse_config(raw, f"{path} (recorded config)", default_name=str(info.get("config_name", "bench"))), ""

@@ -353,6 +353,7 @@ class RerunRecorder(Recorder):
     def _open(self, info: RunInfo) -> None:
         rr = import_rerun()
         self._rr, self._info = rr, info
+        config_text = config_json(info)
         plant_cfg = info.config.get("plant", {})
         ctrl_cfg = info.config.get("controller", {})
         self._dt = float(plant_cfg.get("dt", 0.001)) if isinstance(plant_cfg, Mapping) else 0.001
@@ -374,7 +375,7 @@ class RerunRecorder(Recorder):
         rec.log(ENTITY_INFO, rr.AnyValues(
             config_name=info.config_name, config_source=info.config_source, design_hash=info.design_hash,
             controller=info.controller, transport=info.transport, seed=int(info.seed),
-            config_json=config_json(info), plant_dt_s=self._dt, task_period_s=self._task_T,
+            config_json=config_text, config_json_crc32=zlib.crc32(config_text.encode()), plant_dt_s=self._dt, task_period_s=self._task_T,
             streams_json=json.dumps({k: list(v) for k, v in STREAMS.items()}),
             hilbench_version=_hilbench_version(), rerun_version=rr.__version__,
             started_unix_s=time.time(), integrity=INTEGRITY), static=True)
