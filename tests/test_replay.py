@@ -491,3 +491,25 @@ def test_a_damaged_recorded_config_is_not_used(tmp_path, capsys, monkeypatch):
         run_scenario(load_config(), duration_s=0.3, recorders=[rerun_recorder.RerunRecorder(path)])
     assert main(["replay", str(path)]) == EXIT_FAIL
     assert "verdict: cannot re-evaluate (the recorded config fails its checksum" in capsys.readouterr().out
+
+
+def test_a_send_lost_with_its_digest_is_damage_but_a_gap_the_digests_vouch_for_is_not():
+    """Blocks and digest of one send gone: the steps between its neighbours are named. A gap the
+    run itself left (a rig's missed replies) is in no digest's blocks and is not called damage."""
+    import json
+
+    from hilbench.record.rerun_recorder import block_crc
+
+    def block(entity, steps):
+        values = steps * 0.5
+        return (steps, values), [entity, int(steps[0]), int(steps[-1]), int(steps.size), block_crc(steps, values)]
+
+    parts, digests = {}, []
+    for send, steps in enumerate((np.arange(0, 100), np.arange(100, 200), np.r_[200:250, 260:300])):
+        part, entry = block("plant/x", steps)
+        digests.append(json.dumps({"send": send, "blocks": [entry]}))
+        if send != 1:
+            parts.setdefault("plant/x", []).append(part)
+    checked = replay._verify(parts, [digests[0], digests[2]])
+    assert checked.lost_sends == {"plant": [(100, 199)]} and not checked.damaged
+    assert [p[0].size for p in parts["plant/x"]] == [100, 90]   # both kept: they match their digests

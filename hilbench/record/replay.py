@@ -348,17 +348,18 @@ def read_recording(path: str | Path) -> Recording:
     recording.extra["codes"] = _stream("codes", series, dt, ())
     recording.checksums = checked is not None
     recording.damaged_bytes = read.damaged_bytes
-    period = float(info.get("task_period_s", 0.01))
-    strides = {"plant": 1, "mcu": max(1, int(round(period / dt)))}
-    for name, stride in strides.items():
-        if name not in streams:
-            continue
-        dropped = checked.damaged.get(name, []) if checked is not None else []
-        ranges = _merge(dropped + _gaps(np.rint(streams[name]["t"] / dt).astype(np.int64), stride,
-                                        checked.spans.get(name) if checked is not None else None))
+    for name in ("plant", "mcu"):
+        if name not in streams or checked is None:
+            continue   # without digests a gap may be the run's own (a rig's missed reply): not called damage
+        present = np.rint(streams[name]["t"] / dt).astype(np.int64)
+        # Blocks lost or failing their CRC, and the steps between the neighbours of a send whose
+        # blocks and digest are both gone (where the stream has no rows left).
+        lost = [(a, b) for a, b in checked.lost_sends.get(name, [])
+                if not np.any((present >= a) & (present <= b))]
+        ranges = _merge(checked.damaged.get(name, []) + lost)
         if ranges:
             recording.damaged[name] = [(a * dt, b * dt) for a, b in ranges]
-        if checked is not None and checked.unverified.get(name):
+        if checked.unverified.get(name):
             present = np.rint(streams[name]["t"] / dt).astype(np.int64)
             kept = []
             for a, b in _merge(checked.unverified[name]):
@@ -377,7 +378,7 @@ def read_recording(path: str | Path) -> Recording:
 class _Verified:
     damaged: dict[str, list[tuple[int, int]]]       # stream -> step ranges of blocks dropped or lost
     unverified: dict[str, list[tuple[int, int]]]    # stream -> step ranges of blocks with no digest
-    spans: dict[str, tuple[int, int]]               # stream -> first and last step the digests vouch for
+    lost_sends: dict[str, list[tuple[int, int]]]    # stream -> step ranges between the neighbours of a lost send
     bad_digests: int                                # digest rows that do not parse
 
 
@@ -387,18 +388,23 @@ def _verify(series: dict[str, list[tuple[np.ndarray, np.ndarray]]], digests: Seq
 
     expected: dict[tuple[str, int, int], tuple[int, int]] = {}   # (entity, first, rows) -> (last, crc)
     covered: dict[str, list[tuple[int, int]]] = {}
+    sends: dict[int, dict[str, tuple[int, int]]] = {}   # send number -> stream -> (first, last) step
     bad = 0
     for text in digests:
         try:
-            blocks = json.loads(text)["blocks"]
-            parsed = [(str(e), int(a), int(b), int(n), int(c)) for e, a, b, n, c in blocks]
+            digest = json.loads(text)
+            parsed = [(str(e), int(a), int(b), int(n), int(c)) for e, a, b, n, c in digest["blocks"]]
+            send = int(digest["send"])
         except (ValueError, KeyError, TypeError):
             bad += 1
             continue
         for entity, first, last, rows, crc in parsed:
             expected[(entity, first, rows)] = (last, crc)
             covered.setdefault(entity, []).append((first, last))
-    out = _Verified({}, {}, {}, bad)
+            stream = entity.split("/", 1)[0]
+            a, b = sends.setdefault(send, {}).get(stream, (first, last))
+            sends[send][stream] = (min(a, first), max(b, last))
+    out = _Verified({}, {}, _lost_sends(sends), bad)
     seen: set[tuple[str, int, int]] = set()
     for entity, parts in series.items():
         stream = entity.split("/", 1)[0]
@@ -419,27 +425,28 @@ def _verify(series: dict[str, list[tuple[np.ndarray, np.ndarray]]], digests: Seq
     for key, (last, _crc) in expected.items():
         entity, first, _rows = key
         stream = entity.split("/", 1)[0]
-        a, b = out.spans.get(stream, (first, last))
-        out.spans[stream] = (min(a, first), max(b, last))
         if key not in seen:
             out.damaged.setdefault(stream, []).append((first, last))
     return out
 
 
-def _gaps(steps: np.ndarray, stride: int, span: tuple[int, int] | None) -> list[tuple[int, int]]:
-    """Step ranges a regular stream (one row every `stride` steps) is missing, within the span the
-    digests vouch for (the run's own first and last row otherwise)."""
-    if steps.size == 0:
-        return [span] if span is not None else []
-    gaps = []
-    jumps = np.nonzero(np.diff(steps) > stride)[0]
-    gaps += [(int(steps[i]) + stride, int(steps[i + 1]) - stride) for i in jumps]
-    if span is not None:
-        if span[0] < steps[0]:
-            gaps.append((span[0], int(steps[0]) - stride))
-        if span[1] > steps[-1]:
-            gaps.append((int(steps[-1]) + stride, span[1]))
-    return gaps
+def _lost_sends(sends: Mapping[int, Mapping[str, tuple[int, int]]]) -> dict[str, list[tuple[int, int]]]:
+    """For each send number missing between the first and last digest, and each stream: the
+    steps after the stream's rows in the send before it and before those in the send after it."""
+    out: dict[str, list[tuple[int, int]]] = {}
+    numbers = sorted(sends)
+    for before, after in zip(numbers, numbers[1:]):
+        if after == before + 1:
+            continue
+        for stream, (first_after, _) in sends[after].items():
+            last_before = sends[before].get(stream, (-1, -1))[1]
+            if first_after - 1 >= last_before + 1:
+                out.setdefault(stream, []).append((last_before + 1, first_after - 1))
+    if numbers and numbers[0] > 0:   # the first sends are gone: from the start of the run
+        for stream, (first, _) in sends[numbers[0]].items():
+            if first > 0:
+                out.setdefault(stream, []).append((0, first - 1))
+    return out
 
 
 def _merge(ranges: Sequence[tuple[int, int]]) -> list[tuple[int, int]]:
