@@ -278,22 +278,10 @@ def _cmd_replay(args: argparse.Namespace) -> int:
             raise ConfigError(f"--tolerance: expected a number of DAC codes >= 0, got {args.tolerance}")
         result = replay.redrive(recording, controller=args.controller, overrides=args.overrides)
         print(result.report())
-        if result.plant_rows == 0:
-            print("redrive: FAIL (the recording holds no sensor frames to redrive)")
+        passed, line = result.judge(args.tolerance, args.overrides)
+        print(line)
+        if not passed:
             code = EXIT_FAIL
-        elif args.overrides:
-            # A what-if: the recorded run used another design, so a difference is the answer, not a failure.
-            print(f"redrive: the design with {' '.join(args.overrides)} departs from the recorded commands by up "
-                  f"to {result.max_dac_diff_codes} DAC codes ({result.max_dac_diff_volts:.3g} V) on "
-                  f"{result.dac_frames_differing} of {result.plant_rows} frames")
-        elif result.worst_codes > args.tolerance or result.ticks != result.recorded_ticks:
-            why = (f"tick count {result.ticks} != recorded {result.recorded_ticks}"
-                   if result.ticks != result.recorded_ticks else
-                   f"difference {result.worst_codes:.3g} DAC codes > tolerance {args.tolerance}")
-            print(f"redrive: FAIL ({why})")
-            code = EXIT_FAIL
-        else:
-            print(f"redrive: PASS (within {args.tolerance} DAC code{'s' if args.tolerance != 1 else ''})")
     if args.view:
         viewer = replay.view(recording.path)
         print(f"viewer: {viewer.web_url or 'native viewer'}", flush=True)

@@ -820,6 +820,21 @@ class RedriveResult:
     def worst_codes(self) -> float:
         return max(float(self.max_dac_diff_codes), self.max_u_next_diff_codes)
 
+    def judge(self, tolerance_codes: int, overrides: Sequence[str] = ()) -> tuple[bool, str]:
+        """(passed, the line that says so). With overrides the recorded run used another design:
+        how far the new one departs is the answer, not a failure."""
+        if self.plant_rows == 0:
+            return False, "redrive: FAIL (the recording holds no sensor frames to redrive)"
+        if overrides:
+            return True, (f"redrive: the design with {' '.join(overrides)} departs from the recorded commands by "
+                          f"up to {self.max_dac_diff_codes} DAC codes ({self.max_dac_diff_volts:.3g} V) on "
+                          f"{self.dac_frames_differing} of {self.plant_rows} frames")
+        if self.ticks != self.recorded_ticks:
+            return False, f"redrive: FAIL (tick count {self.ticks} != recorded {self.recorded_ticks})"
+        if self.worst_codes > tolerance_codes:
+            return False, f"redrive: FAIL (difference {self.worst_codes:.3g} DAC codes > tolerance {tolerance_codes})"
+        return True, f"redrive: PASS (within {tolerance_codes} DAC code{'s' if tolerance_codes != 1 else ''})"
+
 
 def redrive(recording: Recording, controller: str | None = None, overrides: Sequence[str] = ()) -> RedriveResult:
     """Feed the recorded sensor stream (t, encoder edges, pot volts, PA12) to a fresh emulated MCU.

@@ -13,9 +13,11 @@ What else goes in: events as text logs on `/events`, the run's static facts (`Ru
 config as JSON so `hilbench replay` can rebuild it with `parse_config`) on `/run/info`, the status
 the run closed with on `/run/status` (written last: a file without it was killed), the verdict
 on `/run/verdict`; after every send, a digest on `/run/digest` (the CRC-32 of each column block
-sent, with its entity, first and last step and row count: `block_crc`), so `hilbench replay`
-finds exactly which blocks a damaged file lost or altered and keeps the rest; derived signals the layout needs: `/estimation_error/<state>` (the observer's
-mu(k+1|k) against the plant state one period later), `/codes/adc_code|dac_code`, `/limits/*`.
+sent, with its entity, first and last step and row count: `block_crc`; blocks hold at most
+`BLOCK_MAX_S` of simulated time), so `hilbench replay` finds exactly which blocks a damaged file
+lost or altered and keeps the rest; derived signals the layout needs:
+`/estimation_error/<state>` (the observer's mu(k+1|k) against the plant state one period later),
+`/codes/adc_code|dac_code`, `/limits/*`.
 rerun is imported lazily here, only when a recording is actually made.
 """
 
