@@ -55,7 +55,7 @@ def test_nested_sections_raise_once_at_the_outermost_end(handler_installed):
 
 
 def test_the_reason_names_the_signal(handler_installed):
-    from hilbench.record.base import interrupt_reason
+    from hilbench.record.interrupts import interrupt_reason
 
     with pytest.raises(KeyboardInterrupt) as caught:
         with uninterrupted():
