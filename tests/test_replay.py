@@ -513,3 +513,22 @@ def test_a_send_lost_with_its_digest_is_damage_but_a_gap_the_digests_vouch_for_i
     checked = replay._verify(parts, [digests[0], digests[2]])
     assert checked.lost_sends == {"plant": [(100, 199)]} and not checked.damaged
     assert [p[0].size for p in parts["plant/x"]] == [100, 90]   # both kept: they match their digests
+
+
+def test_a_recording_without_checksums_says_so(tmp_path, capsys, monkeypatch):
+    """Recordings from before the digests: read as before, and the summary says damage inside a
+    block would go unnoticed (it does not claim they are intact)."""
+    from hilbench.assemble import run_scenario
+    from hilbench.config import load_config
+    from hilbench.record import rerun_recorder
+
+    path = tmp_path / "old.rrd"
+    with monkeypatch.context() as patch:   # the recorder as it was: no digests, no integrity key
+        patch.setattr(rerun_recorder, "INTEGRITY", "")
+        patch.setattr(rerun_recorder.RerunRecorder, "_sealed", lambda self, items: items)
+        run_scenario(load_config(), duration_s=0.3, recorders=[rerun_recorder.RerunRecorder(path)])
+    main(["replay", str(path)])
+    out = capsys.readouterr().out
+    assert "integrity: no block checksums" in out and "DAMAGED" not in out
+    rec = replay.read_recording(path)
+    assert not rec.checksums and not rec.is_damaged and rec.streams["plant"]["t"].size == 301
