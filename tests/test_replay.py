@@ -532,3 +532,24 @@ def test_a_recording_without_checksums_says_so(tmp_path, capsys, monkeypatch):
     assert "integrity: no block checksums" in out and "DAMAGED" not in out
     rec = replay.read_recording(path)
     assert not rec.checksums and not rec.is_damaged and rec.streams["plant"]["t"].size == 301
+
+
+def test_events_carry_checksums_too(tmp_path, capsys, monkeypatch):
+    """An event whose text no longer matches its digest is dropped and counted, not shown as the run's."""
+    from hilbench.assemble import run_scenario
+    from hilbench.config import load_config
+    from hilbench.record import rerun_recorder
+
+    real = rerun_recorder.event_crc
+    path = tmp_path / "events.rrd"
+    with monkeypatch.context() as patch:   # the stop event's digest no longer matches its text
+        patch.setattr(rerun_recorder, "event_crc",
+                      lambda step, text: real(step, text) ^ (1 if text.startswith("stop:") else 0))
+        run_scenario(load_config(), duration_s=0.3, recorders=[rerun_recorder.RerunRecorder(path)])
+    rec = replay.read_recording(path)
+    kinds = [e.kind for e in rec.events]
+    assert "stop" not in kinds and {"start", "trigger", "verdict"} <= set(kinds)
+    assert rec.events_lost == 1 and rec.is_damaged and not rec.damaged
+    main(["replay", str(path)])
+    out = capsys.readouterr().out
+    assert "integrity: DAMAGED, no signal rows lost" in out and "1 event(s) lost" in out

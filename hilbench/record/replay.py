@@ -78,9 +78,11 @@ class Recording:
     unverified: dict[str, list[tuple[float, float]]] = field(default_factory=dict)  # stream -> [t0, t1] s unchecked
     damaged_bytes: int = 0             # bytes of the file that are no frame or did not decode
 
+    events_lost: int = 0               # events a digest vouches for that are gone or altered
+
     @property
     def is_damaged(self) -> bool:
-        return bool(self.damaged or self.damaged_bytes)
+        return bool(self.damaged or self.damaged_bytes or self.events_lost)
 
     @property
     def duration_s(self) -> float:
@@ -312,6 +314,7 @@ def read_recording(path: str | Path) -> Recording:
     verdict: dict[str, Any] | None = None
     events: list[tuple[int, Event]] = []
     series: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {}
+    event_rows: list[tuple[int, int, str]] = []   # (sim_time ns, step, text)
     digests: list[str] = []
     for chunk in read.chunks:
         entity = chunk.entity_path.lstrip("/")
@@ -328,12 +331,12 @@ def read_recording(path: str | Path) -> Recording:
         if entity == ENTITY_DIGEST and "digest_json" in names:
             digests += [text[0] if isinstance(text, list) else str(text) for text in rb.column("digest_json").to_pylist()]
             continue
-        if entity == ENTITY_EVENTS and "TextLog:text" in names:
+        if entity == ENTITY_EVENTS and "TextLog:text" in names and "step" in names:
             t_ns = rb.column("sim_time").cast("int64").to_numpy(zero_copy_only=False)
+            event_steps = rb.column("step").to_numpy(zero_copy_only=False).astype(np.int64)
             for i, text in enumerate(rb.column("TextLog:text").to_pylist()):
                 text = text[0] if isinstance(text, list) else str(text)
-                kind, _, message = text.partition(": ")
-                events.append((int(t_ns[i]), Event(t_ns[i] * 1e-9, kind, message)))
+                event_rows.append((int(t_ns[i]), int(event_steps[i]), text))
             continue
         if "Scalars:scalars" in names and "step" in names:
             steps = rb.column("step").to_numpy(zero_copy_only=False).astype(np.int64)
@@ -350,6 +353,12 @@ def read_recording(path: str | Path) -> Recording:
         raise RecordingError(f"{path}: a rerun recording, but not one hilbench wrote (no {ENTITY_INFO} static data)")
     dt = float(info.get("plant_dt_s", 0.001))
     checked = _verify(series, digests) if info.get("integrity") else None
+    events_lost = 0
+    if checked is not None:
+        event_rows, events_lost = _verify_events(event_rows, checked.events)
+    for t_ns, _, text in event_rows:
+        kind, _, message = text.partition(": ")
+        events.append((t_ns, Event(t_ns * 1e-9, kind, message)))
     try:
         order = json.loads(str(info.get("streams_json", "{}")))
     except json.JSONDecodeError:
@@ -374,6 +383,7 @@ def read_recording(path: str | Path) -> Recording:
     recording.extra["codes"] = _stream("codes", series, dt, ())
     recording.checksums = checked is not None
     recording.damaged_bytes = read.damaged_bytes
+    recording.events_lost = events_lost
     for name in ("plant", "mcu"):
         if name not in streams or checked is None:
             continue   # without digests a gap may be the run's own (a rig's missed reply): not called damage
@@ -406,6 +416,7 @@ class _Verified:
     unverified: dict[str, list[tuple[int, int]]]    # stream -> step ranges of blocks with no digest
     lost_sends: dict[str, list[tuple[int, int]]]    # stream -> step ranges between the neighbours of a lost send
     bad_digests: int                                # digest rows that do not parse
+    events: set[tuple[int, int]] = field(default_factory=set)   # (step, crc) of every event a digest vouches for
 
 
 def _verify(series: dict[str, list[tuple[np.ndarray, np.ndarray]]], digests: Sequence[str]) -> _Verified:
@@ -415,22 +426,25 @@ def _verify(series: dict[str, list[tuple[np.ndarray, np.ndarray]]], digests: Seq
     expected: dict[tuple[str, int, int], tuple[int, int]] = {}   # (entity, first, rows) -> (last, crc)
     covered: dict[str, list[tuple[int, int]]] = {}
     sends: dict[int, dict[str, tuple[int, int]]] = {}   # send number -> stream -> (first, last) step
+    events: set[tuple[int, int]] = set()
     bad = 0
     for text in digests:
         try:
             digest = json.loads(text)
             parsed = [(str(e), int(a), int(b), int(n), int(c)) for e, a, b, n, c in digest["blocks"]]
             send = int(digest["send"])
+            digest_events = {(int(step), int(crc)) for step, crc in digest.get("events", ())}
         except (ValueError, KeyError, TypeError):
             bad += 1
             continue
+        events |= digest_events
         for entity, first, last, rows, crc in parsed:
             expected[(entity, first, rows)] = (last, crc)
             covered.setdefault(entity, []).append((first, last))
             stream = entity.split("/", 1)[0]
             a, b = sends.setdefault(send, {}).get(stream, (first, last))
             sends[send][stream] = (min(a, first), max(b, last))
-    out = _Verified({}, {}, _lost_sends(sends), bad)
+    out = _Verified({}, {}, _lost_sends(sends), bad, events)
     seen: set[tuple[str, int, int]] = set()
     for entity, parts in series.items():
         stream = entity.split("/", 1)[0]
@@ -454,6 +468,20 @@ def _verify(series: dict[str, list[tuple[np.ndarray, np.ndarray]]], digests: Seq
         if key not in seen:
             out.damaged.setdefault(stream, []).append((first, last))
     return out
+
+
+def _verify_events(rows: Sequence[tuple[int, int, str]], expected: set[tuple[int, int]]) -> tuple[
+        list[tuple[int, int, str]], int]:
+    """The event rows to keep, and how many events a digest vouches for that are gone or altered.
+    A row no digest vouches for is kept (its digest was cut off with the run), unless a digest
+    vouches for another text at its step: then the row is the altered one."""
+    from hilbench.record.rerun_recorder import event_crc
+
+    found = {(step, event_crc(step, text)) for _, step, text in rows}
+    missing = expected - found
+    missing_steps = {step for step, _ in missing}
+    kept = [row for row in rows if (row[1], event_crc(row[1], row[2])) in expected or row[1] not in missing_steps]
+    return kept, len(missing)
 
 
 def _lost_sends(sends: Mapping[int, Mapping[str, tuple[int, int]]]) -> dict[str, list[tuple[int, int]]]:
@@ -634,15 +662,13 @@ def integrity_lines(recording: Recording) -> list[str]:
         lines = ["  integrity: no block checksums (written by an older hilbench): damage inside a block "
                  "would go unnoticed"]
     elif recording.is_damaged:
-        lines = [f"  integrity: DAMAGED ({recording.damaged_bytes} bytes do not decode)" if not recording.damaged else
-                 f"  integrity: DAMAGED, lost (or failing their checksum, dropped): {_spans(recording.damaged)}"]
-        if recording.damaged and recording.damaged_bytes:
-            lines.append(f"    {recording.damaged_bytes} bytes of the file do not decode; every other block "
-                         f"matches its checksum and is kept")
-        elif recording.damaged:
-            lines.append("    every other block matches its checksum and is kept")
-        else:
-            lines.append("    no signal rows are lost (the damage hit other data); every block matches its checksum")
+        lines = ["  integrity: DAMAGED" + (f", lost (or failing their checksum, dropped): {_spans(recording.damaged)}"
+                                          if recording.damaged else ", no signal rows lost")]
+        if recording.damaged_bytes:
+            lines.append(f"    {recording.damaged_bytes} bytes of the file do not decode")
+        if recording.events_lost:
+            lines.append(f"    {recording.events_lost} event(s) lost or failing their checksum (dropped)")
+        lines.append("    every other block matches its checksum and is kept")
     else:
         lines = ["  integrity: every block " + ("that has its checksum " if recording.unverified else "")
                  + "matches it"]

@@ -149,6 +149,11 @@ def block_crc(steps: np.ndarray, values: np.ndarray) -> int:
     return zlib.crc32(np.ascontiguousarray(values, dtype="<f8").tobytes(), crc)
 
 
+def event_crc(step: int, text: str) -> int:
+    """CRC-32 of one event as the file holds it: its step (int64, little endian) and its text (UTF-8)."""
+    return zlib.crc32(text.encode("utf-8"), zlib.crc32(np.int64(step).astype("<i8").tobytes()))
+
+
 _Item = tuple[str, list[Any], np.ndarray, Any, "str | None"]   # entity, indexes, steps, values, label
 
 
@@ -356,6 +361,7 @@ class RerunRecorder(Recorder):
         self.blocks_sent = 0
         self.sends = 0
         self._digests = 0
+        self._event_crcs: list[tuple[int, int]] = []   # events sent since the last digest: (step, crc)
 
     # -- Recorder hooks -------------------------------------------------------------------------
     def _open(self, info: RunInfo) -> None:
@@ -472,13 +478,15 @@ class RerunRecorder(Recorder):
     def _sealed(self, items: list[_Item]) -> list[_Item]:
         """The items, then the digest of their blocks (sent after them: a digest in the file vouches
         for blocks that went out before it)."""
-        if not items:
+        if not items and not self._event_crcs:
             return items
         blocks = [[entity, int(steps[0]), int(steps[-1]), int(steps.size), block_crc(steps, values)]
                   for entity, _, steps, values, _ in items if steps.size]
-        last = max(int(steps[-1]) for _, _, steps, _, _ in items if steps.size)
+        events, self._event_crcs = self._event_crcs, []
+        last = max([int(steps[-1]) for _, _, steps, _, _ in items if steps.size] + [s for s, _ in events])
         step = np.array([last], dtype=np.int64)
-        digest = json.dumps({"send": self._digests, "blocks": blocks})
+        # Events went out as they happened; their digest ([step, crc] each) rides with the next send.
+        digest = json.dumps({"send": self._digests, "blocks": blocks, "events": [list(e) for e in events]})
         self._digests += 1
         return [*items, (ENTITY_DIGEST, self._indexes(step * self._dt, step), step, digest, None)]
 
@@ -496,10 +504,12 @@ class RerunRecorder(Recorder):
         if event.kind == EventKind.VERDICT and event.message.startswith("FAIL"):
             level = "WARN"
         t = np.array([event.t_s])
+        step = np.rint(t / self._dt).astype(np.int64)
+        text = f"{event.kind}: {event.message}"
         self._rec.send_columns(ENTITY_EVENTS, indexes=[rr.TimeColumn("sim_time", duration=t),
-                                                       rr.TimeColumn("step", sequence=np.rint(t / self._dt)
-                                                                     .astype(np.int64))],
-                               columns=rr.TextLog.columns(text=[f"{event.kind}: {event.message}"], level=[level]))
+                                                       rr.TimeColumn("step", sequence=step)],
+                               columns=rr.TextLog.columns(text=[text], level=[level]))
+        self._event_crcs.append((int(step[0]), event_crc(int(step[0]), text)))
 
     def _verdict(self, t_s: float, verdict: Mapping[str, object]) -> None:
         super()._verdict(t_s, verdict)
