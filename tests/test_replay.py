@@ -553,3 +553,14 @@ def test_events_carry_checksums_too(tmp_path, capsys, monkeypatch):
     main(["replay", str(path)])
     out = capsys.readouterr().out
     assert "integrity: DAMAGED, no signal rows lost" in out and "1 event(s) lost" in out
+
+
+def test_a_flipped_option_byte_in_the_file_header_loses_no_rows(log, tmp_path):
+    """The header's option bytes (compression, serializer) say how every frame decodes: damaged,
+    they are retried as the writer sets them, and the whole recording is read back."""
+    intact = replay.read_recording(log)
+    path = _damaged(log, tmp_path, "options.rrd", lambda d: d.__setitem__(8, d[8] ^ 0x02))
+    rec = replay.read_recording(path)
+    assert rec.is_damaged and not rec.damaged and rec.damaged_bytes == 4
+    assert rec.streams["plant"]["t"].size == 30001 and rec.streams["mcu"]["t"].size == 3000
+    _kept_rows_are_the_recorded_ones(rec, intact)

@@ -167,6 +167,7 @@ def _first(rb: Any, column: str) -> Any:
 # A frame's payload opens with its store id (protobuf field 1: kind, then the id string): where a
 # damaged header broke the chain of frame lengths, the next frame is found by this pattern.
 FRAME_RESYNC = re.compile(rb"\n[\x00-\x7f]\x08[\x01-\x03]\x12")
+WRITER_OPTIONS = bytes([1, 2, 0, 0])   # the header's option bytes as rerun-sdk writes them: LZ4, protobuf
 FRAMES_PER_TRY = 16        # frames decoded together when a file is damaged (a bad try is bisected)
 FOOTER_TRAILER_MAX = 64    # bytes a finished file holds after its end-of-stream frame's payload
 
@@ -276,12 +277,13 @@ def _chunks(path: Path) -> _Read:
         data_frames = [f for f in scan.frames if f[1] == 2]
         with tempfile.TemporaryDirectory(prefix="hilbench-salvage-") as tmp:
             part = Path(tmp) / "part.rrd"
-            lead = data[:HEADER_BYTES]
-            good_stores = []
-            for store in stores:
-                _, bad = _decode_frames(data, [store], lead, part)
-                if not bad:
-                    good_stores.append(store)
+            header_damaged = 0
+            for lead in (data[:HEADER_BYTES], data[:8] + WRITER_OPTIONS):
+                good_stores = [store for store in stores if not _decode_frames(data, [store], lead, part)[1]]
+                if good_stores or not stores:
+                    break
+                # Nothing decodes with the file's own options: try the ones hilbench's writer uses.
+                header_damaged = HEADER_BYTES - 8
             lead += b"".join(data[o:o + FRAME_HEADER_BYTES + n] for o, _, n in good_stores)
             chunks: list[Any] = []
             bad_frames: list[tuple[int, int, int]] = []
@@ -295,7 +297,8 @@ def _chunks(path: Path) -> _Read:
     if not chunks and len(data) > HEADER_BYTES:
         raise RecordingError(f"{path}: not a readable rerun recording (no frame of it decodes)")
     truncation = f"its last frame is incomplete ({scan.cut_bytes} bytes cut off)" if scan.cut_bytes else ""
-    damaged = sum(b - a for a, b in scan.skipped) + sum(FRAME_HEADER_BYTES + n for _, _, n in bad_frames)
+    damaged = (sum(b - a for a, b in scan.skipped) + sum(FRAME_HEADER_BYTES + n for _, _, n in bad_frames)
+               + (header_damaged if good_stores else 0))
     return _Read(chunks, not scan.ended, truncation, damaged, len(bad_frames) + len(scan.skipped))
 
 
