@@ -564,3 +564,46 @@ def test_a_flipped_option_byte_in_the_file_header_loses_no_rows(log, tmp_path):
     assert rec.is_damaged and not rec.damaged and rec.damaged_bytes == 4
     assert rec.streams["plant"]["t"].size == 30001 and rec.streams["mcu"]["t"].size == 3000
     _kept_rows_are_the_recorded_ones(rec, intact)
+
+
+FIND_CRASH = """
+import sys
+from pathlib import Path
+from rerun.chunk import RrdReader
+from hilbench.record import replay
+
+data = Path(sys.argv[1]).read_bytes()
+scan = replay.scan_frames(data)
+lead = data[:replay.HEADER_BYTES] + b"".join(data[o:o + 16 + n] for o, k, n in scan.frames if k == 1)
+o, _, n = [f for f in scan.frames if f[1] == 2 and f[2] > 4000][len(scan.frames) // 4]
+part = Path(sys.argv[2])
+for pos in range(o + 16 + 64, o + 16 + n):
+    for bit in range(8):
+        frame = bytearray(data[o:o + 16 + n])
+        frame[pos - o] ^= 1 << bit
+        print(pos, bit, flush=True)
+        part.write_bytes(lead + bytes(frame))
+        try:
+            list(RrdReader(part).stream())
+        except Exception:
+            pass
+"""
+
+
+def test_a_frame_that_crashes_rerun_s_decoder_does_not_crash_replay(log, tmp_path):
+    """Some damaged frames make rerun's decoder panic and abort the process (a Rust panic in the
+    Arrow reader, seen in fuzzing). Replay finds out which frames decode in a child process, so
+    only that child dies: the damaged frame is dropped and the rest of the recording is read."""
+    search = subprocess.run([sys.executable, "-c", FIND_CRASH, str(log), str(tmp_path / "probe.rrd")],
+                            capture_output=True, text=True, timeout=600, env={**os.environ, "RUST_LOG": "off"})
+    if search.returncode >= 0:
+        pytest.skip("no bit flip in the chosen frame crashes rerun's decoder (a rerun that no longer panics)")
+    pos, bit = map(int, search.stdout.split()[-2:])
+    path = _damaged(log, tmp_path, "crashing.rrd", lambda d: d.__setitem__(pos, d[pos] ^ (1 << bit)))
+    out = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(path)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == EXIT_FAIL, (out.returncode, out.stdout[-2000:], out.stderr[-2000:])
+    assert "integrity: DAMAGED" in out.stdout and "panicked" not in out.stderr
+    rec = replay.read_recording(path)
+    assert rec.damaged_bytes > 0 and rec.streams["plant"]["t"].size > 25000
+    _kept_rows_are_the_recorded_ones(rec, replay.read_recording(log))

@@ -14,12 +14,15 @@ Exports: CSV (the run CSV's plant columns), MAT shaped like a dSPACE ControlDesk
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import json
 import os
 import re
 import stat
 import struct
+import subprocess
+import sys
 import tempfile
 import warnings
 import zlib
@@ -234,22 +237,6 @@ def _read_rrd(path: Path) -> list[Any]:
     return list(RrdReader(path).stream())
 
 
-def _decode_frames(data: bytes, frames: Sequence[tuple[int, int, int]], lead: bytes, part: Path) -> tuple[
-        list[Any], list[tuple[int, int, int]]]:
-    """Chunks of these frames (file header and store frames `lead` in front); frames that do not
-    decode are found by bisection and returned apart."""
-    part.write_bytes(lead + b"".join(data[o:o + FRAME_HEADER_BYTES + n] for o, _, n in frames))
-    try:
-        return _read_rrd(part), []
-    except (RuntimeError, ValueError, OSError):
-        if len(frames) == 1:
-            return [], list(frames)
-    half = len(frames) // 2
-    a, bad_a = _decode_frames(data, frames[:half], lead, part)
-    b, bad_b = _decode_frames(data, frames[half:], lead, part)
-    return a + b, bad_a + bad_b
-
-
 @dataclass
 class _Read:
     chunks: list[Any]
@@ -259,47 +246,153 @@ class _Read:
     damaged_frames: int
 
 
+@dataclass
+class _Plan:
+    """Which frames of a file decode: found in a child process, because rerun's decoder can abort
+    the whole process (a Rust panic) on a damaged frame. Offsets are frame offsets in the file."""
+
+    fast: bool = False                                 # the file reads in one go
+    writer_options: bool = False                       # its header's option bytes were damaged
+    good: list[int] = field(default_factory=list)      # store and data frames that decode
+    bad: list[int] = field(default_factory=list)       # frames that do not (an error or a crash)
+
+
+def _lead(data: bytes, writer_options: bool) -> bytes:
+    return data[:8] + WRITER_OPTIONS if writer_options else data[:HEADER_BYTES]
+
+
+def _frames_bytes(data: bytes, frames: Sequence[tuple[int, int, int]]) -> bytes:
+    return b"".join(data[o:o + FRAME_HEADER_BYTES + n] for o, _, n in frames)
+
+
+def _plan(data: bytes, path: Path, part: Path, no_fast: bool, single: set[int], crashing: set[int],
+          tried: Any) -> _Plan:
+    """Decide which frames decode, trying the whole file first, then groups of frames (bisected on
+    an error; frames in `single` one at a time), never the `crashing` ones. `tried(offsets)` is
+    called before each attempt, so a parent can tell which frames a crash came from."""
+    scan = scan_frames(data)
+    if not no_fast and not scan.skipped and not scan.cut_bytes:
+        tried(["all"])
+        try:
+            _read_rrd(path)
+            return _Plan(fast=True)
+        except (RuntimeError, ValueError, OSError):
+            pass   # a frame whose header is fine but whose payload is not: read frame by frame
+
+    def decodes(frames: Sequence[tuple[int, int, int]], lead: bytes) -> list[tuple[int, int, int]]:
+        """The frames of `frames` that do not decode."""
+        frames = [f for f in frames if f[0] not in crashing]
+        if not frames:
+            return []
+        if len(frames) > 1 and any(f[0] in single for f in frames):
+            return [b for f in frames for b in decodes([f], lead)]
+        tried([f[0] for f in frames])
+        part.write_bytes(lead + _frames_bytes(data, frames))
+        try:
+            _read_rrd(part)
+            return []
+        except (RuntimeError, ValueError, OSError):
+            if len(frames) == 1:
+                return list(frames)
+        half = len(frames) // 2
+        return decodes(frames[:half], lead) + decodes(frames[half:], lead)
+
+    stores = [f for f in scan.frames if f[1] == 1 and f[0] not in crashing]
+    plan = _Plan()
+    for plan.writer_options in (False, True):
+        lead = _lead(data, plan.writer_options)
+        # Together first: a blueprint's store frame alone is no recording, and does not "decode".
+        good_stores = stores if not decodes(stores, lead) or not stores else \
+            [f for f in stores if not decodes([f], lead)]
+        if good_stores or not stores:
+            break
+    lead = _lead(data, plan.writer_options) + _frames_bytes(data, good_stores)
+    data_frames = [f for f in scan.frames if f[1] == 2]
+    bad: list[tuple[int, int, int]] = []
+    for i in range(0, len(data_frames), FRAMES_PER_TRY):
+        bad += decodes(data_frames[i:i + FRAMES_PER_TRY], lead)
+    bad_offsets = {f[0] for f in bad} | crashing
+    plan.good = [f[0] for f in good_stores] + [f[0] for f in data_frames if f[0] not in bad_offsets]
+    plan.bad = sorted({f[0] for f in data_frames} - set(plan.good))
+    return plan
+
+
+def _plan_main(argv: Sequence[str]) -> None:
+    """The child process of `_isolated_plan`: argv = [path, state JSON]; prints one JSON line per
+    attempt ({"try": offsets}) and the plan last ({"plan": ...})."""
+    path, state = Path(argv[0]), json.loads(argv[1])
+    import_rerun()
+    data = path.read_bytes()
+    with warnings.catch_warnings(), tempfile.TemporaryDirectory(prefix="hilbench-salvage-") as tmp:
+        warnings.simplefilter("ignore")
+        plan = _plan(data, path, Path(tmp) / "part.rrd", state["no_fast"], set(state["single"]),
+                     set(state["crashing"]), lambda offsets: print(json.dumps({"try": offsets}), flush=True))
+    print(json.dumps({"plan": dataclasses.asdict(plan)}), flush=True)
+
+
+PLAN_CRASHES_MAX = 64     # frames the decoder may crash on before replay gives up on the file
+PLAN_TIMEOUT_S = 300.0
+
+
+def _isolated_plan(path: Path) -> _Plan:
+    """`_plan` in a child process, restarted past every frame that crashes it."""
+    state: dict[str, Any] = {"no_fast": False, "single": [], "crashing": []}
+    for _ in range(PLAN_CRASHES_MAX):
+        try:
+            done = subprocess.run([sys.executable, "-c", "import sys; from hilbench.record.replay import "
+                                   "_plan_main; _plan_main(sys.argv[1:])", str(path), json.dumps(state)],
+                                  capture_output=True, text=True, timeout=PLAN_TIMEOUT_S,
+                                  env=dict(os.environ, RUST_BACKTRACE="0"))
+        except subprocess.TimeoutExpired as exc:
+            raise RecordingError(f"{path}: reading it took longer than {PLAN_TIMEOUT_S:g} s") from exc
+        lines = [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
+        if done.returncode == 0 and lines and "plan" in lines[-1]:
+            return _Plan(**lines[-1]["plan"])
+        attempts = [line["try"] for line in lines if "try" in line]
+        if not attempts:
+            err = done.stderr.strip().splitlines()
+            raise RecordingError(f"{path}: cannot read the recording ({err[-1] if err else done.returncode})")
+        last = attempts[-1]
+        if last == ["all"]:
+            state["no_fast"] = True       # the whole file crashes the decoder: go frame by frame
+        elif len(last) == 1:
+            state["crashing"].append(last[0])
+        else:
+            state["single"] += last       # one of these crashes it: try them one at a time
+    raise RecordingError(f"{path}: rerun's decoder crashes on more than {PLAN_CRASHES_MAX} of its frames")
+
+
 def _chunks(path: Path) -> _Read:
     """Every chunk that decodes. An intact file is read in one go; a damaged one frame by frame,
-    skipping the frames that are damaged and keeping every other one, before and after them."""
+    skipping the frames that are damaged and keeping every other one, before and after them. Which
+    frames decode is found out in a child process first (`_isolated_plan`): a damaged frame can
+    crash rerun's decoder, and must crash only that child."""
     import_rerun()
     data = path.read_bytes()
     scan = scan_frames(data)
+    plan = _isolated_plan(path)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        if not scan.skipped and not scan.cut_bytes:
-            try:
-                chunks = _read_rrd(path)
-                return _Read(chunks, any("no footer" in str(w.message) for w in caught), "", 0, 0)
-            except (RuntimeError, ValueError, OSError):
-                pass   # a frame whose header is fine but whose payload is not: read frame by frame
+        if plan.fast:
+            chunks = _read_rrd(path)
+            return _Read(chunks, any("no footer" in str(w.message) for w in caught), "", 0, 0)
+        frames = {f[0]: f for f in scan.frames}
+        good = [frames[o] for o in plan.good if o in frames]
         stores = [f for f in scan.frames if f[1] == 1]
-        data_frames = [f for f in scan.frames if f[1] == 2]
+        if stores and not any(f[1] == 1 for f in good):
+            raise RecordingError(f"{path}: damaged at its start: the frames that open its store do not decode, "
+                                 f"so nothing after them can be read")
         with tempfile.TemporaryDirectory(prefix="hilbench-salvage-") as tmp:
             part = Path(tmp) / "part.rrd"
-            header_damaged = 0
-            for lead in (data[:HEADER_BYTES], data[:8] + WRITER_OPTIONS):
-                good_stores = [store for store in stores if not _decode_frames(data, [store], lead, part)[1]]
-                if good_stores or not stores:
-                    break
-                # Nothing decodes with the file's own options: try the ones hilbench's writer uses.
-                header_damaged = HEADER_BYTES - 8
-            lead += b"".join(data[o:o + FRAME_HEADER_BYTES + n] for o, _, n in good_stores)
-            chunks: list[Any] = []
-            bad_frames: list[tuple[int, int, int]] = []
-            for i in range(0, len(data_frames), FRAMES_PER_TRY):
-                got, bad = _decode_frames(data, data_frames[i:i + FRAMES_PER_TRY], lead, part)
-                chunks += got
-                bad_frames += bad
-    if not good_stores and stores:
-        raise RecordingError(f"{path}: damaged at its start: the frames that open its store do not decode, "
-                             f"so nothing after them can be read")
+            part.write_bytes(_lead(data, plan.writer_options) + _frames_bytes(data, good))
+            chunks = _read_rrd(part) if good else []
     if not chunks and len(data) > HEADER_BYTES:
         raise RecordingError(f"{path}: not a readable rerun recording (no frame of it decodes)")
     truncation = f"its last frame is incomplete ({scan.cut_bytes} bytes cut off)" if scan.cut_bytes else ""
-    damaged = (sum(b - a for a, b in scan.skipped) + sum(FRAME_HEADER_BYTES + n for _, _, n in bad_frames)
-               + (header_damaged if good_stores else 0))
-    return _Read(chunks, not scan.ended, truncation, damaged, len(bad_frames) + len(scan.skipped))
+    bad = [frames[o] for o in plan.bad if o in frames]
+    damaged = (sum(b - a for a, b in scan.skipped) + sum(FRAME_HEADER_BYTES + n for _, _, n in bad)
+               + (HEADER_BYTES - 8 if plan.writer_options else 0))
+    return _Read(chunks, not scan.ended, truncation, damaged, len(bad) + len(scan.skipped))
 
 
 def read_recording(path: str | Path) -> Recording:
