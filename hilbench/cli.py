@@ -75,9 +75,12 @@ def build_parser() -> argparse.ArgumentParser:
                         help="feed the recorded sensor stream to the current controller, compare its commands")
     replay.add_argument("--controller", default=None, help="firmware for --redrive (default: the recorded one)")
     replay.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
-                        help="for --redrive: override a value of the recorded config (repeatable)")
-    replay.add_argument("--tolerance", type=float, default=1e-6, metavar="VOLTS",
-                        help="--redrive fails when a command differs by more than this (default 1e-6 V)")
+                        help="for --redrive: override a value of the recorded config (repeatable); the "
+                        "redrive then shows how far the changed design departs from the recorded commands, "
+                        "without a pass/fail")
+    replay.add_argument("--tolerance", type=int, default=1, metavar="CODES",
+                        help="--redrive fails when a command differs by more than this many DAC codes "
+                        "(default 1: the bound the C firmware and the Python oracle keep)")
 
     ports = sub.add_parser("ports", help="list serial ports and say which answer the shim's hello")
     ports.add_argument("--probe", action="append", default=[], metavar="URL",
@@ -274,6 +277,8 @@ def _keep_viewer(viewer: Viewer) -> None:
 def _cmd_replay(args: argparse.Namespace) -> int:
     from hilbench.record import replay
 
+    replay.check_export_paths({"verdict JSON": args.json, "CSV": args.csv, "MAT capture": args.mat,
+                               "PNG plots": args.png})   # before any work: exit 2 with one line
     recording = replay.read_recording(args.log)
     print(replay.summary(recording))
     code = EXIT_PASS
@@ -285,6 +290,10 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         print(verdict.report())
         if recording.recorded_verdict is None:
             print("recorded verdict: none (the run did not finish); re-evaluated from the recorded signals")
+        elif recording.is_damaged:
+            print(f"recorded verdict: {str(recording.recorded_verdict.get('verdict', '?')).upper()}; not compared: "
+                  f"the recording is damaged, the re-evaluated verdict covers only its intact rows")
+            code = EXIT_FAIL
         elif replay.same_verdict(recording.recorded_verdict, verdict):
             print(f"recorded verdict: {recording.recorded_verdict.get('verdict', '?').upper()}, the same")
         else:
@@ -306,17 +315,14 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         replay.export_png(recording, args.png)
         print(f"state plots written to {args.png}")
     if args.redrive:
+        if args.tolerance < 0:
+            raise ConfigError(f"--tolerance: expected a number of DAC codes >= 0, got {args.tolerance}")
         result = replay.redrive(recording, controller=args.controller, overrides=args.overrides)
         print(result.report())
-        worst = max(result.max_dac_diff_volts, result.max_u_next_diff_volts)
-        if result.plant_rows == 0:
-            print("redrive: FAIL (the recording holds no sensor frames to redrive)")
+        passed, line = result.judge(args.tolerance, args.overrides)
+        print(line)
+        if not passed:
             code = EXIT_FAIL
-        elif worst > args.tolerance or result.ticks != result.recorded_ticks:
-            print(f"redrive: FAIL (difference {worst:.3g} V > tolerance {args.tolerance:g} V or tick count differs)")
-            code = EXIT_FAIL
-        else:
-            print(f"redrive: PASS (within {args.tolerance:g} V)")
     if args.view:
         viewer = replay.view(recording.path)
         print(f"viewer: {viewer.web_url or 'native viewer'}", flush=True)

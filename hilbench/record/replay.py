@@ -3,7 +3,9 @@
 `read_recording` streams the chunks with `rerun.chunk.RrdReader` and rebuilds the loop's column
 dicts (`STREAMS`), the run's static facts and its events. A recording whose status was never
 closed, whose footer is missing, or whose last frame was cut (a killed run) is read as far as it
-goes and marked truncated. Times are rebuilt from the `step` timeline (t = step * plant.dt, as the
+goes and marked truncated. A damaged file is read frame by frame (`scan_frames` walks the frame
+headers and resynchronises past a broken one): every block is checked against the CRC-32 digest
+the recorder wrote, and what is lost is named by stream and time range (`Recording.damaged`). Times are rebuilt from the `step` timeline (t = step * plant.dt, as the
 loop computes them), so the re-evaluated verdict sees the very floats the live run saw.
 
 Exports: CSV (the run CSV's plant columns), MAT shaped like a dSPACE ControlDesk capture
@@ -12,23 +14,31 @@ Exports: CSV (the run CSV's plant columns), MAT shaped like a dSPACE ControlDesk
 
 from __future__ import annotations
 
+import dataclasses
+import io
 import json
 import os
 import re
+import stat
 import struct
+import subprocess
+import sys
 import tempfile
 import warnings
+import zlib
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Iterator, Mapping, Sequence
 
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
-from hilbench.errors import ConfigError, RecordingError
+from hilbench.errors import ConfigError, OutputError, RecordingError
 from hilbench.record.base import STREAMS, Event, EventKind, RecorderFailure
 from hilbench.record.rerun_recorder import (
     DERIVED,
+    ENTITY_DIGEST,
     ENTITY_EVENTS,
     ENTITY_INFO,
     ENTITY_STATUS,
@@ -66,6 +76,16 @@ class Recording:
     config: BenchConfig | None = None
     config_error: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
+    checksums: bool = False            # the recording carries block digests (and they were checked)
+    damaged: dict[str, list[tuple[float, float]]] = field(default_factory=dict)     # stream -> [t0, t1] s lost
+    unverified: dict[str, list[tuple[float, float]]] = field(default_factory=dict)  # stream -> [t0, t1] s unchecked
+    damaged_bytes: int = 0             # bytes of the file that are no frame or did not decode
+
+    events_lost: int = 0               # events a digest vouches for that are gone or altered
+
+    @property
+    def is_damaged(self) -> bool:
+        return bool(self.damaged or self.damaged_bytes or self.events_lost)
 
     @property
     def duration_s(self) -> float:
@@ -116,6 +136,13 @@ def check_header(path: Path) -> tuple[str, int]:
     if path.is_dir():
         raise RecordingError(f"{path}: is a directory, expected an .rrd recording")
     try:
+        mode = path.stat().st_mode
+    except OSError as exc:
+        raise RecordingError(f"{path}: cannot read the recording ({exc.strerror})") from exc
+    if not stat.S_ISREG(mode):
+        # A FIFO or a device would block the reader or never end: only a file is a recording.
+        raise RecordingError(f"{path}: not a regular file (a FIFO, socket or device), expected an .rrd recording")
+    try:
         with open(path, "rb") as handle:
             head = handle.read(HEADER_BYTES)
         size = path.stat().st_size
@@ -135,67 +162,257 @@ def check_header(path: Path) -> tuple[str, int]:
     return version, size
 
 
-def salvage_frames(path: Path) -> tuple[bytes, int]:
-    """The longest prefix of whole frames (a killed writer can leave half a frame), and the bytes cut."""
-    data = path.read_bytes()
-    offset, good = 0, 0
-    while offset + FRAME_HEADER_BYTES <= len(data) or data[offset:offset + 4] == FOURCC:
-        if data[offset:offset + 4] == FOURCC:
-            if offset + HEADER_BYTES > len(data):
-                break
-            offset += HEADER_BYTES
-            good = offset
-            continue
-        kind, length = struct.unpack_from("<QQ", data, offset)
-        end = offset + FRAME_HEADER_BYTES + length
-        if kind not in FRAME_KINDS_DATA or end > len(data):
-            break
-        offset = good = end
-    return data[:good], len(data) - good
-
-
 def _first(rb: Any, column: str) -> Any:
     value = rb.column(column)[0].as_py()
     return value[0] if isinstance(value, list) and value else value
 
 
-def _chunks(path: Path) -> tuple[list[Any], bool, str]:
-    """All chunks of the file; (chunks, footer missing, salvage note)."""
-    import_rerun()
+# A frame's payload opens with its store id (protobuf field 1: kind, then the id string): where a
+# damaged header broke the chain of frame lengths, the next frame is found by this pattern.
+FRAME_RESYNC = re.compile(rb"\n[\x00-\x7f]\x08[\x01-\x03]\x12")
+WRITER_OPTIONS = bytes([1, 2, 0, 0])   # the header's option bytes as rerun-sdk writes them: LZ4, protobuf
+FRAMES_PER_TRY = 16        # frames decoded together when a file is damaged (a bad try is bisected)
+FOOTER_TRAILER_MAX = 64    # bytes a finished file holds after its end-of-stream frame's payload
+
+
+@dataclass(frozen=True)
+class FrameScan:
+    """The frames of a file walked by their headers: (offset, kind, payload length) each; byte
+    ranges that are no frame (damage); the bytes of an incomplete last frame."""
+
+    frames: list[tuple[int, int, int]]
+    skipped: list[tuple[int, int]]
+    cut_bytes: int
+    ended: bool = False      # the end-of-stream frame (and footer) is there
+
+
+def scan_frames(data: bytes) -> FrameScan:
+    """Walk the frame headers; past a header that cannot be one, resynchronise on the next frame."""
+    frames: list[tuple[int, int, int]] = []
+    skipped: list[tuple[int, int]] = []
+    offset, size = 0, len(data)
+    while offset < size:
+        if data[offset:offset + 4] == FOURCC:
+            if offset + HEADER_BYTES > size:
+                return FrameScan(frames, skipped, size - offset)
+            offset += HEADER_BYTES
+            continue
+        if offset + FRAME_HEADER_BYTES <= size:
+            kind, length = struct.unpack_from("<QQ", data, offset)
+            end = offset + FRAME_HEADER_BYTES + length
+            if kind in FRAME_KINDS_DATA and end <= size:
+                frames.append((offset, kind, length))
+                offset = end
+                continue
+            if kind == 0 and end <= size and size - end <= FOOTER_TRAILER_MAX:
+                return FrameScan(frames, skipped, 0, ended=True)   # end of stream, then the footer
+        resync = _next_frame(data, offset)
+        if resync is None:
+            # Nothing whole follows: the tail of a killed writer (or damage to the very end).
+            tail = size - offset
+            if frames and offset + FRAME_HEADER_BYTES <= size and \
+                    struct.unpack_from("<Q", data, offset)[0] in FRAME_KINDS_DATA:
+                return FrameScan(frames, skipped, tail)
+            skipped.append((offset, size))
+            return FrameScan(frames, skipped, 0)
+        skipped.append((offset, resync))
+        offset = resync
+    return FrameScan(frames, skipped, 0)
+
+
+def _next_frame(data: bytes, after: int) -> int | None:
+    for match in FRAME_RESYNC.finditer(data, after + 1):
+        start = match.start() - FRAME_HEADER_BYTES
+        if start <= after:
+            continue
+        kind, length = struct.unpack_from("<QQ", data, start)
+        if kind in FRAME_KINDS_DATA and start + FRAME_HEADER_BYTES + length <= len(data):
+            return start
+    return None
+
+
+def _read_rrd(path: Path) -> list[Any]:
     from rerun.chunk import RrdReader
 
+    return list(RrdReader(path).stream())
+
+
+@dataclass
+class _Read:
+    chunks: list[Any]
+    footer_missing: bool
+    truncation: str          # how the end was cut ("" if it was not)
+    damaged_bytes: int       # bytes in the middle that are no frame or do not decode
+    damaged_frames: int
+
+
+@dataclass
+class _Plan:
+    """Which frames of a file decode: found in a child process, because rerun's decoder can abort
+    the whole process (a Rust panic) on a damaged frame. Offsets are frame offsets in the file."""
+
+    fast: bool = False                                 # the file reads in one go
+    writer_options: bool = False                       # its header's option bytes were damaged
+    good: list[int] = field(default_factory=list)      # store and data frames that decode
+    bad: list[int] = field(default_factory=list)       # frames that do not (an error or a crash)
+
+
+def _lead(data: bytes, writer_options: bool) -> bytes:
+    return data[:8] + WRITER_OPTIONS if writer_options else data[:HEADER_BYTES]
+
+
+def _frames_bytes(data: bytes, frames: Sequence[tuple[int, int, int]]) -> bytes:
+    return b"".join(data[o:o + FRAME_HEADER_BYTES + n] for o, _, n in frames)
+
+
+def _plan(data: bytes, path: Path, part: Path, no_fast: bool, single: set[int], crashing: set[int],
+          tried: Any) -> _Plan:
+    """Decide which frames decode, trying the whole file first, then groups of frames (bisected on
+    an error; frames in `single` one at a time), never the `crashing` ones. `tried(offsets)` is
+    called before each attempt, so a parent can tell which frames a crash came from."""
+    scan = scan_frames(data)
+    if not no_fast and not scan.skipped and not scan.cut_bytes:
+        tried(["all"])
+        try:
+            _read_rrd(path)
+            return _Plan(fast=True)
+        except (RuntimeError, ValueError, OSError):
+            pass   # a frame whose header is fine but whose payload is not: read frame by frame
+
+    def decodes(frames: Sequence[tuple[int, int, int]], lead: bytes) -> list[tuple[int, int, int]]:
+        """The frames of `frames` that do not decode."""
+        frames = [f for f in frames if f[0] not in crashing]
+        if not frames:
+            return []
+        if len(frames) > 1 and any(f[0] in single for f in frames):
+            return [b for f in frames for b in decodes([f], lead)]
+        tried([f[0] for f in frames])
+        part.write_bytes(lead + _frames_bytes(data, frames))
+        try:
+            _read_rrd(part)
+            return []
+        except (RuntimeError, ValueError, OSError):
+            if len(frames) == 1:
+                return list(frames)
+        half = len(frames) // 2
+        return decodes(frames[:half], lead) + decodes(frames[half:], lead)
+
+    stores = [f for f in scan.frames if f[1] == 1 and f[0] not in crashing]
+    plan = _Plan()
+    for plan.writer_options in (False, True):
+        lead = _lead(data, plan.writer_options)
+        # Together first: a blueprint's store frame alone is no recording, and does not "decode".
+        good_stores = stores if not decodes(stores, lead) or not stores else \
+            [f for f in stores if not decodes([f], lead)]
+        if good_stores or not stores:
+            break
+    lead = _lead(data, plan.writer_options) + _frames_bytes(data, good_stores)
+    data_frames = [f for f in scan.frames if f[1] == 2]
+    bad: list[tuple[int, int, int]] = []
+    for i in range(0, len(data_frames), FRAMES_PER_TRY):
+        bad += decodes(data_frames[i:i + FRAMES_PER_TRY], lead)
+    bad_offsets = {f[0] for f in bad} | crashing
+    plan.good = [f[0] for f in good_stores] + [f[0] for f in data_frames if f[0] not in bad_offsets]
+    plan.bad = sorted({f[0] for f in data_frames} - set(plan.good))
+    return plan
+
+
+def _plan_main(argv: Sequence[str]) -> None:
+    """The child process of `_isolated_plan`: argv = [path, state JSON]; prints one JSON line per
+    attempt ({"try": offsets}) and the plan last ({"plan": ...})."""
+    path, state = Path(argv[0]), json.loads(argv[1])
+    import_rerun()
+    data = path.read_bytes()
+    with warnings.catch_warnings(), tempfile.TemporaryDirectory(prefix="hilbench-salvage-") as tmp:
+        warnings.simplefilter("ignore")
+        plan = _plan(data, path, Path(tmp) / "part.rrd", state["no_fast"], set(state["single"]),
+                     set(state["crashing"]), lambda offsets: print(json.dumps({"try": offsets}), flush=True))
+    print(json.dumps({"plan": dataclasses.asdict(plan)}), flush=True)
+
+
+PLAN_CRASHES_MAX = 64     # frames the decoder may crash on before replay gives up on the file
+PLAN_TIMEOUT_S = 300.0
+
+
+def _isolated_plan(path: Path) -> _Plan:
+    """`_plan` in a child process, restarted past every frame that crashes it."""
+    state: dict[str, Any] = {"no_fast": False, "single": [], "crashing": []}
+    for _ in range(PLAN_CRASHES_MAX):
+        try:
+            done = subprocess.run([sys.executable, "-c", "import sys; from hilbench.record.replay import "
+                                   "_plan_main; _plan_main(sys.argv[1:])", str(path), json.dumps(state)],
+                                  capture_output=True, text=True, timeout=PLAN_TIMEOUT_S,
+                                  env=dict(os.environ, RUST_BACKTRACE="0"))
+        except subprocess.TimeoutExpired as exc:
+            raise RecordingError(f"{path}: reading it took longer than {PLAN_TIMEOUT_S:g} s") from exc
+        lines = [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
+        if done.returncode == 0 and lines and "plan" in lines[-1]:
+            return _Plan(**lines[-1]["plan"])
+        attempts = [line["try"] for line in lines if "try" in line]
+        if not attempts:
+            err = done.stderr.strip().splitlines()
+            raise RecordingError(f"{path}: cannot read the recording ({err[-1] if err else done.returncode})")
+        last = attempts[-1]
+        if last == ["all"]:
+            state["no_fast"] = True       # the whole file crashes the decoder: go frame by frame
+        elif len(last) == 1:
+            state["crashing"].append(last[0])
+        else:
+            state["single"] += last       # one of these crashes it: try them one at a time
+    raise RecordingError(f"{path}: rerun's decoder crashes on more than {PLAN_CRASHES_MAX} of its frames")
+
+
+def _chunks(path: Path) -> _Read:
+    """Every chunk that decodes. An intact file is read in one go; a damaged one frame by frame,
+    skipping the frames that are damaged and keeping every other one, before and after them. Which
+    frames decode is found out in a child process first (`_isolated_plan`): a damaged frame can
+    crash rerun's decoder, and must crash only that child."""
+    import_rerun()
+    data = path.read_bytes()
+    scan = scan_frames(data)
+    plan = _isolated_plan(path)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        try:
-            chunks = list(RrdReader(path).stream())
-            note = ""
-        except (RuntimeError, ValueError, OSError) as exc:
-            prefix, cut = salvage_frames(path)
-            if len(prefix) <= HEADER_BYTES:
-                raise RecordingError(f"{path}: not a readable rerun recording ({exc})") from exc
-            with tempfile.TemporaryDirectory(prefix="hilbench-salvage-") as tmp:
-                part = Path(tmp) / "prefix.rrd"
-                part.write_bytes(prefix)
-                try:
-                    chunks = list(RrdReader(part).stream())
-                except (RuntimeError, ValueError, OSError) as exc2:
-                    raise RecordingError(f"{path}: not a readable rerun recording ({exc2})") from exc2
-            note = f"its last frame is incomplete ({cut} bytes cut off)"
-    footer_missing = any("no footer" in str(w.message) for w in caught)
-    return chunks, footer_missing, note
+        if plan.fast:
+            chunks = _read_rrd(path)
+            return _Read(chunks, any("no footer" in str(w.message) for w in caught), "", 0, 0)
+        frames = {f[0]: f for f in scan.frames}
+        good = [frames[o] for o in plan.good if o in frames]
+        stores = [f for f in scan.frames if f[1] == 1]
+        if stores and not any(f[1] == 1 for f in good):
+            raise RecordingError(f"{path}: damaged at its start: the frames that open its store do not decode, "
+                                 f"so nothing after them can be read")
+        with tempfile.TemporaryDirectory(prefix="hilbench-salvage-") as tmp:
+            part = Path(tmp) / "part.rrd"
+            part.write_bytes(_lead(data, plan.writer_options) + _frames_bytes(data, good))
+            chunks = _read_rrd(part) if good else []
+    if not chunks and len(data) > HEADER_BYTES:
+        raise RecordingError(f"{path}: not a readable rerun recording (no frame of it decodes)")
+    truncation = f"its last frame is incomplete ({scan.cut_bytes} bytes cut off)" if scan.cut_bytes else ""
+    bad = [frames[o] for o in plan.bad if o in frames]
+    damaged = (sum(b - a for a, b in scan.skipped) + sum(FRAME_HEADER_BYTES + n for _, _, n in bad)
+               + (HEADER_BYTES - 8 if plan.writer_options else 0))
+    return _Read(chunks, not scan.ended, truncation, damaged, len(bad) + len(scan.skipped))
 
 
 def read_recording(path: str | Path) -> Recording:
-    """Read a hilbench .rrd (complete, aborted or truncated) into column dicts and metadata."""
+    """Read a hilbench .rrd (complete, aborted, truncated or damaged) into column dicts and metadata.
+
+    Every column block is checked against the digest the recorder wrote after sending it
+    (`/run/digest`, CRC-32 per block): a block that fails is dropped, and `damaged` names the
+    time ranges of each stream that are missing or were dropped; the rest is kept.
+    """
     path = Path(path)
     version, size = check_header(path)
-    chunks, footer_missing, salvage_note = _chunks(path)
+    read = _chunks(path)
     info: dict[str, Any] = {}
     status = ""
     verdict: dict[str, Any] | None = None
     events: list[tuple[int, Event]] = []
     series: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {}
-    for chunk in chunks:
+    event_rows: list[tuple[int, int, str]] = []   # (sim_time ns, step, text)
+    digests: list[str] = []
+    for chunk in read.chunks:
         entity = chunk.entity_path.lstrip("/")
         rb = chunk.to_record_batch()
         names = set(rb.schema.names)
@@ -207,24 +424,37 @@ def read_recording(path: str | Path) -> Recording:
             elif entity == ENTITY_VERDICT and "verdict_json" in names:
                 verdict = json.loads(str(_first(rb, "verdict_json")))
             continue
-        if entity == ENTITY_EVENTS and "TextLog:text" in names:
+        if entity == ENTITY_DIGEST and "digest_json" in names:
+            digests += [text[0] if isinstance(text, list) else str(text) for text in rb.column("digest_json").to_pylist()]
+            continue
+        if entity == ENTITY_EVENTS and "TextLog:text" in names and "step" in names:
             t_ns = rb.column("sim_time").cast("int64").to_numpy(zero_copy_only=False)
+            event_steps = rb.column("step").to_numpy(zero_copy_only=False).astype(np.int64)
             for i, text in enumerate(rb.column("TextLog:text").to_pylist()):
                 text = text[0] if isinstance(text, list) else str(text)
-                kind, _, message = text.partition(": ")
-                events.append((int(t_ns[i]), Event(t_ns[i] * 1e-9, kind, message)))
+                event_rows.append((int(t_ns[i]), int(event_steps[i]), text))
             continue
         if "Scalars:scalars" in names and "step" in names:
             steps = rb.column("step").to_numpy(zero_copy_only=False).astype(np.int64)
             values = rb.column("Scalars:scalars").flatten().to_numpy(zero_copy_only=False).astype(np.float64)
-            if values.size == steps.size:
+            if values.size == steps.size and steps.size:
                 series.setdefault(entity, []).append((steps, values))
     if not info:
-        if footer_missing or salvage_note:
+        if read.damaged_bytes:
+            raise RecordingError(f"{path}: damaged where it says what produced it (no {ENTITY_INFO}; "
+                                 f"{read.damaged_bytes} bytes do not decode)")
+        if read.footer_missing or read.truncation:
             raise RecordingError(f"{path}: truncated before it says what produced it (no {ENTITY_INFO}; "
                                  f"the run was killed as it started?)")
         raise RecordingError(f"{path}: a rerun recording, but not one hilbench wrote (no {ENTITY_INFO} static data)")
     dt = float(info.get("plant_dt_s", 0.001))
+    checked = _verify(series, digests) if info.get("integrity") else None
+    events_lost = 0
+    if checked is not None:
+        event_rows, events_lost = _verify_events(event_rows, checked.events)
+    for t_ns, _, text in event_rows:
+        kind, _, message = text.partition(": ")
+        events.append((t_ns, Event(t_ns * 1e-9, kind, message)))
     try:
         order = json.loads(str(info.get("streams_json", "{}")))
     except json.JSONDecodeError:
@@ -236,19 +466,147 @@ def read_recording(path: str | Path) -> Recording:
     closed = RunStatus.of_recording(status)
     if not closed.closed:
         truncation.append("the run never closed it (killed, or its disk was full?)")
-    if footer_missing:
+    if read.footer_missing:
         truncation.append("the file has no footer")
-    if salvage_note:
-        truncation.append(salvage_note)
+    if read.truncation:
+        truncation.append(read.truncation)
     recording = Recording(path=path, size_bytes=size, format_version=version, info=info,
                           status=closed,
                           truncated=bool(truncation), truncation="; ".join(truncation), streams=streams,
                           events=[e for _, e in sorted(events, key=lambda p: p[0])], recorded_verdict=verdict,
-                          chunks=len(chunks))
+                          chunks=len(read.chunks))
     recording.extra["estimation_error"] = _stream("estimation_error", series, dt, ())
     recording.extra["codes"] = _stream("codes", series, dt, ())
+    recording.checksums = checked is not None
+    recording.damaged_bytes = read.damaged_bytes
+    recording.events_lost = events_lost
+    for name in ("plant", "mcu"):
+        if name not in streams or checked is None:
+            continue   # without digests a gap may be the run's own (a rig's missed reply): not called damage
+        present = np.rint(streams[name]["t"] / dt).astype(np.int64)
+        # Blocks lost or failing their CRC, and the steps between the neighbours of a send whose
+        # blocks and digest are both gone (where the stream has no rows left).
+        lost = [(a, b) for a, b in checked.lost_sends.get(name, [])
+                if not np.any((present >= a) & (present <= b))]
+        ranges = _merge(checked.damaged.get(name, []) + lost)
+        if ranges:
+            recording.damaged[name] = [(a * dt, b * dt) for a, b in ranges]
+        if checked.unverified.get(name):
+            present = np.rint(streams[name]["t"] / dt).astype(np.int64)
+            kept = []
+            for a, b in _merge(checked.unverified[name]):
+                inside = present[(present >= a) & (present <= b)]
+                if inside.size:
+                    kept.append((int(inside[0]) * dt, int(inside[-1]) * dt))
+            if kept:
+                recording.unverified[name] = kept
+    if checked is not None and checked.bad_digests:
+        recording.extra["bad_digests"] = checked.bad_digests
     recording.config, recording.config_error = _rebuild_config(path, info)
     return recording
+
+
+@dataclass
+class _Verified:
+    damaged: dict[str, list[tuple[int, int]]]       # stream -> step ranges of blocks dropped or lost
+    unverified: dict[str, list[tuple[int, int]]]    # stream -> step ranges of blocks with no digest
+    lost_sends: dict[str, list[tuple[int, int]]]    # stream -> step ranges between the neighbours of a lost send
+    bad_digests: int                                # digest rows that do not parse
+    events: set[tuple[int, int]] = field(default_factory=set)   # (step, crc) of every event a digest vouches for
+
+
+def _verify(series: dict[str, list[tuple[np.ndarray, np.ndarray]]], digests: Sequence[str]) -> _Verified:
+    """Keep (in place) the blocks whose CRC matches their digest, and those no digest covers."""
+    from hilbench.record.rerun_recorder import block_crc
+
+    expected: dict[tuple[str, int, int], tuple[int, int]] = {}   # (entity, first, rows) -> (last, crc)
+    covered: dict[str, list[tuple[int, int]]] = {}
+    sends: dict[int, dict[str, tuple[int, int]]] = {}   # send number -> stream -> (first, last) step
+    events: set[tuple[int, int]] = set()
+    bad = 0
+    for text in digests:
+        try:
+            digest = json.loads(text)
+            parsed = [(str(e), int(a), int(b), int(n), int(c)) for e, a, b, n, c in digest["blocks"]]
+            send = int(digest["send"])
+            digest_events = {(int(step), int(crc)) for step, crc in digest.get("events", ())}
+        except (ValueError, KeyError, TypeError):
+            bad += 1
+            continue
+        events |= digest_events
+        for entity, first, last, rows, crc in parsed:
+            expected[(entity, first, rows)] = (last, crc)
+            covered.setdefault(entity, []).append((first, last))
+            stream = entity.split("/", 1)[0]
+            a, b = sends.setdefault(send, {}).get(stream, (first, last))
+            sends[send][stream] = (min(a, first), max(b, last))
+    out = _Verified({}, {}, _lost_sends(sends), bad, events)
+    seen: set[tuple[str, int, int]] = set()
+    for entity, parts in series.items():
+        stream = entity.split("/", 1)[0]
+        kept = []
+        for steps, values in parts:
+            key = (entity, int(steps[0]), int(steps.size))
+            if key in expected:
+                if block_crc(steps, values) == expected[key][1] and int(steps[-1]) == expected[key][0]:
+                    kept.append((steps, values))
+                    seen.add(key)
+                continue
+            lo, hi = int(steps.min()), int(steps.max())
+            if any(a <= hi and lo <= b for a, b in covered.get(entity, ())):
+                continue   # no digest of its own, yet inside blocks that have one: altered steps
+            kept.append((steps, values))
+            out.unverified.setdefault(stream, []).append((int(steps[0]), int(steps[-1])))
+        series[entity] = kept
+    for key, (last, _crc) in expected.items():
+        entity, first, _rows = key
+        stream = entity.split("/", 1)[0]
+        if key not in seen:
+            out.damaged.setdefault(stream, []).append((first, last))
+    return out
+
+
+def _verify_events(rows: Sequence[tuple[int, int, str]], expected: set[tuple[int, int]]) -> tuple[
+        list[tuple[int, int, str]], int]:
+    """The event rows to keep, and how many events a digest vouches for that are gone or altered.
+    A row no digest vouches for is kept (its digest was cut off with the run), unless a digest
+    vouches for another text at its step: then the row is the altered one."""
+    from hilbench.record.rerun_recorder import event_crc
+
+    found = {(step, event_crc(step, text)) for _, step, text in rows}
+    missing = expected - found
+    missing_steps = {step for step, _ in missing}
+    kept = [row for row in rows if (row[1], event_crc(row[1], row[2])) in expected or row[1] not in missing_steps]
+    return kept, len(missing)
+
+
+def _lost_sends(sends: Mapping[int, Mapping[str, tuple[int, int]]]) -> dict[str, list[tuple[int, int]]]:
+    """For each send number missing between the first and last digest, and each stream: the
+    steps after the stream's rows in the send before it and before those in the send after it."""
+    out: dict[str, list[tuple[int, int]]] = {}
+    numbers = sorted(sends)
+    for before, after in zip(numbers, numbers[1:]):
+        if after == before + 1:
+            continue
+        for stream, (first_after, _) in sends[after].items():
+            last_before = sends[before].get(stream, (-1, -1))[1]
+            if first_after - 1 >= last_before + 1:
+                out.setdefault(stream, []).append((last_before + 1, first_after - 1))
+    if numbers and numbers[0] > 0:   # the first sends are gone: from the start of the run
+        for stream, (first, _) in sends[numbers[0]].items():
+            if first > 0:
+                out.setdefault(stream, []).append((0, first - 1))
+    return out
+
+
+def _merge(ranges: Sequence[tuple[int, int]]) -> list[tuple[int, int]]:
+    out: list[tuple[int, int]] = []
+    for a, b in sorted(ranges):
+        if out and a <= out[-1][1] + 1:
+            out[-1] = (out[-1][0], max(out[-1][1], b))
+        else:
+            out.append((a, b))
+    return out
 
 
 def _stream(name: str, series: Mapping[str, list[tuple[np.ndarray, np.ndarray]]], dt: float,
@@ -287,6 +645,9 @@ def _rebuild_config(path: Path, info: Mapping[str, Any]) -> tuple[BenchConfig | 
     text = info.get("config_json")
     if not text:
         return None, "the recording has no config"
+    crc = info.get("config_json_crc32")
+    if crc is not None and zlib.crc32(str(text).encode()) != int(crc):
+        return None, "the recorded config fails its checksum (the file is damaged there)"
     try:
         raw = json.loads(str(text))
         return parse_config(raw, f"{path} (recorded config)", default_name=str(info.get("config_name", "bench"))), ""
@@ -312,13 +673,39 @@ def reevaluate(recording: Recording, config: BenchConfig | None = None) -> Any:
     metrics = (recording.recorded_verdict or {}).get("metrics", {})
     wall = float(metrics.get("wall_seconds", 0.0)) if isinstance(metrics, Mapping) else 0.0
     status = recording.status if recording.status.closed else RunStatus.ABORTED
-    # A rig whose board reports no task telemetry left the MCU checks out of the live verdict.
+    plant, mcu = dict(recording.streams["plant"]), dict(recording.streams["mcu"])
+    for column in OPTIONAL_PLANT_COLUMNS:
+        if column in plant and plant[column].size and np.all(np.isnan(plant[column])):
+            del plant[column]   # never recorded (a kill cut the stream's first send): not 25 200 overruns
+    observable = mcu_observable(recording)
+    not_recorded = False
+    if recording.truncated and status == RunStatus.ABORTED and observable:
+        # A killed run's MCU stream lags its plant stream (it is sent after it): compare over the
+        # time both cover, or, if the cut came before any MCU row, leave the MCU checks out.
+        if mcu["t"].size == 0:
+            not_recorded = True
+        else:
+            plant = {k: v[plant["t"] <= mcu["t"][-1] + 1e-9] for k, v in plant.items()}
+            if plant["t"].size:
+                mcu = {k: v[mcu["t"] <= plant["t"][-1] + 1e-9] for k, v in mcu.items()}
+    verdict = evaluate(config, plant, mcu, wall, status, recording.reason(),
+                       mcu_observable=observable and not not_recorded)
+    if not_recorded:
+        verdict.extra["not_recorded"] = verdict.extra.pop("not_observable")
+    if recording.damaged:   # `replay --json` says what the verdict could not see
+        verdict.extra["damaged_s"] = {stream: [[a, b] for a, b in spans] for stream, spans in recording.damaged.items()}
+    return verdict
+
+
+OPTIONAL_PLANT_COLUMNS = ("lateness_s", "rt_overrun")   # the verdict reads them only when present
+
+
+def mcu_observable(recording: Recording) -> bool:
+    """Could the run see the board's task? An emulated or QEMU run always could; a rig's board only
+    with telemetry. The live verdict says so; a killed run's recording tells by its target."""
     if recording.recorded_verdict is not None:
-        mcu_observable = "not_observable" not in recording.recorded_verdict
-    else:
-        mcu_observable = recording.streams["mcu"]["t"].size > 0
-    return evaluate(config, recording.streams["plant"], recording.streams["mcu"], wall, status, recording.reason(),
-                    mcu_observable=mcu_observable)
+        return "not_observable" not in recording.recorded_verdict
+    return recording.target != "rig" or recording.streams["mcu"]["t"].size > 0
 
 
 def same_verdict(recorded: Mapping[str, Any] | None, verdict: Any) -> bool:
@@ -350,8 +737,9 @@ def summary(recording: Recording) -> str:
         lines.append(f"  status: TRUNCATED ({recording.truncation}); read what was written")
     else:
         lines.append(f"  status: {status}" + (f" ({recording.reason()})" if status != RunStatus.COMPLETED else ""))
-    shown = [e for e in recording.events if e.kind != EventKind.VERDICT]
-    lines.append(f"  events: {len(recording.events)}")
+    lines += integrity_lines(recording)
+    shown = [e for e in recording.events if e.kind != EventKind.VERDICT]   # the verdict is printed below
+    lines.append(f"  events: {len(shown)}" + (" (and the verdict)" if len(shown) < len(recording.events) else ""))
     for e in shown[:8]:
         lines.append(f"    t = {e.t_s:7.3f} s  {e.kind}: {e.message}")
     if len(shown) > 8:
@@ -359,26 +747,87 @@ def summary(recording: Recording) -> str:
     return "\n".join(lines)
 
 
+def _spans(ranges: Mapping[str, Sequence[tuple[float, float]]]) -> str:
+    return "; ".join(f"{stream} " + ", ".join(f"t = {a:.3f} .. {b:.3f} s" for a, b in spans)
+                     for stream, spans in ranges.items())
+
+
+def integrity_lines(recording: Recording) -> list[str]:
+    """What the block checksums say: intact, or exactly which time ranges are gone."""
+    if not recording.checksums:
+        lines = ["  integrity: no block checksums (written by an older hilbench): damage inside a block "
+                 "would go unnoticed"]
+    elif recording.is_damaged:
+        lines = ["  integrity: DAMAGED" + (f", lost (or failing their checksum, dropped): {_spans(recording.damaged)}"
+                                          if recording.damaged else ", no signal rows lost")]
+        if recording.damaged_bytes:
+            lines.append(f"    {recording.damaged_bytes} bytes of the file do not decode")
+        if recording.events_lost:
+            lines.append(f"    {recording.events_lost} event(s) lost or failing their checksum (dropped)")
+        lines.append("    every other block matches its checksum and is kept")
+    else:
+        lines = ["  integrity: every block " + ("that has its checksum " if recording.unverified else "")
+                 + "matches it"]
+    if recording.unverified:
+        lines.append(f"  not verified (their checksum is not in the file; the run was cut): "
+                     f"{_spans(recording.unverified)}")
+    return lines
+
+
 # -- exports -------------------------------------------------------------------------------------
 
 def _writable(path: Path, what: str) -> None:
+    """Refuse an export path that cannot take a `what` file now (OutputError, exit 2): a folder, a
+    missing folder, a folder that is read-only. Nothing is left behind by the probe."""
     if path.is_dir():
-        raise RecordingError(f"{path}: is a directory, cannot write {what}")
-    if not path.parent.exists():
-        raise RecordingError(f"{path}: cannot write {what} (no directory {path.parent})")
+        raise OutputError(f"{path}: is a folder, expected the {what} file to write")
+    folder = path.parent
+    if not folder.is_dir():
+        raise OutputError(f"{path}: cannot write the {what} ({folder}: "
+                          f"{'is not a folder' if folder.exists() else 'no such folder'})")
+    try:
+        if path.exists():
+            with open(path, "ab"):
+                pass
+        else:
+            with tempfile.TemporaryFile(dir=folder):
+                pass
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
+
+
+def check_export_paths(paths: Mapping[str, str | os.PathLike[str] | None]) -> None:
+    """Every export path `replay` was given ({what: path}), checked before it reads anything."""
+    for what, path in paths.items():
+        if path is not None:
+            _writable(Path(path), what)
+
+
+@contextmanager
+def _written(path: Path, what: str) -> Iterator[None]:
+    """A write that fails (a full disk) is OutputError, and leaves no half-written regular file."""
+    existed = path.exists()
+    try:
+        yield
+    except OSError as exc:
+        if path.is_file() and not existed:
+            path.unlink(missing_ok=True)
+        raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
 
 
 def export_csv(recording: Recording, path: str | Path) -> None:
     """The plant stream's columns, as `hilbench run --csv` writes them."""
     from hilbench.record.base import write_csv
-    from hilbench.errors import HilbenchError
 
     path = Path(path)
     _writable(path, "CSV")
+    existed = path.exists()
     try:
         write_csv(path, recording.streams["plant"])
-    except HilbenchError as exc:
-        raise RecordingError(str(exc)) from exc
+    except OutputError:
+        if path.is_file() and not existed:
+            path.unlink(missing_ok=True)   # no half-written CSV left behind
+        raise
 
 
 def _matlab_name(text: str) -> str:
@@ -432,15 +881,12 @@ def export_mat(recording: Recording, path: str | Path) -> str:
     import scipy.io
 
     path = Path(path)
-    _writable(path, "MAT")
+    _writable(path, "MAT capture")
     name = _matlab_name(path.stem)
-    try:
-        # Our own open: scipy's would append .mat to the name and replace the OS's reason
-        # (read-only, permission, full disk) with "Reader needs file name or open file-like object".
+    with _written(path, "MAT capture"):
+        # Our own file object: given a path it cannot open, scipy says only "Reader needs file name".
         with open(path, "wb") as handle:
             scipy.io.savemat(handle, {name: controldesk_struct(recording)}, oned_as="row", do_compression=True)
-    except OSError as exc:
-        raise RecordingError(f"{path}: cannot write MAT ({exc.strerror or exc})") from exc
     return name
 
 
@@ -452,7 +898,7 @@ def export_png(recording: Recording, path: str | Path) -> None:
     import matplotlib.pyplot as plt
 
     path = Path(path)
-    _writable(path, "PNG")
+    _writable(path, "PNG plots")
     p = recording.streams["plant"]
     panels = [("theta", "pendulum angle θ [rad]"), ("v", "cart velocity v [m/s]"), ("x", "cart position x [m]"),
               ("omega", "pendulum rate ω [rad/s]"), ("current", "motor current i [A]"),
@@ -477,22 +923,34 @@ def export_png(recording: Recording, path: str | Path) -> None:
                  f"{' (truncated)' if recording.truncated else ''}", fontsize=10)
     fig.tight_layout()
     try:
-        fig.savefig(path, dpi=100)
-    except OSError as exc:
-        raise RecordingError(f"{path}: cannot write PNG ({exc.strerror or exc})") from exc
+        image = io.BytesIO()
+        fig.savefig(image, format="png", dpi=100)
     finally:
         plt.close(fig)
+    with _written(path, "PNG plots"):
+        # Written by us: matplotlib's own file writing lost a full disk's ENOSPC.
+        with open(path, "wb") as handle:
+            handle.write(image.getvalue())
 
 
 # -- re-drive ------------------------------------------------------------------------------------
 
+PARITY_DAC_CODES = 1   # the C firmware and the Python oracle may differ by one DAC code (float32 vs float64)
+
+
 @dataclass(frozen=True)
 class RedriveResult:
+    """How far a re-driven controller's commands are from the recorded ones, in DAC codes (the
+    unit the MCU commands in) and in volts."""
+
     controller: str
     plant_rows: int
     ticks: int
     recorded_ticks: int
+    max_dac_diff_codes: int          # |DAC code - recorded code|, largest over the sensor frames
+    dac_frames_differing: int        # sensor frames whose DAC code differs at all
     max_dac_diff_volts: float
+    max_u_next_diff_codes: float     # u1 (armature volts) difference in DAC codes of the drive's span
     max_u_next_diff_volts: float
     design_hash: str
     recorded_design_hash: str
@@ -502,7 +960,28 @@ class RedriveResult:
             f"design {self.design_hash} (recorded {self.recorded_design_hash})"
         return (f"redrive: controller {self.controller}, {same}: {self.plant_rows} sensor frames, "
                 f"{self.ticks} ticks (recorded {self.recorded_ticks}); largest difference to the recorded "
-                f"commands: DAC {self.max_dac_diff_volts:.3g} V, u1 {self.max_u_next_diff_volts:.3g} V")
+                f"commands: DAC {self.max_dac_diff_codes} codes ({self.max_dac_diff_volts:.3g} V, "
+                f"{self.dac_frames_differing} frames differ), u1 {self.max_u_next_diff_codes:.2f} codes "
+                f"({self.max_u_next_diff_volts:.3g} V)")
+
+    @property
+    def worst_codes(self) -> float:
+        return max(float(self.max_dac_diff_codes), self.max_u_next_diff_codes)
+
+    def judge(self, tolerance_codes: int, overrides: Sequence[str] = ()) -> tuple[bool, str]:
+        """(passed, the line that says so). With overrides the recorded run used another design:
+        how far the new one departs is the answer, not a failure."""
+        if self.plant_rows == 0:
+            return False, "redrive: FAIL (the recording holds no sensor frames to redrive)"
+        if overrides:
+            return True, (f"redrive: the design with {' '.join(overrides)} departs from the recorded commands by "
+                          f"up to {self.max_dac_diff_codes} DAC codes ({self.max_dac_diff_volts:.3g} V) on "
+                          f"{self.dac_frames_differing} of {self.plant_rows} frames")
+        if self.ticks != self.recorded_ticks:
+            return False, f"redrive: FAIL (tick count {self.ticks} != recorded {self.recorded_ticks})"
+        if self.worst_codes > tolerance_codes:
+            return False, f"redrive: FAIL (difference {self.worst_codes:.3g} DAC codes > tolerance {tolerance_codes})"
+        return True, f"redrive: PASS (within {tolerance_codes} DAC code{'s' if tolerance_codes != 1 else ''})"
 
 
 def redrive(recording: Recording, controller: str | None = None, overrides: Sequence[str] = ()) -> RedriveResult:
@@ -553,9 +1032,18 @@ def redrive(recording: Recording, controller: str | None = None, overrides: Sequ
     recorded_u = m.get("u_next_volts", np.zeros(0))
     k = min(len(u_next), recorded_u.size)
     u_diff = float(np.max(np.abs(np.asarray(u_next[:k]) - recorded_u[:k]))) if k else 0.0
+    # Codes as the MCU wrote them: the DAC register's code behind each recorded DAC voltage.
+    sensors = config.sensors
+    dac_full = (1 << sensors.dac_bits) - 1
+    code_diff = np.abs(np.rint(dac / sensors.vref_volts * dac_full) - np.rint(p["dac_volts"] / sensors.vref_volts
+                                                                                 * dac_full)) if n else np.zeros(0)
+    volts_per_code = (sensors.motor_volts_max - sensors.motor_volts_min) / dac_full
     dac_diff = float(np.max(np.abs(dac - p["dac_volts"]))) if n else 0.0
     return RedriveResult(controller=controller, plant_rows=n, ticks=len(u_next), recorded_ticks=int(recorded_u.size),
-                         max_dac_diff_volts=dac_diff, max_u_next_diff_volts=u_diff, design_hash=design.design_hash,
+                         max_dac_diff_codes=int(np.max(code_diff)) if n else 0,
+                         dac_frames_differing=int(np.count_nonzero(code_diff)),
+                         max_dac_diff_volts=dac_diff, max_u_next_diff_codes=u_diff / volts_per_code,
+                         max_u_next_diff_volts=u_diff, design_hash=design.design_hash,
                          recorded_design_hash=str(recording.info.get("design_hash", "")))
 
 
