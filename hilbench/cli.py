@@ -40,6 +40,10 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: c (the C firmware, default) or python (the oracle)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
+    run.add_argument("--mf4", metavar="PATH", help="write an ASAM MDF 4 measurement (asammdf): both streams, "
+                     "units, events, config and design hash in the header")
+    run.add_argument("--png", metavar="PATH", help="draw the hand-in figure (as `replay --png`; .png, .pdf or "
+                     ".svg by the extension)")
     run.add_argument("--target", choices=("emulated", "qemu"), default="emulated",
                      help="where the firmware runs in lockstep: emulated (the emulated MCU, default) or qemu "
                      "(the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
@@ -59,7 +63,10 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("--view", action="store_true", help="open it in the rerun viewer (bound to 127.0.0.1)")
     replay.add_argument("--csv", metavar="PATH", help="export the plant signals as CSV (as `run --csv`)")
     replay.add_argument("--mat", metavar="PATH", help="export a ControlDesk-like MAT capture (X time, Y signals)")
-    replay.add_argument("--png", metavar="PATH", help="draw the state plots (like the handout's Figure 1)")
+    replay.add_argument("--mf4", metavar="PATH", help="export an ASAM MDF 4 measurement (asammdf): both streams, "
+                        "units, events, config and design hash in the header")
+    replay.add_argument("--png", metavar="PATH", help="draw the hand-in figure: states with the verdict's limits, "
+                        "observer error, changes; .png, .pdf or .svg by the extension")
     replay.add_argument("--json", metavar="PATH", help="write the re-evaluated verdict as JSON")
     replay.add_argument("--redrive", action="store_true",
                         help="feed the recorded sensor stream to the current controller, compare its commands")
@@ -159,6 +166,18 @@ def _recorders(args: argparse.Namespace,
     return [recorder], recorder, viewer
 
 
+def _export_recorders(args: argparse.Namespace) -> list[Recorder]:
+    """--mf4 and --png: written when the run closes them, whatever ends it; paths checked now."""
+    exports: list[Recorder] = []
+    if args.mf4:
+        from hilbench.record.mf4 import mf4_recorder
+        exports.append(mf4_recorder(args.mf4))
+    if args.png:
+        from hilbench.record.figure import figure_recorder
+        exports.append(figure_recorder(args.png))
+    return exports
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.assemble import DEFAULT_CONTROLLER, run_scenario
     from hilbench.config import load_config
@@ -180,6 +199,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
     progress = _ProgressLine()
     recorders, recorder, viewer = _recorders(args, config.name)
+    recorders += _export_recorders(args)
     if controller == "qemu":
         print(f"hilbench run: {config.name} ({config.source}), C firmware ARM ELF in qemu-system-arm "
               f"(netduinoplus2, -icount shift=0), lockstep")
@@ -207,6 +227,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
         if args.csv:
             write_csv(args.csv, result.memory.columns("plant"))
             print(f"signals written to {args.csv}")
+        if args.mf4:
+            print(f"MF4 measurement written to {args.mf4}")
+        if args.png:
+            print(f"figure written to {args.png}")
         if viewer is not None:
             _keep_viewer(viewer)
     finally:
@@ -261,9 +285,13 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     if args.mat:
         name = replay.export_mat(recording, args.mat)
         print(f"ControlDesk-like capture written to {args.mat} (variable {name}: X time, Y signals)")
+    if args.mf4:
+        from hilbench.record.mf4 import export_mf4
+        export_mf4(recording, args.mf4)
+        print(f"MF4 measurement written to {args.mf4} (channel groups plant and mcu, {len(recording.events)} events)")
     if args.png:
         replay.export_png(recording, args.png)
-        print(f"state plots written to {args.png}")
+        print(f"figure written to {args.png}")
     if args.redrive:
         result = replay.redrive(recording, controller=args.controller, overrides=args.overrides)
         print(result.report())

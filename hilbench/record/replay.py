@@ -7,7 +7,7 @@ goes and marked truncated. Times are rebuilt from the `step` timeline (t = step 
 loop computes them), so the re-evaluated verdict sees the very floats the live run saw.
 
 Exports: CSV (the run CSV's plant columns), MAT shaped like a dSPACE ControlDesk capture
-(`X` time vector, `Y` array of named signals), PNG state plots like the handout's Figure 1.
+(`X` time vector, `Y` array of named signals), the hand-in figure (figure.py), MF4 (mf4.py).
 """
 
 from __future__ import annotations
@@ -414,43 +414,10 @@ def export_mat(recording: Recording, path: str | Path) -> str:
 
 
 def export_png(recording: Recording, path: str | Path) -> None:
-    """State plots like the handout's Figure 1 (ControlDesk's plotter), drawn headless."""
-    import matplotlib
+    """The hand-in figure (hilbench/record/figure.py); .png, .pdf or .svg by the extension."""
+    from hilbench.record.figure import export_figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    path = Path(path)
-    _writable(path, "PNG")
-    p = recording.streams["plant"]
-    panels = [("theta", "pendulum angle θ [rad]"), ("v", "cart velocity v [m/s]"), ("x", "cart position x [m]"),
-              ("omega", "pendulum rate ω [rad/s]"), ("current", "motor current i [A]"),
-              ("u_volts", "armature voltage u [V]")]
-    panels = [pn for pn in panels if pn[0] in p]
-    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 1.7 * len(panels) + 1), sharex=True)
-    axes = np.atleast_1d(axes)
-    for ax, (column, title) in zip(axes, panels):
-        ax.plot(p["t"], p[column], lw=1.0, label=column)
-        if column == "v" and "v_ref" in p:
-            ax.plot(p["t"], p["v_ref"], lw=1.0, ls="--", label="v* reference")
-            ax.legend(loc="upper right", fontsize=7)
-        if column == "u_volts" and recording.config is not None:
-            c = recording.config.controller
-            for bound in (c.u_min, c.u_max):
-                ax.axhline(bound, color="tab:red", lw=0.8, ls=":")
-        ax.set_ylabel(title, fontsize=8)
-        ax.grid(True, alpha=0.4)
-    axes[-1].set_xlabel("sim time t [s]")
-    i = recording.info
-    fig.suptitle(f"hilbench {i.get('config_name')}: {recording.status}"
-                 f"{' (truncated)' if recording.truncated else ''}", fontsize=10)
-    fig.tight_layout()
-    try:
-        fig.savefig(path, dpi=100)
-    except OSError as exc:
-        raise RecordingError(f"{path}: cannot write PNG ({exc.strerror or exc})") from exc
-    finally:
-        plt.close(fig)
+    export_figure(recording, path)
 
 
 # -- re-drive ------------------------------------------------------------------------------------

@@ -1,0 +1,166 @@
+"""Record layer: one run's data as the exports need it (MF4, the figure), from a live run or a recording.
+
+A `Measurement` is built either from a recording read back (`from_recording`) or, during
+`hilbench run --mf4/--png`, by an `ExportRecorder`: a recorder like the others, which keeps the
+blocks, events and verdict it is handed and writes its export when the run closes it, whatever
+ended the run (completed, aborted, fault), so an interrupted run still leaves its file.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+import uuid
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Callable, Iterator, Mapping, Sequence
+
+import numpy as np
+
+from hilbench.config.schema import BenchConfig
+from hilbench.errors import ConfigError, HilbenchError, RecordingError
+from hilbench.record.base import Event, MemoryRecorder, RunInfo, uninterrupted
+
+if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.record.replay import Recording
+
+
+@dataclass(frozen=True)
+class Measurement:
+    """What produced a run, its two streams (column dicts, `t` in seconds), events, status, verdict."""
+
+    config_name: str
+    config_source: str
+    design_hash: str
+    controller: str
+    transport: str
+    seed: int
+    config_json: str                         # the config as JSON (hilbench.config.parse_config reads it)
+    config: BenchConfig | None               # None if the recorded config could not be rebuilt
+    plant_dt_s: float
+    task_period_s: float
+    started_unix_s: float | None
+    streams: Mapping[str, Mapping[str, np.ndarray]]
+    events: Sequence[Event]
+    status: str                              # completed, aborted, fault, truncated
+    verdict: Mapping[str, Any] | None        # Verdict.to_dict(); None if the run never got one
+    hilbench_version: str = "unknown"
+
+    @property
+    def passed(self) -> bool:
+        return bool(self.verdict and self.verdict.get("verdict") == "pass")
+
+    @classmethod
+    def from_recording(cls, recording: "Recording") -> "Measurement":
+        """A recording read back; its verdict re-evaluated from the signals (the recorded one if
+        the config cannot be rebuilt)."""
+        from hilbench.record.replay import reevaluate
+
+        info = recording.info
+        verdict = reevaluate(recording).to_dict() if recording.config is not None else recording.recorded_verdict
+        started = info.get("started_unix_s")
+        return cls(config_name=str(info.get("config_name", "")), config_source=str(info.get("config_source", "")),
+                   design_hash=str(info.get("design_hash", "")), controller=str(info.get("controller", "")),
+                   transport=str(info.get("transport", "")), seed=int(info.get("seed", 0) or 0),
+                   config_json=str(info.get("config_json", "{}")), config=recording.config,
+                   plant_dt_s=float(info.get("plant_dt_s", 0.001)), task_period_s=float(info.get("task_period_s", 0.01)),
+                   started_unix_s=float(started) if started is not None else None, streams=recording.streams,
+                   events=list(recording.events), status=recording.status, verdict=verdict,
+                   hilbench_version=str(info.get("hilbench_version", "unknown")))
+
+    @classmethod
+    def from_run(cls, info: RunInfo, streams: Mapping[str, Mapping[str, np.ndarray]], events: Sequence[Event],
+                 status: str, verdict: Mapping[str, Any] | None, started_unix_s: float | None) -> "Measurement":
+        """A live run: its RunInfo (the config is rebuilt from it as replay rebuilds it)."""
+        from hilbench.config import parse_config
+        from hilbench.record.rerun_recorder import config_json
+
+        text = config_json(info)
+        try:
+            config: BenchConfig | None = parse_config(json.loads(text), f"{info.config_source} (run config)",
+                                                      default_name=info.config_name)
+        except ConfigError:
+            config = None
+        plant_cfg, ctrl_cfg = info.config.get("plant", {}), info.config.get("controller", {})
+        dt = float(plant_cfg.get("dt", 0.001)) if isinstance(plant_cfg, Mapping) else 0.001
+        period = float(ctrl_cfg.get("T", 0.01)) if isinstance(ctrl_cfg, Mapping) else 0.01
+        return cls(config_name=info.config_name, config_source=info.config_source, design_hash=info.design_hash,
+                   controller=info.controller, transport=info.transport, seed=int(info.seed), config_json=text,
+                   config=config, plant_dt_s=dt, task_period_s=period, started_unix_s=started_unix_s,
+                   streams=streams, events=list(events), status=status, verdict=verdict,
+                   hilbench_version=hilbench_version())
+
+
+def hilbench_version() -> str:
+    try:
+        from importlib.metadata import version
+        return version("hilbench")
+    except Exception:   # not installed (a bare checkout on PYTHONPATH)
+        return "unknown"
+
+
+Export = Callable[[Measurement, Path], None]
+
+
+class ExportRecorder(MemoryRecorder):
+    """Keeps what the run hands it and writes `export(measurement, path)` when the run closes it."""
+
+    def __init__(self, path: str | Path, export: Export, what: str) -> None:
+        super().__init__()
+        self.path, self.export, self.what = Path(path), export, what
+        self.verdict_dict: Mapping[str, Any] | None = None
+        self.started_unix_s: float | None = None
+        self.written = False
+
+    def _open(self, info: RunInfo) -> None:
+        super()._open(info)
+        self.started_unix_s = time.time()
+
+    def _verdict(self, t_s: float, verdict: Mapping[str, object]) -> None:
+        self.verdict_dict = dict(verdict)
+        super()._verdict(t_s, verdict)
+
+    def _close(self, status: str) -> None:
+        if self.status is not None or self.info is None:
+            return
+        super()._close(status)
+        measurement = Measurement.from_run(self.info, {name: self.columns(name) for name in self.blocks},
+                                           self.events, status, self.verdict_dict, self.started_unix_s)
+        self.export(measurement, self.path)
+        self.written = True
+
+
+def check_output_path(path: str | Path, what: str, error: type[HilbenchError] = RecordingError) -> Path:
+    """A file the export can write: not a directory, in a directory that exists."""
+    path = Path(path)
+    if path.is_dir():
+        raise error(f"{path}: is a directory, cannot write {what}")
+    if not path.parent.exists():
+        raise error(f"{path}: cannot write {what} (no directory {path.parent})")
+    return path
+
+
+@contextmanager
+def replaced_atomically(path: Path, what: str) -> Iterator[Path]:
+    """A temporary file beside `path` to write into; it replaces `path` only once whole.
+
+    A failed or interrupted write leaves the old file (or none), never half a file; Ctrl-C
+    is held back until the file is in place (`uninterrupted`).
+    """
+    check_output_path(path, what)
+    with uninterrupted():
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.partial")
+        try:
+            open(tmp, "xb").close()   # created with the user's umask, like the file it becomes
+        except OSError as exc:
+            raise RecordingError(f"{path}: cannot write {what} ({exc.strerror or exc})") from exc
+        try:
+            yield tmp
+            os.replace(tmp, path)
+        except OSError as exc:
+            raise RecordingError(f"{path}: cannot write {what} ({exc.strerror or exc})") from exc
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
