@@ -198,8 +198,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     elif args.port:
         raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
     progress = _ProgressLine()
+    exports = _export_recorders(args)   # before the viewer starts: a bad path must not leave one running
     recorders, recorder, viewer = _recorders(args, config.name)
-    recorders += _export_recorders(args)
+    recorders += exports
     if controller == "qemu":
         print(f"hilbench run: {config.name} ({config.source}), C firmware ARM ELF in qemu-system-arm "
               f"(netduinoplus2, -icount shift=0), lockstep")
