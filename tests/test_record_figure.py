@@ -120,7 +120,8 @@ def test_changes_are_marked_on_every_time_axis_and_listed(measurement):
     assert "calibration: controller.Ru: 0.01 -> 0.05" in listed and "push: impulse 0.2 N s" in listed
     # the run's own events (start, trigger, stop, verdict) are not changes
     plain = draw_figure(measurement)
-    assert len(plain.subfigs) == 2 and all(_vertical_lines(ax, CHANGE_COLOR) == [] for ax in _axes(plain))
+    assert all(_vertical_lines(ax, CHANGE_COLOR) == [] for ax in _axes(plain))
+    assert not any("Changes" in t.get_text() for t in plain.subfigs[2].texts)
 
 
 @pytest.mark.parametrize("suffix, magic", [(".png", b"\x89PNG\r\n\x1a\n"), (".pdf", b"%PDF-"), (".svg", b"<?xml")])

@@ -39,6 +39,7 @@ PASS_COLOR, FAIL_COLOR, LIMIT_COLOR = "#1a7f37", "#c62828", "#c62828"
 CHANGE_COLOR, PROBLEM_COLOR = "#7b1fa2", "#d32f2f"
 SETTLE_WINDOW_S = 1.0            # theta_settled looks at the last second (scenario/verdict.py)
 MAX_LISTED_CHANGES = 10
+RMS_WINDOW_S = 0.5               # the observer panels' moving RMS envelope
 STATE_SYMBOLS = {"v": "v", "omega": r"\omega", "x": "x", "theta": r"\theta", "current": "i"}
 OBSERVER_STATES = ("theta", "omega", "v", "x", "current")
 STYLE = {"font.size": 9, "axes.titlesize": 10, "axes.titleweight": "bold", "axes.titlelocation": "left",
@@ -132,7 +133,7 @@ def _limit_note(ax: "Axes", text: str, check: Mapping[str, Any] | None, loc: str
     mark = "✓" if passed else "✗"
     y, va = (0.96, "top") if loc.startswith("upper") else (0.04, "bottom")
     x, ha = (0.01, "left") if loc.endswith("left") else (0.99, "right")
-    ax.text(x, y, f"{mark} {text}", transform=ax.transAxes, ha=ha, va=va, fontsize=8,
+    ax.text(x, y, f"{mark} {text}", transform=ax.transAxes, ha=ha, va=va, fontsize=8, zorder=8,
             color=PASS_COLOR if passed else FAIL_COLOR,
             bbox={"boxstyle": "round,pad=0.3", "facecolor": "white", "edgecolor": "0.8", "alpha": 0.9})
 
@@ -146,9 +147,9 @@ def _mark_events(axes: Sequence["Axes"], numbered: Sequence["Axes"], changes: Se
                  problems: Sequence[Event]) -> None:
     for ax in axes:
         for _, event in changes:
-            ax.axvline(float(event.t_s), color=CHANGE_COLOR, lw=0.9, ls="--", alpha=0.8, zorder=1)
+            ax.axvline(float(event.t_s), color=CHANGE_COLOR, lw=1.0, ls="--", alpha=0.85, zorder=6)
         for event in problems:
-            ax.axvline(float(event.t_s), color=PROBLEM_COLOR, lw=0.9, ls=":", alpha=0.9, zorder=1)
+            ax.axvline(float(event.t_s), color=PROBLEM_COLOR, lw=1.0, ls=":", alpha=0.9, zorder=6)
     for ax in numbered:
         for number, event in changes:
             ax.text(float(event.t_s), 1.0, f" {number}", transform=ax.get_xaxis_transform(), color=CHANGE_COLOR,
@@ -179,14 +180,47 @@ def _observer_panel(ax: "Axes", state: str, error: tuple[np.ndarray, np.ndarray]
     limit = 1.3 * typical if typical > 0 else max(float(magnitude[peak_i]), 1e-12)
     factor, prefix = _si_scale(limit)
     ax.set_title(rf"$\hat{{{symbol}}} - {symbol}$  [{prefix}{unit}]", fontsize=9)
-    ax.plot(te, err * factor, color="tab:gray", lw=0.8)
+    ax.plot(te, err * factor, color="0.72", lw=0.7)
+    window = max(1, min(err.size, int(round(RMS_WINDOW_S / max(float(np.median(np.diff(te))), 1e-9)))
+                        if te.size > 1 else 1))
+    moving_rms = np.sqrt(np.convolve(err ** 2, np.ones(window) / window, mode="same")) * factor
+    ax.plot(te, moving_rms, color="0.15", lw=0.9)
+    ax.plot(te, -moving_rms, color="0.15", lw=0.9)
     ax.set_ylim(-limit * factor, limit * factor)
     rms = float(np.sqrt(np.mean(err ** 2))) * factor
     note = f"RMS {rms:.2g} {prefix}{unit}"
     if magnitude[peak_i] > limit:
-        note += f"\npeak {err[peak_i] * factor:.3g} at t = {te[peak_i]:.2f} s (off scale)"
-    ax.text(0.98, 0.96, note, transform=ax.transAxes, ha="right", va="top", fontsize=7, color="0.2",
+        note += f"\npeak {err[peak_i] * factor:.3g} {prefix}{unit} at t = {te[peak_i]:.2f} s (off scale)"
+    ax.text(0.98, 0.96, note, transform=ax.transAxes, ha="right", va="top", fontsize=7, color="0.2", zorder=8,
             bbox={"boxstyle": "round,pad=0.25", "facecolor": "white", "edgecolor": "none", "alpha": 0.85})
+
+
+def _note_columns(changes: Sequence[tuple[int, Event]], problems: Sequence[Event]) -> list[list[tuple[str, str]]]:
+    """The legend of the event lines as columns of (text, colour): the numbered changes, the problems."""
+    columns = []
+    if changes:
+        left = [("Changes during the run (numbered dashed lines):", CHANGE_COLOR)]
+        left += [(f"{n}: t = {float(e.t_s):.3f} s  {e.kind}: {e.message}", "0.15") for n, e in changes[:MAX_LISTED_CHANGES]]
+        if len(changes) > MAX_LISTED_CHANGES:
+            left.append((f"... and {len(changes) - MAX_LISTED_CHANGES} more changes", "0.15"))
+        columns.append(left)
+    if problems:
+        right = [("Problems during the run (red dotted lines):", PROBLEM_COLOR)]
+        right += [(f"t = {float(e.t_s):.3f} s  {e.kind}: {e.message}", PROBLEM_COLOR) for e in problems[:MAX_LISTED_CHANGES]]
+        if len(problems) > MAX_LISTED_CHANGES:
+            right.append((f"... and {len(problems) - MAX_LISTED_CHANGES} more", PROBLEM_COLOR))
+        columns.append(right)
+    return columns
+
+
+def _notes(sub: Any, columns: Sequence[Sequence[tuple[str, str]]], footer: str) -> None:
+    """The event legend in up to two columns, and a last row with where the figure came from."""
+    rows = max((len(c) for c in columns), default=0) + 1
+    for x, column in zip((0.01, 0.5), columns):
+        for i, (text, color) in enumerate(column):
+            sub.text(x, 1.0 - (i + 0.7) / rows, text, fontsize=8.5 if i == 0 else 8, va="center",
+                     fontweight="bold" if i == 0 else "normal", color=color)
+    sub.text(0.995, 0.5 / rows, footer, ha="right", va="center", fontsize=7, color="0.5")
 
 
 def draw_figure(measurement: Measurement) -> "Figure":
@@ -205,11 +239,12 @@ def draw_figure(measurement: Measurement) -> "Figure":
     problems = [e for e in m.events if e.kind in PROBLEM_EVENT_KINDS]
 
     with matplotlib.rc_context(STYLE):
-        fig = Figure(figsize=(13.0, 11.0 if changes else 10.2), layout="constrained")
+        notes = _note_columns(changes, problems)
+        note_rows = max((len(c) for c in notes), default=0) + 1
+        fig = Figure(figsize=(13.0, 10.2 + 0.17 * note_rows), layout="constrained")
         headline, design, run = title_lines(m)
         fig.suptitle(headline, fontsize=15, fontweight="bold", color=PASS_COLOR if m.passed else FAIL_COLOR)
-        ratios = [3.0, 1.05] + ([0.32] if changes else [])
-        subs = fig.subfigures(len(ratios), 1, height_ratios=ratios)
+        subs = fig.subfigures(3, 1, height_ratios=[3.0, 1.05, 0.055 * note_rows])
         top, bottom = subs[0], subs[1]
         top.suptitle(f"{design}\n{run}", fontsize=9.5, color="0.2")
         grid = top.subplots(3, 2, sharex=True)
@@ -219,7 +254,7 @@ def draw_figure(measurement: Measurement) -> "Figure":
             ax.set_title(title)
             ax.set_ylabel(ylabel)
             if column in p and t.size:
-                ax.plot(t, p[column], color=color, label=column, zorder=3)
+                ax.plot(t, p[column], color=color, label=ylabel.split(" [")[0], zorder=3)
 
         plot(ax_theta, "theta", "Pendulum angle θ", "θ [rad]", "tab:blue")
         if verdict_cfg is not None:
@@ -242,14 +277,14 @@ def draw_figure(measurement: Measurement) -> "Figure":
             if settled is not None:
                 _limit_note(ax_theta, f"final |θ| = {settled['value']:.2g} rad (limit {settled['limit']:g})",
                             settled, loc="lower left")
-            ax_theta.legend(loc="upper right")
+            ax_theta.legend(loc="upper right").set_zorder(9)
 
         plot(ax_omega, "omega", "Pendulum rate ω", "ω [rad/s]", "tab:cyan")
 
         plot(ax_v, "v", "Cart velocity v and reference v*", "v [m/s]", "tab:green")
         if "v_ref" in p and t.size:
             ax_v.plot(t, p["v_ref"], color="black", ls="--", lw=1.0, label="v* reference", zorder=4)
-            ax_v.legend(loc="lower right")
+            ax_v.legend(loc="lower right").set_zorder(9)
         tracking = checks.get("v_tracking")
         if tracking is not None:
             _limit_note(ax_v, f"mean |v − v*| = {tracking['value']:.3g} m/s (limit {tracking['limit']:g})", tracking)
@@ -278,7 +313,8 @@ def draw_figure(measurement: Measurement) -> "Figure":
         # Observer error: one small axes per state, each in its own unit.
         errors = estimation_errors(m)
         states = [s for s in OBSERVER_STATES if s in errors] or ["theta"]
-        bottom.suptitle("Observer error: estimate μ(k+1|k) minus the plant's true state at t_k + T",
+        bottom.suptitle("Observer error: estimate μ(k+1|k) minus the plant's true state at t_k + T   "
+                        f"(grey: every tick, black: ±RMS over {RMS_WINDOW_S:g} s)",
                         fontsize=10, fontweight="bold", x=0.01, ha="left")
         err_axes = np.atleast_1d(bottom.subplots(1, len(states), sharex=True))
         for ax, state in zip(err_axes, states):
@@ -290,22 +326,11 @@ def draw_figure(measurement: Measurement) -> "Figure":
             _time_axis(ax, t_end)
         _mark_events(time_axes, [ax_theta, ax_omega], changes, problems)
 
-        if changes:
-            lines = [f"{n}: t = {float(e.t_s):.3f} s  {e.kind}: {e.message}" for n, e in changes[:MAX_LISTED_CHANGES]]
-            if len(changes) > MAX_LISTED_CHANGES:
-                lines.append(f"... and {len(changes) - MAX_LISTED_CHANGES} more changes")
-            column_rows = (len(lines) + 1) // 2
-            subs[2].text(0.01, 0.95, "Changes during the run (dashed lines):", fontsize=8.5, fontweight="bold",
-                         color=CHANGE_COLOR, va="top")
-            for i, line in enumerate(lines):
-                subs[2].text(0.01 + 0.5 * (i // column_rows), 0.72 - 0.2 * (i % column_rows), line, fontsize=8,
-                             va="top", color="0.15")
-
         started = (datetime.fromtimestamp(m.started_unix_s, tz=timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
                    if m.started_unix_s is not None else "unknown time")
         source = Path(m.config_source).name if m.config_source else "?"
-        fig.text(0.995, 0.003, f"hilbench {m.hilbench_version} · config {source} · seed {m.seed} · "
-                 f"run started {started}", ha="right", va="bottom", fontsize=7, color="0.5")
+        _notes(subs[2], notes, f"hilbench {m.hilbench_version} · config {source} · seed {m.seed} · "
+               f"run started {started}")
     return fig
 
 
