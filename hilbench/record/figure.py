@@ -158,10 +158,11 @@ def _mark_events(axes: Sequence["Axes"], numbered: Sequence["Axes"], changes: Se
 
 def _si_scale(magnitude: float) -> tuple[float, str]:
     """A factor and prefix that bring a small error to readable numbers (0.004 A -> 4 mA)."""
-    for factor, prefix in ((1.0, ""), (1e3, "m"), (1e6, "µ")):
-        if magnitude * factor >= 0.05 or prefix == "µ":
-            return factor, prefix
-    return 1.0, ""   # pragma: no cover
+    if magnitude >= 0.05:
+        return 1.0, ""
+    if magnitude >= 5e-5:
+        return 1e3, "m"
+    return 1e6, "µ"
 
 
 def _observer_panel(ax: "Axes", state: str, error: tuple[np.ndarray, np.ndarray] | None) -> None:
@@ -361,5 +362,5 @@ def figure_recorder(path: str | Path) -> ExportRecorder:
     """`hilbench run --png`: a recorder that draws the run's figure when the run closes it.
     The path and its extension are checked now, before anything runs."""
     path, _ = _checked(path, ConfigError)
-    return ExportRecorder(path, write_figure, "figure")
+    return ExportRecorder(path, write_figure)
 

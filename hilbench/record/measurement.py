@@ -107,9 +107,9 @@ Export = Callable[[Measurement, Path], None]
 class ExportRecorder(MemoryRecorder):
     """Keeps what the run hands it and writes `export(measurement, path)` when the run closes it."""
 
-    def __init__(self, path: str | Path, export: Export, what: str) -> None:
+    def __init__(self, path: str | Path, export: Export) -> None:
         super().__init__()
-        self.path, self.export, self.what = Path(path), export, what
+        self.path, self.export = Path(path), export
         self.verdict_dict: Mapping[str, Any] | None = None
         self.started_unix_s: float | None = None
         self.written = False

@@ -21,19 +21,21 @@ import json
 import xml.etree.ElementTree as ET
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from hilbench.errors import RecordingError
+from hilbench.errors import ConfigError, RecordingError
 from hilbench.record.base import Event
 from hilbench.record.channels import PROBLEM_EVENT_KINDS, EventKind, channel_info, is_change
 from hilbench.record.measurement import ExportRecorder, Measurement, check_output_path, replaced_atomically
 
+if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.record.replay import Recording
+
 ASAMMDF_VERSION_PIN = "8.8"
 MDF_VERSION = "4.10"
 MASTER = "t"                  # master channel name of both groups (the CSV's time column)
-STREAM_RATES = {"plant": "plant_dt_s", "mcu": "task_period_s"}
 STREAM_COMMENTS = {"plant": "plant stream: one row per plant step (sensors, actuator, plant state)",
                    "mcu": "MCU stream: one row per MPC task tick (timing, QP, measurements, observer estimates)"}
 
@@ -128,7 +130,7 @@ def write_mf4(measurement: Measurement, path: str | Path) -> Path:
         for stream in ("plant", "mcu"):
             columns = m.streams.get(stream, {})
             t = np.asarray(columns.get("t", np.zeros(0)), dtype=np.float64)
-            rate_hz = 1.0 / getattr(m, STREAM_RATES[stream])
+            rate_hz = 1.0 / (m.plant_dt_s if stream == "plant" else m.task_period_s)
             signals = []
             for column, values in columns.items():
                 if column == "t":
@@ -150,7 +152,7 @@ def write_mf4(measurement: Measurement, path: str | Path) -> Path:
     return path
 
 
-def export_mf4(recording: Any, path: str | Path) -> Path:
+def export_mf4(recording: "Recording", path: str | Path) -> Path:
     """`hilbench replay --mf4`: a recording read back (`replay.read_recording`) as MF4."""
     path = check_output_path(path, "MF4")
     return write_mf4(Measurement.from_recording(recording), path)
@@ -159,7 +161,5 @@ def export_mf4(recording: Any, path: str | Path) -> Path:
 def mf4_recorder(path: str | Path) -> ExportRecorder:
     """`hilbench run --mf4`: a recorder that writes the run's MF4 when the run closes it.
     The path is checked now, before anything runs."""
-    from hilbench.errors import ConfigError
-
     import_asammdf()
-    return ExportRecorder(check_output_path(path, "MF4", ConfigError), write_mf4, "MF4 measurement")
+    return ExportRecorder(check_output_path(path, "MF4", ConfigError), write_mf4)
