@@ -172,7 +172,9 @@ def _observer_panel(ax: "Axes", state: str, error: tuple[np.ndarray, np.ndarray]
     ax.axhline(0.0, color="0.5", lw=0.7)
     if error is None or error[1].size == 0:
         ax.set_title(rf"$\hat{{{symbol}}} - {symbol}$  [{unit}]", fontsize=9)
-        ax.text(0.5, 0.5, "no estimates recorded", transform=ax.transAxes, ha="center", color="0.4")
+        ax.text(0.5, 0.5, "the MCU stream has no observer estimates (a board without telemetry?)",
+                transform=ax.transAxes, ha="center", color="0.4")
+        ax.set_yticks([])
         return
     te, err = error
     magnitude = np.abs(err)
