@@ -167,15 +167,17 @@ def _recorders(args: argparse.Namespace,
 
 
 def _export_recorders(args: argparse.Namespace) -> list[Recorder]:
-    """--mf4 and --png: written when the run closes them, whatever ends it; paths checked now."""
-    exports: list[Recorder] = []
+    """--mf4 and --png: one recorder that writes them when the run ends, whatever ends it; paths checked now."""
+    from hilbench.record.measurement import ExportRecorder, FileExport
+
+    exports: list[FileExport] = []
     if args.mf4:
-        from hilbench.record.mf4 import mf4_recorder
-        exports.append(mf4_recorder(args.mf4))
+        from hilbench.record.mf4 import mf4_export
+        exports.append(mf4_export(args.mf4))
     if args.png:
-        from hilbench.record.figure import figure_recorder
-        exports.append(figure_recorder(args.png))
-    return exports
+        from hilbench.record.figure import figure_export
+        exports.append(figure_export(args.png))
+    return [ExportRecorder(exports)] if exports else []
 
 
 def _cmd_run(args: argparse.Namespace) -> int:

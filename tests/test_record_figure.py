@@ -14,8 +14,8 @@ from hilbench.cli import EXIT_FAIL, EXIT_USAGE, main
 from hilbench.config import load_config
 from hilbench.record import replay
 from hilbench.record.base import Event
-from hilbench.record.figure import CHANGE_COLOR, LIMIT_COLOR, draw_figure, estimation_errors, figure_recorder, title_lines
-from hilbench.record.measurement import Measurement
+from hilbench.record.figure import CHANGE_COLOR, LIMIT_COLOR, draw_figure, estimation_errors, figure_export, title_lines
+from hilbench.record.measurement import ExportRecorder, Measurement
 
 DURATION_S = 2.0
 
@@ -150,7 +150,7 @@ def test_run_png_draws_the_runs_figure_even_when_it_is_interrupted(tmp_path):
             raise KeyboardInterrupt
 
     path = tmp_path / "aborted.svg"
-    result = run_scenario(load_config(), duration_s=2.0, recorders=[figure_recorder(path)], progress=interrupt)
+    result = run_scenario(load_config(), duration_s=2.0, recorders=[ExportRecorder([figure_export(path)])], progress=interrupt)
     assert result.outcome.status == "aborted"
     assert path.read_bytes().startswith(b"<?xml")
 

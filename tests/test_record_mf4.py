@@ -21,8 +21,8 @@ from hilbench.config import load_config, parse_config
 from hilbench.errors import RecordingError
 from hilbench.record import replay
 from hilbench.record.base import Event
-from hilbench.record.measurement import Measurement
-from hilbench.record.mf4 import import_asammdf, mf4_recorder, write_mf4
+from hilbench.record.measurement import ExportRecorder, FileExport, Measurement
+from hilbench.record.mf4 import import_asammdf, mf4_export, write_mf4
 
 asammdf = pytest.importorskip("asammdf")
 from asammdf import MDF  # noqa: E402
@@ -215,7 +215,7 @@ def test_an_interrupted_run_still_leaves_its_mf4_marked_aborted(tmp_path):
             raise KeyboardInterrupt
 
     path = tmp_path / "aborted.mf4"
-    result = run_scenario(load_config(), duration_s=2.0, recorders=[mf4_recorder(path)], progress=interrupt)
+    result = run_scenario(load_config(), duration_s=2.0, recorders=[ExportRecorder([mf4_export(path)])], progress=interrupt)
     assert result.outcome.status == "aborted"
     with MDF(path) as mdf:
         assert mdf.header._common_properties["status"] == "aborted"
@@ -223,6 +223,17 @@ def test_an_interrupted_run_still_leaves_its_mf4_marked_aborted(tmp_path):
         assert 0.5 < t[-1] < 2.0
         assert "aborted" in [e.name for e in mdf.events]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["aborted.mf4"]   # no temporary file left
+
+
+def test_a_failing_export_does_not_stop_the_others_and_is_raised(tmp_path):
+    def full_disk(measurement, path):
+        raise RecordingError(f"{path}: cannot write MF4 (No space left on device)")
+
+    path = tmp_path / "second.mf4"
+    recorder = ExportRecorder([FileExport(tmp_path / "first.mf4", full_disk), mf4_export(path)])
+    with pytest.raises(RecordingError, match="No space left"):
+        run_scenario(load_config(), duration_s=0.3, recorders=[recorder])
+    assert recorder.written == [path] and path.read_bytes()[:3] == b"MDF"
 
 
 def test_an_existing_file_is_replaced_whole(recording, tmp_path):

@@ -26,7 +26,7 @@ import numpy as np
 from hilbench.errors import ConfigError, HilbenchError, RecordingError
 from hilbench.record.base import Event
 from hilbench.record.channels import ESTIMATE_PREFIX, PROBLEM_EVENT_KINDS, STATE_UNITS, is_change
-from hilbench.record.measurement import ExportRecorder, Measurement, check_output_path, replaced_atomically
+from hilbench.record.measurement import FileExport, Measurement, check_output_path, replaced_atomically
 
 if TYPE_CHECKING:   # pragma: no cover
     from matplotlib.axes import Axes
@@ -360,9 +360,8 @@ def export_figure(recording: "Recording", path: str | Path) -> Path:
     return write_figure(Measurement.from_recording(recording), path)
 
 
-def figure_recorder(path: str | Path) -> ExportRecorder:
-    """`hilbench run --png`: a recorder that draws the run's figure when the run closes it.
+def figure_export(path: str | Path) -> FileExport:
+    """`hilbench run --png`: the run's figure, drawn when the run ends (an `ExportRecorder` export).
     The path and its extension are checked now, before anything runs."""
     path, _ = _checked(path, ConfigError)
-    return ExportRecorder(path, write_figure)
-
+    return FileExport(path, write_figure)

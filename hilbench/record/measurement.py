@@ -2,8 +2,8 @@
 
 A `Measurement` is built either from a recording read back (`from_recording`) or, during
 `hilbench run --mf4/--png`, by an `ExportRecorder`: a recorder like the others, which keeps the
-blocks, events and verdict it is handed and writes its export when the run closes it, whatever
-ended the run (completed, aborted, fault), so an interrupted run still leaves its file.
+blocks, events and verdict it is handed and writes its exports when the run closes it, whatever
+ended the run (completed, aborted, fault), so an interrupted run still leaves its files.
 """
 
 from __future__ import annotations
@@ -101,18 +101,30 @@ def hilbench_version() -> str:
         return "unknown"
 
 
-Export = Callable[[Measurement, Path], None]
+Export = Callable[[Measurement, Path], object]
+
+
+@dataclass(frozen=True)
+class FileExport:
+    """One file a run writes when it ends: where, and the function that writes a measurement there."""
+
+    path: Path
+    write: Export
 
 
 class ExportRecorder(MemoryRecorder):
-    """Keeps what the run hands it and writes `export(measurement, path)` when the run closes it."""
+    """Keeps what the run hands it and, when the run closes it, writes every export.
 
-    def __init__(self, path: str | Path, export: Export) -> None:
+    One recorder for all of a run's exports (one copy of the data). A failing export does not
+    stop the others; the first failure is raised once all were tried.
+    """
+
+    def __init__(self, exports: Sequence[FileExport]) -> None:
         super().__init__()
-        self.path, self.export = Path(path), export
+        self.exports = list(exports)
         self.verdict_dict: Mapping[str, Any] | None = None
         self.started_unix_s: float | None = None
-        self.written = False
+        self.written: list[Path] = []
 
     def _open(self, info: RunInfo) -> None:
         super()._open(info)
@@ -128,8 +140,15 @@ class ExportRecorder(MemoryRecorder):
         super()._close(status)
         measurement = Measurement.from_run(self.info, {name: self.columns(name) for name in self.blocks},
                                            self.events, status, self.verdict_dict, self.started_unix_s)
-        self.export(measurement, self.path)
-        self.written = True
+        failure: HilbenchError | None = None
+        for export in self.exports:
+            try:
+                export.write(measurement, export.path)
+                self.written.append(export.path)
+            except HilbenchError as exc:
+                failure = failure or exc
+        if failure is not None:
+            raise failure
 
 
 def check_output_path(path: str | Path, what: str, error: type[HilbenchError] = RecordingError) -> Path:

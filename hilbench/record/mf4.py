@@ -28,7 +28,7 @@ import numpy as np
 from hilbench.errors import ConfigError, RecordingError
 from hilbench.record.base import Event
 from hilbench.record.channels import PROBLEM_EVENT_KINDS, EventKind, channel_info, is_change
-from hilbench.record.measurement import ExportRecorder, Measurement, check_output_path, replaced_atomically
+from hilbench.record.measurement import FileExport, Measurement, check_output_path, replaced_atomically
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.record.replay import Recording
@@ -158,8 +158,8 @@ def export_mf4(recording: "Recording", path: str | Path) -> Path:
     return write_mf4(Measurement.from_recording(recording), path)
 
 
-def mf4_recorder(path: str | Path) -> ExportRecorder:
-    """`hilbench run --mf4`: a recorder that writes the run's MF4 when the run closes it.
-    The path is checked now, before anything runs."""
+def mf4_export(path: str | Path) -> FileExport:
+    """`hilbench run --mf4`: the run's MF4, written when the run ends (an `ExportRecorder` export).
+    asammdf and the path are checked now, before anything runs."""
     import_asammdf()
-    return ExportRecorder(check_output_path(path, "MF4", ConfigError), write_mf4)
+    return FileExport(check_output_path(path, "MF4", ConfigError), write_mf4)
