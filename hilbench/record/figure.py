@@ -138,6 +138,23 @@ def _limit_note(ax: "Axes", text: str, check: Mapping[str, Any] | None, loc: str
             bbox={"boxstyle": "round,pad=0.3", "facecolor": "white", "edgecolor": "0.8", "alpha": 0.9})
 
 
+def _violations(ax: "Axes", t: np.ndarray, y: np.ndarray, low: float, high: float) -> None:
+    """The samples outside [low, high] drawn over the signal in red."""
+    y = np.asarray(y, dtype=float)
+    outside = (y < low) | (y > high)
+    if t.size and np.any(outside):
+        ax.plot(t, np.where(outside, y, np.nan), color=FAIL_COLOR, lw=1.8, marker="o", ms=1.6, zorder=5,
+                label=f"outside the limit ({int(np.count_nonzero(outside))} samples)")
+
+
+def _symmetric_ylim(ax: "Axes", y: np.ndarray, at_least: float) -> None:
+    """Symmetric y limits that show the limits drawn and every sample."""
+    finite = np.abs(np.asarray(y, dtype=float))
+    finite = finite[np.isfinite(finite)]
+    reach = max(at_least, 1.08 * float(np.max(finite))) if finite.size else at_least
+    ax.set_ylim(-reach, reach)
+
+
 def _time_axis(ax: "Axes", t_end: float) -> None:
     ax.set_xlim(0.0, max(t_end, 1e-3))
     ax.margins(x=0)
@@ -271,9 +288,13 @@ def draw_figure(measurement: Measurement) -> "Figure":
             if t.size:
                 settle = verdict_cfg.theta_final_abs_rad
                 t0 = max(0.0, t_end - SETTLE_WINDOW_S)
-                ax_theta.fill_between([t0, t_end], -settle, settle, color="tab:orange", alpha=0.35, lw=0, zorder=2,
+                settled = checks.get("theta_settled")
+                box = FAIL_COLOR if settled is not None and not settled.get("passed") else "tab:orange"
+                ax_theta.fill_between([t0, t_end], -settle, settle, color=box, alpha=0.35, lw=0, zorder=2,
                                       label=f"settled: ±{settle:g} rad, last {SETTLE_WINDOW_S:g} s")
-            ax_theta.set_ylim(-1.25 * lim, 1.25 * lim)
+            if "theta" in p:
+                _violations(ax_theta, t, p["theta"], -lim, lim)
+                _symmetric_ylim(ax_theta, p["theta"], 1.25 * lim)
             if bounded is not None:
                 _limit_note(ax_theta, f"max |θ| = {bounded['value']:.3g} rad (limit {bounded['limit']:g})", bounded)
             settled = checks.get("theta_settled")
@@ -303,8 +324,12 @@ def draw_figure(measurement: Measurement) -> "Figure":
                 ax_u.annotate(f"{name} = {bound:g} V", (1.0, bound), xycoords=("axes fraction", "data"),
                               xytext=(-4, 3 if bound > 0 else -3), textcoords="offset points", ha="right",
                               va="bottom" if bound > 0 else "top", fontsize=7, color=color)
-            span = max(abs(ctrl.u_min), abs(ctrl.u_max))
-            ax_u.set_ylim(-1.3 * span, 1.3 * span)
+            if "u_volts" in p:
+                tolerance = verdict_cfg.u_tolerance_volts if verdict_cfg is not None else 0.0
+                _violations(ax_u, t, p["u_volts"], ctrl.u_min - tolerance, ctrl.u_max + tolerance)
+                _symmetric_ylim(ax_u, p["u_volts"], 1.3 * max(abs(ctrl.u_min), abs(ctrl.u_max)))
+                if ax_u.get_legend_handles_labels()[0]:
+                    ax_u.legend(loc="upper center").set_zorder(9)
             if within is not None:
                 _limit_note(ax_u, f"max |u| = {within['value']:.3g} V (bounds {ctrl.u_min:g} / {ctrl.u_max:g} V)",
                             within)
