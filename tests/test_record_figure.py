@@ -82,6 +82,11 @@ def test_a_failed_check_is_named_in_the_title_and_its_limit_drawn_red(tmp_path):
     ax = _axes_titled(draw_figure(measurement), "Pendulum angle")
     lines = _horizontal_lines(ax)
     assert {0.04, -0.04} <= set(lines) and lines[0.04].get_color() == LIMIT_COLOR
+    theta = measurement.streams["plant"]["theta"]
+    outside = int(np.count_nonzero(np.abs(theta) > 0.04))
+    assert outside > 0 and f"outside the limit ({outside} samples)" in [ln.get_label() for ln in ax.lines]
+    low, high = ax.get_ylim()
+    assert low <= theta.min() and theta.max() <= high   # every sample on the plot, not cut at the band
     assert config.verdict.theta_max_abs_rad == 0.04
 
 
