@@ -118,6 +118,7 @@ def write_mf4(measurement: Measurement, path: str | Path) -> Path:
     """Write the measurement as an MF4 file at `path` (replaced whole, never left half written)."""
     import_asammdf()
     from asammdf import MDF, Signal
+    from asammdf.blocks import v4_constants as v4c
     from asammdf.blocks.source_utils import Source
 
     path = Path(path)
@@ -146,7 +147,8 @@ def write_mf4(measurement: Measurement, path: str | Path) -> Path:
             mdf.events.append(_event_block(event))
         with replaced_atomically(path, "MF4") as tmp, open(tmp, "wb+") as handle:
             # A file object, not a name: asammdf would rename a name that does not end in .mf4.
-            mdf.save(handle, overwrite=True, compression=2)
+            # Transposed deflate is the MDF 4.1 compression every 4.1 reader has (zstd/lz4 are 4.3).
+            mdf.save(handle, overwrite=True, compression=v4c.CompressionAlgorithm.TRANSPOSED_DEFLATE)
     finally:
         mdf.close()
     return path
