@@ -94,8 +94,9 @@ def test_the_verdicts_limits_are_drawn(measurement):
     fig = draw_figure(measurement)
     theta = _horizontal_lines(_axes_titled(fig, "Pendulum angle"))
     assert {0.35, -0.35} <= set(theta)
-    u = _horizontal_lines(_axes_titled(fig, "Armature voltage"))
-    assert {12.0, -12.0} <= set(u)
+    u_axes = _axes_titled(fig, "Armature voltage")
+    assert {12.0, -12.0} <= set(_horizontal_lines(u_axes))
+    assert u_axes.get_legend() is None   # a legend only says which samples broke a bound
     notes = [t.get_text() for t in _axes_titled(fig, "Pendulum angle").texts]
     assert any("max |θ|" in n and "limit 0.35" in n for n in notes)
     assert any("mean |v − v*|" in t.get_text() for t in _axes_titled(fig, "Cart velocity").texts)

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from hilbench.assemble import run_scenario
-from hilbench.cli import EXIT_USAGE, main
+from hilbench.cli import EXIT_FAIL, EXIT_USAGE, main
 from hilbench.config import load_config, parse_config
 from hilbench.errors import RecordingError
 from hilbench.record import replay
@@ -225,15 +225,28 @@ def test_an_interrupted_run_still_leaves_its_mf4_marked_aborted(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["aborted.mf4"]   # no temporary file left
 
 
-def test_a_failing_export_does_not_stop_the_others_and_is_raised(tmp_path):
-    def full_disk(measurement, path):
-        raise RecordingError(f"{path}: cannot write MF4 (No space left on device)")
+def _full_disk(measurement, path):
+    raise RecordingError(f"{path}: cannot write MF4 (No space left on device)")
 
+
+def test_a_failing_export_does_not_stop_the_others_and_is_a_recorder_failure(tmp_path):
     path = tmp_path / "second.mf4"
-    recorder = ExportRecorder([FileExport(tmp_path / "first.mf4", full_disk), mf4_export(path)])
-    with pytest.raises(RecordingError, match="No space left"):
-        run_scenario(load_config(), duration_s=0.3, recorders=[recorder])
-    assert recorder.written == [path] and path.read_bytes()[:3] == b"MDF"
+    recorder = ExportRecorder([FileExport(tmp_path / "first.mf4", _full_disk, "MF4 measurement"), mf4_export(path)])
+    result = run_scenario(load_config(), duration_s=0.3, recorders=[recorder])
+    assert result.outcome.status == "completed"
+    [failure] = result.recording_failures
+    assert "first.mf4: cannot write MF4 (No space left on device)" in failure.error
+    assert [e.path for e in recorder.written] == [path] and path.read_bytes()[:3] == b"MDF"
+
+
+def test_run_says_an_mf4_it_could_not_write_and_exits_1(tmp_path, monkeypatch, capsys):
+    import hilbench.record.mf4 as mf4
+
+    monkeypatch.setattr(mf4, "write_mf4", _full_disk)
+    path = tmp_path / "run.mf4"
+    assert main(["run", "--duration", "0.3", "--no-log", "--mf4", str(path)]) == EXIT_FAIL
+    out, err = capsys.readouterr()
+    assert "No space left on device" in err and "MF4 measurement written" not in out and not path.exists()
 
 
 def test_an_existing_file_is_replaced_whole(recording, tmp_path):

@@ -1,5 +1,6 @@
-"""Record layer: what each loop column means (its unit and a one-line description), and the kinds
-of event a run records, for the exports that name them (MF4 channels and events, the figure).
+"""Record layer: what each loop column means (its unit and a one-line description), and which
+recorded events are the run's own and which are changes made to it, for the exports that name
+them (MF4 channels and events, the figure).
 
 A column not listed here gets its unit from its name's suffix (_s, _volts, _rad, ...), so new
 loop columns still export with a unit; a state estimate `mu_<state>` gets the state's unit.
@@ -8,7 +9,9 @@ loop columns still export with a unit; a state estimate `mu_<state>` gets the st
 from __future__ import annotations
 
 from dataclasses import dataclass
-from enum import Enum
+
+from hilbench.record.base import EventKind
+from hilbench.scenario.status import RunStatus
 
 
 @dataclass(frozen=True)
@@ -58,23 +61,12 @@ def channel_info(column: str) -> ChannelInfo:
     return ChannelInfo("", column)
 
 
-class EventKind(str, Enum):
-    """The events the run itself records (loop/bench.py, assemble.py). Every other kind a
-    recording holds (a calibration, a push, a plant reset, a new design) is a change made to
-    the running experiment: `is_change`."""
-
-    START = "start"            # MPC start sent on the console
-    TRIGGER = "trigger"        # PA12 edge: the plant restarted, or the MCU released it
-    STOP = "stop"              # MPC stop sent
-    OVERRUN = "overrun"        # real-time ticks skipped
-    FAULT = "fault"            # the run ended on a fault
-    ABORTED = "aborted"        # Ctrl-C, SIGTERM, trigger released early
-    COMPLETED = "completed"
-    VERDICT = "verdict"        # the verdict, recorded after the loop
-
-
-RUN_EVENT_KINDS = frozenset(kind.value for kind in EventKind)
-PROBLEM_EVENT_KINDS = frozenset({EventKind.OVERRUN.value, EventKind.FAULT.value, EventKind.ABORTED.value})
+# The events the run itself records (record/base.py EventKind, and a status's name at its end).
+# Every other kind a recording holds (a calibration, a push, a plant reset, a new design) is a
+# change made to the running experiment: `is_change`.
+RUN_EVENT_KINDS = frozenset({*(kind.value for kind in EventKind), *(status.value for status in RunStatus)})
+PROBLEM_EVENT_KINDS = frozenset({EventKind.OVERRUN.value, EventKind.FAULT.value, EventKind.ABORTED.value,
+                                 EventKind.RECORDING.value})
 
 
 def is_change(kind: str) -> bool:

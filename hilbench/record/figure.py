@@ -27,6 +27,7 @@ from hilbench.errors import ConfigError, HilbenchError, RecordingError
 from hilbench.record.base import Event
 from hilbench.record.channels import ESTIMATE_PREFIX, PROBLEM_EVENT_KINDS, STATE_UNITS, is_change
 from hilbench.record.measurement import FileExport, Measurement, check_output_path, replaced_atomically
+from hilbench.scenario.status import RunStatus
 
 if TYPE_CHECKING:   # pragma: no cover
     from matplotlib.axes import Axes
@@ -96,7 +97,7 @@ def title_lines(measurement: Measurement) -> tuple[str, str, str]:
         design = f"design {m.design_hash} (the recorded config could not be rebuilt)"
     run = f"controller: {CONTROLLER_NAMES.get(m.controller, m.controller)}  ·  {m.transport}  ·  run {m.status}"
     reason = str(verdict.get("reason") or "")
-    if m.status != "completed" and reason:
+    if m.status != RunStatus.COMPLETED and reason:
         run += f" ({reason})"
     if failed:
         run += f"  ·  failed: {', '.join(failed)}"
@@ -138,13 +139,15 @@ def _limit_note(ax: "Axes", text: str, check: Mapping[str, Any] | None, loc: str
             bbox={"boxstyle": "round,pad=0.3", "facecolor": "white", "edgecolor": "0.8", "alpha": 0.9})
 
 
-def _violations(ax: "Axes", t: np.ndarray, y: np.ndarray, low: float, high: float) -> None:
-    """The samples outside [low, high] drawn over the signal in red."""
+def _violations(ax: "Axes", t: np.ndarray, y: np.ndarray, low: float, high: float) -> bool:
+    """The samples outside [low, high] drawn over the signal in red; whether there were any."""
     y = np.asarray(y, dtype=float)
     outside = (y < low) | (y > high)
-    if t.size and np.any(outside):
-        ax.plot(t, np.where(outside, y, np.nan), color=FAIL_COLOR, lw=1.8, marker="o", ms=1.6, zorder=5,
-                label=f"outside the limit ({int(np.count_nonzero(outside))} samples)")
+    if not (t.size and np.any(outside)):
+        return False
+    ax.plot(t, np.where(outside, y, np.nan), color=FAIL_COLOR, lw=1.8, marker="o", ms=1.6, zorder=5,
+            label=f"outside the limit ({int(np.count_nonzero(outside))} samples)")
+    return True
 
 
 def _symmetric_ylim(ax: "Axes", y: np.ndarray, at_least: float) -> None:
@@ -326,10 +329,9 @@ def draw_figure(measurement: Measurement) -> "Figure":
                               va="bottom" if bound > 0 else "top", fontsize=7, color=color)
             if "u_volts" in p:
                 tolerance = verdict_cfg.u_tolerance_volts if verdict_cfg is not None else 0.0
-                _violations(ax_u, t, p["u_volts"], ctrl.u_min - tolerance, ctrl.u_max + tolerance)
-                _symmetric_ylim(ax_u, p["u_volts"], 1.3 * max(abs(ctrl.u_min), abs(ctrl.u_max)))
-                if ax_u.get_legend_handles_labels()[0]:
+                if _violations(ax_u, t, p["u_volts"], ctrl.u_min - tolerance, ctrl.u_max + tolerance):
                     ax_u.legend(loc="upper center").set_zorder(9)
+                _symmetric_ylim(ax_u, p["u_volts"], 1.3 * max(abs(ctrl.u_min), abs(ctrl.u_max)))
             if within is not None:
                 _limit_note(ax_u, f"max |u| = {within['value']:.3g} V (bounds {ctrl.u_min:g} / {ctrl.u_max:g} V)",
                             within)
@@ -389,4 +391,4 @@ def figure_export(path: str | Path) -> FileExport:
     """`hilbench run --png`: the run's figure, drawn when the run ends (an `ExportRecorder` export).
     The path and its extension are checked now, before anything runs."""
     path, _ = _checked(path, ConfigError)
-    return FileExport(path, write_figure)
+    return FileExport(path, write_figure, "figure")

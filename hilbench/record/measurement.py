@@ -21,7 +21,9 @@ import numpy as np
 
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError, HilbenchError, RecordingError
-from hilbench.record.base import Event, MemoryRecorder, RunInfo, uninterrupted
+from hilbench.record.base import Event, MemoryRecorder, RunInfo
+from hilbench.record.interrupts import uninterrupted
+from hilbench.scenario.status import RunStatus
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.record.replay import Recording
@@ -34,8 +36,9 @@ class Measurement:
     config_name: str
     config_source: str
     design_hash: str
-    controller: str
+    controller: str                          # the firmware: c, python, or "board" on a rig
     transport: str
+    target: str                              # where it ran: emulated, qemu, ... or "rig"
     seed: int
     config_json: str                         # the config as JSON (hilbench.config.parse_config reads it)
     config: BenchConfig | None               # None if the recorded config could not be rebuilt
@@ -44,7 +47,7 @@ class Measurement:
     started_unix_s: float | None
     streams: Mapping[str, Mapping[str, np.ndarray]]
     events: Sequence[Event]
-    status: str                              # completed, aborted, fault, truncated
+    status: RunStatus                        # completed, aborted, fault; truncated (a recording never closed)
     verdict: Mapping[str, Any] | None        # Verdict.to_dict(); None if the run never got one
     hilbench_version: str = "unknown"
 
@@ -63,7 +66,8 @@ class Measurement:
         started = info.get("started_unix_s")
         return cls(config_name=str(info.get("config_name", "")), config_source=str(info.get("config_source", "")),
                    design_hash=str(info.get("design_hash", "")), controller=str(info.get("controller", "")),
-                   transport=str(info.get("transport", "")), seed=int(info.get("seed", 0) or 0),
+                   transport=str(info.get("transport", "")), target=str(info.get("target", "") or "emulated"),
+                   seed=int(info.get("seed", 0) or 0),
                    config_json=str(info.get("config_json", "{}")), config=recording.config,
                    plant_dt_s=float(info.get("plant_dt_s", 0.001)), task_period_s=float(info.get("task_period_s", 0.01)),
                    started_unix_s=float(started) if started is not None else None, streams=recording.streams,
@@ -72,7 +76,7 @@ class Measurement:
 
     @classmethod
     def from_run(cls, info: RunInfo, streams: Mapping[str, Mapping[str, np.ndarray]], events: Sequence[Event],
-                 status: str, verdict: Mapping[str, Any] | None, started_unix_s: float | None) -> "Measurement":
+                 status: RunStatus, verdict: Mapping[str, Any] | None, started_unix_s: float | None) -> "Measurement":
         """A live run: its RunInfo (the config is rebuilt from it as replay rebuilds it)."""
         from hilbench.config import parse_config
         from hilbench.record.rerun_recorder import config_json
@@ -87,9 +91,10 @@ class Measurement:
         dt = float(plant_cfg.get("dt", 0.001)) if isinstance(plant_cfg, Mapping) else 0.001
         period = float(ctrl_cfg.get("T", 0.01)) if isinstance(ctrl_cfg, Mapping) else 0.01
         return cls(config_name=info.config_name, config_source=info.config_source, design_hash=info.design_hash,
-                   controller=info.controller, transport=info.transport, seed=int(info.seed), config_json=text,
+                   controller=info.controller, transport=info.transport, target=info.target, seed=int(info.seed),
+                   config_json=text,
                    config=config, plant_dt_s=dt, task_period_s=period, started_unix_s=started_unix_s,
-                   streams=streams, events=list(events), status=status, verdict=verdict,
+                   streams=streams, events=list(events), status=RunStatus(status), verdict=verdict,
                    hilbench_version=hilbench_version())
 
 
@@ -110,6 +115,7 @@ class FileExport:
 
     path: Path
     write: Export
+    what: str            # for messages: "MF4 measurement", "figure"
 
 
 class ExportRecorder(MemoryRecorder):
@@ -124,7 +130,7 @@ class ExportRecorder(MemoryRecorder):
         self.exports = list(exports)
         self.verdict_dict: Mapping[str, Any] | None = None
         self.started_unix_s: float | None = None
-        self.written: list[Path] = []
+        self.written: list[FileExport] = []   # the exports written, in order
 
     def _open(self, info: RunInfo) -> None:
         super()._open(info)
@@ -134,7 +140,7 @@ class ExportRecorder(MemoryRecorder):
         self.verdict_dict = dict(verdict)
         super()._verdict(t_s, verdict)
 
-    def _close(self, status: str) -> None:
+    def _close(self, status: RunStatus) -> None:
         if self.status is not None or self.info is None:
             return
         super()._close(status)
@@ -144,7 +150,7 @@ class ExportRecorder(MemoryRecorder):
         for export in self.exports:
             try:
                 export.write(measurement, export.path)
-                self.written.append(export.path)
+                self.written.append(export)
             except HilbenchError as exc:
                 failure = failure or exc
         if failure is not None:

@@ -26,8 +26,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from hilbench.errors import ConfigError, RecordingError
-from hilbench.record.base import Event
-from hilbench.record.channels import PROBLEM_EVENT_KINDS, EventKind, channel_info, is_change
+from hilbench.record.base import Event, EventKind
+from hilbench.record.channels import PROBLEM_EVENT_KINDS, channel_info, is_change
 from hilbench.record.measurement import FileExport, Measurement, check_output_path, replaced_atomically
 
 if TYPE_CHECKING:   # pragma: no cover
@@ -92,7 +92,8 @@ def header_properties(measurement: Measurement) -> dict[str, str]:
     m, verdict = measurement, measurement.verdict or {}
     c = m.config.controller if m.config is not None else None
     props = {"config_name": m.config_name, "config_source": m.config_source, "design_hash": m.design_hash,
-             "controller": m.controller, "transport": m.transport, "seed": str(m.seed), "status": m.status,
+             "controller": m.controller, "target": m.target, "transport": m.transport, "seed": str(m.seed),
+             "status": m.status.value,
              "verdict": str(verdict.get("verdict", "none")), "hilbench_version": m.hilbench_version,
              "plant_dt_s": repr(m.plant_dt_s), "task_period_s": repr(m.task_period_s)}
     if c is not None:
@@ -164,4 +165,4 @@ def mf4_export(path: str | Path) -> FileExport:
     """`hilbench run --mf4`: the run's MF4, written when the run ends (an `ExportRecorder` export).
     asammdf and the path are checked now, before anything runs."""
     import_asammdf()
-    return FileExport(check_output_path(path, "MF4", ConfigError), write_mf4)
+    return FileExport(check_output_path(path, "MF4", ConfigError), write_mf4, "MF4 measurement")
