@@ -66,7 +66,10 @@ def test_the_title_has_the_design_and_the_verdict(measurement, recording):
     assert recording.info["design_hash"] in design
     for part in ("N = 20", "T = 10 ms", "Qy = 10", "Ru = 0.01"):
         assert part in design
-    assert "run completed" in run
+    assert "run completed" in run and "C firmware (host build) on the emulated MCU" in run
+    assert "C firmware's ARM ELF in qemu-system-arm" in title_lines(dataclasses.replace(measurement, target="qemu"))[2]
+    rig = dataclasses.replace(measurement, controller="board", target="rig", transport="serial shim on /dev/ttyACM0")
+    assert "the board's own firmware, real time over serial shim on /dev/ttyACM0" in title_lines(rig)[2]
     fig = draw_figure(measurement)
     assert fig.get_suptitle() == headline
     assert design in fig.subfigs[0].get_suptitle()

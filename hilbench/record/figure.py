@@ -47,7 +47,10 @@ STYLE = {"font.size": 9, "axes.titlesize": 10, "axes.titleweight": "bold", "axes
          "axes.labelsize": 9, "axes.spines.top": False, "axes.spines.right": False, "axes.grid": True,
          "grid.alpha": 0.35, "grid.linewidth": 0.6, "legend.fontsize": 8, "legend.framealpha": 0.85,
          "xtick.labelsize": 8, "ytick.labelsize": 8, "lines.linewidth": 1.1, "svg.fonttype": "path"}
-CONTROLLER_NAMES = {"c": "C firmware (host build)", "python": "Python oracle", "qemu": "C firmware (ARM ELF in QEMU)"}
+# What ran where, by (controller, target) as RunInfo names them.
+RUN_DESCRIPTIONS = {("c", "emulated"): "C firmware (host build) on the emulated MCU",
+                    ("python", "emulated"): "Python oracle of the firmware on the emulated MCU",
+                    ("c", "qemu"): "C firmware's ARM ELF in qemu-system-arm"}
 
 
 def supported_formats() -> dict[str, str]:
@@ -95,7 +98,11 @@ def title_lines(measurement: Measurement) -> tuple[str, str, str]:
                   f"Ru = {_matrix_text(c.Ru)},  u in [{c.u_min:g}, {c.u_max:g}] V")
     else:
         design = f"design {m.design_hash} (the recorded config could not be rebuilt)"
-    run = f"controller: {CONTROLLER_NAMES.get(m.controller, m.controller)}  ·  {m.transport}  ·  run {m.status}"
+    if m.target == "rig":
+        ran = f"the board's own firmware, real time over {m.transport}"
+    else:
+        ran = RUN_DESCRIPTIONS.get((m.controller, m.target), f"controller {m.controller} on {m.target} ({m.transport})")
+    run = f"{ran}  ·  run {m.status}"
     reason = str(verdict.get("reason") or "")
     if m.status != RunStatus.COMPLETED and reason:
         run += f" ({reason})"
