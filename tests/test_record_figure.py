@@ -183,6 +183,6 @@ def test_bad_figure_paths_exit_2(recording, tmp_path, capsys):
     assert "cannot write a figure as .docx" in err and ".pdf" in err and ".svg" in err
     log = tmp_path / "never.rrd"
     assert main(["run", "--log", str(log), "--png", str(tmp_path / "figure")]) == EXIT_USAGE
-    assert "a file without an extension" in capsys.readouterr().err and not log.exists()
+    assert "no file extension to choose the figure's format by" in capsys.readouterr().err and not log.exists()
     assert main(["run", "--no-log", "--png", str(tmp_path / "no" / "f.png")]) == EXIT_USAGE
     assert "cannot write PNG figure (no directory" in capsys.readouterr().err

@@ -10,7 +10,7 @@ One page, drawn headless with matplotlib (no pyplot, no global state):
   plant's true state one task period later, per state, in that state's unit;
 - every change made to the running experiment (calibrations, pushes: the events that are not
   the run's own, `channels.is_change`) as a numbered line on every time axis, listed under the
-  plots; overruns, faults and aborts as red lines.
+  plots; overruns, faults, aborts and recorder failures as red lines.
 
 The format follows the file's extension: .png, .pdf, .svg (and the others matplotlib writes).
 """
@@ -65,8 +65,9 @@ def figure_format(path: Path, error: type[HilbenchError] = RecordingError) -> st
     formats = supported_formats()
     ext = path.suffix.lower().lstrip(".")
     if ext not in formats:
-        raise error(f"{path}: cannot write a figure as {('.' + ext) if ext else 'a file without an extension'}; "
-                    f"use one of {', '.join('.' + f for f in sorted(formats))} (e.g. .png, .pdf, .svg)")
+        problem = f"cannot write a figure as .{ext}" if ext else "no file extension to choose the figure's format by"
+        raise error(f"{path}: {problem}; use one of {', '.join('.' + f for f in sorted(formats))} "
+                    f"(e.g. .png, .pdf, .svg)")
     return ext
 
 
