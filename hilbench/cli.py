@@ -47,6 +47,10 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON "
                      "(every output path is checked before the run starts)")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
+    run.add_argument("--mf4", metavar="PATH", help="write an ASAM MDF 4 measurement (asammdf): both streams, "
+                     "units, events, config and design hash in the header")
+    run.add_argument("--png", metavar="PATH", help="draw the hand-in figure (as `replay --png`; .png, .pdf or "
+                     ".svg by the extension)")
     from hilbench.targets import DEFAULT_TARGET, TARGETS   # a light module: the names and their factories' paths
 
     run.add_argument("--target", default=None, metavar="NAME",
@@ -69,7 +73,10 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("--view", action="store_true", help="open it in the rerun viewer (bound to 127.0.0.1)")
     replay.add_argument("--csv", metavar="PATH", help="export the plant signals as CSV (as `run --csv`)")
     replay.add_argument("--mat", metavar="PATH", help="export a ControlDesk-like MAT capture (X time, Y signals)")
-    replay.add_argument("--png", metavar="PATH", help="draw the state plots (like the handout's Figure 1)")
+    replay.add_argument("--mf4", metavar="PATH", help="export an ASAM MDF 4 measurement (asammdf): both streams, "
+                        "units, events, config and design hash in the header")
+    replay.add_argument("--png", metavar="PATH", help="draw the hand-in figure: states with the verdict's limits, "
+                        "observer error, changes; .png, .pdf or .svg by the extension")
     replay.add_argument("--json", metavar="PATH", help="write the re-evaluated verdict as JSON")
     replay.add_argument("--redrive", action="store_true",
                         help="feed the recorded sensor stream to the current controller, compare its commands")
@@ -181,6 +188,30 @@ def _recorders(args: argparse.Namespace,
     return [recorder], recorder, viewer
 
 
+def _export_recorders(args: argparse.Namespace) -> list[Recorder]:
+    """--mf4 and --png: one recorder that writes them when the run ends, whatever ends it; paths checked now."""
+    from hilbench.record.measurement import ExportRecorder, FileExport
+
+    exports: list[FileExport] = []
+    if args.mf4:
+        from hilbench.record.mf4 import mf4_export
+        exports.append(mf4_export(args.mf4))
+    if args.png:
+        from hilbench.record.figure import figure_export
+        exports.append(figure_export(args.png))
+    return [ExportRecorder(exports)] if exports else []
+
+
+def _report_exports(recorders: Sequence[Recorder]) -> None:
+    """Say which of --mf4/--png were written (one that failed is reported with the recorder failures)."""
+    from hilbench.record.measurement import ExportRecorder
+
+    for recorder in recorders:
+        if isinstance(recorder, ExportRecorder):
+            for export in recorder.written:
+                print(f"{export.what} written to {export.path}")
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.assemble import run_scenario
     from hilbench.config import check_duration, load_config
@@ -206,7 +237,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     else:
         controller = check_target(target_name, args.controller)
     progress = _ProgressLine()
+    exports = _export_recorders(args)   # before the viewer starts: a bad path must not leave one running
     recorders, recorder, viewer = _recorders(args, config.name)
+    recorders += exports
     if rig is None:
         print(f"hilbench run: {config.name} ({config.source}), controller {controller}, "
               f"{target_named(target_name).description}, lockstep")
@@ -224,6 +257,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
                                   rig=rig, recorders=recorders, target=target_name)
             progress.done()
             code = _report_run(args, result, recorder)
+            _report_exports(exports)
         if viewer is not None:
             _keep_viewer(viewer)
     finally:
@@ -311,9 +345,13 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     if args.mat:
         name = replay.export_mat(recording, args.mat)
         print(f"ControlDesk-like capture written to {args.mat} (variable {name}: X time, Y signals)")
+    if args.mf4:
+        from hilbench.record.mf4 import export_mf4
+        export_mf4(recording, args.mf4)
+        print(f"MF4 measurement written to {args.mf4} (channel groups plant and mcu, {len(recording.events)} events)")
     if args.png:
         replay.export_png(recording, args.png)
-        print(f"state plots written to {args.png}")
+        print(f"figure written to {args.png}")
     if args.redrive:
         if args.tolerance < 0:
             raise ConfigError(f"--tolerance: expected a number of DAC codes >= 0, got {args.tolerance}")

@@ -14,7 +14,7 @@ from typing import Mapping
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
-from hilbench.errors import HilbenchError, OutputError
+from hilbench.errors import OutputError
 from hilbench.scenario.status import RunStatus
 
 METRIC_NAMES = ("theta_max_abs_rad", "theta_final_abs_rad", "v_track_err_mean_mps", "u_max_abs_volts",
