@@ -29,8 +29,8 @@ PACKAGE = "hilbench"
 
 # Bottom first. A layer may import itself and any layer before it in this list.
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    ("errors", ("hilbench", "hilbench.errors", "hilbench.frames")),   # the package root matches itself only
-                                                                   # frames.py: the tick's data (the link branch)
+    # The package root matches itself only; frames.py is the tick's data; outputs.py the output-file checks.
+    ("errors", ("hilbench", "hilbench.errors", "hilbench.frames", "hilbench.outputs")),
     ("config", ("hilbench.config",)),
     ("rig config", ("hilbench.rig.schema", "hilbench.rig.fieldbus")),   # the typed rig TOML, read by io/
     ("model", ("hilbench.model",)),
