@@ -350,7 +350,8 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         export_mf4(recording, args.mf4)
         print(f"MF4 measurement written to {args.mf4} (channel groups plant and mcu, {len(recording.events)} events)")
     if args.png:
-        replay.export_png(recording, args.png)
+        from hilbench.record.figure import export_figure
+        export_figure(recording, args.png)
         print(f"figure written to {args.png}")
     if args.redrive:
         if args.tolerance < 0:

@@ -890,13 +890,6 @@ def export_mat(recording: Recording, path: str | Path) -> str:
     return name
 
 
-def export_png(recording: Recording, path: str | Path) -> None:
-    """The hand-in figure (hilbench/record/figure.py); .png, .pdf or .svg by the extension."""
-    from hilbench.record.figure import export_figure
-
-    export_figure(recording, path)
-
-
 # -- re-drive ------------------------------------------------------------------------------------
 
 PARITY_DAC_CODES = 1   # the C firmware and the Python oracle may differ by one DAC code (float32 vs float64)
