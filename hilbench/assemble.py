@@ -73,18 +73,30 @@ class _CloseAfterVerdict(Recorder):
 
 def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, duration_s: float | None = None,
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
-                 design: Design | None = None, rig: "RigConfig | None" = None) -> RunResult:
+                 design: Design | None = None, rig: "RigConfig | None" = None, target: str = "emulated",
+                 elf: str | None = None, strict: bool | None = None) -> RunResult:
     """Run the scenario in lockstep against the emulated MCU running `controller`, or, given a
     rig, in real time against the board behind the rig's transport (the board runs its own
     controller then).
 
     `recorders` see the whole run, then the verdict, and are closed last, whatever ends the run.
+    target="f446": the board's ELF (`elf`, default the one `make -C firmware arm` builds) on the
+    emulated STM32F446 in lockstep (hilbench/mcu/f446); `strict` makes its rule warnings faults.
     """
     held = [_CloseAfterVerdict(r) for r in recorders]
     failure: BaseException | None = None
     try:
         design = design or design_from_config(config)
-        if rig is None:
+        elf_info: dict[str, str] = {}
+        if target == "f446":
+            from hilbench.mcu.f446 import open_f446
+
+            transport = open_f446(config, design, elf=elf, strict=strict)
+            elf_info = {"path": str(transport.image.path), "sha256": transport.image.sha256}
+            clock = VirtualClock()
+            trigger = {"trigger_by_bench": config.f446.start == "trigger"}
+            controller = f"the board ELF on the emulated STM32F446 ({transport.image.path})"
+        elif rig is None:
             firmware = make_firmware(controller, config, design)
             try:
                 mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
@@ -115,6 +127,8 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
         outcome = bench.run(duration_s)
         verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
                            outcome.status, outcome.reason, mcu_observable=transport.reports_telemetry)
+        if elf_info:
+            verdict.extra["elf"] = elf_info
         for h in held:
             h.inner.verdict(outcome.end_t_s, verdict.to_dict())
     except BaseException as exc:

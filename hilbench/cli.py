@@ -40,9 +40,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--controller", default=None, help="firmware the emulated MCU runs: c (the C firmware, default) or python (the oracle)")
     run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
-    run.add_argument("--target", choices=("emulated", "qemu"), default="emulated",
-                     help="where the firmware runs in lockstep: emulated (the emulated MCU, default) or qemu "
-                     "(the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
+    run.add_argument("--target", choices=("emulated", "qemu", "f446"), default="emulated",
+                     help="where the firmware runs in lockstep: emulated (the emulated MCU, default), qemu "
+                     "(the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported) or f446 "
+                     "(the board's ELF, byte for byte, on an emulated STM32F446: instruction-count time)")
+    run.add_argument("--elf", metavar="PATH", help="--target f446: run this STM32F446 ELF instead of the one "
+                     "`make -C firmware arm` builds (wired as the [f446] config section says)")
+    run.add_argument("--strict", action="store_true", help="--target f446: rule-check warnings (RM0390, the "
+                     "datasheet) end the run as faults")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
@@ -172,6 +177,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
         if args.controller is not None or args.rig:
             raise ConfigError("--target qemu: runs the C firmware's ARM build itself; leave out --controller and --rig")
         controller = "qemu"
+    elf_path = None
+    if args.target != "f446" and (args.elf or args.strict):
+        raise ConfigError("--elf and --strict: only with --target f446")
+    if args.target == "f446":
+        if args.controller is not None or args.rig:
+            raise ConfigError("--target f446: runs the board's ELF itself; leave out --controller and --rig")
+        elf_path = _f446_elf(args, config)
     rig = None
     if args.rig:
         from hilbench.rig import load_rig
@@ -180,7 +192,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
         raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
     progress = _ProgressLine()
     recorders, recorder, viewer = _recorders(args, config.name)
-    if controller == "qemu":
+    if elf_path is not None:
+        print(f"hilbench run: {config.name} ({config.source}), {elf_path[0]} (sha256 {elf_path[1]}) on the "
+              f"emulated STM32F446 (unicorn, instruction-count time), lockstep")
+    elif controller == "qemu":
         print(f"hilbench run: {config.name} ({config.source}), C firmware ARM ELF in qemu-system-arm "
               f"(netduinoplus2, -icount shift=0), lockstep")
     elif rig is None:
@@ -193,7 +208,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     try:
         with _sigterm_as_interrupt():
             result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress,
-                                  rig=rig, recorders=recorders)
+                                  rig=rig, recorders=recorders, target="f446" if elf_path else "emulated",
+                                  elf=elf_path[0] if elf_path else None, strict=args.strict or None)
         progress.done()
         for line in result.outcome.details:
             print(line)
@@ -214,6 +230,23 @@ def _cmd_run(args: argparse.Namespace) -> int:
         if viewer is not None and viewer.mode == "web":
             viewer.stop()
     return EXIT_PASS if result.verdict.passed else EXIT_FAIL
+
+
+def _f446_elf(args: argparse.Namespace, config: object) -> tuple[str, str]:
+    """--target f446: the ELF to run (built with `make -C firmware arm` unless --elf), checked before
+    anything runs: (path, sha256)."""
+    from hilbench.mcu.f446 import board_elf, require_unicorn
+
+    require_unicorn()
+    from hilbench.mcu.f446.elf import load_elf
+
+    if args.elf:
+        path = Path(args.elf)
+    else:
+        from hilbench.design import design_from_config
+        path = board_elf(config, design_from_config(config))   # type: ignore[arg-type]
+    image = load_elf(path)
+    return str(image.path), image.sha256
 
 
 def _keep_viewer(viewer: Viewer) -> None:

@@ -122,6 +122,10 @@ def _convert(value: Any, kind: str, at: str) -> Any:
         if not isinstance(value, str):
             raise ConfigError(f"{at}: expected a string, got {value!r}")
         return value
+    if kind == "strlist":
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise ConfigError(f"{at}: expected a list of strings, got {value!r}")
+        return tuple(value)
     if kind == "matrix":
         return _matrix(value, at)
     if kind in ("strmap", "valuemap"):

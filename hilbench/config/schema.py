@@ -164,6 +164,61 @@ class VerdictConfig:
                                     "allowed excess of |u| over the controller bounds [V]")
 
 
+F446_START_METHODS = ("console", "trigger")
+F446_READY_WHEN = ("first_output", "boot_delay")
+F446_TIMERS = ("TIM2", "TIM3", "TIM4", "TIM5")
+F446_USARTS = ("USART1", "USART2", "USART6")
+
+
+def _pin_name(name: str) -> bool:
+    return len(name) in (3, 4) and name[:2] in ("PA", "PB", "PC") and name[2:].isdigit() and int(name[2:]) < 16
+
+
+def _regex(text: str) -> bool:
+    import re
+    try:
+        re.compile(text)
+    except re.error:
+        return False
+    return True
+
+
+@dataclass(frozen=True)
+class F446Config:
+    """`--target f446`: how the emulated STM32F446 is wired to the bench and started (the lab's wiring)."""
+
+    encoder_timer: str = spec("TIM3", "str", lambda s: s in F446_TIMERS, " or ".join(F446_TIMERS),
+                              "timer in encoder mode that counts the wheel's quadrature edges")
+    encoder_pins: tuple[str, ...] = spec(("PA6", "PA7"), "strlist", lambda p: len(p) == 2 and all(map(_pin_name, p)),
+                                         "two pin names like [\"PA6\", \"PA7\"]", "the encoder's A and B lines (timer CH1, CH2)")
+    pot_pin: str = spec("PA0", "str", _pin_name, "a pin name like \"PA0\"", "potentiometer pin (ADC1 input)")
+    dac_pin: str = spec("PA4", "str", lambda s: s in ("PA4", "PA5"), "\"PA4\" (DAC channel 1) or \"PA5\" (channel 2)",
+                        "motor command: the DAC output pin")
+    trigger_pin: str = spec("PA12", "str", _pin_name, "a pin name like \"PA12\"",
+                            "the active-low trigger line (open drain, the bench's pull-up)")
+    console_usart: str = spec("USART2", "str", lambda s: s in F446_USARTS, " or ".join(F446_USARTS),
+                              "the console USART (baud rate: whatever the firmware programs)")
+    start: str = spec("console", "str", lambda s: s in F446_START_METHODS, " or ".join(F446_START_METHODS),
+                      "how the controller is started: type start_command on the console, or the bench pulls the "
+                      "trigger pin low")
+    start_command: str = spec("MPC start", "str", lambda s: bool(s.strip()), "a non-empty command",
+                              "start = console: the line typed (the bench's `MPC start`)")
+    ready_when: str = spec("first_output", "str", lambda s: s in F446_READY_WHEN, " or ".join(F446_READY_WHEN),
+                           "the firmware can hear the start: after its first console line, or after boot_delay_s")
+    boot_delay_s: float = spec(0.05, "float", _non_negative, "a time in s >= 0",
+                               "ready_when = boot_delay: virtual seconds from reset before the start")
+    boot_timeout_s: float = spec(2.0, "float", _positive, "a time in s > 0",
+                                 "the firmware must be ready (and answer the start) within this virtual time")
+    task_timeout_s: float = spec(1.0, "float", _positive, "a time in s > 0",
+                                 "after the trigger, the first telemetry line must come within this virtual time")
+    telemetry_pattern: str = spec(r"^MPC (?P<tick>\d+): (?P<cycles>\d+) cycles, (?P<us>\d+) us, qp (?P<qp>\d+)"
+                                  r"(?P<cap> \(cap\))?", "str", _regex, "a Python regular expression",
+                                  "console line of one task tick; groups tick, cycles (or us), qp, cap (optional)")
+    hse_hz: float = spec(8e6, "float", _positive, "a frequency in Hz > 0",
+                         "HSE input (the Nucleo's ST-LINK MCO: 8 MHz)")
+    strict: bool = spec(False, "bool", None, "", "rule-check warnings (RM0390, datasheet) end the run as faults")
+
+
 @dataclass(frozen=True)
 class BenchConfig:
     """A whole bench: robot, controller, observer, sensors, plant, scenario and verdict."""
@@ -177,6 +232,7 @@ class BenchConfig:
     plant: PlantConfig
     scenario: ScenarioConfig
     verdict: VerdictConfig
+    f446: F446Config = F446Config()
 
 
 SECTIONS: dict[str, type] = {
@@ -187,4 +243,5 @@ SECTIONS: dict[str, type] = {
     "plant": PlantConfig,
     "scenario": ScenarioConfig,
     "verdict": VerdictConfig,
+    "f446": F446Config,
 }

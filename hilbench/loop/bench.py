@@ -84,6 +84,7 @@ class Bench:
             state = self.plant.reset(self.config.plant.seed)
             answer = self.transport.console("MPC start")
             self._event(0.0, "start", f"MPC start -> {answer.strip()}")
+            self._transport_events()
             state = self._wait_for_trigger(state)
             self.clock.start()
             status, reason, t = self._loop(state, steps, dt, plant_buf, mcu_buf)
@@ -96,6 +97,13 @@ class Bench:
                 gc.enable()
             self._shut_down(t, plant_buf, mcu_buf, status, reason)
         return RunOutcome(status, reason, wall_seconds() - started, t, self._details())
+
+    def _transport_events(self) -> None:
+        """Events a transport collected itself (the emulated F446's rule warnings), with their times."""
+        drain = getattr(self.transport, "drain_events", None)
+        if callable(drain):
+            for ev in drain():
+                self._event(ev.t_s, ev.kind, ev.message)
 
     def _details(self) -> tuple[str, ...]:
         """One summary line from the clock and one from the transport, where they offer one."""
@@ -196,12 +204,22 @@ class Bench:
     def _shut_down(self, t: float, plant_buf: BlockBuffer, mcu_buf: BlockBuffer, status: str, reason: str) -> None:
         """Safe outputs, trigger released, everything written, whatever ended the run."""
         self.clock.stop()
+        finish = getattr(self.transport, "finish_telemetry", None)
+        if callable(finish) and status == "completed":
+            # A board prints a tick's telemetry line after the tick: the lines still on the wire belong to the run.
+            try:
+                for tm in finish():
+                    mcu_buf.append((t, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged),
+                                    tm.u_next_volts, tm.phi_rad, tm.theta_rad, *tm.mu, tm.compute_instructions))
+            except HilbenchError as exc:
+                self._event(t, "fault", f"telemetry after the run: {exc}")
         try:
             answer = self.transport.console("MPC stop")
             self._event(t, "stop", f"MPC stop -> {answer.strip()}")
         except (HilbenchError, OSError) as exc:
             self._event(t, "fault", f"could not stop the MCU: {exc}")
         self.sensors.trigger.bench_pulls_low = False
+        self._transport_events()
         if status != "completed":
             self._event(t, status, reason)
         plant_buf.flush()

@@ -1,0 +1,62 @@
+"""MCU layer: an emulated STM32F446 that runs the board's ELF unmodified (`--target f446`).
+
+unicorn 2.1 (Cortex-M4) executes the instructions; this package adds what unicorn lacks: the
+NVIC and exception entry/return (system.py), the memory map with its aliases (board.py), the
+peripherals one class each (clocks, gpio, timers, analog, usart), one virtual clock with an
+event queue (events.py), rule checks against RM0390 as data (rules.py), the firmware's console
+telemetry (telemetry.py) and the lockstep Transport (transport.py). unicorn and pyelftools are
+imported only when this target is chosen (`pip install hilbench[f446]`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hilbench.config.schema import BenchConfig
+from hilbench.design.design import Design
+from hilbench.errors import ConfigError, FirmwareError
+
+BOARD_ELF_NAME = "firmware.elf"
+
+
+def require_unicorn() -> None:
+    """Bad input before anything runs: the target needs unicorn and pyelftools."""
+    for module, package in (("unicorn", "unicorn==2.1.4"), ("elftools", "pyelftools==0.33")):
+        try:
+            __import__(module)
+        except ImportError as exc:
+            raise ConfigError(f"--target f446: the Python package {package.split('==')[0]} is not installed "
+                              f"({exc}); install it with `pip install 'hilbench[f446]'` or `pip install {package}`") \
+                from None
+
+
+def board_elf(config: BenchConfig, design: Design, build_root: Path | None = None) -> Path:
+    """The board ELF of this config's design: `make -C firmware arm` into the build cache."""
+    import shutil
+
+    from hilbench.design.header import write_header
+    from hilbench.mcu.c_firmware import default_build_root, make_firmware_target
+
+    if shutil.which("arm-none-eabi-gcc") is None:
+        raise FirmwareError("arm-none-eabi-gcc: not found on PATH; install gcc-arm-none-eabi and "
+                            "libnewlib-arm-none-eabi to build the board firmware (or pass --elf)")
+    build_dir = (build_root or default_build_root()) / design.design_hash
+    header = write_header(config, design, build_dir / "gen" / "mpc_params.h")
+    make_firmware_target("arm", header, build_dir)
+    elf = build_dir / "arm" / BOARD_ELF_NAME
+    if not elf.is_file():
+        raise FirmwareError(f"{elf}: make succeeded but the ELF is not there")
+    return elf
+
+
+def open_f446(config: BenchConfig, design: Design, elf: str | Path | None = None, strict: bool | None = None):   # type: ignore[no-untyped-def]
+    """The lockstep transport running `elf` (default: the board ELF built for this design)."""
+    require_unicorn()
+    from hilbench.mcu.f446.elf import load_elf
+    from hilbench.mcu.f446.transport import F446Transport
+
+    image = load_elf(Path(elf) if elf is not None else board_elf(config, design))
+    return F446Transport(config, image, strict=strict, mu_size=design.nx)
+
+
+__all__ = ["BOARD_ELF_NAME", "board_elf", "open_f446", "require_unicorn"]

@@ -1,0 +1,403 @@
+"""f446: the emulated STM32F446 board: unicorn's Cortex-M4, the memory map, the peripherals,
+the virtual clock and the run loop.
+
+Time is one virtual clock in CPU (HCLK) cycles: an instruction counts one cycle (counted per
+translation block), exception entry 12, return 10, tail-chain 6. This is instruction-count
+time, not a cycle-accurate model (no wait states, bus stalls or FPU latencies). Peripheral
+events share one queue; WFI and WFE sleep to the next event (or interrupt).
+
+Memory map as on the chip: flash at 0x0800_0000 and aliased at 0x0000_0000, SRAM at
+0x2000_0000 with its bit-band alias at 0x2200_0000, the peripherals at 0x4000_0000 with their
+bit-band alias at 0x4200_0000, system memory (flash size, unique ID) at 0x1FFF_0000, and the
+system control space at 0xE000_0000. Any other address faults (BusFault).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import struct
+from typing import Callable
+
+from unicorn import (UC_ARCH_ARM, UC_HOOK_BLOCK, UC_HOOK_INTR, UC_HOOK_MEM_INVALID, UC_MEM_FETCH_UNMAPPED,
+                     UC_MEM_WRITE_PROT, UC_MEM_WRITE_UNMAPPED, UC_MODE_MCLASS, UC_MODE_THUMB, UC_PROT_ALL,
+                     UC_PROT_EXEC, UC_PROT_READ, Uc, UcError)
+from unicorn.arm_const import UC_ARM_REG_MSP, UC_ARM_REG_PC, UC_ARM_REG_SP, UC_CPU_ARM_CORTEX_M4
+
+from hilbench.mcu.f446.analog import ADC, DAC, ADCCommon
+from hilbench.mcu.f446.bus import PERIPH_BASE, PERIPH_SIZE, Bus
+from hilbench.mcu.f446.clocks import FLASH, PWR, RCC, ClockTree
+from hilbench.mcu.f446.elf import FLASH_BASE, FLASH_SIZE, SRAM_BASE, SRAM_SIZE, FirmwareImage
+from hilbench.mcu.f446.events import EventQueue
+from hilbench.mcu.f446.gpio import EXTI, GPIO, SYSCFG, parse_pin
+from hilbench.mcu.f446.rules import RuleChecker, RuleId
+from hilbench.mcu.f446.system import (BUSFAULT, HARDFAULT, MEMMANAGE, SVCALL, TAILCHAIN_CYCLES, USAGEFAULT,
+                                      ENTRY_CYCLES, EXIT_CYCLES, ExceptionModel, FirmwareFault, SystemSpace,
+                                      decode_cfsr, exc_name)
+from hilbench.mcu.f446.timers import Timer
+from hilbench.mcu.f446.usart import USART
+
+SYSMEM_BASE, SYSMEM_SIZE = 0x1FFF_0000, 0x1_0000
+SRAM_BB, PERIPH_BB = 0x2200_0000, 0x4200_0000
+PPB_BASE, PPB_SIZE = 0xE000_0000, 0x10_0000
+WFI, WFE = 0xBF30, 0xBF20
+FAULT_ENABLE_BIT = {MEMMANAGE: 16, BUSFAULT: 17, USAGEFAULT: 18}
+
+
+class StopReason:
+    NONE, DEADLINE, EXCEPTION, SLEEP = range(4)
+
+
+def thumb_block(code: bytes) -> tuple[int, int, bool]:
+    """(instructions, offset of the first FP/coprocessor 10-11 instruction or -1, ends with WFI/WFE)."""
+    n = i = 0
+    fp_at = -1
+    size = len(code)
+    hw = 0
+    while i + 1 < size:
+        hw = code[i] | code[i + 1] << 8
+        if hw >> 11 in (0x1D, 0x1E, 0x1F):
+            if fp_at < 0 and i + 3 < size and hw & 0xEC00 == 0xEC00:
+                hw2 = code[i + 2] | code[i + 3] << 8
+                if hw2 >> 9 & 7 == 5:
+                    fp_at = i
+            i += 4
+        else:
+            i += 2
+        n += 1
+    return n, fp_at, hw in (WFI, WFE)
+
+
+class Board:
+    """An STM32F446 with the lab's wiring, running one firmware image."""
+
+    def __init__(self, image: FirmwareImage, *, hse_hz: float = 8e6, vref_volts: float = 3.3,
+                 rules: RuleChecker | None = None, encoder_timer: str = "TIM3",
+                 encoder_pins: tuple[str, str] = ("PA6", "PA7"), pot_pin: str = "PA0", dac_pin: str = "PA4",
+                 trigger_pin: str = "PA12", console_usart: str = "USART2") -> None:
+        self.image = image
+        self.rules = rules or RuleChecker()
+        self.vref_volts = vref_volts
+        self.cycles = 0
+        self.deadline = 0
+        self.events = EventQueue()
+        self.encoder_edges = 0
+        self.pot_volts = 0.0
+        self.sleeping = False
+        self.stop = StopReason.NONE
+        self.fault_message: str | None = None
+        self.on_console: Callable[[int], None] | None = None
+        self.on_trigger_fell: Callable[[], None] | None = None
+        self.dac_pin, self.pot_pin = dac_pin, pot_pin
+        self.dac_channel = 0 if dac_pin == "PA4" else 1
+        self.trigger_port, self.trigger_bit = parse_pin(trigger_pin)
+        self._blocks: dict[int, tuple[int, int, int, bool]] = {}
+        self._last_wfi = False
+        self._fp_off = True
+        self._unwired_warned: set[int] = set()
+        self.vtor = 0
+        self._setup_cpu()
+        self.nvic = ExceptionModel(self)
+        self.scs = SystemSpace(self)
+        self.bus = Bus(self)
+        attach = self.bus.attach
+        self.rcc: RCC = attach(RCC(self, 0x4002_3800, hse_hz))   # type: ignore[assignment]
+        self.pwr: PWR = attach(PWR(self, 0x4000_7000))   # type: ignore[assignment]
+        self.flash: FLASH = attach(FLASH(self, 0x4002_3C00))   # type: ignore[assignment]
+        self.gpio = [attach(GPIO(self, 0x4002_0000 + 0x400 * i, f"GPIO{p}", i)) for i, p in enumerate("ABC")]
+        self.syscfg: SYSCFG = attach(SYSCFG(self, 0x4001_3800))   # type: ignore[assignment]
+        self.exti: EXTI = attach(EXTI(self, 0x4001_3C00))   # type: ignore[assignment]
+        self.timers = {name: attach(Timer(self, base, name, irq, bit, bits, basic))
+                       for name, base, irq, bit, bits, basic in (
+                           ("TIM2", 0x4000_0000, 28, 0, 32, False), ("TIM3", 0x4000_0400, 29, 1, 16, False),
+                           ("TIM4", 0x4000_0800, 30, 2, 16, False), ("TIM5", 0x4000_0C00, 50, 3, 32, False),
+                           ("TIM6", 0x4000_1000, 54, 4, 16, True), ("TIM7", 0x4000_1400, 55, 5, 16, True))}
+        adc_common = attach(ADCCommon(self, 0x4001_2300))
+        self.adc: ADC = attach(ADC(self, 0x4001_2000, adc_common))   # type: ignore[arg-type,assignment]
+        self.dac: DAC = attach(DAC(self, 0x4000_7400))   # type: ignore[assignment]
+        self.usarts = {name: attach(USART(self, base, name, irq, apb, bit)) for name, base, irq, apb, bit in (
+            ("USART1", 0x4001_1000, 37, 2, 4), ("USART2", 0x4000_4400, 38, 1, 17), ("USART6", 0x4001_1400, 71, 2, 5))}
+        self.console = self.usarts[console_usart]
+        self.console.on_tx = self._console_tx
+        self.timers[encoder_timer].wire_encoder(encoder_pins)   # type: ignore[attr-defined]
+        trig = self.gpio[self.trigger_port]
+        trig.set_bench(pull_up=trig.bench_pull_up | 1 << self.trigger_bit)   # type: ignore[attr-defined]
+        self._trigger_low = False
+        self.trigger_fell_at: int | None = None
+        self._reset_cpu()
+
+    # -- CPU and memory --
+
+    def _setup_cpu(self) -> None:
+        uc = self.uc = Uc(UC_ARCH_ARM, UC_MODE_THUMB | UC_MODE_MCLASS)
+        uc.ctl_set_cpu_model(UC_CPU_ARM_CORTEX_M4)
+        self._flash = ctypes.create_string_buffer(self.image.flash, FLASH_SIZE)
+        self._sram = ctypes.create_string_buffer(SRAM_SIZE)
+        sysmem = bytearray(SYSMEM_SIZE)
+        struct.pack_into("<III", sysmem, 0x7A10, 0x0033_0021, 0x3335_4711, 0x2036_3038)   # unique ID
+        struct.pack_into("<H", sysmem, 0x7A22, FLASH_SIZE // 1024)                       # flash size in KB
+        self._sysmem = ctypes.create_string_buffer(bytes(sysmem), SYSMEM_SIZE)
+        flash_ptr = ctypes.addressof(self._flash)
+        uc.mem_map_ptr(FLASH_BASE, FLASH_SIZE, UC_PROT_READ | UC_PROT_EXEC, flash_ptr)
+        uc.mem_map_ptr(0, FLASH_SIZE, UC_PROT_READ | UC_PROT_EXEC, flash_ptr)            # the boot alias
+        uc.mem_map_ptr(SRAM_BASE, SRAM_SIZE, UC_PROT_ALL, ctypes.addressof(self._sram))
+        uc.mem_map_ptr(SYSMEM_BASE, SYSMEM_SIZE, UC_PROT_READ, ctypes.addressof(self._sysmem))
+        uc.mmio_map(PERIPH_BASE, PERIPH_SIZE, self._periph_read, None, self._periph_write, None)
+        uc.mmio_map(PERIPH_BB, PERIPH_SIZE * 32, self._pbb_read, None, self._pbb_write, None)
+        uc.mmio_map(SRAM_BB, SRAM_SIZE * 32, self._sbb_read, None, self._sbb_write, None)
+        uc.mmio_map(PPB_BASE, PPB_SIZE, self._ppb_read, None, self._ppb_write, None)
+        uc.hook_add(UC_HOOK_BLOCK, self._on_block)
+        uc.hook_add(UC_HOOK_INTR, self._on_intr)
+        uc.hook_add(UC_HOOK_MEM_INVALID, self._on_invalid)
+
+    def _reset_cpu(self) -> None:
+        sp, reset = struct.unpack_from("<II", self.image.flash, 0)
+        self.uc.reg_write(UC_ARM_REG_MSP, sp)
+        self.uc.reg_write(UC_ARM_REG_SP, sp)
+        self.pc = reset & ~1
+
+    def read_vector(self, n: int) -> int:
+        return struct.unpack("<I", self.uc.mem_read(self.vtor + 4 * n, 4))[0] & ~1
+
+    def pc_hex(self) -> str:
+        pc = self.uc.reg_read(UC_ARM_REG_PC)
+        return f"{pc:#010x} ({self.image.function_at(pc)})"
+
+    # -- MMIO callbacks --
+
+    def _periph_read(self, uc: Uc, offset: int, size: int, _: object) -> int:
+        return self.bus.read(offset, size)
+
+    def _periph_write(self, uc: Uc, offset: int, size: int, value: int, _: object) -> None:
+        self.bus.write(offset, size, value)
+
+    def _ppb_read(self, uc: Uc, offset: int, size: int, _: object) -> int:
+        return self.scs.read(offset, size)
+
+    def _ppb_write(self, uc: Uc, offset: int, size: int, value: int, _: object) -> None:
+        self.scs.write(offset, size, value)
+
+    def _pbb_read(self, uc: Uc, offset: int, size: int, _: object) -> int:
+        word, bit = (offset >> 5) << 2, offset >> 2 & 31
+        return self.bus.read(word, 4) >> bit & 1
+
+    def _pbb_write(self, uc: Uc, offset: int, size: int, value: int, _: object) -> None:
+        word, bit = (offset >> 5) << 2, offset >> 2 & 31
+        old = self.bus.read(word, 4)
+        self.bus.write(word, 4, (old & ~(1 << bit)) | (value & 1) << bit)
+
+    def _sbb_read(self, uc: Uc, offset: int, size: int, _: object) -> int:
+        return self._sram.raw[offset >> 5] >> (offset >> 2 & 7) & 1
+
+    def _sbb_write(self, uc: Uc, offset: int, size: int, value: int, _: object) -> None:
+        i, bit = offset >> 5, offset >> 2 & 7
+        byte = self._sram.raw[i]
+        self._sram[i] = bytes([(byte & ~(1 << bit)) | (value & 1) << bit])
+
+    # -- hooks --
+
+    def _on_block(self, uc: Uc, addr: int, size: int, _: object) -> None:
+        info = self._blocks.get(addr)
+        if info is None or info[0] != size:
+            info = self._blocks[addr] = (size, *thumb_block(bytes(uc.mem_read(addr, size))))
+        if self._fp_off and info[2] >= 0:
+            self.fault(USAGEFAULT, 1 << 19, "an FP instruction with the FPU off (SCB_CPACR CP10/CP11 = 0)",
+                       pc=addr + info[2])
+        nvic = self.nvic
+        if nvic.waiting() and nvic.takeable() is not None:
+            uc.reg_write(UC_ARM_REG_PC, addr | 1)   # back to this block's start: nothing of it ran
+            self.stop = StopReason.EXCEPTION
+            uc.emu_stop()
+            return
+        self.cycles += info[1]
+        self._last_wfi = info[3]
+        if self.cycles >= self.deadline:
+            self.stop = StopReason.DEADLINE
+            uc.emu_stop()
+
+    def _on_intr(self, uc: Uc, intno: int, _: object) -> None:
+        pc = uc.reg_read(UC_ARM_REG_PC)
+        if intno == 8 and pc >= 0xFFFFFFE0:                  # EXCP_EXCEPTION_EXIT: a branch to EXC_RETURN
+            nvic = self.nvic
+            self._last_wfi = False
+            ret = nvic.exception_return(pc | 1)
+            n = nvic.takeable()
+            if n is not None:                                # tail-chain
+                ret = nvic.enter(n, ret)
+                self.cycles += TAILCHAIN_CYCLES - ENTRY_CYCLES - EXIT_CYCLES
+            elif not nvic.active and self.scs.scb.value[0x10] & 2:   # SCR.SLEEPONEXIT
+                self.sleeping = True
+                self.stop = StopReason.SLEEP
+                uc.reg_write(UC_ARM_REG_PC, ret | 1)
+                uc.emu_stop()
+                return
+            uc.reg_write(UC_ARM_REG_PC, ret | 1)
+            return
+        if intno == 2:                                       # SVC
+            nvic = self.nvic
+            if nvic.group(nvic.prio_of(SVCALL)) >= nvic.execution_priority():
+                self.fault(HARDFAULT, 0, "SVC with SVCall's priority masked or not above the running one "
+                           "(escalated, HFSR.FORCED)", pc=pc - 2, forced=True)
+            uc.reg_write(UC_ARM_REG_PC, nvic.enter(SVCALL, pc) | 1)
+            return
+        if intno == 1:
+            self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=pc)
+        if intno == 7:
+            self.fault(HARDFAULT, 0, "BKPT with no debugger attached (HFSR.DEBUGEVT)", pc=pc)
+        if intno == 18:
+            self.fault(USAGEFAULT, 1 << 17, "invalid state (a branch to an ARM-state address, bit 0 clear)", pc=pc)
+        if intno == 22:
+            self.fault(USAGEFAULT, 1 << 24, "unaligned access", pc=pc)
+        if intno == 17:
+            self.fault(USAGEFAULT, 1 << 19, "coprocessor instruction with no coprocessor", pc=pc)
+        self.fault(HARDFAULT, 0, f"CPU exception {intno} unicorn raised", pc=pc)
+
+    def _on_invalid(self, uc: Uc, access: int, addr: int, size: int, value: int, _: object) -> bool:
+        pc = uc.reg_read(UC_ARM_REG_PC)
+        sp = uc.reg_read(UC_ARM_REG_SP)
+        if access == UC_MEM_FETCH_UNMAPPED:
+            self._pending_fault = (BUSFAULT, 1 << 8, f"instruction fetch from {addr:#010x}, where nothing is mapped", pc)
+        else:
+            what = "write to" if access in (UC_MEM_WRITE_UNMAPPED, UC_MEM_WRITE_PROT) else "read of"
+            note = ""
+            if SRAM_BASE - 0x1000 <= addr < SRAM_BASE + 0x100 and sp < SRAM_BASE + 0x100:
+                note = f"; SP = {sp:#010x}: a stack overflow below SRAM"
+            elif FLASH_BASE <= addr < FLASH_BASE + FLASH_SIZE or addr < FLASH_SIZE:
+                note = " (flash is read-only: programming it is not modelled)"
+            self._pending_fault = (BUSFAULT, 1 << 9 | 1 << 15, f"{size}-byte {what} {addr:#010x} (BFAR){note}", pc)
+        return False
+
+    # -- faults --
+
+    def fault(self, kind: int, cfsr_bits: int, detail: str, pc: int, forced: bool = False) -> None:
+        """The core takes a fault: the run ends here with the stacked PC and the decoded CFSR."""
+        scb = self.scs.scb
+        scb.value[0x28] |= cfsr_bits
+        name = exc_name(kind)
+        escalated = kind != HARDFAULT and not (scb.value[0x24] >> FAULT_ENABLE_BIT[kind] & 1)
+        if escalated or forced:
+            scb.value[0x2C] |= 1 << 30
+        head = f"HardFault (escalated from {name}: not enabled in SCB_SHCSR)" if escalated else name
+        cfsr = scb.value[0x28]
+        hfsr = scb.value[0x2C]
+        msg = (f"{head} at PC {pc:#010x} ({self.image.function_at(pc)}): {detail}; CFSR = {cfsr:#010x} "
+               f"({decode_cfsr(cfsr)})" + (f", HFSR = {hfsr:#010x} (FORCED)" if hfsr >> 30 & 1 else ""))
+        self.fault_message = msg
+        raise FirmwareFault(f"firmware fault: {msg}")
+
+    def check_stack(self, frame_sp: int, n: int, on_psp: bool) -> None:
+        floor = SRAM_BASE
+        bss_end = self.image.bss_end
+        if not on_psp and bss_end is not None and SRAM_BASE <= bss_end < SRAM_BASE + SRAM_SIZE:
+            floor = bss_end
+        if frame_sp < floor or frame_sp > SRAM_BASE + SRAM_SIZE:
+            where = "below SRAM" if frame_sp < SRAM_BASE else ("into .bss (end " f"{floor:#010x})"
+                                                                if frame_sp < floor else "outside SRAM")
+            self.fault(BUSFAULT, 1 << 12, f"stack overflow: the {exc_name(n)} entry stacks its frame at "
+                       f"{frame_sp:#010x}, {where} ({'PSP' if on_psp else 'MSP'})", pc=self.pc_value())
+
+    def pc_value(self) -> int:
+        return self.uc.reg_read(UC_ARM_REG_PC)
+
+    def fp_access_changed(self) -> None:
+        self._fp_off = not self.scs.scb.cpacr_fp_on()
+
+    # -- the world --
+
+    def clock_changed(self, old: ClockTree, new: ClockTree) -> None:
+        for t in self.timers.values():
+            t.clock_changed()   # type: ignore[attr-defined]
+        self.scs.systick.clock_changed()
+
+    def analog_volts(self, channel: int, pin: str | None) -> float:
+        if pin == self.pot_pin:
+            return self.pot_volts
+        if pin == self.dac_pin:
+            return self.dac.volts(self.dac_channel)
+        if channel not in self._unwired_warned:
+            self._unwired_warned.add(channel)
+            self.rules.violate(RuleId.USAGE, f"ADC1 converts IN{channel}" + (f" ({pin})" if pin else " (internal)")
+                               + ": nothing is wired to it in the bench; it reads 0 V")
+        return 0.0
+
+    def dac_written(self, channel: int) -> None:
+        pass
+
+    def set_inputs(self, encoder_edges: int, pot_volts: float, bench_pulls_trigger_low: bool) -> None:
+        if encoder_edges != self.encoder_edges:
+            old, self.encoder_edges = self.encoder_edges, encoder_edges
+            for t in self.timers.values():
+                if t.wired_pins is not None:   # type: ignore[attr-defined]
+                    t.encoder_moved(old)   # type: ignore[attr-defined]
+        self.pot_volts = pot_volts
+        trig = self.gpio[self.trigger_port]
+        bit = 1 << self.trigger_bit
+        low = trig.bench_low | bit if bench_pulls_trigger_low else trig.bench_low & ~bit   # type: ignore[attr-defined]
+        if low != trig.bench_low:   # type: ignore[attr-defined]
+            trig.set_bench(low=low)   # type: ignore[attr-defined]
+        self._note_trigger()
+
+    def mcu_pulls_trigger_low(self) -> bool:
+        return self.gpio[self.trigger_port].mcu_drives_low(self.trigger_bit)   # type: ignore[attr-defined]
+
+    def trigger_level_low(self) -> bool:
+        return not self.gpio[self.trigger_port].levels() >> self.trigger_bit & 1   # type: ignore[attr-defined]
+
+    def _note_trigger(self) -> None:
+        low = self.trigger_level_low()
+        if low and not self._trigger_low and self.trigger_fell_at is None:
+            self.trigger_fell_at = self.cycles
+            if self.on_trigger_fell is not None:
+                self.on_trigger_fell()
+        self._trigger_low = low
+
+    def dac_volts(self) -> float:
+        return self.dac.volts(self.dac_channel)
+
+    def _console_tx(self, byte: int) -> None:
+        if self.on_console is not None:
+            self.on_console(byte)
+
+    # -- running --
+
+    def run_until(self, target: int) -> None:
+        """Run the firmware until the virtual clock reaches `target` cycles."""
+        uc, nvic, events = self.uc, self.nvic, self.events
+        while self.cycles < target:
+            events.fire_due(self.cycles)
+            self._note_trigger()
+            if nvic.waiting():
+                n = nvic.takeable()
+                if n is not None:
+                    self.pc = nvic.enter(n, self.pc)
+                    self.sleeping = False
+                    continue
+            if self.sleeping:
+                if nvic.waiting() and nvic.wakes_from_sleep():
+                    self.sleeping = False
+                    continue
+                nxt = events.next_cycle()
+                self.cycles = target if nxt is None else max(self.cycles, min(nxt, target))
+                continue
+            nxt = events.next_cycle()
+            self.deadline = target if nxt is None else min(nxt, target)
+            self.stop = StopReason.NONE
+            self._pending_fault = None
+            self._last_wfi = False
+            try:
+                uc.emu_start(self.pc | 1, 0xFFFFFFFE)
+            except UcError as exc:
+                pending = getattr(self, "_pending_fault", None)
+                if pending is not None:
+                    self.fault(pending[0], pending[1], pending[2], pc=pending[3])
+                self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
+            self.pc = uc.reg_read(UC_ARM_REG_PC) & ~1
+            if self.stop in (StopReason.NONE, StopReason.DEADLINE) and self._last_wfi:
+                self.sleeping = True
+            elif self.stop == StopReason.NONE:
+                self.fault(HARDFAULT, 0, "the CPU stopped for no reason the bench knows (not WFI, not a deadline)",
+                           pc=self.pc)
+        self._note_trigger()
+
+    @property
+    def hclk_hz(self) -> int:
+        return self.rcc.tree.hclk_hz
