@@ -51,6 +51,10 @@ class ADC(Peripheral):
         self.done_event: Event | None = None
         self.sampled_code = 0
         self.conversions = 0
+        # Continuous conversion without interrupts or DMA runs "on paper": DR and EOC are computed
+        # when read (no event every few microseconds), the same values the event-driven path gives.
+        self.lazy_start: float | None = None     # cycle the stream of conversions started
+        self.lazy_read = 0                       # conversions consumed by DR reads
 
     def _sequence(self) -> list[int]:
         v = self.value
@@ -85,7 +89,52 @@ class ADC(Peripheral):
                                 f"(ADC_CCR = {self.common.value[0x04]:#010x}, PC {board.pc_hex()})")
         self.value[0x00] |= 1 << 4    # STRT
         self.position = 0
+        cr2 = self.value[0x08]
+        if cr2 >> 1 & 1 and not cr2 >> 8 & 1 and not self.value[0x04] >> 5 & 1:
+            self.lazy_start, self.lazy_read = float(board.cycles), 0
+            return
         self._convert()
+
+    def _lazy_state(self) -> tuple[int, int]:
+        """(conversions completed, DR code of the last one) of the on-paper continuous stream."""
+        assert self.lazy_start is not None
+        board = self.board
+        seq = self._sequence()
+        per_adc = board.rcc.tree.hclk_hz / self.common.adcclk_hz()
+        bits = RES_BITS[self.value[0x04] >> 24 & 3]
+        samples = [self._sample_cycles(ch) for ch in seq]
+        per_seq = sum((smp + bits) * per_adc for smp in samples)
+        elapsed = board.cycles - self.lazy_start
+        full, rest = divmod(elapsed, per_seq)
+        k = int(full) * len(seq)
+        t = 0.0
+        last_start = self.lazy_start + full * per_seq
+        for i, smp in enumerate(samples):
+            length = (smp + bits) * per_adc
+            if t + length > rest:
+                break
+            last_start = self.lazy_start + full * per_seq + t
+            t += length
+            k += 1
+        if k == 0:
+            return 0, self.value[0x4C]
+        i = (k - 1) % len(seq)
+        if t == 0.0:   # the last conversion finished in the previous pass through the sequence
+            last_start = self.lazy_start + full * per_seq - (samples[i] + bits) * per_adc
+        channel = seq[i]
+        volts = board.analog_volts(channel, CHANNEL_PINS.get(channel), last_start + samples[i] * per_adc)
+        full_scale = (1 << bits) - 1
+        code = min(max(round(volts / board.vref_volts * full_scale), 0), full_scale)
+        if self.value[0x08] >> 11 & 1:
+            code <<= 16 - bits
+        return k, code
+
+    def read_SR(self) -> int:
+        if self.lazy_start is not None:
+            k, _ = self._lazy_state()
+            if k > self.lazy_read:
+                self.value[0x00] |= 1 << 1
+        return self.value[0x00]
 
     def _convert(self) -> None:
         board = self.board
@@ -99,7 +148,7 @@ class ADC(Peripheral):
         self.done_event = board.events.schedule(now + round((sample + bits) * per_adc), self._done)
 
     def _sample(self, channel: int, bits: int) -> None:
-        volts = self.board.analog_volts(channel, CHANNEL_PINS.get(channel))
+        volts = self.board.analog_volts(channel, CHANNEL_PINS.get(channel), self.board.cycles)
         vref = self.board.vref_volts
         full = (1 << bits) - 1
         self.sampled_code = min(max(round(volts / vref * full), 0), full)
@@ -134,12 +183,19 @@ class ADC(Peripheral):
         self.board.nvic.set_level(ADC_IRQ, bool(sr >> 1 & 1 and cr1 >> 5 & 1) or bool(sr >> 5 & 1 and cr1 >> 26 & 1))
 
     def _stop(self) -> None:
+        if self.lazy_start is not None:
+            _, self.value[0x4C] = self._lazy_state()
+            self.lazy_start = None
         for e in (self.sample_event, self.done_event):
             if e is not None:
                 e.cancel()
         self.value[0x00] &= ~(1 << 4)
 
     def read_DR(self) -> int:
+        if self.lazy_start is not None:
+            k, code = self._lazy_state()
+            self.lazy_read = k
+            self.value[0x4C] = code
         self.value[0x00] &= ~(1 << 1)    # reading DR clears EOC
         self._irq()
         return self.value[0x4C]
@@ -152,6 +208,9 @@ class ADC(Peripheral):
         self._irq()
 
     def write_CR1(self, value: int) -> None:
+        if self.lazy_start is not None and value >> 5 & 1:
+            self.board.rules.violate(RuleId.UNMODELLED, "ADC1_CR1.EOCIE set while a continuous conversion runs: "
+                                     "takes effect at the next SWSTART in the model")
         self.value[0x04] = value
         self._irq()
 
@@ -163,6 +222,8 @@ class ADC(Peripheral):
         if not value & 1 and old & 1:
             self._stop()
             self.adon_cycle = None
+        elif self.lazy_start is not None and not value >> 1 & 1:
+            self._stop()   # CONT cleared: the stream ends (the conversion under way is dropped)
         if value >> 22 & 1 or value >> 28 & 3 or value >> 20 & 3 or value >> 8 & 1:
             self.board.rules.violate(RuleId.UNMODELLED, f"ADC1_CR2 = {value:#x}: injected channels, external triggers "
                                      "and DMA are not modelled")

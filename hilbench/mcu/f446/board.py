@@ -44,7 +44,18 @@ FAULT_ENABLE_BIT = {MEMMANAGE: 16, BUSFAULT: 17, USAGEFAULT: 18}
 
 
 class StopReason:
-    NONE, DEADLINE, EXCEPTION, SLEEP = range(4)
+    """Why emu_start returned (the values of f446hooks.c)."""
+    NONE, DEADLINE, EXCEPTION, SLEEP, NOCP = range(5)
+
+
+class PyHookState:
+    """What the C block hook shares with Python, for the pure-Python hook."""
+
+    def __init__(self) -> None:
+        self.cycles = self.deadline = self.blocks = 0
+        self.check_irq = self.active_prio = self.wait_group = 0
+        self.group_mask = 0xF0
+        self.stop = self.last_wfi = self.fp_off = self.fault_pc = 0
 
 
 def thumb_block(code: bytes) -> tuple[int, int, bool]:
@@ -73,17 +84,17 @@ class Board:
     def __init__(self, image: FirmwareImage, *, hse_hz: float = 8e6, vref_volts: float = 3.3,
                  rules: RuleChecker | None = None, encoder_timer: str = "TIM3",
                  encoder_pins: tuple[str, str] = ("PA6", "PA7"), pot_pin: str = "PA0", dac_pin: str = "PA4",
-                 trigger_pin: str = "PA12", console_usart: str = "USART2") -> None:
+                 trigger_pin: str = "PA12", console_usart: str = "USART2", native: bool = True) -> None:
         self.image = image
         self.rules = rules or RuleChecker()
         self.vref_volts = vref_volts
-        self.cycles = 0
-        self.deadline = 0
+        self.native = native
+        self.hook_state: PyHookState = PyHookState()
         self.events = EventQueue()
         self.encoder_edges = 0
-        self.pot_volts = 0.0
+        self.pot_volts = self._pot_before = 0.0
+        self._pot_changed_at = 0
         self.sleeping = False
-        self.stop = StopReason.NONE
         self.fault_message: str | None = None
         self.on_console: Callable[[int], None] | None = None
         self.on_trigger_fell: Callable[[], None] | None = None
@@ -91,8 +102,6 @@ class Board:
         self.dac_channel = 0 if dac_pin == "PA4" else 1
         self.trigger_port, self.trigger_bit = parse_pin(trigger_pin)
         self._blocks: dict[int, tuple[int, int, int, bool]] = {}
-        self._last_wfi = False
-        self._fp_off = True
         self._unwired_warned: set[int] = set()
         self.vtor = 0
         self._setup_cpu()
@@ -145,7 +154,12 @@ class Board:
         uc.mmio_map(PERIPH_BB, PERIPH_SIZE * 32, self._pbb_read, None, self._pbb_write, None)
         uc.mmio_map(SRAM_BB, SRAM_SIZE * 32, self._sbb_read, None, self._sbb_write, None)
         uc.mmio_map(PPB_BASE, PPB_SIZE, self._ppb_read, None, self._ppb_write, None)
-        uc.hook_add(UC_HOOK_BLOCK, self._on_block)
+        if self.native:
+            from hilbench.mcu.f446.native import attach
+            self.hook_state = attach(uc)   # type: ignore[assignment]
+        else:
+            uc.hook_add(UC_HOOK_BLOCK, self._on_block)
+        self.hook_state.fp_off = 1
         uc.hook_add(UC_HOOK_INTR, self._on_intr)
         uc.hook_add(UC_HOOK_MEM_INVALID, self._on_invalid)
 
@@ -195,30 +209,45 @@ class Board:
 
     # -- hooks --
 
+    @property
+    def cycles(self) -> int:
+        """The virtual clock: CPU cycles since reset."""
+        return self.hook_state.cycles
+
+    @cycles.setter
+    def cycles(self, value: int) -> None:
+        self.hook_state.cycles = value
+
     def _on_block(self, uc: Uc, addr: int, size: int, _: object) -> None:
+        """The Python twin of f446hooks.c's on_block (no C compiler)."""
+        st = self.hook_state
         info = self._blocks.get(addr)
         if info is None or info[0] != size:
             info = self._blocks[addr] = (size, *thumb_block(bytes(uc.mem_read(addr, size))))
-        if self._fp_off and info[2] >= 0:
-            self.fault(USAGEFAULT, 1 << 19, "an FP instruction with the FPU off (SCB_CPACR CP10/CP11 = 0)",
-                       pc=addr + info[2])
-        nvic = self.nvic
-        if nvic.waiting() and nvic.takeable() is not None:
-            uc.reg_write(UC_ARM_REG_PC, addr | 1)   # back to this block's start: nothing of it ran
-            self.stop = StopReason.EXCEPTION
+        if st.fp_off and info[2] >= 0:
+            st.fault_pc = addr + info[2]
+            uc.reg_write(UC_ARM_REG_PC, addr | 1)
+            st.stop = StopReason.NOCP
             uc.emu_stop()
             return
-        self.cycles += info[1]
-        self._last_wfi = info[3]
-        if self.cycles >= self.deadline:
-            self.stop = StopReason.DEADLINE
+        nvic = self.nvic
+        if st.check_irq and nvic.takeable() is not None:
+            uc.reg_write(UC_ARM_REG_PC, addr | 1)   # back to this block's start: nothing of it ran
+            st.stop = StopReason.EXCEPTION
+            uc.emu_stop()
+            return
+        st.cycles += info[1]
+        st.blocks += 1
+        st.last_wfi = info[3]
+        if st.cycles >= st.deadline:
+            st.stop = StopReason.DEADLINE
             uc.emu_stop()
 
     def _on_intr(self, uc: Uc, intno: int, _: object) -> None:
         pc = uc.reg_read(UC_ARM_REG_PC)
         if intno == 8 and pc >= 0xFFFFFFE0:                  # EXCP_EXCEPTION_EXIT: a branch to EXC_RETURN
             nvic = self.nvic
-            self._last_wfi = False
+            self.hook_state.last_wfi = 0
             ret = nvic.exception_return(pc | 1)
             n = nvic.takeable()
             if n is not None:                                # tail-chain
@@ -226,7 +255,7 @@ class Board:
                 self.cycles += TAILCHAIN_CYCLES - ENTRY_CYCLES - EXIT_CYCLES
             elif not nvic.active and self.scs.scb.value[0x10] & 2:   # SCR.SLEEPONEXIT
                 self.sleeping = True
-                self.stop = StopReason.SLEEP
+                self.hook_state.stop = StopReason.SLEEP
                 uc.reg_write(UC_ARM_REG_PC, ret | 1)
                 uc.emu_stop()
                 return
@@ -299,7 +328,7 @@ class Board:
         return self.uc.reg_read(UC_ARM_REG_PC)
 
     def fp_access_changed(self) -> None:
-        self._fp_off = not self.scs.scb.cpacr_fp_on()
+        self.hook_state.fp_off = int(not self.scs.scb.cpacr_fp_on())
 
     # -- the world --
 
@@ -308,9 +337,10 @@ class Board:
             t.clock_changed()   # type: ignore[attr-defined]
         self.scs.systick.clock_changed()
 
-    def analog_volts(self, channel: int, pin: str | None) -> float:
+    def analog_volts(self, channel: int, pin: str | None, at_cycle: float) -> float:
+        """The pin's voltage at a cycle (the pot's last value before `at_cycle`; the inputs change per frame)."""
         if pin == self.pot_pin:
-            return self.pot_volts
+            return self.pot_volts if at_cycle >= self._pot_changed_at else self._pot_before
         if pin == self.dac_pin:
             return self.dac.volts(self.dac_channel)
         if channel not in self._unwired_warned:
@@ -328,7 +358,8 @@ class Board:
             for t in self.timers.values():
                 if t.wired_pins is not None:   # type: ignore[attr-defined]
                     t.encoder_moved(old)   # type: ignore[attr-defined]
-        self.pot_volts = pot_volts
+        if pot_volts != self.pot_volts:
+            self._pot_before, self.pot_volts, self._pot_changed_at = self.pot_volts, pot_volts, self.cycles
         trig = self.gpio[self.trigger_port]
         bit = 1 << self.trigger_bit
         low = trig.bench_low | bit if bench_pulls_trigger_low else trig.bench_low & ~bit   # type: ignore[attr-defined]
@@ -340,7 +371,7 @@ class Board:
         return self.gpio[self.trigger_port].mcu_drives_low(self.trigger_bit)   # type: ignore[attr-defined]
 
     def trigger_level_low(self) -> bool:
-        return not self.gpio[self.trigger_port].levels() >> self.trigger_bit & 1   # type: ignore[attr-defined]
+        return not self.gpio[self.trigger_port]._levels >> self.trigger_bit & 1   # type: ignore[attr-defined]
 
     def _note_trigger(self) -> None:
         low = self.trigger_level_low()
@@ -379,10 +410,11 @@ class Board:
                 self.cycles = target if nxt is None else max(self.cycles, min(nxt, target))
                 continue
             nxt = events.next_cycle()
-            self.deadline = target if nxt is None else min(nxt, target)
-            self.stop = StopReason.NONE
+            st = self.hook_state
+            st.deadline = target if nxt is None else min(nxt, target)
+            st.stop = StopReason.NONE
+            st.last_wfi = 0
             self._pending_fault = None
-            self._last_wfi = False
             try:
                 uc.emu_start(self.pc | 1, 0xFFFFFFFE)
             except UcError as exc:
@@ -391,9 +423,13 @@ class Board:
                     self.fault(pending[0], pending[1], pending[2], pc=pending[3])
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
             self.pc = uc.reg_read(UC_ARM_REG_PC) & ~1
-            if self.stop in (StopReason.NONE, StopReason.DEADLINE) and self._last_wfi:
+            stop = st.stop
+            if stop == StopReason.NOCP:
+                self.fault(USAGEFAULT, 1 << 19, "an FP instruction with the FPU off (SCB_CPACR CP10/CP11 not "
+                           "enabled)", pc=st.fault_pc)
+            if stop in (StopReason.NONE, StopReason.DEADLINE) and st.last_wfi:
                 self.sleeping = True
-            elif self.stop == StopReason.NONE:
+            elif stop == StopReason.NONE:
                 self.fault(HARDFAULT, 0, "the CPU stopped for no reason the bench knows (not WFI, not a deadline)",
                            pc=self.pc)
         self._note_trigger()

@@ -73,8 +73,9 @@ class ExceptionModel:
         self.active: list[int] = []
         self.prigroup = 0
         self.entries: dict[int, int] = {}
-        self._best: tuple[int, int] | None = None   # (group priority, number) of the best pending, cached
-        self._dirty = True
+        self._best: tuple[int, int] | None = None   # (group priority, number) of the best pending
+        self._active = 256
+        self._waiting = False
 
     # -- priorities --
 
@@ -112,12 +113,10 @@ class ExceptionModel:
     # -- pending --
 
     def changed(self) -> None:
-        self._dirty = True
+        self._refresh()
 
-    def best_pending(self) -> tuple[int, int] | None:
-        """(group priority, exception number) of the pending exception that would go first."""
-        if not self._dirty:
-            return self._best
+    def _refresh(self) -> None:
+        """Recompute the best pending exception and publish what the block hook needs."""
         best: tuple[int, int, int] | None = None
         bits, enabled = self.pending, self.enabled << 16
         n = 0
@@ -130,16 +129,27 @@ class ExceptionModel:
             bits >>= 1
             n += 1
         self._best = (best[0], best[2]) if best is not None else None
-        self._dirty = False
+        self._active = self.active_priority()
+        self._waiting = self._best is not None and self._best[0] < self._active
+        st = self.board.hook_state
+        st.check_irq = int(self._waiting)
+        st.wait_group = self._best[0] if self._best is not None else 1 << 20
+        st.active_prio = self._active
+        st.group_mask = ~((2 << self.prigroup) - 1) & 0xFF
+
+    def best_pending(self) -> tuple[int, int] | None:
+        """(group priority, exception number) of the pending exception that would go first."""
         return self._best
 
     def pend(self, n: int) -> None:
-        self.pending |= 1 << n
-        self._dirty = True
+        if not self.pending >> n & 1:
+            self.pending |= 1 << n
+            self._refresh()
 
     def unpend(self, n: int) -> None:
-        self.pending &= ~(1 << n)
-        self._dirty = True
+        if self.pending >> n & 1:
+            self.pending &= ~(1 << n)
+            self._refresh()
 
     def set_level(self, irq: int, level: bool) -> None:
         """A peripheral's interrupt line: high pends it (unless it is active: it re-pends on return)."""
@@ -154,17 +164,17 @@ class ExceptionModel:
 
     def takeable(self) -> int | None:
         """The exception to take now, if one may preempt what runs."""
-        best = self.best_pending()
-        if best is None or best[0] >= self.active_priority():
+        if not self._waiting:
             return None
+        best = self._best
+        assert best is not None
         if best[0] < self.execution_priority():
             return best[1]
         return None
 
     def waiting(self) -> bool:
         """A pending, enabled exception could preempt the active ones (a mask may still hold it off)."""
-        best = self.best_pending()
-        return best is not None and best[0] < self.active_priority()
+        return self._waiting
 
     def wakes_from_sleep(self) -> bool:
         """WFI wakes on a pending interrupt that would preempt, PRIMASK aside."""
@@ -179,9 +189,7 @@ class ExceptionModel:
     def enter(self, n: int, return_addr: int) -> int:
         """Push the frame of what runs now, switch to handler mode; returns the handler's address."""
         board, uc = self.board, self.board.uc
-        if n >= 16 and self.levels >> (n - 16) & 1 == 0:
-            pass
-        self.unpend(n)
+        self.pending &= ~(1 << n)
         regs = uc.reg_read_batch(BASIC + (UC_ARM_REG_SP, UC_ARM_REG_CONTROL, UC_ARM_REG_XPSR))
         sp, control, xpsr = regs[6], regs[7], regs[8]
         thread = not self.active
@@ -207,6 +215,7 @@ class ExceptionModel:
             uc.reg_write_batch(((UC_ARM_REG_SP, frame_sp), (UC_ARM_REG_CONTROL, control & ~4)))
         uc.reg_write_batch(((UC_ARM_REG_IPSR, n), (UC_ARM_REG_LR, exc_return)))
         self.active.append(n)
+        self._refresh()
         self.entries[n] = self.entries.get(n, 0) + 1
         board.cycles += ENTRY_CYCLES
         return board.read_vector(n)
@@ -252,8 +261,8 @@ class ExceptionModel:
             uc.reg_write_batch(((UC_ARM_REG_IPSR, self.active[-1]), (UC_ARM_REG_SP, new_sp),
                                 (UC_ARM_REG_CONTROL, control)))
         if n >= 16 and self.levels >> (n - 16) & 1:
-            self.pend(n)                                          # the line is still high
-        self._dirty = True
+            self.pending |= 1 << n                                # the line is still high
+        self._refresh()
         board.cycles += EXIT_CYCLES
         return frame[6]
 

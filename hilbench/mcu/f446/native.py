@@ -1,0 +1,95 @@
+"""f446: build and load the C block hook (native/f446hooks.c) against the unicorn wheel's library.
+
+Built on first use into the build cache (`build/f446hooks/<source hash>/`, git-ignored), like
+the firmware's host library; the wheel ships unicorn's headers and libunicorn.so.2. Without a C
+compiler the board falls back to the same hook in Python (about 10x slower).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import fcntl
+import hashlib
+import shutil
+import subprocess
+from pathlib import Path
+
+from hilbench.errors import FirmwareError
+
+SOURCE = Path(__file__).with_name("native") / "f446hooks.c"
+CACHE_SLOTS = 16384
+
+
+class BlockInfo(ctypes.Structure):
+    _fields_ = [("addr", ctypes.c_uint32), ("size", ctypes.c_uint16), ("count", ctypes.c_uint16),
+                ("fp_at", ctypes.c_int16), ("wfi", ctypes.c_uint16)]
+
+
+class HookState(ctypes.Structure):
+    """hb_state of f446hooks.c."""
+
+    _fields_ = [("cycles", ctypes.c_uint64), ("deadline", ctypes.c_uint64), ("check_irq", ctypes.c_int32),
+                ("wait_group", ctypes.c_int32), ("active_prio", ctypes.c_int32), ("group_mask", ctypes.c_uint32),
+                ("stop", ctypes.c_int32), ("last_wfi", ctypes.c_int32), ("fp_off", ctypes.c_int32),
+                ("fault_pc", ctypes.c_uint32), ("blocks", ctypes.c_uint64), ("cache", BlockInfo * CACHE_SLOTS)]
+
+
+def _unicorn_dirs() -> tuple[Path, Path]:
+    import unicorn
+    root = Path(unicorn.__file__).parent
+    return root / "include", root / "lib"
+
+
+def build_root() -> Path:
+    from hilbench.mcu.c_firmware import REPO_ROOT
+    return REPO_ROOT / "build" / "f446hooks"
+
+
+def library_path() -> Path:
+    """Build the hook library if needed; its path."""
+    include, lib = _unicorn_dirs()
+    if not (include / "unicorn" / "unicorn.h").is_file() or not (lib / "libunicorn.so.2").is_file():
+        raise FirmwareError(f"{include.parent}: the unicorn wheel has no C headers or libunicorn.so.2")
+    digest = hashlib.sha256(SOURCE.read_bytes() + str(lib).encode()).hexdigest()[:16]
+    out_dir = build_root() / digest
+    out = out_dir / "libf446hooks.so"
+    if out.is_file():
+        return out
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        raise FirmwareError("cc: no C compiler on PATH for the f446 block hook")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    with open(out_dir / ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if out.is_file():
+            return out
+        command = [cc, "-O2", "-shared", "-fPIC", "-Wall", "-Wextra", "-Werror", f"-I{include}", str(SOURCE),
+                   "-o", str(out) + ".tmp", f"-L{lib}", "-l:libunicorn.so.2", f"-Wl,-rpath,{lib}"]
+        done = subprocess.run(command, capture_output=True, text=True, timeout=120)
+        if done.returncode != 0:
+            raise FirmwareError(f"{SOURCE}: building the f446 block hook failed:\n{done.stderr[-2000:]}")
+        Path(str(out) + ".tmp").rename(out)
+    return out
+
+
+_lib: ctypes.CDLL | None = None
+
+
+def attach(uc: object) -> HookState:
+    """Register the C block hook on this unicorn instance; the state it shares with Python."""
+    global _lib
+    if _lib is None:
+        lib = ctypes.CDLL(str(library_path()))
+        lib.hb_attach.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+        lib.hb_attach.restype = ctypes.c_int
+        lib.hb_state_size.restype = ctypes.c_size_t
+        if lib.hb_state_size() != ctypes.sizeof(HookState):
+            raise FirmwareError(f"{SOURCE}: hb_state is {lib.hb_state_size()} bytes, the Python view "
+                                f"{ctypes.sizeof(HookState)}")
+        _lib = lib
+    state = HookState()
+    handle = getattr(uc, "_uch")
+    err = _lib.hb_attach(handle, ctypes.byref(state))
+    if err != 0:
+        raise FirmwareError(f"unicorn: uc_hook_add for the f446 block hook failed (error {err})")
+    return state
