@@ -18,7 +18,7 @@ import ctypes
 import struct
 from typing import Callable
 
-from unicorn import (UC_ARCH_ARM, UC_HOOK_BLOCK, UC_HOOK_INTR, UC_HOOK_MEM_INVALID, UC_MEM_FETCH_UNMAPPED,
+from unicorn import (UC_ARCH_ARM, UC_HOOK_MEM_INVALID, UC_MEM_FETCH_UNMAPPED,
                      UC_MEM_WRITE_PROT, UC_MEM_WRITE_UNMAPPED, UC_MODE_MCLASS, UC_MODE_THUMB, UC_PROT_ALL,
                      UC_PROT_EXEC, UC_PROT_READ, Uc, UcError)
 from unicorn.arm_const import UC_ARM_REG_MSP, UC_ARM_REG_PC, UC_ARM_REG_SP, UC_CPU_ARM_CORTEX_M4
@@ -30,9 +30,8 @@ from hilbench.mcu.f446.elf import FLASH_BASE, FLASH_SIZE, SRAM_BASE, SRAM_SIZE, 
 from hilbench.mcu.f446.events import EventQueue
 from hilbench.mcu.f446.gpio import EXTI, GPIO, SYSCFG, parse_pin
 from hilbench.mcu.f446.rules import RuleChecker, RuleId
-from hilbench.mcu.f446.system import (BUSFAULT, HARDFAULT, MEMMANAGE, SVCALL, TAILCHAIN_CYCLES, USAGEFAULT,
-                                      ENTRY_CYCLES, EXIT_CYCLES, ExceptionModel, FirmwareFault, SystemSpace,
-                                      decode_cfsr, exc_name)
+from hilbench.mcu.f446.system import (BUSFAULT, HARDFAULT, MEMMANAGE, USAGEFAULT, ExceptionModel, FirmwareFault,
+                                      SystemSpace, decode_cfsr, exc_name)
 from hilbench.mcu.f446.timers import Timer
 from hilbench.mcu.f446.usart import USART
 
@@ -45,17 +44,12 @@ FAULT_ENABLE_BIT = {MEMMANAGE: 16, BUSFAULT: 17, USAGEFAULT: 18}
 
 class StopReason:
     """Why emu_start returned (the values of f446hooks.c)."""
-    NONE, DEADLINE, EXCEPTION, SLEEP, NOCP = range(5)
+    NONE, DEADLINE, EXCEPTION, SLEEP, NOCP, FAULT = range(6)
 
 
-class PyHookState:
-    """What the C block hook shares with Python, for the pure-Python hook."""
-
-    def __init__(self) -> None:
-        self.cycles = self.deadline = self.blocks = 0
-        self.check_irq = self.active_prio = self.wait_group = 0
-        self.group_mask = 0xF0
-        self.stop = self.last_wfi = self.fp_off = self.fault_pc = 0
+class HookFault:
+    """st.fault codes of f446hooks.c."""
+    NONE, EXC_RETURN, STACK, SVC, INTR = range(5)
 
 
 def thumb_block(code: bytes) -> tuple[int, int, bool]:
@@ -84,12 +78,10 @@ class Board:
     def __init__(self, image: FirmwareImage, *, hse_hz: float = 8e6, vref_volts: float = 3.3,
                  rules: RuleChecker | None = None, encoder_timer: str = "TIM3",
                  encoder_pins: tuple[str, str] = ("PA6", "PA7"), pot_pin: str = "PA0", dac_pin: str = "PA4",
-                 trigger_pin: str = "PA12", console_usart: str = "USART2", native: bool = True) -> None:
+                 trigger_pin: str = "PA12", console_usart: str = "USART2") -> None:
         self.image = image
         self.rules = rules or RuleChecker()
         self.vref_volts = vref_volts
-        self.native = native
-        self.hook_state: PyHookState = PyHookState()
         self.events = EventQueue()
         self.encoder_edges = 0
         self.pot_volts = self._pot_before = 0.0
@@ -103,7 +95,6 @@ class Board:
         self.trigger_port, self.trigger_bit = parse_pin(trigger_pin)
         self._blocks: dict[int, tuple[int, int, int, bool]] = {}
         self._unwired_warned: set[int] = set()
-        self.vtor = 0
         self._setup_cpu()
         self.nvic = ExceptionModel(self)
         self.scs = SystemSpace(self)
@@ -154,13 +145,12 @@ class Board:
         uc.mmio_map(PERIPH_BB, PERIPH_SIZE * 32, self._pbb_read, None, self._pbb_write, None)
         uc.mmio_map(SRAM_BB, SRAM_SIZE * 32, self._sbb_read, None, self._sbb_write, None)
         uc.mmio_map(PPB_BASE, PPB_SIZE, self._ppb_read, None, self._ppb_write, None)
-        if self.native:
-            from hilbench.mcu.f446.native import attach
-            self.hook_state = attach(uc)   # type: ignore[assignment]
-        else:
-            uc.hook_add(UC_HOOK_BLOCK, self._on_block)
-        self.hook_state.fp_off = 1
-        uc.hook_add(UC_HOOK_INTR, self._on_intr)
+        from hilbench.mcu.f446.native import attach
+        st = self.hook_state = attach(uc)   # the C block and interrupt hooks (native/f446hooks.c)
+        st.fp_off = 1
+        st.sram_lo, st.sram_hi = SRAM_BASE, SRAM_BASE + SRAM_SIZE
+        bss_end = self.image.bss_end
+        st.msp_floor = bss_end if bss_end is not None and SRAM_BASE <= bss_end < SRAM_BASE + SRAM_SIZE else SRAM_BASE
         uc.hook_add(UC_HOOK_MEM_INVALID, self._on_invalid)
 
     def _reset_cpu(self) -> None:
@@ -170,7 +160,7 @@ class Board:
         self.pc = reset & ~1
 
     def read_vector(self, n: int) -> int:
-        return struct.unpack("<I", self.uc.mem_read(self.vtor + 4 * n, 4))[0] & ~1
+        return struct.unpack("<I", self.uc.mem_read(self.hook_state.vtor + 4 * n, 4))[0] & ~1
 
     def pc_hex(self) -> str:
         pc = self.uc.reg_read(UC_ARM_REG_PC)
@@ -218,68 +208,6 @@ class Board:
     def cycles(self, value: int) -> None:
         self.hook_state.cycles = value
 
-    def _on_block(self, uc: Uc, addr: int, size: int, _: object) -> None:
-        """The Python twin of f446hooks.c's on_block (no C compiler)."""
-        st = self.hook_state
-        info = self._blocks.get(addr)
-        if info is None or info[0] != size:
-            info = self._blocks[addr] = (size, *thumb_block(bytes(uc.mem_read(addr, size))))
-        if st.fp_off and info[2] >= 0:
-            st.fault_pc = addr + info[2]
-            uc.reg_write(UC_ARM_REG_PC, addr | 1)
-            st.stop = StopReason.NOCP
-            uc.emu_stop()
-            return
-        nvic = self.nvic
-        if st.check_irq and nvic.takeable() is not None:
-            uc.reg_write(UC_ARM_REG_PC, addr | 1)   # back to this block's start: nothing of it ran
-            st.stop = StopReason.EXCEPTION
-            uc.emu_stop()
-            return
-        st.cycles += info[1]
-        st.blocks += 1
-        st.last_wfi = info[3]
-        if st.cycles >= st.deadline:
-            st.stop = StopReason.DEADLINE
-            uc.emu_stop()
-
-    def _on_intr(self, uc: Uc, intno: int, _: object) -> None:
-        pc = uc.reg_read(UC_ARM_REG_PC)
-        if intno == 8 and pc >= 0xFFFFFFE0:                  # EXCP_EXCEPTION_EXIT: a branch to EXC_RETURN
-            nvic = self.nvic
-            self.hook_state.last_wfi = 0
-            ret = nvic.exception_return(pc | 1)
-            n = nvic.takeable()
-            if n is not None:                                # tail-chain
-                ret = nvic.enter(n, ret)
-                self.cycles += TAILCHAIN_CYCLES - ENTRY_CYCLES - EXIT_CYCLES
-            elif not nvic.active and self.scs.scb.value[0x10] & 2:   # SCR.SLEEPONEXIT
-                self.sleeping = True
-                self.hook_state.stop = StopReason.SLEEP
-                uc.reg_write(UC_ARM_REG_PC, ret | 1)
-                uc.emu_stop()
-                return
-            uc.reg_write(UC_ARM_REG_PC, ret | 1)
-            return
-        if intno == 2:                                       # SVC
-            nvic = self.nvic
-            if nvic.group(nvic.prio_of(SVCALL)) >= nvic.execution_priority():
-                self.fault(HARDFAULT, 0, "SVC with SVCall's priority masked or not above the running one "
-                           "(escalated, HFSR.FORCED)", pc=pc - 2, forced=True)
-            uc.reg_write(UC_ARM_REG_PC, nvic.enter(SVCALL, pc) | 1)
-            return
-        if intno == 1:
-            self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=pc)
-        if intno == 7:
-            self.fault(HARDFAULT, 0, "BKPT with no debugger attached (HFSR.DEBUGEVT)", pc=pc)
-        if intno == 18:
-            self.fault(USAGEFAULT, 1 << 17, "invalid state (a branch to an ARM-state address, bit 0 clear)", pc=pc)
-        if intno == 22:
-            self.fault(USAGEFAULT, 1 << 24, "unaligned access", pc=pc)
-        if intno == 17:
-            self.fault(USAGEFAULT, 1 << 19, "coprocessor instruction with no coprocessor", pc=pc)
-        self.fault(HARDFAULT, 0, f"CPU exception {intno} unicorn raised", pc=pc)
-
     def _on_invalid(self, uc: Uc, access: int, addr: int, size: int, value: int, _: object) -> bool:
         pc = uc.reg_read(UC_ARM_REG_PC)
         sp = uc.reg_read(UC_ARM_REG_SP)
@@ -313,16 +241,37 @@ class Board:
         self.fault_message = msg
         raise FirmwareFault(f"firmware fault: {msg}")
 
-    def check_stack(self, frame_sp: int, n: int, on_psp: bool) -> None:
-        floor = SRAM_BASE
-        bss_end = self.image.bss_end
-        if not on_psp and bss_end is not None and SRAM_BASE <= bss_end < SRAM_BASE + SRAM_SIZE:
-            floor = bss_end
-        if frame_sp < floor or frame_sp > SRAM_BASE + SRAM_SIZE:
-            where = "below SRAM" if frame_sp < SRAM_BASE else ("into .bss (end " f"{floor:#010x})"
-                                                                if frame_sp < floor else "outside SRAM")
+    def _hook_fault(self) -> None:
+        """The C hook stopped the CPU on a fault: say what it was."""
+        st = self.hook_state
+        code, info = st.fault, st.fault_info
+        if code == HookFault.STACK:
+            frame_sp, n, on_psp, sp = info[0], info[1], info[2], info[3]
+            where = "below SRAM" if frame_sp < SRAM_BASE else (
+                f"into .bss (it ends at {st.msp_floor:#010x})" if frame_sp < st.msp_floor else "outside SRAM")
             self.fault(BUSFAULT, 1 << 12, f"stack overflow: the {exc_name(n)} entry stacks its frame at "
-                       f"{frame_sp:#010x}, {where} ({'PSP' if on_psp else 'MSP'})", pc=self.pc_value())
+                       f"{frame_sp:#010x}, {where} ({'PSP' if on_psp else 'MSP'} = {sp:#010x}; STKERR)",
+                       pc=self.pc_value())
+        if code == HookFault.EXC_RETURN:
+            value, depth, current = info[0], info[1], info[2]
+            self.fault(USAGEFAULT, 1 << 18, f"EXC_RETURN {value:#010x} is invalid here ({exc_name(current)} active, "
+                       f"{depth} nested; INVPC)", pc=self.uc.reg_read(UC_ARM_REG_LR))
+        if code == HookFault.SVC:
+            self.fault(HARDFAULT, 0, "SVC with SVCall's priority not above the running one (escalated)",
+                       pc=st.fault_pc, forced=True)
+        intno = info[0]
+        pc = st.fault_pc
+        if intno == 1:
+            self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=pc)
+        if intno == 7:
+            self.fault(HARDFAULT, 0, "BKPT with no debugger attached (HFSR.DEBUGEVT)", pc=pc)
+        if intno == 18:
+            self.fault(USAGEFAULT, 1 << 17, "invalid state (a branch to an address with bit 0 clear)", pc=pc)
+        if intno == 22:
+            self.fault(USAGEFAULT, 1 << 24, "unaligned access", pc=pc)
+        if intno == 17:
+            self.fault(USAGEFAULT, 1 << 19, "coprocessor instruction with no coprocessor", pc=pc)
+        self.fault(HARDFAULT, 0, f"CPU exception {intno} raised by unicorn", pc=pc)
 
     def pc_value(self) -> int:
         return self.uc.reg_read(UC_ARM_REG_PC)
@@ -397,11 +346,13 @@ class Board:
             events.fire_due(self.cycles)
             self._note_trigger()
             if nvic.waiting():
-                n = nvic.takeable()
-                if n is not None:
-                    self.pc = nvic.enter(n, self.pc)
+                handler = nvic.take(self.pc)
+                if handler:
+                    self.pc = handler
                     self.sleeping = False
                     continue
+                if self.hook_state.fault:
+                    self._hook_fault()
             if self.sleeping:
                 if nvic.waiting() and nvic.wakes_from_sleep():
                     self.sleeping = False
@@ -424,6 +375,8 @@ class Board:
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
             self.pc = uc.reg_read(UC_ARM_REG_PC) & ~1
             stop = st.stop
+            if stop == StopReason.FAULT:
+                self._hook_fault()
             if stop == StopReason.NOCP:
                 self.fault(USAGEFAULT, 1 << 19, "an FP instruction with the FPU off (SCB_CPACR CP10/CP11 not "
                            "enabled)", pc=st.fault_pc)
@@ -432,6 +385,8 @@ class Board:
             elif stop == StopReason.NONE:
                 self.fault(HARDFAULT, 0, "the CPU stopped for no reason the bench knows (not WFI, not a deadline)",
                            pc=self.pc)
+            elif stop == StopReason.SLEEP:
+                self.sleeping = True
         self._note_trigger()
 
     @property

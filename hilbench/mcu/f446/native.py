@@ -1,8 +1,9 @@
 """f446: build and load the C block hook (native/f446hooks.c) against the unicorn wheel's library.
 
 Built on first use into the build cache (`build/f446hooks/<source hash>/`, git-ignored), like
-the firmware's host library; the wheel ships unicorn's headers and libunicorn.so.2. Without a C
-compiler the board falls back to the same hook in Python (about 10x slower).
+the firmware's host library; the wheel ships unicorn's headers and libunicorn.so.2, so nothing
+of unicorn is vendored. The C side holds the exception model's state; Python reads and writes
+it through `HookState` and calls `hb_refresh` after a change.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from hilbench.errors import FirmwareError
 
 SOURCE = Path(__file__).with_name("native") / "f446hooks.c"
 CACHE_SLOTS = 16384
+NUM_EXC = 160
 
 
 class BlockInfo(ctypes.Structure):
@@ -28,10 +30,17 @@ class BlockInfo(ctypes.Structure):
 class HookState(ctypes.Structure):
     """hb_state of f446hooks.c."""
 
-    _fields_ = [("cycles", ctypes.c_uint64), ("deadline", ctypes.c_uint64), ("check_irq", ctypes.c_int32),
-                ("wait_group", ctypes.c_int32), ("active_prio", ctypes.c_int32), ("group_mask", ctypes.c_uint32),
-                ("stop", ctypes.c_int32), ("last_wfi", ctypes.c_int32), ("fp_off", ctypes.c_int32),
-                ("fault_pc", ctypes.c_uint32), ("blocks", ctypes.c_uint64), ("cache", BlockInfo * CACHE_SLOTS)]
+    _fields_ = [("cycles", ctypes.c_uint64), ("deadline", ctypes.c_uint64), ("stop", ctypes.c_int32),
+                ("last_wfi", ctypes.c_int32), ("fp_off", ctypes.c_int32), ("fault_pc", ctypes.c_uint32),
+                ("blocks", ctypes.c_uint64),
+                ("enabled", ctypes.c_uint32 * 4), ("pending", ctypes.c_uint32 * 5), ("levels", ctypes.c_uint32 * 4),
+                ("priority", ctypes.c_uint8 * NUM_EXC), ("active", ctypes.c_int32 * 64), ("n_active", ctypes.c_int32),
+                ("prigroup", ctypes.c_int32), ("vtor", ctypes.c_uint32), ("scr", ctypes.c_uint32),
+                ("fpccr", ctypes.c_uint32), ("fpcar", ctypes.c_uint32), ("msp_floor", ctypes.c_uint32),
+                ("sram_lo", ctypes.c_uint32), ("sram_hi", ctypes.c_uint32), ("fault", ctypes.c_int32),
+                ("fault_info", ctypes.c_uint32 * 4), ("best_n", ctypes.c_int32), ("best_group", ctypes.c_int32),
+                ("active_prio", ctypes.c_int32), ("waiting", ctypes.c_int32), ("entries", ctypes.c_uint32 * NUM_EXC),
+                ("tail_chains", ctypes.c_uint64), ("cache", BlockInfo * CACHE_SLOTS)]
 
 
 def _unicorn_dirs() -> tuple[Path, Path]:
@@ -75,21 +84,31 @@ def library_path() -> Path:
 _lib: ctypes.CDLL | None = None
 
 
-def attach(uc: object) -> HookState:
-    """Register the C block hook on this unicorn instance; the state it shares with Python."""
+def library() -> ctypes.CDLL:
     global _lib
     if _lib is None:
         lib = ctypes.CDLL(str(library_path()))
-        lib.hb_attach.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
-        lib.hb_attach.restype = ctypes.c_int
-        lib.hb_state_size.restype = ctypes.c_size_t
+        vp, i32, u32 = ctypes.c_void_p, ctypes.c_int, ctypes.c_uint32
+        for name, args, res in (("hb_attach", [vp, vp], i32), ("hb_refresh", [vp], None),
+                                ("hb_pend", [vp, i32, i32], None), ("hb_set_level", [vp, i32, i32], None),
+                                ("hb_execution_priority", [vp, vp], i32), ("hb_wakes", [vp, vp], i32),
+                                ("hb_enter", [vp, vp, i32, u32], u32), ("hb_take", [vp, vp, u32], u32),
+                                ("hb_state_size", [], ctypes.c_size_t)):
+            fn = getattr(lib, name)
+            fn.argtypes, fn.restype = args, res
         if lib.hb_state_size() != ctypes.sizeof(HookState):
             raise FirmwareError(f"{SOURCE}: hb_state is {lib.hb_state_size()} bytes, the Python view "
                                 f"{ctypes.sizeof(HookState)}")
         _lib = lib
+    return _lib
+
+
+def attach(uc: object) -> HookState:
+    """Register the C block hook on this unicorn instance; the state it shares with Python."""
+    lib = library()
     state = HookState()
     handle = getattr(uc, "_uch")
-    err = _lib.hb_attach(handle, ctypes.byref(state))
+    err = lib.hb_attach(handle, ctypes.byref(state))
     if err != 0:
         raise FirmwareError(f"unicorn: uc_hook_add for the f446 block hook failed (error {err})")
     return state

@@ -4,25 +4,20 @@ Registers (one class each): NVIC (ISER ICER ISPR ICPR IABR IPR STIR), SCB (CPUID
 SCR CCR SHPR1-3 SHCSR CFSR HFSR MMFAR BFAR CPACR), SysTick, DWT (CTRL, CYCCNT), FPU (FPCCR
 FPCAR FPDSCR), debug (DEMCR, DHCSR) and DBGMCU.
 
-`ExceptionModel` does what the core does on exception entry and return: the 8-word frame (26
-with the FP context when CONTROL.FPCA is set; the FP registers are written at entry, which is
-what lazy stacking leaves in the frame whenever the handler or a context switch looks), the
-stack alignment bit, EXC_RETURN F1/F9/FD/E1/E9/ED, MSP and PSP, priority by group with
-PRIGROUP, preemption and tail-chaining, level-sensitive lines re-pending after return.
-Execution priority includes PRIMASK, FAULTMASK and BASEPRI, read from the CPU when a pending
-exception waits on them: the board checks before every translation block, and unicorn ends a
-block after each MSR and CPS, so a lowered mask lets the exception in at the next instruction.
+`ExceptionModel` is the Python view of the exception model that runs in C (native/f446hooks.c):
+the 8-word frame (26 with the FP context when CONTROL.FPCA is set; the FP registers are written
+at entry, which is what lazy stacking leaves in the frame whenever the handler or a context
+switch looks, and FPCCR.LSPACT/FPCAR read as lazy stacking sets them), the stack alignment bit,
+EXC_RETURN F1/F9/FD/E1/E9/ED, MSP and PSP, priority by group with PRIGROUP, preemption and
+tail-chaining, level-sensitive lines re-pending after return. Execution priority includes
+PRIMASK, FAULTMASK and BASEPRI, read from the CPU before every translation block while a
+pending exception waits on them; unicorn ends a block after each MSR and CPS, so a lowered
+mask lets the exception in at the next instruction.
 """
 
 from __future__ import annotations
 
-import struct
 from typing import TYPE_CHECKING
-
-from unicorn.arm_const import (UC_ARM_REG_APSR, UC_ARM_REG_BASEPRI, UC_ARM_REG_CONTROL, UC_ARM_REG_FAULTMASK,
-                               UC_ARM_REG_FPSCR, UC_ARM_REG_IPSR, UC_ARM_REG_LR, UC_ARM_REG_MSP, UC_ARM_REG_PRIMASK,
-                               UC_ARM_REG_PSP, UC_ARM_REG_R0, UC_ARM_REG_R1, UC_ARM_REG_R2, UC_ARM_REG_R3,
-                               UC_ARM_REG_R12, UC_ARM_REG_S0, UC_ARM_REG_SP, UC_ARM_REG_XPSR)
 
 from hilbench.errors import FirmwareError
 from hilbench.mcu.f446.bus import Peripheral, Reg
@@ -37,9 +32,6 @@ NMI, HARDFAULT, MEMMANAGE, BUSFAULT, USAGEFAULT, SVCALL, DEBUGMON, PENDSV, SYSTI
 EXC_NAMES = {1: "Reset", NMI: "NMI", HARDFAULT: "HardFault", MEMMANAGE: "MemManage", BUSFAULT: "BusFault",
              USAGEFAULT: "UsageFault", SVCALL: "SVCall", DEBUGMON: "DebugMonitor", PENDSV: "PendSV", SYSTICK: "SysTick"}
 VALID_EXC_RETURN = (0xFFFFFFF1, 0xFFFFFFF9, 0xFFFFFFFD, 0xFFFFFFE1, 0xFFFFFFE9, 0xFFFFFFED)
-BASIC = (UC_ARM_REG_R0, UC_ARM_REG_R1, UC_ARM_REG_R2, UC_ARM_REG_R3, UC_ARM_REG_R12, UC_ARM_REG_LR)
-FP_REGS = tuple(UC_ARM_REG_S0 + i for i in range(16)) + (UC_ARM_REG_FPSCR,)
-ENTRY_CYCLES, EXIT_CYCLES, TAILCHAIN_CYCLES = 12, 10, 6
 
 # CFSR bits (RM: MMFSR [7:0], BFSR [15:8], UFSR [31:16]).
 CFSR_BITS = {0: "IACCVIOL", 1: "DACCVIOL", 3: "MUNSTKERR", 4: "MSTKERR", 5: "MLSPERR", 7: "MMARVALID",
@@ -62,212 +54,119 @@ class FirmwareFault(FirmwareError):
 
 
 class ExceptionModel:
-    """Pending, enabled and active exceptions; entry, return and tail-chaining on unicorn's registers."""
+    """Pending, enabled and active exceptions: a view of the C hook's state (native/f446hooks.c),
+    which does the entry, the return and the tail-chaining itself."""
 
     def __init__(self, board: "Board") -> None:
-        self.board = board
-        self.enabled = 0                     # IRQ bits (ISER)
-        self.pending = 0                     # exception-number bits
-        self.levels = 0                      # IRQ lines a peripheral holds high
-        self.priority = bytearray(16 + NUM_IRQS)
-        self.active: list[int] = []
-        self.prigroup = 0
-        self.entries: dict[int, int] = {}
-        self._best: tuple[int, int] | None = None   # (group priority, number) of the best pending
-        self._active = 256
-        self._waiting = False
+        import ctypes
 
-    # -- priorities --
+        from hilbench.mcu.f446.native import library
+
+        self.board = board
+        self.lib = library()
+        self.st = board.hook_state
+        self._uc = board.uc._uch
+        self._st = ctypes.byref(self.st)
+        self.st.fpccr = 0xC000_0000
+        self.lib.hb_refresh(self._st)
+
+    # -- state --
+
+    @staticmethod
+    def _bits(words: "object") -> int:
+        return sum(int(w) << 32 * i for i, w in enumerate(words))   # type: ignore[call-overload]
+
+    @property
+    def enabled(self) -> int:
+        return self._bits(self.st.enabled)
+
+    @enabled.setter
+    def enabled(self, value: int) -> None:
+        for i in range(4):
+            self.st.enabled[i] = value >> 32 * i & 0xFFFFFFFF
+        self.changed()
+
+    @property
+    def pending(self) -> int:
+        return self._bits(self.st.pending)
+
+    @pending.setter
+    def pending(self, value: int) -> None:
+        for i in range(5):
+            self.st.pending[i] = value >> 32 * i & 0xFFFFFFFF
+        self.changed()
+
+    @property
+    def levels(self) -> int:
+        return self._bits(self.st.levels)
+
+    @property
+    def priority(self):   # type: ignore[no-untyped-def]
+        return self.st.priority
+
+    @property
+    def active(self) -> list[int]:
+        return list(self.st.active[:self.st.n_active])
+
+    @property
+    def prigroup(self) -> int:
+        return self.st.prigroup
+
+    @prigroup.setter
+    def prigroup(self, value: int) -> None:
+        self.st.prigroup = value
+        self.changed()
+
+    @property
+    def entries(self) -> dict[int, int]:
+        return {n: c for n, c in enumerate(self.st.entries) if c}
 
     def group(self, prio: int) -> int:
         return prio & ~((2 << self.prigroup) - 1) & 0xFF
 
     def prio_of(self, n: int) -> int:
-        if n == HARDFAULT:
-            return -1
-        if n == NMI:
-            return -2
-        return self.priority[n]
+        return -1 if n == HARDFAULT else -2 if n == NMI else self.st.priority[n]
 
     def active_priority(self) -> int:
-        best = 256
-        for n in self.active:
-            p = self.prio_of(n)
-            p = p if p < 0 else self.group(p)
-            best = min(best, p)
-        return best
+        return self.st.active_prio
 
     def execution_priority(self) -> int:
-        """Active exceptions, then BASEPRI, PRIMASK and FAULTMASK read from the CPU."""
-        uc = self.board.uc
-        prio = self.active_priority()
-        primask, basepri, faultmask = uc.reg_read_batch((UC_ARM_REG_PRIMASK, UC_ARM_REG_BASEPRI, UC_ARM_REG_FAULTMASK))
-        if basepri & 0xF0:
-            prio = min(prio, self.group(basepri & 0xF0))
-        if primask & 1:
-            prio = min(prio, 0)
-        if faultmask & 1:
-            prio = min(prio, -1)
-        return prio
-
-    # -- pending --
-
-    def changed(self) -> None:
-        self._refresh()
-
-    def _refresh(self) -> None:
-        """Recompute the best pending exception and publish what the block hook needs."""
-        best: tuple[int, int, int] | None = None
-        bits, enabled = self.pending, self.enabled << 16
-        n = 0
-        while bits:
-            if bits & 1 and (n < 16 or enabled >> n & 1):
-                p = self.prio_of(n)
-                key = (p if p < 0 else self.group(p), p, n)
-                if best is None or key < best:
-                    best = key
-            bits >>= 1
-            n += 1
-        self._best = (best[0], best[2]) if best is not None else None
-        self._active = self.active_priority()
-        self._waiting = self._best is not None and self._best[0] < self._active
-        st = self.board.hook_state
-        st.check_irq = int(self._waiting)
-        st.wait_group = self._best[0] if self._best is not None else 1 << 20
-        st.active_prio = self._active
-        st.group_mask = ~((2 << self.prigroup) - 1) & 0xFF
+        return self.lib.hb_execution_priority(self._uc, self._st)
 
     def best_pending(self) -> tuple[int, int] | None:
-        """(group priority, exception number) of the pending exception that would go first."""
-        return self._best
+        st = self.st
+        return (st.best_group, st.best_n) if st.best_n >= 0 else None
+
+    # -- changes --
+
+    def changed(self) -> None:
+        self.lib.hb_refresh(self._st)
 
     def pend(self, n: int) -> None:
-        if not self.pending >> n & 1:
-            self.pending |= 1 << n
-            self._refresh()
+        self.lib.hb_pend(self._st, n, 1)
 
     def unpend(self, n: int) -> None:
-        if self.pending >> n & 1:
-            self.pending &= ~(1 << n)
-            self._refresh()
+        self.lib.hb_pend(self._st, n, 0)
 
     def set_level(self, irq: int, level: bool) -> None:
         """A peripheral's interrupt line: high pends it (unless it is active: it re-pends on return)."""
-        bit = 1 << irq
-        if level:
-            if not self.levels & bit:
-                self.levels |= bit
-                if 16 + irq not in self.active:
-                    self.pend(16 + irq)
-        else:
-            self.levels &= ~bit
-
-    def takeable(self) -> int | None:
-        """The exception to take now, if one may preempt what runs."""
-        if not self._waiting:
-            return None
-        best = self._best
-        assert best is not None
-        if best[0] < self.execution_priority():
-            return best[1]
-        return None
+        bit = 1 << (irq & 31)
+        if bool(self.st.levels[irq >> 5] & bit) != level:
+            self.lib.hb_set_level(self._st, irq, int(level))
 
     def waiting(self) -> bool:
-        """A pending, enabled exception could preempt the active ones (a mask may still hold it off)."""
-        return self._waiting
+        """A pending, enabled exception outranks the active ones (a mask may still hold it off)."""
+        return bool(self.st.waiting)
 
     def wakes_from_sleep(self) -> bool:
-        """WFI wakes on a pending interrupt that would preempt, PRIMASK aside."""
-        best = self.best_pending()
-        if best is None or best[0] >= self.active_priority():
-            return False
-        basepri = self.board.uc.reg_read(UC_ARM_REG_BASEPRI) & 0xF0
-        return not basepri or best[0] < self.group(basepri)
+        return bool(self.lib.hb_wakes(self._uc, self._st))
 
-    # -- entry and return --
+    def take(self, return_addr: int) -> int:
+        """Enter the best pending exception if it may preempt now: its handler's address, else 0."""
+        return self.lib.hb_take(self._uc, self._st, return_addr)
 
     def enter(self, n: int, return_addr: int) -> int:
-        """Push the frame of what runs now, switch to handler mode; returns the handler's address."""
-        board, uc = self.board, self.board.uc
-        self.pending &= ~(1 << n)
-        regs = uc.reg_read_batch(BASIC + (UC_ARM_REG_SP, UC_ARM_REG_CONTROL, UC_ARM_REG_XPSR))
-        sp, control, xpsr = regs[6], regs[7], regs[8]
-        thread = not self.active
-        fpca = bool(control & 4)
-        on_psp = thread and bool(control & 2)
-        words = 26 if fpca else 8
-        align = sp >> 2 & 1
-        frame_sp = (sp - 4 * words) & ~4 & 0xFFFFFFFF
-        board.check_stack(frame_sp, n, on_psp)
-        stacked_xpsr = (xpsr & ~(1 << 9) & ~0x1FF) | (self.active[-1] if self.active else 0) | 1 << 24 | align << 9
-        frame = struct.pack("<8I", *regs[:6], return_addr & ~1, stacked_xpsr)
-        if fpca:
-            frame += struct.pack("<17I", *uc.reg_read_batch(FP_REGS)) + b"\0\0\0\0"
-            board.scs.fpu.lazy_frame(frame_sp + 32)
-        uc.mem_write(frame_sp, frame)
-        exc_return = 0xFFFFFFE1 if fpca else 0xFFFFFFF1
-        if thread:
-            exc_return |= 8 | (4 if on_psp else 0)
-        if on_psp:
-            uc.reg_write(UC_ARM_REG_SP, frame_sp)                     # PSP
-            uc.reg_write(UC_ARM_REG_CONTROL, control & ~6)            # thread mode: SPSEL 0 swaps to MSP
-        else:
-            uc.reg_write_batch(((UC_ARM_REG_SP, frame_sp), (UC_ARM_REG_CONTROL, control & ~4)))
-        uc.reg_write_batch(((UC_ARM_REG_IPSR, n), (UC_ARM_REG_LR, exc_return)))
-        self.active.append(n)
-        self._refresh()
-        self.entries[n] = self.entries.get(n, 0) + 1
-        board.cycles += ENTRY_CYCLES
-        return board.read_vector(n)
-
-    def exception_return(self, exc_return: int) -> int:
-        """The handler branched to EXC_RETURN: pop the frame; returns the address to go on at."""
-        board, uc = self.board, self.board.uc
-        exc_return &= 0xFFFFFFFF
-        if exc_return not in VALID_EXC_RETURN or not self.active:
-            board.fault(USAGEFAULT, 1 << 18, f"invalid EXC_RETURN {exc_return:#010x}"
-                        + ("" if self.active else " in thread mode"), pc=uc.reg_read(UC_ARM_REG_LR))
-        to_thread = bool(exc_return & 8)
-        n = self.active.pop()
-        if to_thread and self.active:
-            board.fault(USAGEFAULT, 1 << 18, f"EXC_RETURN {exc_return:#010x} returns to thread mode from "
-                        f"{exc_name(n)} nested in {exc_name(self.active[-1])} (INVPC)")
-        if not to_thread and not self.active:
-            board.fault(USAGEFAULT, 1 << 18, f"EXC_RETURN {exc_return:#010x} returns to handler mode with no "
-                        "exception active (INVPC)")
-        use_psp = bool(exc_return & 4)
-        fp = not exc_return & 0x10
-        sp = uc.reg_read(UC_ARM_REG_PSP if use_psp else UC_ARM_REG_MSP)
-        words = 26 if fp else 8
-        frame = struct.unpack(f"<{words}I", uc.mem_read(sp, 4 * words))
-        xpsr = frame[7]
-        new_sp = (sp + 4 * words + (4 if xpsr >> 9 & 1 else 0)) & 0xFFFFFFFF
-        writes = list(zip(BASIC, frame[:6]))
-        if fp:
-            writes += list(zip(FP_REGS, frame[8:25]))
-        writes.append((UC_ARM_REG_APSR, xpsr & 0xF80F0000))
-        uc.reg_write_batch(writes)
-        control = uc.reg_read(UC_ARM_REG_CONTROL)
-        control = (control & ~4) | (0 if not fp else 4)
-        if to_thread:
-            uc.reg_write(UC_ARM_REG_IPSR, 0)
-            if use_psp:
-                uc.reg_write(UC_ARM_REG_CONTROL, control | 2)    # thread mode: SPSEL 1 swaps to PSP
-                uc.reg_write(UC_ARM_REG_SP, new_sp)
-            else:
-                uc.reg_write(UC_ARM_REG_CONTROL, control & ~2)
-                uc.reg_write(UC_ARM_REG_SP, new_sp)
-        else:
-            uc.reg_write_batch(((UC_ARM_REG_IPSR, self.active[-1]), (UC_ARM_REG_SP, new_sp),
-                                (UC_ARM_REG_CONTROL, control)))
-        if n >= 16 and self.levels >> (n - 16) & 1:
-            self.pending |= 1 << n                                # the line is still high
-        self._refresh()
-        board.cycles += EXIT_CYCLES
-        return frame[6]
-
-    def reset(self) -> None:
-        self.__init__(self.board)   # type: ignore[misc]
+        return self.lib.hb_enter(self._uc, self._st, n, return_addr)
 
 
 class _Block(Peripheral):
@@ -296,7 +195,7 @@ class NVICRegs(_Block):
             act = sum(1 << (n - 16) for n in m.active if n >= 16)
             return (act >> 8 * (offset & 0x1F)) & ((1 << 8 * size) - 1)
         if 0x400 <= offset < 0x400 + NUM_IRQS:
-            return int.from_bytes(m.priority[16 + offset - 0x400:16 + offset - 0x400 + size], "little")
+            return int.from_bytes(bytes(m.priority[16 + offset - 0x400:16 + offset - 0x400 + size]), "little")
         return super().bus_read(offset, size)
 
     def bus_write(self, offset: int, size: int, value: int) -> None:
@@ -359,7 +258,7 @@ class SCB(_Block):
 
     def write_VTOR(self, value: int) -> None:
         self.value[0x08] = value & 0xFFFFFE00
-        self.board.vtor = self.value[0x08]
+        self.board.hook_state.vtor = self.value[0x08]
 
     def write_AIRCR(self, value: int) -> None:
         if value >> 16 != 0x05FA:
@@ -386,6 +285,10 @@ class SCB(_Block):
 
     def write_SHPR3(self, value: int) -> None:
         self._shpr(0x20, value)
+
+    def write_SCR(self, value: int) -> None:
+        self.value[0x10] = value & 0x16
+        self.board.hook_state.scr = self.value[0x10]
 
     def write_CFSR(self, value: int) -> None:
         self.value[0x28] &= ~value
@@ -512,13 +415,17 @@ class FPURegs(_Block):
     size = 0x10
     regs = (Reg(0x4, "FPCCR", 0xC000_0000), Reg(0x8, "FPCAR"), Reg(0xC, "FPDSCR"))
 
-    def lazy_frame(self, address: int) -> None:
-        if self.value[0x4] >> 30 & 1:   # LSPEN: what lazy stacking would record
-            self.value[0x8] = address & ~7
-            self.value[0x4] |= 1        # LSPACT
+    def read_FPCCR(self) -> int:
+        return self.board.hook_state.fpccr
+
+    def read_FPCAR(self) -> int:
+        return self.board.hook_state.fpcar
 
     def write_FPCCR(self, value: int) -> None:
-        self.value[0x4] = value & 0xC000_01FB
+        self.board.hook_state.fpccr = value & 0xC000_01FB
+
+    def write_FPCAR(self, value: int) -> None:
+        self.board.hook_state.fpcar = value & ~7
 
 
 class STIR(_Block):
