@@ -3,9 +3,11 @@
 Each exchange latches the frame's encoder edges, potentiometer voltage and the bench's side of
 PA12 into the pins, runs the firmware for one plant step of virtual time and answers with the
 DAC pin's voltage, whether the MCU pulls the trigger low, and the telemetry line the firmware
-printed in that step. From the trigger's falling edge on, step k of the loop ends exactly
-(k + 1) plant steps after the edge, so the board's task ticks fall on the same plant steps as
-the host build's.
+printed in that step. From the trigger's falling edge on, step k of the loop covers the virtual
+time [edge + (k - 1/2) dt, edge + (k + 1/2) dt): centred on the plant's sampling instant k dt,
+so what the firmware does just before or after it pulls the trigger (the lab's firmware starts
+its task timer a few instructions before) lands in step 0, and its task ticks fall on the same
+plant steps as the host build's.
 
 The start: the bench types the start command only once the firmware can hear it (after its
 first console line, or after `boot_delay_s`), one character per character time at the baud
@@ -149,7 +151,7 @@ class F446Transport(Transport):
         if self.origin is None:
             target = board.cycles + self._cycles(self.dt_s)
         else:
-            target = max(board.cycles, self.origin + self._cycles(frame.t_s + self.dt_s))
+            target = max(board.cycles, self.origin + self._cycles(frame.t_s + self.dt_s / 2))
         self._run_to(target)
         if self.origin is None and board.trigger_fell_at is not None:
             self.origin = board.trigger_fell_at
