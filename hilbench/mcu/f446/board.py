@@ -158,6 +158,7 @@ class Board:
         self.uc.reg_write(UC_ARM_REG_MSP, sp)
         self.uc.reg_write(UC_ARM_REG_SP, sp)
         self.pc = reset & ~1
+        self.uc.reg_write(UC_ARM_REG_PC, reset | 1)
 
     def read_vector(self, n: int) -> int:
         return struct.unpack("<I", self.uc.mem_read(self.hook_state.vtor + 4 * n, 4))[0] & ~1
@@ -180,12 +181,23 @@ class Board:
     def _ppb_write(self, uc: Uc, offset: int, size: int, value: int, _: object) -> None:
         self.scs.write(offset, size, value)
 
+    def _pbb_bit(self, offset: int) -> tuple[int, int]:
+        """Peripheral bit-band alias offset -> (peripheral word offset, bit in it)."""
+        byte = offset >> 5
+        return byte & ~3, (byte & 3) * 8 + (offset >> 2 & 7)
+
     def _pbb_read(self, uc: Uc, offset: int, size: int, _: object) -> int:
-        word, bit = (offset >> 5) << 2, offset >> 2 & 31
+        word, bit = self._pbb_bit(offset)
+        if word >= PERIPH_SIZE:
+            self.bus.outside("read", word)
+            return 0
         return self.bus.read(word, 4) >> bit & 1
 
     def _pbb_write(self, uc: Uc, offset: int, size: int, value: int, _: object) -> None:
-        word, bit = (offset >> 5) << 2, offset >> 2 & 31
+        word, bit = self._pbb_bit(offset)
+        if word >= PERIPH_SIZE:
+            self.bus.outside("write", word)
+            return
         old = self.bus.read(word, 4)
         self.bus.write(word, 4, (old & ~(1 << bit)) | (value & 1) << bit)
 

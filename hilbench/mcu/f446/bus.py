@@ -174,6 +174,10 @@ class Bus:
             return
         p.bus_write(PERIPH_BASE + offset - p.base, size, value)
 
+    def outside(self, what: str, offset: int) -> None:
+        """A bit-band access to a peripheral address past the modelled region."""
+        self._nothing(what, offset, 4)
+
     def _nothing(self, what: str, offset: int, size: int) -> None:
         addr = PERIPH_BASE + offset
         name = map_name(addr)

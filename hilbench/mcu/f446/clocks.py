@@ -170,6 +170,7 @@ class FLASH(Peripheral):
         ws = self.value[0x00] & 15
         hclk = self.board.rcc.tree.hclk_hz
         if ws < len(FLASH_WS_HCLK_MAX_HZ) and hclk > FLASH_WS_HCLK_MAX_HZ[ws]:
+            needs = next((i for i, f in enumerate(FLASH_WS_HCLK_MAX_HZ) if hclk <= f), None)
             self.board.rules.violate(RuleId.FLASH_WAIT_STATES, f"FLASH_ACR.LATENCY = {ws} WS at HCLK "
-                                     f"{hclk / 1e6:g} MHz (needs {next(i for i, f in enumerate(FLASH_WS_HCLK_MAX_HZ) if hclk <= f)}"
-                                     f" WS, PC {self.board.pc_hex()})")
+                                     f"{hclk / 1e6:g} MHz (needs {needs if needs is not None else 'more than 5'} WS "
+                                     f"at 2.7-3.6 V, PC {self.board.pc_hex()})")
