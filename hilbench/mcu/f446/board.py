@@ -18,7 +18,7 @@ import ctypes
 import struct
 from typing import Callable
 
-from unicorn import (UC_ARCH_ARM, UC_HOOK_MEM_INVALID, UC_MEM_FETCH_UNMAPPED,
+from unicorn import (UC_ARCH_ARM, UC_ERR_INSN_INVALID, UC_HOOK_MEM_INVALID, UC_MEM_FETCH_UNMAPPED,
                      UC_MEM_WRITE_PROT, UC_MEM_WRITE_UNMAPPED, UC_MODE_MCLASS, UC_MODE_THUMB, UC_PROT_ALL,
                      UC_PROT_EXEC, UC_PROT_READ, Uc, UcError)
 from unicorn.arm_const import UC_ARM_REG_MSP, UC_ARM_REG_PC, UC_ARM_REG_SP, UC_CPU_ARM_CORTEX_M4
@@ -384,6 +384,8 @@ class Board:
                 pending = getattr(self, "_pending_fault", None)
                 if pending is not None:
                     self.fault(pending[0], pending[1], pending[2], pc=pending[3])
+                if exc.errno == UC_ERR_INSN_INVALID:
+                    self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=self.pc_value())
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
             self.pc = uc.reg_read(UC_ARM_REG_PC) & ~1
             stop = st.stop

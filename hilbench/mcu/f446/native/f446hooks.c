@@ -407,11 +407,24 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
 
 size_t hb_state_size(void) { return sizeof(hb_state); }
 
+/* A memory hook on the MMIO ranges does nothing but makes unicorn keep PC exact at each access
+ * there, so a rule warning names the instruction that touched the register. */
+static void on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
+{
+    (void)uc; (void)type; (void)address; (void)size; (void)value; (void)user;
+}
+
 int hb_attach(uc_engine *uc, hb_state *st)
 {
     uc_hook hook;
     memset(st->cache, 0, sizeof st->cache);
     uc_err err = uc_hook_add(uc, &hook, UC_HOOK_BLOCK, (void *)on_block, st, 1, 0);
-    if (err != UC_ERR_OK) return (int)err;
-    return (int)uc_hook_add(uc, &hook, UC_HOOK_INTR, (void *)on_intr, st, 1, 0);
+    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_INTR, (void *)on_intr, st, 1, 0);
+    static const uint64_t ranges[3][2] = {{0x40000000u, 0x4007FFFFu}, {0x42000000u, 0x43FFFFFFu},
+                                          {0xE0000000u, 0xE00FFFFFu}};
+    for (int i = 0; i < 3 && err == UC_ERR_OK; ++i) {
+        err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE, (void *)on_mmio_access, st,
+                          ranges[i][0], ranges[i][1]);
+    }
+    return (int)err;
 }

@@ -1,0 +1,163 @@
+"""Faults under --target f446: each ends the run with one clear message, exit 1 (2 for bad input
+found before the run), the recording closed with the run's status."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("unicorn")
+
+from f446_programs import PUTC, USART2_SETUP, build_elf, needs_arm_gcc   # noqa: E402
+
+from hilbench.assemble import run_scenario   # noqa: E402
+from hilbench.cli import main   # noqa: E402
+from hilbench.errors import ConfigError   # noqa: E402
+from hilbench.record import MemoryRecorder   # noqa: E402
+
+pytestmark = needs_arm_gcc
+REPO = Path(__file__).resolve().parents[1]
+
+SAY_HI_AND_PULL_PA12 = USART2_SETUP + """
+  movs r0, #'h'
+  bl putc
+  movs r0, #'i'
+  bl putc
+  movs r0, #10
+  bl putc
+  ldr r1, =0x40023830      @ RCC_AHB1ENR: GPIOA
+  ldr r2, [r1]
+  orr r2, r2, #1
+  str r2, [r1]
+  ldr r1, =0x40020000
+  ldr r2, [r1]
+  orr r2, r2, #(1 << 24)   @ PA12 output
+  str r2, [r1]
+  ldr r2, =(1 << 28)
+  str r2, [r1, #0x18]      @ BSRR: PA12 low, the trigger
+"""
+
+
+def run_elf(config, design, elf: Path, **kwargs):
+    rec = MemoryRecorder()
+    result = run_scenario(config, design=design, target="f446", elf=str(elf), duration_s=1.0, recorders=[rec],
+                          **kwargs)
+    assert rec.status == "fault" and result.outcome.status == "fault" and not result.verdict.passed
+    return result, rec
+
+
+def test_a_hardfault_mid_run_quotes_the_stacked_pc_and_the_decoded_cfsr(tmp_path, config, design):
+    code = "reset:\n" + SAY_HI_AND_PULL_PA12 + """
+  ldr r3, =4000000
+1:
+  subs r3, r3, #1
+  bne 1b
+  .type boom, %function
+boom:
+  udf #0
+""" + PUTC
+    elf = build_elf(tmp_path, code)
+    result, rec = run_elf(config, design, elf)
+    reason = result.outcome.reason
+    assert "HardFault (escalated from UsageFault" in reason and "UNDEFINSTR" in reason and "CFSR = 0x00010000" in reason
+    assert "(boom)" in reason and "PC 0x0800" in reason
+    assert rec.columns("plant")["t"].size > 0               # it ran in lockstep until the fault
+    assert any(e.kind == "fault" for e in rec.events)
+
+
+def test_an_unmodelled_register_under_strict_ends_the_run_naming_it(tmp_path, config, design):
+    code = "reset:\n" + SAY_HI_AND_PULL_PA12 + """
+  ldr r1, =0x40013000      @ SPI1_CR1: not modelled
+  movs r2, #4
+  .type touch_spi, %function
+touch_spi:
+  str r2, [r1]
+done:
+  b done
+""" + PUTC
+    elf = build_elf(tmp_path, code)
+    out = tmp_path / "v.json"
+    code_ = main(["run", "--target", "f446", "--elf", str(elf), "--strict", "--no-log", "--duration", "0.5",
+                  "--json", str(out)])
+    verdict = json.loads(out.read_text())
+    assert code_ == 1 and verdict["status"] == "fault"
+    assert "0x40013000" in verdict["reason"] and "SPI1+0x0" in verdict["reason"] and "(touch_spi)" in verdict["reason"]
+    assert verdict["elf"]["path"] == str(elf.resolve()) and len(verdict["elf"]["sha256"]) == 64
+    # without --strict the same access is a warning in the run's events
+    result, rec = run_elf(config, design, elf)
+    assert any(e.kind == "warning" and "SPI1" in e.message for e in rec.events)
+    assert "never started its task" in result.outcome.reason
+
+
+def test_a_stack_overflow_below_sram_is_a_fault(tmp_path, config, design):
+    code = """
+reset:
+  ldr r0, =0x20000100
+  mov sp, r0
+1:
+  push {r0-r7}
+  b 1b
+"""
+    result, _ = run_elf(config, design, build_elf(tmp_path, code))
+    assert "stack overflow below SRAM" in result.outcome.reason and "BusFault" in result.outcome.reason
+
+
+def test_an_interrupt_frame_below_the_stack_floor_is_a_stack_overflow(tmp_path, config, design):
+    code = """
+reset:
+  ldr r0, =0x20000010
+  mov sp, r0
+  ldr r0, =0xE000E100
+  movs r1, #1
+  str r1, [r0]
+  ldr r0, =0xE000E200
+  str r1, [r0]
+done:
+  b done
+irq0:
+  bx lr
+"""
+    result, _ = run_elf(config, design, build_elf(tmp_path, code, {16: "irq0"}))
+    assert "stack overflow: the IRQ0 entry stacks its frame at 0x1ffffff0, below SRAM" in result.outcome.reason
+    assert "STKERR" in result.outcome.reason
+
+
+def test_a_firmware_that_never_starts_its_task(tmp_path, config, design):
+    code = "reset:\n" + SAY_HI_AND_PULL_PA12 + "\ndone:\n  wfi\n  b done\n" + PUTC
+    result, _ = run_elf(config, design, build_elf(tmp_path, code))
+    assert "the firmware never started its task" in result.outcome.reason and "'hi'" in result.outcome.reason
+
+
+def test_a_firmware_that_prints_nothing(tmp_path, config, design):
+    result, _ = run_elf(config, design, build_elf(tmp_path, "reset:\n  wfi\n  b reset\n"))
+    assert "the firmware printed nothing on USART2 within 2 s" in result.outcome.reason
+
+
+def test_an_elf_for_another_chip_is_bad_input(tmp_path, capsys):
+    elf = build_elf(tmp_path, "reset:\n  b reset\n", text_at=0x1000_0000)
+    assert main(["run", "--target", "f446", "--elf", str(elf), "--no-log"]) == 2
+    assert "outside the STM32F446's flash" in capsys.readouterr().err
+    assert main(["run", "--target", "f446", "--elf", sys.executable, "--no-log"]) == 2
+    assert "not an STM32F446 firmware" in capsys.readouterr().err
+
+
+def test_an_elf_without_a_vector_table_is_bad_input(tmp_path, capsys):
+    elf = build_elf(tmp_path, "reset:\n  b reset\n", initial_sp=0)
+    assert main(["run", "--target", "f446", "--elf", str(elf), "--no-log"]) == 2
+    assert "no vector table at the start of flash" in capsys.readouterr().err
+    with pytest.raises(ConfigError, match="no such file"):
+        from hilbench.mcu.f446.elf import load_elf
+        load_elf(tmp_path / "missing.elf")
+
+
+def test_missing_unicorn_is_a_clear_error_before_the_run(tmp_path):
+    script = ("import sys; sys.modules['unicorn'] = None\n"
+              "from hilbench.cli import main\n"
+              f"sys.exit(main(['run', '--target', 'f446', '--elf', {str(tmp_path / 'x.elf')!r}, '--no-log']))\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=REPO, timeout=120)
+    assert done.returncode == 2
+    assert "the Python package unicorn is not installed" in done.stderr
