@@ -41,7 +41,10 @@ def test_qemu_run_passes_the_verdict_and_reports_instructions(runs, config):
     assert m["compute_instructions_max"] == instructions.max()
     assert m["compute_instructions_p50"] == np.median(instructions)
     assert m["compute_instructions_max"] < 100_000         # the issue's aim at N = 20 (deterministic count)
-    assert m["compute_s_max_at_180mhz_1ipc"] == pytest.approx(instructions.max() / 180e6)
+    # Converted at the board's SYSCLK (168 MHz), not 180 MHz (issue 13, item 8).
+    assert m["sysclk_hz"] == 168e6
+    assert m["compute_s_max_at_sysclk_1ipc"] == pytest.approx(instructions.max() / 168e6)
+    assert m["compute_s_max"] == pytest.approx(instructions.max() / 168e6)
     assert "not a cycle count" in q.verdict.report()
     # The host build counts no instructions: no instruction metrics there.
     assert "compute_instructions_max" not in runs["c"].verdict.metrics

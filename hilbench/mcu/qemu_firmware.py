@@ -11,7 +11,8 @@ build; when it fires, `tick()` sends one TICK with RUN_TASK and waits for the re
 firmware runs the MPC task only then, never on QEMU's own timer). Under `-icount
 shift=0,sleep=off` virtual time is the instruction count (1 ns each) and TIM2 counts it, so
 the reply's compute time is an instruction count, deterministic run to run; `compute_s` is
-that count at 180 MHz and one instruction per cycle (an estimate, not a cycle count).
+that count at the board's SYSCLK (168 MHz, SYSCLK_HZ of firmware/ports/stm32f446/stm32f446.h)
+and one instruction per cycle (an estimate, not a cycle count).
 
 QEMU connects to a socket the bench already listens on (port 0: a free port, no race), and
 is stopped by its own process id whatever ends the run: `close()`, an atexit hook, and
@@ -48,7 +49,19 @@ from hilbench.mcu.peripherals import Registers
 QEMU_ENV = "HILBENCH_QEMU"                 # path of qemu-system-arm, if not the one on PATH
 QEMU_MACHINE = "netduinoplus2"
 ELF_NAME = "firmware.elf"
-INSTRUCTION_RATE_HZ = 180e6                # compute_s = instructions / 180 MHz (1 instruction per cycle)
+def board_sysclk_hz() -> float:
+    """SYSCLK of the board port the QEMU build stands for (its clock init sets it; QEMU's has none)."""
+    import re
+
+    from hilbench.mcu.c_firmware import FIRMWARE_DIR
+    header = FIRMWARE_DIR / "ports" / "stm32f446" / "stm32f446.h"
+    try:
+        found = re.search(r"#define\s+SYSCLK_HZ\s+(\d+)u?", header.read_text())
+    except OSError as exc:
+        raise FirmwareError(f"{header}: cannot read the board's SYSCLK_HZ ({exc.strerror})") from exc
+    if found is None:
+        raise FirmwareError(f"{header}: no #define SYSCLK_HZ")
+    return float(found.group(1))
 
 # The QEMU subset's extensions (firmware/ports/qemu/main.c).
 RUN_TASK = 1 << 1                          # TICK flag: the task period has passed, run the MPC task
@@ -96,6 +109,7 @@ class QemuFirmware(Firmware):
         self.reply_timeout_s = reply_timeout_s
         self.start_timeout_s = start_timeout_s
         self.task_period_us = int(round(config.controller.T * 1e6))
+        self.sysclk_hz = board_sysclk_hz()
         self.regs = Registers()
         self._proc: subprocess.Popen[bytes] | None = None
         self._listen: socket.socket | None = None
@@ -336,7 +350,7 @@ class QemuFirmware(Firmware):
         tm = reply.telemetry
         if tm is None:
             raise self._fail("QEMU firmware: a TICK with RUN_TASK came back without telemetry")
-        return Telemetry(tick=tm.tick, compute_s=tm.compute_us / INSTRUCTION_RATE_HZ, qp_iterations=tm.qp_iterations,
+        return Telemetry(tick=tm.tick, compute_s=tm.compute_us / self.sysclk_hz, qp_iterations=tm.qp_iterations,
                          qp_converged=tm.qp_converged, u_next_volts=tm.u_next_volts, phi_rad=tm.phi_rad,
                          theta_rad=tm.theta_rad, mu=tuple(tm.mu), compute_instructions=tm.compute_us)
 

@@ -18,7 +18,6 @@ from hilbench.errors import HilbenchError
 
 METRIC_NAMES = ("theta_max_abs_rad", "theta_final_abs_rad", "v_track_err_mean_mps", "u_max_abs_volts",
                 "sim_seconds", "wall_seconds", "realtime_factor", "plant_steps", "control_steps", "overruns")
-INSTRUCTION_RATE_HZ = 180e6   # instruction counts shown as the time they would take at 180 MHz, 1 per cycle
 SETTLE_WINDOW_S = 1.0   # theta_final is the largest |theta| over the run's last second
 
 
@@ -66,10 +65,11 @@ class Verdict:
             lines.append(f"  real-time lateness p50 {1e6 * m['lateness_s_p50']:.2f} us, p99 "
                          f"{1e6 * m['lateness_s_p99']:.1f} us, max {1e6 * m['lateness_s_max']:.1f} us; "
                          f"{m['rt_overruns']:.0f} real-time overruns (included above)")
-        if "compute_instructions_max" in m:
+        if "compute_s_max_at_sysclk_1ipc" in m:
             lines.append(f"  MPC step: p50 {m['compute_instructions_p50']:.0f}, max {m['compute_instructions_max']:.0f} "
-                         f"instructions (an instruction count under QEMU -icount, not a cycle count; "
-                         f"{1e6 * m['compute_s_max_at_180mhz_1ipc']:.1f} us at 180 MHz if 1 instruction per cycle)")
+                         f"instructions (an instruction count, not a cycle count; "
+                         f"{1e6 * m['compute_s_max_at_sysclk_1ipc']:.1f} us at the target's SYSCLK "
+                         f"{m['sysclk_hz'] / 1e6:g} MHz if 1 instruction per cycle)")
         if self.extra.get("not_observable"):
             lines.append(f"  not observable on this rig (no board telemetry): {', '.join(self.extra['not_observable'])}")
         head = "PASS" if self.passed else "FAIL"
@@ -123,12 +123,17 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
         "compute_s_p50": float(np.median(compute)) if control_steps else 0.0,
         "qp_iterations_max": float(np.max(mcu["qp_iterations"])) if control_steps else 0.0,
     }
-    # QEMU builds count instructions per step (-icount): an instruction count, not a cycle count.
+    # QEMU and f446 targets count instructions per step: an instruction count, not a cycle count. The
+    # target converted them to compute_s at its own SYSCLK, so the clock is in the recorded rows.
     instructions = mcu["compute_instructions"] if "compute_instructions" in mcu else np.zeros(0)
     if control_steps and instructions.size and np.all(instructions >= 0):
         metrics["compute_instructions_p50"] = float(np.median(instructions))
         metrics["compute_instructions_max"] = float(np.max(instructions))
-        metrics["compute_s_max_at_180mhz_1ipc"] = metrics["compute_instructions_max"] / INSTRUCTION_RATE_HZ
+        timed = (compute > 0) & (instructions > 0)
+        if np.any(timed):
+            sysclk = float(np.median(instructions[timed] / compute[timed]))
+            metrics["sysclk_hz"] = float(round(sysclk / 1e3) * 1e3)   # the conversion's float32 rounding off
+            metrics["compute_s_max_at_sysclk_1ipc"] = metrics["compute_instructions_max"] / metrics["sysclk_hz"]
     u_ok = bool(np.all(u >= c.u_min - v_cfg.u_tolerance_volts) and np.all(u <= c.u_max + v_cfg.u_tolerance_volts))
     checks = (
         Check("controller_ran", control_steps >= expected_ticks, control_steps, expected_ticks,
