@@ -80,7 +80,7 @@ def test_cli_run_target_qemu(capsys, tmp_path):
     out = capsys.readouterr().out
     assert "qemu-system-arm" in out
     assert "verdict: PASS" in out
-    assert "instructions (an instruction count under QEMU -icount, not a cycle count" in out
+    assert "instructions (an instruction count, not a cycle count" in out and "SYSCLK 168 MHz" in out
 
 
 def test_cli_target_qemu_refuses_a_controller(capsys):
