@@ -3,6 +3,7 @@ found before the run), the recording closed with the run's status."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import subprocess
 import sys
@@ -42,10 +43,14 @@ SAY_HI_AND_PULL_PA12 = USART2_SETUP + """
 """
 
 
-def run_elf(config, design, elf: Path, **kwargs):
+def with_elf(config, elf: Path, **f446):
+    return dataclasses.replace(config, f446=dataclasses.replace(config.f446, elf=str(elf), **f446))
+
+
+def run_elf(config, design, elf: Path, **f446):
     rec = MemoryRecorder()
-    result = run_scenario(config, design=design, target="f446", elf=str(elf), duration_s=1.0, recorders=[rec],
-                          **kwargs)
+    result = run_scenario(with_elf(config, elf, **f446), design=design, target="f446", duration_s=1.0,
+                          recorders=[rec])
     assert rec.status == "fault" and result.outcome.status == "fault" and not result.verdict.passed
     return result, rec
 

@@ -49,14 +49,39 @@ def board_elf(config: BenchConfig, design: Design, build_root: Path | None = Non
     return elf
 
 
+def elf_path(config: BenchConfig, design: Design) -> Path:
+    """The ELF a run uses: f446.elf (relative to the config file), else the board build of this design."""
+    if config.f446.elf:
+        path = Path(config.f446.elf)
+        return path if path.is_absolute() else Path(config.source).parent / path
+    return board_elf(config, design)
+
+
+def check_elf(config: BenchConfig) -> tuple[str, str]:
+    """Before anything runs: unicorn is there, the ELF is built or given and is an STM32F446's.
+    (path, sha256); bad input raises ConfigError (exit 2)."""
+    require_unicorn()
+    from hilbench.design import design_from_config
+    from hilbench.mcu.f446.elf import load_elf
+
+    image = load_elf(elf_path(config, design_from_config(config)))
+    return str(image.path), image.sha256
+
+
 def open_f446(config: BenchConfig, design: Design, elf: str | Path | None = None, strict: bool | None = None):   # type: ignore[no-untyped-def]
-    """The lockstep transport running `elf` (default: the board ELF built for this design)."""
+    """The lockstep transport running `elf` (default: f446.elf, else the board ELF built for this design)."""
     require_unicorn()
     from hilbench.mcu.f446.elf import load_elf
     from hilbench.mcu.f446.transport import F446Transport
 
-    image = load_elf(Path(elf) if elf is not None else board_elf(config, design))
+    image = load_elf(Path(elf) if elf is not None else elf_path(config, design))
     return F446Transport(config, image, strict=strict, mu_size=design.nx)
 
 
-__all__ = ["BOARD_ELF_NAME", "board_elf", "open_f446", "require_unicorn"]
+def make_f446_transport(controller: str, config: BenchConfig, design: Design):   # type: ignore[no-untyped-def]
+    """The `f446` target's factory (hilbench/targets/): the board's C firmware (`controller` c) as its ELF."""
+    return open_f446(config, design)
+
+
+__all__ = ["BOARD_ELF_NAME", "board_elf", "check_elf", "elf_path", "make_f446_transport", "open_f446",
+           "require_unicorn"]

@@ -28,6 +28,8 @@ from hilbench.mcu.f446.elf import FirmwareImage
 from hilbench.mcu.f446.rules import RuleChecker
 from hilbench.mcu.f446.telemetry import LineBuffer, TelemetryParser
 from hilbench.mcu.firmware import Telemetry
+from hilbench.record.base import EventKind
+from hilbench.rig.schema import TriggerConfig
 
 REPLY_WAIT_S = 0.2          # virtual time a command's answer may take
 
@@ -60,6 +62,9 @@ class F446Transport(Transport):
         self.telemetry: deque[Telemetry] = deque()
         self.board.on_console = self._console_byte
         self.origin: int | None = None          # cycle of the trigger's falling edge
+        self.elf_info = {"path": str(image.path), "sha256": image.sha256}
+        # start = "trigger": the bench pulls PA12 low itself (the Bench's rig trigger setting).
+        self.trigger = TriggerConfig(driver="bench") if f.start == "trigger" else None
         self.ticks = 0
         self._dead: str | None = None
         self._ready = False
@@ -67,7 +72,7 @@ class F446Transport(Transport):
     # -- what the firmware says --
 
     def _warning(self, kind: str, message: str) -> None:
-        self.events.append(RunEvent(self._t_s, kind, message))
+        self.events.append(RunEvent(self._t_s, EventKind.WARNING, message))
 
     def _console_byte(self, byte: int) -> None:
         line = self.lines.feed(byte)
