@@ -44,8 +44,9 @@ def test_the_default_scenario_passes_on_the_board_elf(cli_run, capsys):
 
 def test_run_header_names_the_elf_and_its_sha256(config, design, capsys, tmp_path):
     main(["run", "--target", "f446", "--no-log", "--duration", "0.1"])
-    header = capsys.readouterr().out.splitlines()[0]
-    assert "firmware.elf (sha256 " in header and "emulated STM32F446" in header
+    header = capsys.readouterr().out.splitlines()[:2]
+    assert "emulated STM32F446" in header[0] and "instruction-count time" in header[0]
+    assert header[1].startswith("  ELF ") and "firmware.elf (sha256 " in header[1]
 
 
 def test_dac_code_equals_the_host_builds_at_every_step(runs):

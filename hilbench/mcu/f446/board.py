@@ -36,6 +36,7 @@ from hilbench.mcu.f446.timers import Timer
 from hilbench.mcu.f446.usart import USART
 
 SYSMEM_BASE, SYSMEM_SIZE = 0x1FFF_0000, 0x1_0000
+NO_RAISE = 0xFFFF_FFFF_FFFF_FFFF
 SRAM_BB, PERIPH_BB = 0x2200_0000, 0x4200_0000
 PPB_BASE, PPB_SIZE = 0xE000_0000, 0x10_0000
 WFI, WFE = 0xBF30, 0xBF20
@@ -91,6 +92,8 @@ class Board:
         self.on_console: Callable[[int], None] | None = None
         self.on_trigger_fell: Callable[[], None] | None = None
         self.dac_pin, self.pot_pin = dac_pin, pot_pin
+        self._trigger_low = False
+        self.trigger_fell_at: int | None = None
         self.dac_channel = 0 if dac_pin == "PA4" else 1
         self.trigger_port, self.trigger_bit = parse_pin(trigger_pin)
         self._blocks: dict[int, tuple[int, int, int, bool]] = {}
@@ -114,15 +117,15 @@ class Board:
         adc_common = attach(ADCCommon(self, 0x4001_2300))
         self.adc: ADC = attach(ADC(self, 0x4001_2000, adc_common))   # type: ignore[arg-type,assignment]
         self.dac: DAC = attach(DAC(self, 0x4000_7400))   # type: ignore[assignment]
-        self.usarts = {name: attach(USART(self, base, name, irq, apb, bit)) for name, base, irq, apb, bit in (
-            ("USART1", 0x4001_1000, 37, 2, 4), ("USART2", 0x4000_4400, 38, 1, 17), ("USART6", 0x4001_1400, 71, 2, 5))}
+        self.usarts = {name: attach(USART(self, base, name, irq, apb, bit, slot))
+                       for slot, (name, base, irq, apb, bit) in enumerate((
+                           ("USART1", 0x4001_1000, 37, 2, 4), ("USART2", 0x4000_4400, 38, 1, 17),
+                           ("USART6", 0x4001_1400, 71, 2, 5)))}
         self.console = self.usarts[console_usart]
         self.console.on_tx = self._console_tx
         self.timers[encoder_timer].wire_encoder(encoder_pins)   # type: ignore[attr-defined]
         trig = self.gpio[self.trigger_port]
         trig.set_bench(pull_up=trig.bench_pull_up | 1 << self.trigger_bit)   # type: ignore[attr-defined]
-        self._trigger_low = False
-        self.trigger_fell_at: int | None = None
         self._reset_cpu()
 
     # -- CPU and memory --
@@ -326,7 +329,11 @@ class Board:
         low = trig.bench_low | bit if bench_pulls_trigger_low else trig.bench_low & ~bit   # type: ignore[attr-defined]
         if low != trig.bench_low:   # type: ignore[attr-defined]
             trig.set_bench(low=low)   # type: ignore[attr-defined]
-        self._note_trigger()
+
+    def pin_changed(self, port: int, levels: int) -> None:
+        """A GPIO port's pin levels changed (from either side): note the trigger's falling edge."""
+        if port == self.trigger_port:
+            self._note_trigger()
 
     def mcu_pulls_trigger_low(self) -> bool:
         return self.gpio[self.trigger_port].mcu_drives_low(self.trigger_bit)   # type: ignore[attr-defined]
@@ -353,27 +360,31 @@ class Board:
 
     def run_until(self, target: int) -> None:
         """Run the firmware until the virtual clock reaches `target` cycles."""
-        uc, nvic, events = self.uc, self.nvic, self.events
-        while self.cycles < target:
-            events.fire_due(self.cycles)
-            self._note_trigger()
-            if nvic.waiting():
+        uc, nvic, events, st = self.uc, self.nvic, self.events, self.hook_state
+        lib, uch = nvic.lib, uc._uch
+        while st.cycles < target:
+            events.fire_due(st.cycles)
+            if st.cycles >= st.raise_next:
+                lib.hb_fire_raises(nvic._st)
+            if st.waiting:
                 handler = nvic.take(self.pc)
                 if handler:
                     self.pc = handler
                     self.sleeping = False
                     continue
-                if self.hook_state.fault:
+                if st.fault:
                     self._hook_fault()
             if self.sleeping:
-                if nvic.waiting() and nvic.wakes_from_sleep():
+                if st.waiting and nvic.wakes_from_sleep():
                     self.sleeping = False
                     continue
                 nxt = events.next_cycle()
-                self.cycles = target if nxt is None else max(self.cycles, min(nxt, target))
+                raise_at = st.raise_next
+                if raise_at != NO_RAISE and (nxt is None or raise_at < nxt):
+                    nxt = raise_at
+                st.cycles = target if nxt is None else max(st.cycles, min(nxt, target))
                 continue
             nxt = events.next_cycle()
-            st = self.hook_state
             st.deadline = target if nxt is None else min(nxt, target)
             st.stop = StopReason.NONE
             st.last_wfi = 0
@@ -387,21 +398,23 @@ class Board:
                 if exc.errno == UC_ERR_INSN_INVALID:
                     self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=self.pc_value())
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
-            self.pc = uc.reg_read(UC_ARM_REG_PC) & ~1
+            self.pc = lib.hb_read_pc(uch) & ~1
             stop = st.stop
-            if stop == StopReason.FAULT:
+            if stop == StopReason.DEADLINE or stop == StopReason.NONE:
+                if st.last_wfi:
+                    self.sleeping = True
+                elif stop == StopReason.NONE:
+                    self.fault(HARDFAULT, 0, "the CPU stopped for no reason the bench knows (not WFI, not a "
+                               "deadline)", pc=self.pc)
+            elif stop == StopReason.FAULT:
                 self._hook_fault()
-            if stop == StopReason.NOCP:
+            elif stop == StopReason.NOCP:
                 self.fault(USAGEFAULT, 1 << 19, "an FP instruction with the FPU off (SCB_CPACR CP10/CP11 not "
                            "enabled)", pc=st.fault_pc)
-            if stop in (StopReason.NONE, StopReason.DEADLINE) and st.last_wfi:
-                self.sleeping = True
-            elif stop == StopReason.NONE:
-                self.fault(HARDFAULT, 0, "the CPU stopped for no reason the bench knows (not WFI, not a deadline)",
-                           pc=self.pc)
             elif stop == StopReason.SLEEP:
                 self.sleeping = True
-        self._note_trigger()
+        for usart in self.usarts.values():
+            usart.catch_up()
 
     @property
     def hclk_hz(self) -> int:

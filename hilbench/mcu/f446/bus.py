@@ -124,9 +124,11 @@ class Peripheral:
     # -- helpers --
 
     def clocked(self) -> bool:
-        if self.clock is None:
+        clock = self.clock
+        if clock is None:
             return True
-        return self.board.rcc.enabled(*self.clock)
+        rcc = self.board.rcc
+        return bool(rcc.value[rcc.ENABLE_OFFSETS[clock[0]]] >> clock[1] & 1)
 
     def _clock_off(self, what: str, word: int) -> None:
         enr, bit = self.clock   # type: ignore[misc]

@@ -64,6 +64,7 @@ class GPIO(Peripheral):
         new = self.levels()
         diff, self._levels = new ^ self._levels, new
         if diff:
+            self.board.pin_changed(self.index, new)
             exti = self.board.exti
             for pin in range(16):
                 if diff >> pin & 1:

@@ -40,7 +40,8 @@ class HookState(ctypes.Structure):
                 ("sram_lo", ctypes.c_uint32), ("sram_hi", ctypes.c_uint32), ("fault", ctypes.c_int32),
                 ("fault_info", ctypes.c_uint32 * 4), ("best_n", ctypes.c_int32), ("best_group", ctypes.c_int32),
                 ("active_prio", ctypes.c_int32), ("waiting", ctypes.c_int32), ("entries", ctypes.c_uint32 * NUM_EXC),
-                ("tail_chains", ctypes.c_uint64), ("cache", BlockInfo * CACHE_SLOTS)]
+                ("tail_chains", ctypes.c_uint64), ("raise_at", ctypes.c_uint64 * 8), ("raise_irq", ctypes.c_int32 * 8),
+                ("raise_next", ctypes.c_uint64), ("cache", BlockInfo * CACHE_SLOTS)]
 
 
 def _unicorn_dirs() -> tuple[Path, Path]:
@@ -93,6 +94,8 @@ def library() -> ctypes.CDLL:
                                 ("hb_pend", [vp, i32, i32], None), ("hb_set_level", [vp, i32, i32], None),
                                 ("hb_execution_priority", [vp, vp], i32), ("hb_wakes", [vp, vp], i32),
                                 ("hb_enter", [vp, vp, i32, u32], u32), ("hb_take", [vp, vp, u32], u32),
+                                ("hb_schedule_raise", [vp, i32, i32, ctypes.c_uint64], None),
+                                ("hb_fire_raises", [vp], i32), ("hb_read_pc", [vp], u32),
                                 ("hb_state_size", [], ctypes.c_size_t)):
             fn = getattr(lib, name)
             fn.argtypes, fn.restype = args, res

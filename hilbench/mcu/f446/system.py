@@ -154,6 +154,18 @@ class ExceptionModel:
         if bool(self.st.levels[irq >> 5] & bit) != level:
             self.lib.hb_set_level(self._st, irq, int(level))
 
+    def schedule_raise(self, slot: int, irq: int, cycle: int) -> None:
+        """The C hook raises `irq` at `cycle` itself (irq -1: cancel the slot); slots: one per peripheral."""
+        self.lib.hb_schedule_raise(self._st, slot, irq, cycle)
+
+    def fire_raises(self) -> None:
+        if self.st.cycles >= self.st.raise_next:
+            self.lib.hb_fire_raises(self._st)
+
+    def next_raise(self) -> int | None:
+        nxt = self.st.raise_next
+        return None if nxt == 0xFFFFFFFFFFFFFFFF else nxt
+
     def waiting(self) -> bool:
         """A pending, enabled exception outranks the active ones (a mask may still hold it off)."""
         return bool(self.st.waiting)

@@ -5,6 +5,11 @@ goes to the shift register at once if it is idle (TXE stays 1), else into DR (TX
 set when the last character is out. RX: a character arriving while RXNE = 1 sets ORE and is
 lost; reading SR then DR clears ORE, reading DR clears RXNE. The interrupt line is the OR of
 TXEIE & TXE, TCIE & TC, RXNEIE & (RXNE | ORE), IDLEIE & IDLE, PEIE & PE.
+
+Transmission is computed when looked at (a register access, the end of a plant step): the
+characters whose stop bit has passed are sent then, in order. The one future event that
+matters to the CPU, the interrupt line rising when the character in the shift register is out,
+is handed to the C hook, which raises it at its cycle without stopping the CPU.
 """
 
 from __future__ import annotations
@@ -12,7 +17,6 @@ from __future__ import annotations
 from typing import Callable
 
 from hilbench.mcu.f446.bus import Peripheral, Reg
-from hilbench.mcu.f446.events import Event
 from hilbench.mcu.f446.rules import RuleId
 
 PE, FE, NF, ORE, IDLE, RXNE, TC, TXE = (1 << i for i in range(8))
@@ -24,13 +28,15 @@ class USART(Peripheral):
     regs = (Reg(0x00, "SR", 0x00C0), Reg(0x04, "DR"), Reg(0x08, "BRR"), Reg(0x0C, "CR1"), Reg(0x10, "CR2"),
             Reg(0x14, "CR3"), Reg(0x18, "GTPR"))
 
-    def __init__(self, board, base: int, name: str, irq: int, apb: int, clock_bit: int) -> None:   # type: ignore[no-untyped-def]
+    def __init__(self, board, base: int, name: str, irq: int, apb: int, clock_bit: int,   # type: ignore[no-untyped-def]
+                 slot: int) -> None:
         self.clock = ("APB1ENR" if apb == 1 else "APB2ENR", clock_bit)
         super().__init__(board, base, name)
-        self.irq, self.apb = irq, apb
+        self.irq, self.apb, self.slot = irq, apb, slot
         self.shifting: int | None = None         # byte in the TX shift register
+        self.shift_end = 0                       # cycle its stop bit ends
         self.holding: int | None = None          # byte in DR waiting for it
-        self.tx_event: Event | None = None
+        self._raise_at: int | None = None
         self.rx_data = 0
         self.sr_read = False                      # SR read since the last DR read (the ORE clear sequence)
         self.on_tx: Callable[[int], None] | None = None
@@ -63,24 +69,25 @@ class USART(Peripheral):
 
     # -- TX --
 
-    def _shift(self, byte: int) -> None:
+    def _shift(self, byte: int, start: int) -> None:
         self.shifting = byte
+        self.shift_end = start + self.char_cycles()
         self.value[0x00] &= ~TC
-        self.tx_event = self.board.events.schedule(self.board.cycles + self.char_cycles(), self._shifted)
 
-    def _shifted(self) -> None:
-        byte, self.shifting, self.tx_event = self.shifting, None, None
-        if byte is not None:
+    def catch_up(self) -> None:
+        """Send the characters whose stop bit has passed by now."""
+        now = self.board.cycles
+        while self.shifting is not None and self.shift_end <= now:
+            byte, self.shifting = self.shifting, None
             self.tx_bytes += 1
             if self.on_tx is not None:
                 self.on_tx(byte)
-        if self.holding is not None:
-            nxt, self.holding = self.holding, None
-            self.value[0x00] |= TXE
-            self._shift(nxt)
-        else:
-            self.value[0x00] |= TC
-        self._irq()
+            if self.holding is not None:
+                nxt, self.holding = self.holding, None
+                self.value[0x00] |= TXE
+                self._shift(nxt, self.shift_end)
+            else:
+                self.value[0x00] |= TC
 
     # -- RX (the bench side) --
 
@@ -102,13 +109,29 @@ class USART(Peripheral):
 
     # -- registers --
 
+    @staticmethod
+    def _line(sr: int, cr1: int) -> bool:
+        return bool((cr1 & TXEIE and sr & TXE) or (cr1 & TCIE and sr & TC) or (cr1 & RXNEIE and sr & (RXNE | ORE))
+                    or (cr1 & IDLEIE and sr & IDLE) or (cr1 & PEIE and sr & PE))
+
     def _irq(self) -> None:
         sr, cr1 = self.value[0x00], self.value[0x0C]
-        line = (cr1 & TXEIE and sr & TXE) or (cr1 & TCIE and sr & TC) or (cr1 & RXNEIE and sr & (RXNE | ORE)) \
-            or (cr1 & IDLEIE and sr & IDLE) or (cr1 & PEIE and sr & PE)
-        self.board.nvic.set_level(self.irq, bool(line))
+        line = self._line(sr, cr1)
+        nvic = self.board.nvic
+        nvic.set_level(self.irq, line)
+        raise_at = None
+        if not line and self.shifting is not None:
+            # When the shift register empties: TXE if a character waits in DR, else TC.
+            after = sr | (TXE if self.holding is not None else TC)
+            if self._line(after, cr1):
+                raise_at = self.shift_end
+        if raise_at != self._raise_at:
+            self._raise_at = raise_at
+            nvic.schedule_raise(self.slot, self.irq if raise_at is not None else -1, raise_at or 0)
 
     def read_SR(self) -> int:
+        self.catch_up()
+        self._irq()
         self.sr_read = True
         return self.value[0x00]
 
@@ -122,10 +145,12 @@ class USART(Peripheral):
         return self.rx_data
 
     def write_SR(self, value: int) -> None:   # rc_w0 for RXNE and TC, others read-only
+        self.catch_up()
         self.value[0x00] &= value | ~(RXNE | TC)
         self._irq()
 
     def write_DR(self, value: int) -> None:
+        self.catch_up()
         byte = value & 0x1FF if self.value[0x0C] & M else value & 0xFF
         if self.sr_read:
             self.value[0x00] &= ~TC
@@ -134,7 +159,7 @@ class USART(Peripheral):
                                      f"BRR not set) at PC {self.board.pc_hex()}: nothing is sent")
             return
         if self.shifting is None:
-            self._shift(byte)
+            self._shift(byte, self.board.cycles)
         else:
             if self.holding is not None:
                 self.board.rules.violate(RuleId.USAGE, f"{self.name}_DR written with TXE = 0 at PC "
@@ -144,6 +169,7 @@ class USART(Peripheral):
         self._irq()
 
     def write_CR1(self, value: int) -> None:
+        self.catch_up()
         self.value[0x0C] = value & 0xBFFF
         self._irq()
 

@@ -61,6 +61,11 @@ typedef struct {
     int32_t best_n, best_group, active_prio, waiting;
     uint32_t entries[NUM_EXC];
     uint64_t tail_chains;
+    /* Interrupt lines a peripheral knows will rise at a cycle (a USART's TXE or TC at the end of a
+     * character): the block hook raises them itself, so the CPU need not stop for them. */
+    uint64_t raise_at[8];
+    int32_t raise_irq[8];         /* -1: slot free */
+    uint64_t raise_next;          /* earliest raise_at, UINT64_MAX: none */
     block_info cache[CACHE_SLOTS];
 } hb_state;
 
@@ -130,6 +135,39 @@ void hb_set_level(hb_state *st, int irq, int level)
     } else {
         st->levels[irq >> 5] &= ~bit;
     }
+}
+
+static void raise_recompute(hb_state *st)
+{
+    uint64_t next = UINT64_MAX;
+    for (int i = 0; i < 8; ++i) {
+        if (st->raise_irq[i] >= 0 && st->raise_at[i] < next) next = st->raise_at[i];
+    }
+    st->raise_next = next;
+}
+
+/* Slot `slot`: raise `irq` at `cycle` (irq < 0: cancel). */
+void hb_schedule_raise(hb_state *st, int slot, int irq, uint64_t cycle)
+{
+    st->raise_irq[slot] = irq;
+    st->raise_at[slot] = cycle;
+    raise_recompute(st);
+}
+
+/* Raise every line due by now; 1 if any was. */
+int hb_fire_raises(hb_state *st)
+{
+    int fired = 0;
+    for (int i = 0; i < 8; ++i) {
+        if (st->raise_irq[i] >= 0 && st->raise_at[i] <= st->cycles) {
+            const int irq = st->raise_irq[i];
+            st->raise_irq[i] = -1;
+            hb_set_level(st, irq, 1);
+            fired = 1;
+        }
+    }
+    raise_recompute(st);
+    return fired;
 }
 
 int hb_execution_priority(uc_engine *uc, const hb_state *st)
@@ -385,6 +423,9 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
         stop_before(uc, st, address, STOP_NOCP);
         return;
     }
+    if (st->cycles >= st->raise_next) {
+        hb_fire_raises(st);
+    }
     if (st->waiting && takeable(uc, st)) {
         /* The exception goes first: this block has not run and is its return address. */
         uint32_t vector = hb_take(uc, st, (uint32_t)address);
@@ -405,6 +446,13 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
     }
 }
 
+uint32_t hb_read_pc(uc_engine *uc)
+{
+    uint32_t pc = 0;
+    uc_reg_read(uc, UC_ARM_REG_PC, &pc);
+    return pc;
+}
+
 size_t hb_state_size(void) { return sizeof(hb_state); }
 
 /* A memory hook on the MMIO ranges does nothing but makes unicorn keep PC exact at each access
@@ -418,6 +466,8 @@ int hb_attach(uc_engine *uc, hb_state *st)
 {
     uc_hook hook;
     memset(st->cache, 0, sizeof st->cache);
+    for (int i = 0; i < 8; ++i) st->raise_irq[i] = -1;
+    st->raise_next = UINT64_MAX;
     uc_err err = uc_hook_add(uc, &hook, UC_HOOK_BLOCK, (void *)on_block, st, 1, 0);
     if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_INTR, (void *)on_intr, st, 1, 0);
     static const uint64_t ranges[3][2] = {{0x40000000u, 0x4007FFFFu}, {0x42000000u, 0x43FFFFFFu},
