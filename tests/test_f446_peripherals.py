@@ -200,9 +200,10 @@ def test_usart_character_time_follows_brr(board):
     board.console.on_tx = sent.append
     w(board, USART2 + 0x04, ord("x"))
     assert r(board, USART2) & 1 << 7 and not r(board, USART2) & 1 << 6   # TXE (DR empty), TC = 0
-    board.cycles += 1390
-    board.events.fire_due(board.cycles)
-    assert sent == [ord("x")] and r(board, USART2) & 1 << 6
+    board.cycles += 1389
+    assert not r(board, USART2) & 1 << 6 and sent == []              # the stop bit is not out yet
+    board.cycles += 1
+    assert r(board, USART2) & 1 << 6 and sent == [ord("x")]           # TC, and the byte went out
 
 
 def test_a_register_touched_with_its_clock_off_is_ignored_and_warned(board):
