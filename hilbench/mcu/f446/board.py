@@ -173,10 +173,17 @@ class Board:
     # -- MMIO callbacks --
 
     def _periph_read(self, uc: Uc, offset: int, size: int, _: object) -> int:
-        return self.bus.read(offset, size)
+        p = self.bus.table[offset >> 8]
+        if p is None:
+            return self.bus.read(offset, size)
+        return p.bus_read(PERIPH_BASE + offset - p.base, size)
 
     def _periph_write(self, uc: Uc, offset: int, size: int, value: int, _: object) -> None:
-        self.bus.write(offset, size, value)
+        p = self.bus.table[offset >> 8]
+        if p is None:
+            self.bus.write(offset, size, value)
+        else:
+            p.bus_write(PERIPH_BASE + offset - p.base, size, value)
 
     def _ppb_read(self, uc: Uc, offset: int, size: int, _: object) -> int:
         return self.scs.read(offset, size)

@@ -41,7 +41,8 @@ class HookState(ctypes.Structure):
                 ("fault_info", ctypes.c_uint32 * 4), ("best_n", ctypes.c_int32), ("best_group", ctypes.c_int32),
                 ("active_prio", ctypes.c_int32), ("waiting", ctypes.c_int32), ("entries", ctypes.c_uint32 * NUM_EXC),
                 ("tail_chains", ctypes.c_uint64), ("raise_at", ctypes.c_uint64 * 8), ("raise_irq", ctypes.c_int32 * 8),
-                ("raise_next", ctypes.c_uint64), ("cache", BlockInfo * CACHE_SLOTS)]
+                ("raise_next", ctypes.c_uint64), ("sleeps_in_hook", ctypes.c_uint64),
+                ("cache", BlockInfo * CACHE_SLOTS)]
 
 
 def _unicorn_dirs() -> tuple[Path, Path]:

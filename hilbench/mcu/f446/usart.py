@@ -37,6 +37,8 @@ class USART(Peripheral):
         self.shift_end = 0                       # cycle its stop bit ends
         self.holding: int | None = None          # byte in DR waiting for it
         self._raise_at: int | None = None
+        self._char_key: tuple[object, ...] = ()
+        self._char = 0
         self.rx_data = 0
         self.sr_read = False                      # SR read since the last DR read (the ORE clear sequence)
         self.on_tx: Callable[[int], None] | None = None
@@ -56,6 +58,12 @@ class USART(Peripheral):
         return pclk / div if div else 0.0
 
     def char_cycles(self) -> int:
+        key = (self.value[0x08], self.value[0x0C], self.value[0x10], self.board.rcc.tree)
+        if key != self._char_key:
+            self._char_key, self._char = key, self._char_time()
+        return self._char
+
+    def _char_time(self) -> int:
         baud = self.baud()
         if baud <= 0:
             return 0
@@ -74,8 +82,10 @@ class USART(Peripheral):
         self.shift_end = start + self.char_cycles()
         self.value[0x00] &= ~TC
 
-    def catch_up(self) -> None:
-        """Send the characters whose stop bit has passed by now."""
+    def catch_up(self) -> bool:
+        """Send the characters whose stop bit has passed by now; True if any was."""
+        if self.shifting is None or self.shift_end > self.board.hook_state.cycles:
+            return False
         now = self.board.cycles
         while self.shifting is not None and self.shift_end <= now:
             byte, self.shifting = self.shifting, None
@@ -88,6 +98,7 @@ class USART(Peripheral):
                 self._shift(nxt, self.shift_end)
             else:
                 self.value[0x00] |= TC
+        return True
 
     # -- RX (the bench side) --
 
@@ -130,8 +141,8 @@ class USART(Peripheral):
             nvic.schedule_raise(self.slot, self.irq if raise_at is not None else -1, raise_at or 0)
 
     def read_SR(self) -> int:
-        self.catch_up()
-        self._irq()
+        if self.catch_up():
+            self._irq()
         self.sr_read = True
         return self.value[0x00]
 

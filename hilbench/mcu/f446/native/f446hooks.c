@@ -66,6 +66,7 @@ typedef struct {
     uint64_t raise_at[8];
     int32_t raise_irq[8];         /* -1: slot free */
     uint64_t raise_next;          /* earliest raise_at, UINT64_MAX: none */
+    uint64_t sleeps_in_hook;      /* WFI sleeps the hook did itself (no CPU stop) */
     block_info cache[CACHE_SLOTS];
 } hb_state;
 
@@ -425,6 +426,22 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
     }
     if (st->cycles >= st->raise_next) {
         hb_fire_raises(st);
+    }
+    if (b->wfi && b->size == 2 && !(st->waiting && hb_wakes(uc, st))) {
+        /* A block that is only WFI/WFE: if the next thing to happen is a line the hook raises
+         * itself before the CPU's deadline, sleep here to it instead of halting the CPU (which ends
+         * the emulation run). The exception, if it may preempt, is taken at the next block. */
+        if (st->raise_next < st->deadline) {
+            uint64_t wake = st->cycles + b->count;
+            if (st->raise_next > wake) wake = st->raise_next;
+            st->cycles = wake;
+            hb_fire_raises(st);
+            st->sleeps_in_hook++;
+            uint32_t next = (uint32_t)address + (st->waiting && hb_wakes(uc, st) ? 2u : 0u);
+            next |= 1u;
+            uc_reg_write(uc, UC_ARM_REG_PC, &next);   /* woken: past the WFI; still asleep: WFI again */
+            return;
+        }
     }
     if (st->waiting && takeable(uc, st)) {
         /* The exception goes first: this block has not run and is its return address. */
