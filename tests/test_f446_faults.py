@@ -9,6 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 pytest.importorskip("unicorn")
@@ -166,3 +167,49 @@ def test_missing_unicorn_is_a_clear_error_before_the_run(tmp_path):
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=REPO, timeout=120)
     assert done.returncode == 2
     assert "the Python package unicorn is not installed" in done.stderr
+
+
+def test_start_by_the_trigger_the_bench_pulls_pa12_low(tmp_path, config, design):
+    """f446.start = "trigger": the bench drives PA12; this firmware waits for it, then prints a
+    telemetry line every 10 ms (16 MHz HSI)."""
+    code = "reset:\n" + USART2_SETUP + """
+  movs r0, #'h'
+  bl putc
+  movs r0, #10
+  bl putc
+  ldr r1, =0x40023830
+  ldr r2, [r1]
+  orr r2, r2, #1
+  str r2, [r1]             @ GPIOA clock; PA12 stays an input
+  ldr r4, =0x40020010      @ GPIOA_IDR
+wait:
+  ldr r2, [r4]
+  tst r2, #(1 << 12)
+  bne wait
+tick:
+  adr r5, line
+say:
+  ldrb r0, [r5], #1
+  cbz r0, pause
+  bl putc
+  b say
+pause:
+  ldr r3, =80000
+1:
+  subs r3, r3, #1
+  bne 1b
+  b tick
+.align 2
+line:
+  .asciz "MPC 1: 160 cycles, 10 us, qp 0\\n"
+.align 2
+""" + PUTC
+    rec = MemoryRecorder()
+    cfg = with_elf(config, build_elf(tmp_path, code), start="trigger")
+    result = run_scenario(cfg, design=design, target="f446", duration_s=0.3, recorders=[rec])
+    assert any(e.kind == "trigger" and "the bench pulls PA12 low" in e.message for e in rec.events)
+    mcu = rec.columns("mcu")
+    # a line every 12.7 ms of virtual time: 31 characters at 115 107 baud (2.7 ms) and a 10 ms pause
+    assert 22 <= mcu["tick"].size <= 25
+    assert np.allclose(mcu["compute_s"], 160 / 16e6)        # cycles at the SYSCLK it runs at (HSI)
+    assert result.outcome.status == "completed"

@@ -241,3 +241,16 @@ done:
     assert r(board, RCC) >> 24 & 1 and r(board, RCC) >> 25 & 1      # PLLON, and PLLRDY follows
     assert board.uc.mem_read(0x2000_0004, 1)[0] == 8
     assert int.from_bytes(board.uc.mem_read(0x2000_0008, 4), "little") == 1
+
+
+def test_the_bench_pulling_pa12_low_is_an_exti_falling_edge(board):
+    set_bits(board, RCC + 0x30, 1)                    # GPIOAEN
+    set_bits(board, RCC + 0x44, 1 << 14)              # SYSCFGEN
+    w(board, 0x40013814, 0)                           # SYSCFG_EXTICR4: EXTI12 from port A
+    w(board, 0x40013C00, 1 << 12)                     # EXTI_IMR
+    w(board, 0x40013C0C, 1 << 12)                     # EXTI_FTSR
+    board.set_inputs(0, 0.0, True)
+    assert r(board, 0x40013C14) >> 12 & 1 and board.nvic.levels >> 40 & 1   # PR, EXTI15_10 line
+    assert board.trigger_fell_at == board.cycles
+    w(board, 0x40013C14, 1 << 12)                     # PR is rc_w1
+    assert not board.nvic.levels >> 40 & 1
