@@ -23,6 +23,7 @@ from unicorn import (UC_ARCH_ARM, UC_ERR_INSN_INVALID, UC_HOOK_MEM_INVALID, UC_M
                      UC_PROT_EXEC, UC_PROT_READ, Uc, UcError)
 from unicorn.arm_const import UC_ARM_REG_MSP, UC_ARM_REG_PC, UC_ARM_REG_SP, UC_CPU_ARM_CORTEX_M4
 
+from hilbench.errors import FirmwareError
 from hilbench.mcu.f446.analog import ADC, DAC, ADCCommon
 from hilbench.mcu.f446.bus import PERIPH_BASE, PERIPH_SIZE, Bus
 from hilbench.mcu.f446.clocks import FLASH, PWR, RCC, ClockTree
@@ -144,10 +145,12 @@ class Board:
         uc.mem_map_ptr(0, FLASH_SIZE, UC_PROT_READ | UC_PROT_EXEC, flash_ptr)            # the boot alias
         uc.mem_map_ptr(SRAM_BASE, SRAM_SIZE, UC_PROT_ALL, ctypes.addressof(self._sram))
         uc.mem_map_ptr(SYSMEM_BASE, SYSMEM_SIZE, UC_PROT_READ, ctypes.addressof(self._sysmem))
-        uc.mmio_map(PERIPH_BASE, PERIPH_SIZE, self._periph_read, None, self._periph_write, None)
-        uc.mmio_map(PERIPH_BB, PERIPH_SIZE * 32, self._pbb_read, None, self._pbb_write, None)
-        uc.mmio_map(SRAM_BB, SRAM_SIZE * 32, self._sbb_read, None, self._sbb_write, None)
-        uc.mmio_map(PPB_BASE, PPB_SIZE, self._ppb_read, None, self._ppb_write, None)
+        self._mmio_keep: list[object] = []
+        self._callback_error: BaseException | None = None
+        self._mmio_map(PERIPH_BASE, PERIPH_SIZE, self._periph_read, self._periph_write)
+        self._mmio_map(PERIPH_BB, PERIPH_SIZE * 32, self._pbb_read, self._pbb_write)
+        self._mmio_map(SRAM_BB, SRAM_SIZE * 32, self._sbb_read, self._sbb_write)
+        self._mmio_map(PPB_BASE, PPB_SIZE, self._ppb_read, self._ppb_write)
         from hilbench.mcu.f446.native import attach
         st = self.hook_state = attach(uc)   # the C block and interrupt hooks (native/f446hooks.c)
         st.fp_off = 1
@@ -155,6 +158,37 @@ class Board:
         bss_end = self.image.bss_end
         st.msp_floor = bss_end if bss_end is not None and SRAM_BASE <= bss_end < SRAM_BASE + SRAM_SIZE else SRAM_BASE
         uc.hook_add(UC_HOOK_MEM_INVALID, self._on_invalid)
+
+    def _mmio_map(self, base: int, size: int, read: Callable[..., int], write: Callable[..., None]) -> None:
+        """uc_mmio_map through unicorn's C API with plain ctypes callbacks (the binding's wrappers cost
+        two Python calls per access); an exception in a model stops the CPU and is raised after it."""
+        from hilbench.mcu.f446.native import MMIO_READ, MMIO_WRITE, unicorn_library
+
+        lib = unicorn_library()
+        uch = self.uc._uch
+
+        def on_read(_uc: int, offset: int, size: int, _user: int) -> int:
+            try:
+                return read(None, offset, size, None)
+            except BaseException as exc:   # noqa: BLE001 - handed to run_until, nothing may cross into C
+                if self._callback_error is None:
+                    self._callback_error = exc
+                lib.uc_emu_stop(uch)
+                return 0
+
+        def on_write(_uc: int, offset: int, size: int, value: int, _user: int) -> None:
+            try:
+                write(None, offset, size, value, None)
+            except BaseException as exc:   # noqa: BLE001
+                if self._callback_error is None:
+                    self._callback_error = exc
+                lib.uc_emu_stop(uch)
+
+        read_fn, write_fn = MMIO_READ(on_read), MMIO_WRITE(on_write)
+        self._mmio_keep += [read_fn, write_fn]
+        err = lib.uc_mmio_map(uch, base, size, read_fn, None, write_fn, None)
+        if err != 0:
+            raise FirmwareError(f"unicorn: uc_mmio_map({base:#010x}, {size:#x}) failed (error {err})")
 
     def _reset_cpu(self) -> None:
         sp, reset = struct.unpack_from("<II", self.image.flash, 0)
@@ -398,6 +432,9 @@ class Board:
             self._pending_fault = None
             try:
                 uc.emu_start(self.pc | 1, 0xFFFFFFFE)
+                if self._callback_error is not None:
+                    error, self._callback_error = self._callback_error, None
+                    raise error
             except UcError as exc:
                 pending = getattr(self, "_pending_fault", None)
                 if pending is not None:

@@ -84,6 +84,24 @@ def library_path() -> Path:
 
 
 _lib: ctypes.CDLL | None = None
+_unicorn: ctypes.CDLL | None = None
+
+# uc_cb_mmio_read_t / uc_cb_mmio_write_t of unicorn.h
+MMIO_READ = ctypes.CFUNCTYPE(ctypes.c_uint64, ctypes.c_void_p, ctypes.c_uint64, ctypes.c_uint, ctypes.c_void_p)
+MMIO_WRITE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_uint64, ctypes.c_uint, ctypes.c_uint64, ctypes.c_void_p)
+
+
+def unicorn_library() -> ctypes.CDLL:
+    """libunicorn.so.2 of the wheel (the one the Python binding loaded) for its C API."""
+    global _unicorn
+    if _unicorn is None:
+        lib = ctypes.CDLL(str(_unicorn_dirs()[1] / "libunicorn.so.2"))
+        lib.uc_mmio_map.argtypes = [ctypes.c_void_p, ctypes.c_uint64, ctypes.c_size_t, MMIO_READ, ctypes.c_void_p,
+                                    MMIO_WRITE, ctypes.c_void_p]
+        lib.uc_mmio_map.restype = ctypes.c_int
+        lib.uc_emu_stop.argtypes = [ctypes.c_void_p]
+        _unicorn = lib
+    return _unicorn
 
 
 def library() -> ctypes.CDLL:
