@@ -6,6 +6,15 @@ peripherals one class each (clocks, gpio, timers, analog, usart), one virtual cl
 event queue (events.py), rule checks against RM0390 as data (rules.py), the firmware's console
 telemetry (telemetry.py) and the lockstep Transport (transport.py). unicorn and pyelftools are
 imported only when this target is chosen (`pip install hilbench[f446]`).
+
+Python API (kept stable for tests of other firmwares):
+- a run: `run_scenario(config, target="f446")`, the ELF in `config.f446.elf` (default: the board
+  build), `config.f446.strict` for --strict;
+- a board on its own: `Board(load_elf(path), rules=RuleChecker())`, `board.run_until(cycles)`,
+  `board.cycles`, `board.rcc.tree` (the clock tree), `board.rules.warnings`, `board.set_inputs(
+  encoder_edges, pot_volts, bench_pulls_trigger_low)`, `board.dac_volts()`,
+  `board.mcu_pulls_trigger_low()`, `board.console.receive(byte)` / `board.on_console` (USART2);
+  a fault raises `FirmwareFault` (system.py), a --strict rule `RuleViolation` (rules.py).
 """
 
 from __future__ import annotations

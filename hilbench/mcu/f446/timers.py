@@ -190,8 +190,6 @@ class Timer(Peripheral):
         if value >> 5 & 3 or value >> 4 & 1 and not self.encoder_mode():
             self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_CR1 = {value:#x}: down or centre-aligned "
                                      "counting not modelled (up-counting only)")
-        if not self.basic and self.enabled() and self.encoder_mode() and self.wired_pins is None:
-            pass   # an encoder mode timer with nothing wired to it: it never counts
         self._rebase()
         if not self.basic and self.enabled() and self.encoder_mode() and self.wired_pins is not None \
                 and not self._routed():

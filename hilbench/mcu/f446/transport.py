@@ -18,7 +18,6 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass
-from pathlib import Path
 
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import FirmwareError
@@ -200,10 +199,3 @@ class F446Transport(Transport):
     @property
     def reports_telemetry(self) -> bool:   # type: ignore[override]
         return bool(self.f446.telemetry_pattern)
-
-
-def image_for(path: Path) -> FirmwareImage:
-    from hilbench.mcu.f446.elf import load_elf
-    return load_elf(path)
-
-
