@@ -95,6 +95,7 @@ class Board:
         self.dac_pin, self.pot_pin = dac_pin, pot_pin
         self._trigger_low = False
         self.trigger_fell_at: int | None = None
+        self.gpio_version = 0              # bumped by GPIO MODER/AFR writes (the encoder's routing cache)
         self.dac_channel = 0 if dac_pin == "PA4" else 1
         self.trigger_port, self.trigger_bit = parse_pin(trigger_pin)
         self._blocks: dict[int, tuple[int, int, int, bool]] = {}
@@ -124,7 +125,8 @@ class Board:
                            ("USART6", 0x4001_1400, 71, 2, 5)))}
         self.console = self.usarts[console_usart]
         self.console.on_tx = self._console_tx
-        self.timers[encoder_timer].wire_encoder(encoder_pins)   # type: ignore[attr-defined]
+        self.encoder_timer: Timer = self.timers[encoder_timer]   # type: ignore[assignment]
+        self.encoder_timer.wire_encoder(encoder_pins)
         trig = self.gpio[self.trigger_port]
         trig.set_bench(pull_up=trig.bench_pull_up | 1 << self.trigger_bit)   # type: ignore[attr-defined]
         self._reset_cpu()
@@ -360,9 +362,7 @@ class Board:
     def set_inputs(self, encoder_edges: int, pot_volts: float, bench_pulls_trigger_low: bool) -> None:
         if encoder_edges != self.encoder_edges:
             old, self.encoder_edges = self.encoder_edges, encoder_edges
-            for t in self.timers.values():
-                if t.wired_pins is not None:   # type: ignore[attr-defined]
-                    t.encoder_moved(old)   # type: ignore[attr-defined]
+            self.encoder_timer.encoder_moved(old)
         if pot_volts != self.pot_volts:
             self._pot_before, self.pot_volts, self._pot_changed_at = self.pot_volts, pot_volts, self.cycles
         trig = self.gpio[self.trigger_port]

@@ -99,7 +99,16 @@ class GPIO(Peripheral):
 
     def write_MODER(self, value: int) -> None:
         self.value[0x00] = value
+        self.board.gpio_version += 1
         self._changed()
+
+    def write_AFRL(self, value: int) -> None:
+        self.value[0x20] = value
+        self.board.gpio_version += 1
+
+    def write_AFRH(self, value: int) -> None:
+        self.value[0x24] = value
+        self.board.gpio_version += 1
 
     def write_OTYPER(self, value: int) -> None:
         self.value[0x04] = value & 0xFFFF

@@ -44,6 +44,7 @@ class Timer(Peripheral):
         self.encoder_edges: int | None = None     # plant edges at the last rebase (encoder wired to this timer)
         self.enc_base = 0                         # unwrapped count at that rebase
         self.wired_pins: tuple[str, str] | None = None
+        self._routed_at, self._routed_ok = -1, False
 
     # -- modes --
 
@@ -128,6 +129,13 @@ class Timer(Peripheral):
         self.encoder_edges = self.board.encoder_edges
 
     def _routed(self) -> bool:
+        """The encoder lines reach the timer (cached until a GPIO mode or AF changes)."""
+        version = self.board.gpio_version
+        if self._routed_at != version:
+            self._routed_at, self._routed_ok = version, self._check_routes()
+        return self._routed_ok
+
+    def _check_routes(self) -> bool:
         assert self.wired_pins is not None
         from hilbench.mcu.f446.gpio import parse_pin
         routes = ENCODER_ROUTES.get(self.name, ({}, {}))
@@ -138,10 +146,10 @@ class Timer(Peripheral):
                 return False
         return True
 
-    def _encoder_unwrapped(self) -> int:
+    def _encoder_unwrapped(self, edges: int | None = None) -> int:
         if self.encoder_edges is None:
             return self.enc_base
-        delta = self.board.encoder_edges - self.encoder_edges
+        delta = (self.board.encoder_edges if edges is None else edges) - self.encoder_edges
         sms = self.sms()
         if sms in (1, 2):
             delta = delta // 2
@@ -162,10 +170,7 @@ class Timer(Peripheral):
             return
         modulus = self.arr_active + 1
         new = self._encoder_unwrapped()
-        now_edges = self.board.encoder_edges
-        self.board.encoder_edges = old_edges
-        old = self._encoder_unwrapped()
-        self.board.encoder_edges = now_edges
+        old = self._encoder_unwrapped(old_edges)
         if new != old:
             self.value[0x00] = (self.value[0x00] & ~(1 << 4)) | ((new < old) << 4)
         if new // modulus != old // modulus:
