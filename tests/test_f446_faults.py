@@ -213,3 +213,9 @@ line:
     assert 22 <= mcu["tick"].size <= 25
     assert np.allclose(mcu["compute_s"], 160 / 16e6)        # cycles at the SYSCLK it runs at (HSI)
     assert result.outcome.status == "completed"
+
+
+def test_elf_and_strict_need_the_f446_target(capsys):
+    assert main(["run", "--elf", "x.elf", "--no-log"]) == 2
+    assert "--elf and --strict: only with --target f446" in capsys.readouterr().err
+    assert main(["run", "--target", "f446", "--controller", "python", "--no-log"]) == 2
