@@ -294,3 +294,53 @@ done:
     board = Board(load_elf(elf))
     with pytest.raises(FirmwareFault, match=r"HardFault \(escalated from UsageFault.*PC 0x0800....*NOCP"):
         board.run_until(10_000)
+
+
+SYSTICK_WAIT = """
+reset:
+  ldr r0, =0xE000E014
+  ldr r1, =15999           @ SysTick every 16000 cycles
+  str r1, [r0]
+  ldr r0, =0xE000E010
+  movs r1, #7
+  str r1, [r0]
+  ldr r1, =0x20000000
+  ldr r3, =500
+wait:                      @ HAL_Delay's shape: poll a tick count only an interrupt changes
+  ldr r2, [r1]
+  cmp r2, r3
+  blo wait
+  str r2, [r1, #4]
+done:
+  b done
+systick:
+  ldr r0, =0x20000000
+  ldr r1, [r0]
+  adds r1, #1
+  str r1, [r0]
+  bx lr
+"""
+
+
+def test_a_busy_wait_is_fast_forwarded_to_the_next_event_with_the_same_outcome(tmp_path):
+    board = run(tmp_path, SYSTICK_WAIT, {15: "systick"}, cycles=9_600_000)
+    ticks, done = words(board, 2)
+    assert (ticks, done) == (599, 500)           # a SysTick every 16000 cycles: 9.6 M cycles hold 599
+    assert board.hook_state.ff_loops > 0 and board.hook_state.ff_cycles > 5_000_000
+
+
+def test_a_loop_that_changes_memory_is_not_fast_forwarded(tmp_path):
+    code = """
+reset:
+  ldr r1, =0x20000000
+loop:                      @ the registers repeat at the head, the memory does not
+  ldr r0, [r1]
+  adds r0, r0, #1
+  str r0, [r1]
+  movs r0, #0
+  b loop
+"""
+    board = run(tmp_path, code, {}, cycles=1_000_000)
+    (count,) = words(board, 1)
+    assert count == (board.cycles - 2) // 5 or count == (board.cycles - 2) // 5 - 1
+    assert board.hook_state.ff_loops == 0

@@ -84,7 +84,7 @@ class Board:
         self.image = image
         self.rules = rules or RuleChecker()
         self.vref_volts = vref_volts
-        self.events = EventQueue()
+        self.events = EventQueue(on_schedule=self._event_scheduled)
         self.encoder_edges = 0
         self.pot_volts = self._pot_before = 0.0
         self._pot_changed_at = 0
@@ -157,9 +157,17 @@ class Board:
         st = self.hook_state = attach(uc)   # the C block and interrupt hooks (native/f446hooks.c)
         st.fp_off = 1
         st.sram_lo, st.sram_hi = SRAM_BASE, SRAM_BASE + SRAM_SIZE
+        self._sram_copy = ctypes.create_string_buffer(SRAM_SIZE)   # the busy-wait check's copy of SRAM
+        st.sram, st.sram_copy, st.sram_size = ctypes.addressof(self._sram), ctypes.addressof(self._sram_copy), SRAM_SIZE
         bss_end = self.image.bss_end
         st.msp_floor = bss_end if bss_end is not None and SRAM_BASE <= bss_end < SRAM_BASE + SRAM_SIZE else SRAM_BASE
         uc.hook_add(UC_HOOK_MEM_INVALID, self._on_invalid)
+
+    def _event_scheduled(self, cycle: int) -> None:
+        """An event scheduled while the CPU runs (a timer started, a conversion begun) must stop it in time."""
+        st = self.hook_state
+        if cycle < st.deadline:
+            st.deadline = max(cycle, st.cycles)
 
     def _mmio_map(self, base: int, size: int, read: Callable[..., int], write: Callable[..., None]) -> None:
         """uc_mmio_map through unicorn's C API with plain ctypes callbacks (the binding's wrappers cost

@@ -26,14 +26,18 @@ class Event:
 
 
 class EventQueue:
-    def __init__(self) -> None:
+    def __init__(self, on_schedule: Callable[[int], None] | None = None) -> None:
+        """on_schedule(cycle): told of every new event (the board pulls the running CPU's deadline in)."""
         self._heap: list[tuple[int, int, Event]] = []
         self._seq = 0
+        self.on_schedule = on_schedule
 
     def schedule(self, cycle: int, action: Action) -> Event:
         event = Event(int(cycle), action)
         self._seq += 1
         heapq.heappush(self._heap, (event.cycle, self._seq, event))
+        if self.on_schedule is not None:
+            self.on_schedule(event.cycle)
         return event
 
     def next_cycle(self) -> int | None:

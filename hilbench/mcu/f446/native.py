@@ -27,6 +27,16 @@ class BlockInfo(ctypes.Structure):
                 ("fp_at", ctypes.c_int16), ("wfi", ctypes.c_uint16)]
 
 
+LOOP_SLOTS, LOOP_WORDS = 8, 17 + 33
+
+
+class LoopInfo(ctypes.Structure):
+    _fields_ = [("addr", ctypes.c_uint32), ("verifying", ctypes.c_uint32), ("checked", ctypes.c_uint32),
+                ("pad", ctypes.c_uint32), ("last_visit", ctypes.c_uint64),
+                ("period", ctypes.c_uint64), ("since", ctypes.c_uint64), ("changes_at", ctypes.c_uint64),
+                ("regs", ctypes.c_uint32 * LOOP_WORDS)]
+
+
 class HookState(ctypes.Structure):
     """hb_state of f446hooks.c."""
 
@@ -42,6 +52,9 @@ class HookState(ctypes.Structure):
                 ("active_prio", ctypes.c_int32), ("waiting", ctypes.c_int32), ("entries", ctypes.c_uint32 * NUM_EXC),
                 ("tail_chains", ctypes.c_uint64), ("raise_at", ctypes.c_uint64 * 8), ("raise_irq", ctypes.c_int32 * 8),
                 ("raise_next", ctypes.c_uint64), ("sleeps_in_hook", ctypes.c_uint64),
+                ("prev_block", ctypes.c_uint32), ("changes", ctypes.c_uint64), ("n_verifying", ctypes.c_int32),
+                ("ff_loops", ctypes.c_uint64), ("ff_cycles", ctypes.c_uint64), ("sram", ctypes.c_void_p),
+                ("sram_copy", ctypes.c_void_p), ("sram_size", ctypes.c_uint32), ("loops", LoopInfo * LOOP_SLOTS),
                 ("cache", BlockInfo * CACHE_SLOTS)]
 
 

@@ -34,6 +34,23 @@ typedef struct {
     uint16_t wfi;      /* the block ends with WFI or WFE */
 } block_info;
 
+#define LOOP_SLOTS 8
+#define LOOP_REGS 17
+#define FP_REGS 33
+#define LOOP_WATCH_CYCLES 4000u  /* a head repeating this long is worth checking for a busy wait */
+
+typedef struct {
+    uint32_t addr;          /* loop head (a block reached by a backward jump) | 1 when used */
+    uint32_t verifying;
+    uint32_t checked;       /* regs hold the registers of the previous visit */
+    uint32_t pad;
+    uint64_t last_visit;    /* cycle of the last visit */
+    uint64_t period;        /* cycles between the last two visits */
+    uint64_t since;         /* first visit of this run of equal periods */
+    uint64_t changes_at;    /* st->changes when the verified iteration began */
+    uint32_t regs[LOOP_REGS + FP_REGS];
+} loop_info;
+
 typedef struct {
     uint64_t cycles;
     uint64_t deadline;
@@ -67,6 +84,15 @@ typedef struct {
     int32_t raise_irq[8];         /* -1: slot free */
     uint64_t raise_next;          /* earliest raise_at, UINT64_MAX: none */
     uint64_t sleeps_in_hook;      /* WFI sleeps the hook did itself (no CPU stop) */
+    /* Busy-wait fast-forward (see find_busy_wait). */
+    uint32_t prev_block;
+    uint64_t changes;             /* memory writes that changed SRAM, MMIO accesses, exceptions */
+    int32_t n_verifying;
+    uint64_t ff_loops, ff_cycles;
+    const uint8_t *sram;          /* the SRAM's host memory (mem_map_ptr) and a copy of it */
+    uint8_t *sram_copy;
+    uint32_t sram_size;
+    loop_info loops[LOOP_SLOTS];
     block_info cache[CACHE_SLOTS];
 } hb_state;
 
@@ -253,6 +279,7 @@ uint32_t hb_enter(uc_engine *uc, hb_state *st, int n, uint32_t return_addr)
     st->pending[n >> 5] &= ~(1u << (n & 31));
     st->active[st->n_active++] = n;
     st->entries[n]++;
+    st->changes++;
     st->cycles += ENTRY_CYCLES;
     hb_refresh(st);
     uint32_t vector = 0;
@@ -287,6 +314,7 @@ static void exception_return(uc_engine *uc, hb_state *st, uint32_t exc_return)
         return;
     }
     const int n = st->active[--st->n_active];
+    st->changes++;
     const int use_psp = (exc_return & 4u) != 0;
     const int fp = !(exc_return & 0x10u);
     uint32_t sp = 0;
@@ -412,6 +440,8 @@ static void stop_before(uc_engine *uc, hb_state *st, uint64_t address, int why)
     uc_emu_stop(uc);
 }
 
+static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address);
+
 static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
 {
     hb_state *st = (hb_state *)user;
@@ -454,6 +484,10 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
         uc_reg_write(uc, UC_ARM_REG_PC, &vector);
         return;
     }
+    if ((uint32_t)address <= st->prev_block) {
+        find_busy_wait(uc, st, (uint32_t)address);
+    }
+    st->prev_block = (uint32_t)address;
     st->cycles += b->count;
     st->blocks++;
     st->last_wfi = b->wfi;
@@ -476,7 +510,94 @@ size_t hb_state_size(void) { return sizeof(hb_state); }
  * there, so a rule warning names the instruction that touched the register. */
 static void on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
 {
-    (void)uc; (void)type; (void)address; (void)size; (void)value; (void)user;
+    (void)uc; (void)type; (void)address; (void)size; (void)value;
+    ((hb_state *)user)->changes++;   /* a loop that touches a peripheral is not a pure busy wait */
+}
+
+static const int loop_reg_ids[LOOP_REGS] = {
+    UC_ARM_REG_R0, UC_ARM_REG_R1, UC_ARM_REG_R2, UC_ARM_REG_R3, UC_ARM_REG_R4, UC_ARM_REG_R5, UC_ARM_REG_R6,
+    UC_ARM_REG_R7, UC_ARM_REG_R8, UC_ARM_REG_R9, UC_ARM_REG_R10, UC_ARM_REG_R11, UC_ARM_REG_R12, UC_ARM_REG_SP,
+    UC_ARM_REG_LR, UC_ARM_REG_APSR, UC_ARM_REG_CONTROL};
+
+static void read_loop_regs(uc_engine *uc, uint32_t *out)
+{
+    void *ptrs[LOOP_REGS + FP_REGS];
+    int ids[LOOP_REGS + FP_REGS];
+    for (int i = 0; i < LOOP_REGS; ++i) { ids[i] = loop_reg_ids[i]; }
+    for (int i = 0; i < 32; ++i) { ids[LOOP_REGS + i] = UC_ARM_REG_S0 + i; }
+    ids[LOOP_REGS + 32] = UC_ARM_REG_FPSCR;
+    for (int i = 0; i < LOOP_REGS + FP_REGS; ++i) { ptrs[i] = &out[i]; }
+    uc_reg_read_batch(uc, ids, ptrs, LOOP_REGS + FP_REGS);
+}
+
+/* A busy wait: a loop head reached again with every register (core and FP) as at its last visit,
+ * the same number of cycles later, with SRAM as it was (a copy compared; a memory write hook
+ * would be cheaper but unicorn 2.1.4 computes wrongly with one on RAM), no peripheral access
+ * and no exception in between. Such an iteration changes nothing, so the next ones do the same until
+ * something outside the CPU happens: skip whole iterations up to the next event (a Python event,
+ * the deadline, or a line the hook raises). Checked only for heads that have repeated at the
+ * same period for LOOP_WATCH_CYCLES, so compute loops never pay for it. */
+static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
+{
+    loop_info *l = &st->loops[(address >> 1) % LOOP_SLOTS];
+    const uint64_t now = st->cycles;
+    if (l->addr != (address | 1u)) {
+        if (l->verifying) { l->verifying = 0; st->n_verifying--; }
+        l->checked = 0;
+        l->addr = address | 1u;
+        l->last_visit = now;
+        l->period = 0;
+        l->since = now;
+        return;
+    }
+    const uint64_t period = now - l->last_visit;
+    l->last_visit = now;
+    if (period != l->period || period == 0) {
+        l->period = period;
+        l->since = now;
+        l->checked = 0;
+        if (l->verifying) { l->verifying = 0; st->n_verifying--; }
+        return;
+    }
+    if (now - l->since < LOOP_WATCH_CYCLES) return;
+    uint32_t regs[LOOP_REGS + FP_REGS];
+    read_loop_regs(uc, regs);
+    if (!l->checked) {              /* the first look: the next visit compares with it */
+        memcpy(l->regs, regs, sizeof regs);
+        l->checked = 1;
+        return;
+    }
+    const int same = memcmp(regs, l->regs, sizeof regs) == 0;
+    memcpy(l->regs, regs, sizeof regs);
+    if (!same) {
+        /* Not a busy wait (yet): look again only after another watch period. */
+        if (l->verifying) { l->verifying = 0; st->n_verifying--; }
+        l->since = now;
+        l->checked = 0;
+        return;
+    }
+    if (!l->verifying) {            /* the registers repeat: verify one iteration's memory writes */
+        if (st->n_verifying > 0 || st->sram_copy == 0) return;   /* one copy of SRAM: one loop at a time */
+        l->verifying = 1;
+        st->n_verifying++;
+        l->changes_at = st->changes;
+        memcpy(st->sram_copy, st->sram, st->sram_size);
+        return;
+    }
+    if (st->changes == l->changes_at && memcmp(st->sram_copy, st->sram, st->sram_size) == 0) {
+        uint64_t wake = st->deadline < st->raise_next ? st->deadline : st->raise_next;
+        if (wake > now + period) {
+            const uint64_t skip = (wake - now - 1u) / period;
+            st->cycles += skip * period;
+            l->last_visit = st->cycles;
+            st->ff_loops++;
+            st->ff_cycles += skip * period;
+        }
+    }
+    l->verifying = 0;               /* a new verification at a later visit, with a fresh copy */
+    st->n_verifying--;
+    l->checked = 0;
+    l->since = st->cycles;
 }
 
 int hb_attach(uc_engine *uc, hb_state *st)
@@ -493,5 +614,6 @@ int hb_attach(uc_engine *uc, hb_state *st)
         err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE, (void *)on_mmio_access, st,
                           ranges[i][0], ranges[i][1]);
     }
+
     return (int)err;
 }
