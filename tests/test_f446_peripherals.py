@@ -254,3 +254,16 @@ def test_the_bench_pulling_pa12_low_is_an_exti_falling_edge(board):
     assert board.trigger_fell_at == board.cycles
     w(board, 0x40013C14, 1 << 12)                     # PR is rc_w1
     assert not board.nvic.levels >> 40 & 1
+
+
+def test_a_sent_byte_is_reported_at_the_cycle_its_stop_bit_ended(board):
+    usart_on(board)
+    seen = []
+    board.console.on_tx = lambda byte: seen.append((byte, board.cycles))
+    start = board.cycles
+    w(board, USART2 + 0x04, ord("a"))
+    w(board, USART2 + 0x04, ord("b"))                 # waits in DR
+    board.cycles += 5000                              # looked at long after both are out
+    r(board, USART2)
+    assert seen == [(ord("a"), start + 1390), (ord("b"), start + 2 * 1390)]
+    assert board.cycles == start + 5000

@@ -86,12 +86,18 @@ class USART(Peripheral):
         """Send the characters whose stop bit has passed by now; True if any was."""
         if self.shifting is None or self.shift_end > self.board.hook_state.cycles:
             return False
-        now = self.board.cycles
+        st = self.board.hook_state
+        now = st.cycles
         while self.shifting is not None and self.shift_end <= now:
             byte, self.shifting = self.shifting, None
             self.tx_bytes += 1
             if self.on_tx is not None:
-                self.on_tx(byte)
+                # The listener sees the virtual time the byte's stop bit ended, not when it was looked at.
+                st.cycles = self.shift_end
+                try:
+                    self.on_tx(byte)
+                finally:
+                    st.cycles = now
             if self.holding is not None:
                 nxt, self.holding = self.holding, None
                 self.value[0x00] |= TXE
