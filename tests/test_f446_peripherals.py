@@ -267,3 +267,19 @@ def test_a_sent_byte_is_reported_at_the_cycle_its_stop_bit_ended(board):
     r(board, USART2)
     assert seen == [(ord("a"), start + 1390), (ord("b"), start + 2 * 1390)]
     assert board.cycles == start + 5000
+
+
+def test_tc_interrupt_comes_after_the_last_of_two_queued_bytes(board):
+    """HAL's UART_Transmit_IT: the last byte goes into DR behind the one shifting, then TXEIE off,
+    TCIE on: the interrupt must come when that last byte is out, with nobody touching the USART."""
+    usart_on(board)
+    board.console.on_tx = lambda byte: None
+    start = board.cycles
+    w(board, USART2 + 0x04, ord("a"))
+    w(board, USART2 + 0x04, ord("b"))
+    w(board, USART2 + 0x0C, 1 << 13 | 1 << 3 | 1 << 2 | 1 << 6)      # TCIE only
+    st = board.hook_state
+    assert st.raise_next == start + 2 * 1390                          # the C hook raises it then
+    board.cycles = start + 2 * 1390
+    board.nvic.fire_raises()
+    assert board.nvic.levels >> 38 & 1

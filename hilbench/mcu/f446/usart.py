@@ -138,9 +138,15 @@ class USART(Peripheral):
         nvic.set_level(self.irq, line)
         raise_at = None
         if not line and self.shifting is not None:
-            # When the shift register empties: TXE if a character waits in DR, else TC.
-            after = sr | (TXE if self.holding is not None else TC)
-            if self._line(after, cr1):
+            # When the shift register empties: TXE if a character waits in DR (it moves on), and
+            # TC once that one is out too; TC at once if none waits.
+            if self.holding is not None:
+                after = sr | TXE
+                if self._line(after, cr1):
+                    raise_at = self.shift_end
+                elif self._line(after | TC, cr1):
+                    raise_at = self.shift_end + self.char_cycles()
+            elif self._line(sr | TC, cr1):
                 raise_at = self.shift_end
         if raise_at != self._raise_at:
             self._raise_at = raise_at
