@@ -37,7 +37,8 @@ typedef struct {
 #define LOOP_SLOTS 8
 #define LOOP_REGS 17
 #define FP_REGS 33
-#define LOOP_WATCH_CYCLES 4000u  /* a head repeating this long is worth checking for a busy wait */
+#define LOOP_WATCH_ITERATIONS 32u   /* a head repeating at one period this often is worth checking */
+#define LOOP_WATCH_CYCLES 256u
 
 typedef struct {
     uint32_t addr;          /* loop head (a block reached by a backward jump) | 1 when used */
@@ -536,7 +537,8 @@ static void read_loop_regs(uc_engine *uc, uint32_t *out)
  * and no exception in between. Such an iteration changes nothing, so the next ones do the same until
  * something outside the CPU happens: skip whole iterations up to the next event (a Python event,
  * the deadline, or a line the hook raises). Checked only for heads that have repeated at the
- * same period for LOOP_WATCH_CYCLES, so compute loops never pay for it. */
+ * same period LOOP_WATCH_ITERATIONS times, and after a failed check only that much later again,
+ * so compute loops pay one register read per few dozen iterations at most. */
 static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
 {
     loop_info *l = &st->loops[(address >> 1) % LOOP_SLOTS];
@@ -559,7 +561,7 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
         if (l->verifying) { l->verifying = 0; st->n_verifying--; }
         return;
     }
-    if (now - l->since < LOOP_WATCH_CYCLES) return;
+    if (now - l->since < LOOP_WATCH_CYCLES + LOOP_WATCH_ITERATIONS * period) return;
     uint32_t regs[LOOP_REGS + FP_REGS];
     read_loop_regs(uc, regs);
     if (!l->checked) {              /* the first look: the next visit compares with it */
