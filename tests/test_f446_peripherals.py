@@ -283,3 +283,18 @@ def test_tc_interrupt_comes_after_the_last_of_two_queued_bytes(board):
     board.cycles = start + 2 * 1390
     board.nvic.fire_raises()
     assert board.nvic.levels >> 38 & 1
+
+
+def test_systick_counts_down_and_sets_countflag_once_per_wrap(board):
+    SYST = 0xE000E010 - 0xE000_0000
+    board.scs.write(SYST + 4, 4, 999)                 # RVR: a wrap every 1000 cycles
+    board.scs.write(SYST, 4, 0b101)                   # ENABLE, processor clock, no interrupt
+    start = board.cycles
+    board.cycles = start + 500
+    assert board.scs.read(SYST + 8, 4) == 500         # CVR
+    assert not board.scs.read(SYST, 4) >> 16 & 1
+    board.cycles = start + 1200
+    assert board.scs.read(SYST, 4) >> 16 & 1          # COUNTFLAG: wrapped at 1000 ...
+    assert not board.scs.read(SYST, 4) >> 16 & 1      # ... and reading CSR cleared it
+    board.scs.write(SYST, 4, 0b111)                   # TICKINT: the C hook pends SysTick at each wrap
+    assert board.hook_state.raise_next == start + 2000

@@ -51,6 +51,7 @@ class HookState(ctypes.Structure):
                 ("fault_info", ctypes.c_uint32 * 4), ("best_n", ctypes.c_int32), ("best_group", ctypes.c_int32),
                 ("active_prio", ctypes.c_int32), ("waiting", ctypes.c_int32), ("entries", ctypes.c_uint32 * NUM_EXC),
                 ("tail_chains", ctypes.c_uint64), ("raise_at", ctypes.c_uint64 * 8), ("raise_irq", ctypes.c_int32 * 8),
+                ("raise_period", ctypes.c_uint64 * 8),
                 ("raise_next", ctypes.c_uint64), ("sleeps_in_hook", ctypes.c_uint64),
                 ("prev_block", ctypes.c_uint32), ("changes", ctypes.c_uint64), ("n_verifying", ctypes.c_int32),
                 ("ff_loops", ctypes.c_uint64), ("ff_cycles", ctypes.c_uint64), ("sram", ctypes.c_void_p),
@@ -126,7 +127,7 @@ def library() -> ctypes.CDLL:
                                 ("hb_pend", [vp, i32, i32], None), ("hb_set_level", [vp, i32, i32], None),
                                 ("hb_execution_priority", [vp, vp], i32), ("hb_wakes", [vp, vp], i32),
                                 ("hb_enter", [vp, vp, i32, u32], u32), ("hb_take", [vp, vp, u32], u32),
-                                ("hb_schedule_raise", [vp, i32, i32, ctypes.c_uint64], None),
+                                ("hb_schedule_raise", [vp, i32, i32, ctypes.c_uint64, ctypes.c_uint64], None),
                                 ("hb_fire_raises", [vp], i32), ("hb_read_pc", [vp], u32),
                                 ("hb_state_size", [], ctypes.c_size_t)):
             fn = getattr(lib, name)

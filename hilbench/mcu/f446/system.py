@@ -21,7 +21,6 @@ from typing import TYPE_CHECKING
 
 from hilbench.errors import FirmwareError
 from hilbench.mcu.f446.bus import Peripheral, Reg
-from hilbench.mcu.f446.events import Event
 from hilbench.mcu.f446.rules import RuleId
 
 if TYPE_CHECKING:
@@ -154,9 +153,10 @@ class ExceptionModel:
         if bool(self.st.levels[irq >> 5] & bit) != level:
             self.lib.hb_set_level(self._st, irq, int(level))
 
-    def schedule_raise(self, slot: int, irq: int, cycle: int) -> None:
-        """The C hook raises `irq` at `cycle` itself (irq -1: cancel the slot); slots: one per peripheral."""
-        self.lib.hb_schedule_raise(self._st, slot, irq, cycle)
+    def schedule_raise(self, slot: int, irq: int, cycle: int, period: int = 0) -> None:
+        """The C hook raises `irq` at `cycle` itself, then every `period` cycles if not 0 (irq -1: cancel
+        the slot; -n for n >= 2: pend exception n). Slots: 0-2 the USARTs, 7 SysTick."""
+        self.lib.hb_schedule_raise(self._st, slot, irq, cycle, period)
 
     def fire_raises(self) -> None:
         if self.st.cycles >= self.st.raise_next:
@@ -317,69 +317,93 @@ class SCB(_Block):
 
 
 class SysTick(_Block):
+    """SysTick counted from the cycle clock when looked at; its interrupt is pended by the C hook
+    every period (slot 7), so the CPU does not stop for it."""
+
     name = "SysTick"
     size = 0x10
     regs = (Reg(0x0, "CSR"), Reg(0x4, "RVR"), Reg(0x8, "CVR"), Reg(0xC, "CALIB", 0x4000_0000 | 20_999))
+    SLOT = 7
 
     def __init__(self, board: "Board", base: int) -> None:
         super().__init__(board, base)
-        self.zero_at: int | None = None
-        self.event: Event | None = None
+        self.zero0: int | None = None     # cycle of a zero (a wrap to RVR); None: stopped
+        self.period = 0                    # cycles between zeros
+        self.flag_since = 0                # COUNTFLAG: a zero after this cycle
 
     def _div(self) -> int:
         return 1 if self.value[0x0] & 4 else 8
 
-    def _arm(self, first_ticks: int) -> None:
-        if self.event is not None:
-            self.event.cancel()
-            self.event = None
-        self.zero_at = None
-        if self.value[0x0] & 1 and self.value[0x4] & 0xFFFFFF:
-            self.zero_at = self.board.cycles + first_ticks * self._div()
-            self.event = self.board.events.schedule(self.zero_at, self._zero)
+    def _next_zero(self, after: int) -> int:
+        """The first zero at a cycle > after."""
+        assert self.zero0 is not None
+        if after < self.zero0:
+            return self.zero0
+        return self.zero0 + ((after - self.zero0) // self.period + 1) * self.period
 
-    def _zero(self) -> None:
-        self.value[0x0] |= 1 << 16
-        if self.value[0x0] & 2:
-            self.model.pend(SYSTICK)
-        assert self.zero_at is not None
-        period = ((self.value[0x4] & 0xFFFFFF) + 1) * self._div()
-        self.zero_at += period
-        self.event = self.board.events.schedule(self.zero_at, self._zero)
+    def _arm(self, first_ticks: int | None) -> None:
+        """Start counting: the first zero `first_ticks` ticks from now (None: stop)."""
+        self.zero0 = None
+        rvr = self.value[0x4] & 0xFFFFFF
+        if first_ticks is not None and self.value[0x0] & 1 and rvr:
+            self.zero0 = self.board.cycles + first_ticks * self._div()
+            self.period = (rvr + 1) * self._div()
+        self._raise()
+
+    def _raise(self) -> None:
+        if self.zero0 is not None and self.value[0x0] & 2:
+            self.model.schedule_raise(self.SLOT, -SYSTICK, self._next_zero(self.board.cycles - 1), self.period)
+        else:
+            self.model.schedule_raise(self.SLOT, -1, 0)
+
+    def _counted(self) -> bool:
+        """A zero since the last CSR read (COUNTFLAG)."""
+        return self.zero0 is not None and self._next_zero(self.flag_since) <= self.board.cycles
 
     def read_CSR(self) -> int:
-        v = self.value[0x0]
-        self.value[0x0] &= ~(1 << 16)
+        v = (self.value[0x0] & 7) | (self._counted() << 16)
+        self.flag_since = self.board.cycles
         return v
 
     def write_CSR(self, value: int) -> None:
         was = self.value[0x0] & 1
-        self.value[0x0] = (self.value[0x0] & (1 << 16)) | (value & 7)
         if value & 1 and not was:
+            self.value[0x0] = value & 7
             cvr = self.value[0x8]
+            self.flag_since = self.board.cycles
             self._arm(cvr if cvr else (self.value[0x4] & 0xFFFFFF) + 1)
         elif not value & 1 and was:
             self.value[0x8] = self.read_CVR()
-            self._arm(0)
+            self.value[0x0] = value & 7
+            self._arm(None)
+        else:
+            self.value[0x0] = value & 7
+            self._raise()                  # TICKINT may have changed
 
     def read_CVR(self) -> int:
-        if self.zero_at is None:
+        if self.zero0 is None:
             return self.value[0x8]
-        left = -(-(self.zero_at - self.board.cycles) // self._div())
+        left = -(-(self._next_zero(self.board.cycles - 1) - self.board.cycles) // self._div())
         return min(max(left, 0), self.value[0x4] & 0xFFFFFF)
 
     def write_CVR(self, value: int) -> None:
         self.value[0x8] = 0
-        self.value[0x0] &= ~(1 << 16)
-        if self.value[0x0] & 1:
+        self.flag_since = self.board.cycles
+        if self.zero0 is not None:
             self._arm((self.value[0x4] & 0xFFFFFF) + 1)
 
     def write_RVR(self, value: int) -> None:
         self.value[0x4] = value & 0xFFFFFF
+        if self.zero0 is not None:
+            # The new reload counts from the next wrap on.
+            nxt = self._next_zero(self.board.cycles - 1)
+            self.zero0, self.period = nxt, ((value & 0xFFFFFF) + 1) * self._div()
+            if not value & 0xFFFFFF:
+                self.zero0 = None
+            self._raise()
 
     def clock_changed(self) -> None:
-        if self.zero_at is not None:
-            self._arm(self.read_CVR() or (self.value[0x4] & 0xFFFFFF) + 1)
+        pass   # it counts HCLK cycles (or HCLK / 8): the same in cycles at any clock
 
 
 class DWT(_Block):

@@ -82,7 +82,8 @@ typedef struct {
     /* Interrupt lines a peripheral knows will rise at a cycle (a USART's TXE or TC at the end of a
      * character): the block hook raises them itself, so the CPU need not stop for them. */
     uint64_t raise_at[8];
-    int32_t raise_irq[8];         /* -1: slot free */
+    int32_t raise_irq[8];         /* >= 0: an IRQ line to raise; <= -2: exception -n to pend (SysTick); -1: free */
+    uint64_t raise_period[8];     /* 0: once; else again every this many cycles */
     uint64_t raise_next;          /* earliest raise_at, UINT64_MAX: none */
     uint64_t sleeps_in_hook;      /* WFI sleeps the hook did itself (no CPU stop) */
     /* Busy-wait fast-forward (see find_busy_wait). */
@@ -169,16 +170,17 @@ static void raise_recompute(hb_state *st)
 {
     uint64_t next = UINT64_MAX;
     for (int i = 0; i < 8; ++i) {
-        if (st->raise_irq[i] >= 0 && st->raise_at[i] < next) next = st->raise_at[i];
+        if (st->raise_irq[i] != -1 && st->raise_at[i] < next) next = st->raise_at[i];
     }
     st->raise_next = next;
 }
 
-/* Slot `slot`: raise `irq` at `cycle` (irq < 0: cancel). */
-void hb_schedule_raise(hb_state *st, int slot, int irq, uint64_t cycle)
+/* Slot `slot`: raise `irq` at `cycle` (-1: cancel; <= -2: pend exception -irq), then every `period`. */
+void hb_schedule_raise(hb_state *st, int slot, int irq, uint64_t cycle, uint64_t period)
 {
     st->raise_irq[slot] = irq;
     st->raise_at[slot] = cycle;
+    st->raise_period[slot] = period;
     raise_recompute(st);
 }
 
@@ -187,10 +189,15 @@ int hb_fire_raises(hb_state *st)
 {
     int fired = 0;
     for (int i = 0; i < 8; ++i) {
-        if (st->raise_irq[i] >= 0 && st->raise_at[i] <= st->cycles) {
+        if (st->raise_irq[i] != -1 && st->raise_at[i] <= st->cycles) {
             const int irq = st->raise_irq[i];
-            st->raise_irq[i] = -1;
-            hb_set_level(st, irq, 1);
+            if (st->raise_period[i]) {
+                while (st->raise_at[i] <= st->cycles) st->raise_at[i] += st->raise_period[i];
+            } else {
+                st->raise_irq[i] = -1;
+            }
+            if (irq >= 0) hb_set_level(st, irq, 1);
+            else hb_pend(st, -irq, 1);
             fired = 1;
         }
     }
