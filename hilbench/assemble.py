@@ -122,8 +122,10 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         plant = make_plant(config)
         stack.callback(plant.close)
         stack.enter_context(recording.opened(info))
+        # A target may drive the trigger itself (--target f446 with f446.start = "trigger").
+        trigger = rig.trigger if rig is not None else getattr(transport, "trigger", None)
         bench = Bench(config, plant, transport, recording.recorders, clock=clock, progress=progress,
-                      trigger=rig.trigger if rig is not None else None)
+                      trigger=trigger)
         try:
             outcome = bench.run(duration_s)
         finally:
@@ -131,6 +133,8 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         run_ending()   # a signal from here on is noted: the verdict is evaluated, recorded and printed
         verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
                            outcome.status, outcome.reason, mcu_observable=transport.reports_telemetry)
+        if getattr(transport, "elf_info", None):
+            verdict.extra["elf"] = transport.elf_info   # --target f446: the bytes that ran
         for recorder in recorders:   # the verdict came from the memory recorder: it needs no copy
             recorder.verdict(outcome.end_t_s, verdict.to_dict())
         recording.status = outcome.status

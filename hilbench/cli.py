@@ -9,6 +9,7 @@ before any work; a write that fails later, e.g. on a full disk, also exits 2).
 from __future__ import annotations
 
 import argparse
+import json
 import signal
 import sys
 import time
@@ -57,6 +58,10 @@ def build_parser() -> argparse.ArgumentParser:
                      help="where the firmware runs in lockstep (default " + DEFAULT_TARGET + "): "
                      + "; ".join(f"{name}: {t.description}, --controller {' or '.join(t.controllers)}"
                                  for name, t in TARGETS.items()))
+    run.add_argument("--elf", metavar="PATH", help="--target f446: run this STM32F446 ELF instead (wired as the "
+                     "[f446] config section says; sets f446.elf)")
+    run.add_argument("--strict", action="store_true", help="--target f446: rule-check warnings (RM0390, the "
+                     "datasheet) end the run as faults (sets f446.strict)")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
@@ -218,7 +223,14 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.record.interrupts import run_scope
     from hilbench.targets import DEFAULT_TARGET, check_target, target_named
 
-    config = load_config(args.config, args.overrides)
+    overrides = list(args.overrides)
+    if (args.elf or args.strict) and args.target != "f446":
+        raise ConfigError("--elf and --strict: only with --target f446")
+    if args.elf:
+        overrides.append(f"f446.elf={json.dumps(str(Path(args.elf).resolve()))}")
+    if args.strict:
+        overrides.append("f446.strict=true")
+    config = load_config(args.config, overrides)
     if args.duration is not None:
         check_duration(config, args.duration, "--duration")
     for output, what in ((args.json, "verdict JSON"), (args.csv, "signals CSV")):
@@ -226,6 +238,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
             check_writable(output, what)
     rig = None
     target_name = args.target or DEFAULT_TARGET
+    elf_line = ""
+    if target_name == "f446" and not args.rig:
+        from hilbench.mcu.f446 import check_elf
+        path, sha256 = check_elf(config)   # built and checked before anything runs (exit 2 on a bad ELF)
+        elf_line = f"  ELF {path} (sha256 {sha256})"
     controller = None
     if args.rig:
         if args.target is not None or args.controller is not None:
@@ -243,6 +260,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if rig is None:
         print(f"hilbench run: {config.name} ({config.source}), controller {controller}, "
               f"{target_named(target_name).description}, lockstep")
+        if elf_line:
+            print(elf_line)
     else:
         print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), real time at "
               f"{1 / config.plant.dt:g} Hz")

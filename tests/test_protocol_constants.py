@@ -17,7 +17,6 @@ import pytest
 
 from hilbench.mcu import qemu_firmware as qf
 from hilbench.protocol import frame, shim
-from hilbench.scenario.verdict import INSTRUCTION_RATE_HZ
 
 REPO = Path(__file__).resolve().parents[1]
 SHIM_PROTO_H = REPO / "firmware" / "shim" / "src" / "shim_proto.h"
@@ -35,7 +34,7 @@ SHIM_SPECIAL = {
     "SHIM_TICK_REPLY_LEN": shim._HEAD.size + shim._TICK_REPLY.size,
 }
 SHIM_NOT_CONSTANTS = {"SHIM_PROTO_H"}   # the include guard
-QEMU_SPECIAL = {"QEMU_TELEMETRY_LEN": shim._TELEMETRY.size, "QEMU_INSTRUCTIONS_PER_SECOND": INSTRUCTION_RATE_HZ}
+QEMU_SPECIAL = {"QEMU_TELEMETRY_LEN": shim._TELEMETRY.size, "QEMU_INSTRUCTIONS_PER_SECOND": qf.board_sysclk_hz()}
 # Python constants of these kinds must all exist in C too (a flag the bench knows, the shim must).
 SHIM_BOTH_WAYS = ("CAP_", "ERR_", "E_")
 
@@ -90,7 +89,10 @@ def test_qemu_port_constants_match_the_bench():
 
 
 def test_there_is_one_instruction_rate():
-    assert not hasattr(qf, "INSTRUCTION_RATE_HZ") or qf.INSTRUCTION_RATE_HZ is INSTRUCTION_RATE_HZ
+    """Instruction counts become seconds at one clock, the board port's SYSCLK_HZ, in C and Python alike."""
+    import hilbench.scenario.verdict as verdict
+    assert not hasattr(qf, "INSTRUCTION_RATE_HZ") and not hasattr(verdict, "INSTRUCTION_RATE_HZ")
+    assert qf.board_sysclk_hz() == 168e6
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="needs gcc to read shim_proto.h's enums")

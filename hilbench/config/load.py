@@ -15,7 +15,8 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from hilbench.config.schema import (BOUNDS, MAX_PLANT_STEPS, MAX_TEXT_CHARS, PLANT_SIGNALS, SECTIONS,
-                                    SIZE_BOUNDS, BenchConfig, Matrix, Steps, StrMap, ValueMap, field_kind)
+                                    SIZE_BOUNDS, BenchConfig, Matrix, Steps, StrList, StrMap, ValueMap,
+                                    field_kind)
 from hilbench.errors import ConfigError
 
 DEFAULT_CONFIG_NAME = "type1_dc.toml"
@@ -200,6 +201,10 @@ def _convert(value: Any, kind: Any, at: str) -> Any:
             raise ConfigError(f"{at}: expected a line of at most {MAX_TEXT_CHARS} printable characters, "
                               f"got {shown(value)}")
         return value
+    if kind == StrList:
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise ConfigError(f"{at}: expected a list of strings, got {value!r}")
+        return tuple(value)
     if kind is Steps:
         return _steps(value, at)
     if kind == Matrix:

@@ -91,6 +91,7 @@ class Bench:
                 state = self.plant.reset(self.config.plant.seed)
                 answer = self.transport.console("MPC start")
                 self._event(0.0, EventKind.START, f"MPC start -> {answer.strip()}")
+                self._transport_events()
                 state = self._wait_for_trigger(state)
                 self.clock.start()
                 status, reason, t = self._loop(state, steps, dt, plant_buf, mcu_buf)
@@ -104,6 +105,13 @@ class Bench:
                     gc.enable()
                 status, reason = self._stop(t, plant_buf, mcu_buf, status, reason)
         return RunOutcome(status, reason, wall_seconds() - started, t, self._details())
+
+    def _transport_events(self) -> None:
+        """Events a transport collected itself (the emulated F446's rule warnings), with their times."""
+        drain = getattr(self.transport, "drain_events", None)
+        if callable(drain):
+            for ev in drain():
+                self._event(ev.t_s, ev.kind, ev.message)
 
     def _details(self) -> tuple[str, ...]:
         """One summary line from the clock and one from the transport, where they offer one."""
@@ -201,12 +209,21 @@ class Bench:
         that would have completed as aborted, stamped with the time the loop had reached.
         """
         self.clock.stop()
+        finish = getattr(self.transport, "finish_telemetry", None)
+        if callable(finish) and status == RunStatus.COMPLETED:
+            # A board prints a tick's telemetry line after the tick: the lines still on the wire belong to the run.
+            try:
+                for tm in finish():
+                    mcu_buf.append(mcu_row_of(t, tm))
+            except HilbenchError as exc:
+                self._event(t, EventKind.FAULT, f"telemetry after the run: {exc}")
         try:
             answer = self.transport.console("MPC stop")
             self._event(t, EventKind.STOP, f"MPC stop -> {answer.strip()}")
         except (HilbenchError, OSError) as exc:
             self._event(t, EventKind.FAULT, f"could not stop the MCU: {exc}")
         self.sensors.trigger.bench_pulls_low = False
+        self._transport_events()
         signum = noted_signal()
         if signum is not None and status == RunStatus.COMPLETED:
             status, reason = RunStatus.ABORTED, f"{signal_name(signum)} while the run was stopping"

@@ -92,6 +92,7 @@ class EventKind(StrEnum):
     ABORTED = RunStatus.ABORTED.value
     FAULT = RunStatus.FAULT.value
     RECORDING = "recording"   # a recorder failed mid-run (a full disk)
+    WARNING = "warning"       # a rule check of an emulated target (--target f446) found a problem
     VERDICT = "verdict"
 
 

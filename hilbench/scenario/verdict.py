@@ -19,7 +19,6 @@ from hilbench.scenario.status import RunStatus
 
 METRIC_NAMES = ("theta_max_abs_rad", "theta_final_abs_rad", "v_track_err_mean_mps", "u_max_abs_volts",
                 "sim_seconds", "wall_seconds", "realtime_factor", "plant_steps", "control_steps", "overruns")
-INSTRUCTION_RATE_HZ = 180e6   # instruction counts shown as the time they would take at 180 MHz, 1 per cycle
 
 
 @dataclass(frozen=True)
@@ -72,10 +71,11 @@ class Verdict:
                          f"{m['rt_overruns']:.0f} real-time overruns (included above), "
                          f"{m.get('missed_ticks', 0.0):.0f} missed ticks, {m.get('missed_replies', 0.0):.0f} "
                          f"missed replies")
-        if "compute_instructions_max" in m:
+        if "compute_s_max_at_sysclk_1ipc" in m:
             lines.append(f"  MPC step: p50 {m['compute_instructions_p50']:.0f}, max {m['compute_instructions_max']:.0f} "
-                         f"instructions (an instruction count under QEMU -icount, not a cycle count; "
-                         f"{1e6 * m['compute_s_max_at_180mhz_1ipc']:.1f} us at 180 MHz if 1 instruction per cycle)")
+                         f"instructions (an instruction count, not a cycle count; "
+                         f"{1e6 * m['compute_s_max_at_sysclk_1ipc']:.1f} us at the target's SYSCLK "
+                         f"{m['sysclk_hz'] / 1e6:g} MHz if 1 instruction per cycle)")
         if self.extra.get("not_observable"):
             lines.append(f"  not observable on this rig (no board telemetry): {', '.join(self.extra['not_observable'])}")
         if self.extra.get("not_recorded"):   # a replayed recording cut before its MCU stream was written
@@ -145,12 +145,17 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
         "missed_tick_fraction": missed_ticks / plant_ticks,
         "missed_reply_fraction": replies_missed / t.size,
     }
-    # QEMU builds count instructions per step (-icount): an instruction count, not a cycle count.
+    # QEMU and f446 targets count instructions per step: an instruction count, not a cycle count. The
+    # target converted them to compute_s at its own SYSCLK, so the clock is in the recorded rows.
     instructions = mcu["compute_instructions"] if "compute_instructions" in mcu else np.zeros(0)
     if control_steps and instructions.size and np.all(instructions >= 0):
         metrics["compute_instructions_p50"] = float(np.median(instructions))
         metrics["compute_instructions_max"] = float(np.max(instructions))
-        metrics["compute_s_max_at_180mhz_1ipc"] = metrics["compute_instructions_max"] / INSTRUCTION_RATE_HZ
+        timed = (compute > 0) & (instructions > 0)
+        if np.any(timed):
+            sysclk = float(np.median(instructions[timed] / compute[timed]))
+            metrics["sysclk_hz"] = float(round(sysclk / 1e3) * 1e3)   # the conversion's float32 rounding off
+            metrics["compute_s_max_at_sysclk_1ipc"] = metrics["compute_instructions_max"] / metrics["sysclk_hz"]
     u_ok = bool(np.all(u >= c.u_min - v_cfg.u_tolerance_volts) and np.all(u <= c.u_max + v_cfg.u_tolerance_volts))
     checks = (
         Check("controller_ran", control_steps >= expected_ticks, control_steps, expected_ticks,

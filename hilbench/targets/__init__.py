@@ -43,6 +43,8 @@ TARGETS: dict[str, Target] = {
     "qemu": Target("hilbench.mcu.qemu_firmware:make_qemu_firmware", Supplies.FIRMWARE, ("c",),
                    "the C firmware's ARM ELF in qemu-system-arm (netduinoplus2, -icount shift=0; instructions "
                    "per step are reported)"),
+    "f446": Target("hilbench.mcu.f446:make_f446_transport", Supplies.TRANSPORT, ("c",),
+                   "the board's ELF on an emulated STM32F446 (unicorn; instruction-count time, not cycle-accurate)"),
 }
 
 

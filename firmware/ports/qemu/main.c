@@ -37,7 +37,7 @@
 #define QEMU_CAP_LOCKSTEP (1u << 3)      /* hello caps: this QEMU subset, compute in instructions */
 #define QEMU_E_FAULT 0x80u               /* ERROR code: HardFault, followed by PC u32, CFSR u32 */
 #define QEMU_TELEMETRY_LEN 43u
-#define QEMU_INSTRUCTIONS_PER_SECOND 180000000u   /* compute_s is reported as if at 180 MHz, 1 IPC */
+#define QEMU_INSTRUCTIONS_PER_SECOND 168000000u   /* the board port's SYSCLK_HZ: compute_s as if at 168 MHz, 1 IPC */
 
 #define RX_RING 512u
 #define CONSOLE_LINE 64u
