@@ -141,8 +141,8 @@ def test_matching_header_given_explicitly_builds_and_runs(config, design, tmp_pa
 
 
 def test_horizon_that_does_not_fit_the_f446_is_a_design_error():
-    config = load_config(overrides=["controller.horizon=150"])
-    with pytest.raises(DesignError, match="controller.horizon = 150: .* KB flash"):
+    config = load_config(overrides=["controller.horizon=200"])
+    with pytest.raises(DesignError, match="controller.horizon = 200: .* KB flash"):
         render_header(config, design_from_config(config))
 
 
@@ -151,7 +151,7 @@ def test_header_has_the_lab_sizes_and_float_arrays(config, design):
     assert f"#define MPC_N_CONTROL {design.N}" in text and "#define MPC_N_INEQ 0" in text
     assert f'#define MPC_DESIGN_HASH "{design.design_hash}"' in text
     assert "enum { POT_FULL_SCALE = 4095 };" in text
-    for name in ("MPC_AOBS", "MPC_BOBS", "MPC_LO", "MPC_GAMMA", "MPC_H", "MPC_H_INV", "MPC_NXV"):
+    for name in ("MPC_AOBS", "MPC_BOBS", "MPC_LO", "MPC_G_Z1T", "MPC_G_STEP", "MPC_K_Z1T", "MPC_K_STEP", "MPC_H", "MPC_H_INV", "MPC_NXV"):
         assert f"const float {name}[" in text
     assert "#define MPC_REBASE_STATE 2" in text   # the cart position: translation invariant
 
@@ -186,8 +186,8 @@ def test_emulated_mcu_ticks_the_c_firmware_at_the_task_rate(config, design):
 
 
 def test_cli_run_with_a_horizon_too_long_for_the_f446_is_a_usage_error(capsys):
-    assert main(["run", "--set", "controller.horizon=150", "--duration", "0.1"]) == 2
-    assert "controller.horizon = 150" in capsys.readouterr().err
+    assert main(["run", "--set", "controller.horizon=200", "--duration", "0.1"]) == 2
+    assert "controller.horizon = 200" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("T", [0.01, 0.005, 0.003, 0.0125])

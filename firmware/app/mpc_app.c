@@ -222,8 +222,8 @@ const mpc_telemetry_t *mpc_app_tick(mpc_app_t *app)
 #endif
     /* 3. Observer, eq. 8: mu_{k+1|k} = Aobs mu_{k|k-1} + Bobs u_k + Lo y_k. */
     mpc_observer_step(&app->core, u0, y);
-    /* 4. g = Gamma [z1; z*]. */
-    mpc_compute_g(&app->core, u0, (int32_t)app->tick);
+    /* 4. The prediction: u_unc = -H^-1 Gamma [z1; z*] (g = Gamma k only if a bound is hit). */
+    mpc_predict(&app->core, u0, (int32_t)app->tick);
     /* 5. Solve the QP and store u1 for the next tick. */
     int iterations = 0, converged = 1;
     const float u1 = mpc_solve(&app->core, &iterations, &converged);

@@ -224,20 +224,16 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
 {
     const int n = qp->n;
     const float *lo = qp->lo, *hi = qp->hi;
-    float *factor = qp->work;           /* n x n: the subproblem's Cholesky factor */
-    float *target = factor + n * n;     /* n: minimiser over the free variables */
-    float *u_unc = target + 3 * n;      /* n: unconstrained minimiser (see iterate's layout) */
     box_qp_result_t result = {0, 1};
-
-    int inside = 1, finite = 1;
-    float g_max = 0.0f;
-    for (int i = 0; i < n; ++i) {
-        finite = finite && fabsf(g[i]) <= 3.0e38f;   /* false for NaN and infinities */
-        g_max = fabsf(g[i]) > g_max ? fabsf(g[i]) : g_max;
-    }
     if (qp->H_inv == NULL) {
         /* No inverse (a singular H, e.g. a dual): start from 0 in the box with the warm start's
          * statuses, or the bounds 0 sits on; only the free-side subproblem is used. */
+        int finite = 1;
+        float g_max = 0.0f;
+        for (int i = 0; i < n; ++i) {
+            finite = finite && fabsf(g[i]) <= 3.0e38f;   /* false for NaN and infinities */
+            g_max = fabsf(g[i]) > g_max ? fabsf(g[i]) : g_max;
+        }
         for (int i = 0; i < n; ++i) {
             u[i] = clamp(0.0f, lo[i], hi[i]);
             status[i] = warm != NULL ? warm[i]
@@ -254,21 +250,37 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
         }
         return iterate(qp, g, u, status, qp->tol * (1.0f + g_max), NULL);
     }
-    /* 1. Unconstrained minimiser. */
+    /* 1. Unconstrained minimiser, into the workspace slot box_qp_solve_unc keeps it in. */
     /* u = -H^-1 g as a sum of columns (H^-1 is symmetric: row j is column j): independent
      * lanes, which the host compiler vectorises, and no long dependency chain on the M4F. */
+    float *u_unc = qp->work + n * n + 3 * n;
     for (int i = 0; i < n; ++i) {
-        u[i] = 0.0f;
+        u_unc[i] = 0.0f;
     }
     for (int j = 0; j < n; ++j) {
         const float gj = g[j];
         const float *col = &qp->H_inv[j * n];
         for (int i = 0; i < n; ++i) {
-            u[i] -= col[i] * gj;
+            u_unc[i] -= col[i] * gj;
         }
     }
+    return box_qp_solve_unc(qp, g, u_unc, warm, u, status);
+}
+
+box_qp_result_t box_qp_solve_unc(const box_qp_t *qp, const float *g, const float *u_unc_in, const int8_t *warm,
+                                 float *restrict u, int8_t *restrict status)
+{
+    const int n = qp->n;
+    const float *lo = qp->lo, *hi = qp->hi;
+    float *u_unc = qp->work + n * n + 3 * n;   /* n: unconstrained minimiser (see iterate's layout) */
+    box_qp_result_t result = {0, 1};
+
+    int inside = 1, finite = 1;
+    float g_max = 0.0f;
     for (int i = 0; i < n; ++i) {
-        if (!(u[i] >= lo[i] && u[i] <= hi[i])) {
+        finite = finite && fabsf(g[i]) <= 3.0e38f && fabsf(u_unc_in[i]) <= 3.0e38f;   /* false for NaN, inf */
+        g_max = fabsf(g[i]) > g_max ? fabsf(g[i]) : g_max;
+        if (!(u_unc_in[i] >= lo[i] && u_unc_in[i] <= hi[i])) {
             inside = 0;
         }
     }
@@ -276,22 +288,21 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
         inside = inside && finite;
         for (int i = 0; i < n; ++i) {
             status[i] = BOX_QP_FREE;
-            if (!inside) {
-                u[i] = clamp(0.0f, lo[i], hi[i]);   /* non-finite g: a defined, feasible answer */
-            }
+            /* non-finite g: a defined, feasible answer */
+            u[i] = inside ? u_unc_in[i] : clamp(0.0f, lo[i], hi[i]);
         }
         result.converged = inside;
         return result;
     }
     /* 2. Clip, fix the clipped bounds and the warm start's bounds. */
     for (int i = 0; i < n; ++i) {
-        u_unc[i] = u[i];
-        int8_t s = u[i] < lo[i] ? BOX_QP_AT_LOWER : (u[i] > hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE);
+        u_unc[i] = u_unc_in[i];
+        int8_t s = u_unc[i] < lo[i] ? BOX_QP_AT_LOWER : (u_unc[i] > hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE);
         if (warm != NULL && warm[i] != BOX_QP_FREE) {
             s = warm[i];
         }
         status[i] = s;
-        u[i] = clamp(u[i], lo[i], hi[i]);
+        u[i] = clamp(u_unc[i], lo[i], hi[i]);
         if (s == BOX_QP_AT_LOWER) {
             u[i] = lo[i];
         } else if (s == BOX_QP_AT_UPPER) {

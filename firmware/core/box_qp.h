@@ -51,6 +51,12 @@ typedef struct {
  * AT_UPPER). Writes the solution to u and its active set to status (both n long). */
 box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *u, int8_t *status);
 
+/* The same, with the unconstrained minimiser u_unc = -H^-1 g already known (qp->H_inv != NULL;
+ * the MPC task gets it from gains folded offline, mpc_core.c). u_unc may alias neither u nor
+ * the workspace. */
+box_qp_result_t box_qp_solve_unc(const box_qp_t *qp, const float *g, const float *u_unc, const int8_t *warm, float *u,
+                                 int8_t *status);
+
 /* Dot product of two n-vectors with four partial sums (independent chains: a float sum is a
  * latency-bound dependency chain otherwise, about 4x slower on a PC, and slower on the M4F). */
 float box_qp_dot(const float *a, const float *b, int n);

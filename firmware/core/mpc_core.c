@@ -13,10 +13,15 @@ void mpc_core_reset(mpc_core_t *c)
     for (int i = 0; i < MPC_NX; ++i) {
         c->mu[i] = 0.0f;
     }
+    for (int j = 0; j < MPC_NZ; ++j) {
+        c->z1[j] = 0.0f;
+    }
+    c->n_ref = 0;
     for (int i = 0; i < MPC_N_CONTROL; ++i) {
         c->status[i] = BOX_QP_FREE;
         c->warm[i] = BOX_QP_FREE;
         c->u[i] = 0.0f;
+        c->u_unc[i] = 0.0f;
         c->g[i] = 0.0f;
         c->lo[i] = MPC_U_MIN;
         c->hi[i] = MPC_U_MAX;
@@ -80,35 +85,75 @@ float mpc_reference(int32_t tick)
     return v;
 }
 
-void mpc_compute_g(mpc_core_t *c, float u0, int32_t tick)
+void mpc_predict(mpc_core_t *c, float u0, int32_t tick)
 {
-    float *k = c->k;
-    /* y_ref[j] = v*(tick + j): z*_i's state is at step k+i, its input at step k+i-1. */
-    float y_prev = mpc_reference(tick);
     for (int j = 0; j < MPC_NX; ++j) {
-        k[j] = c->mu[j];
+        c->z1[j] = c->mu[j];
     }
-    k[MPC_NX] = u0;
-    for (int i = 0; i < MPC_N_CONTROL; ++i) {
-        const float y_next = mpc_reference(tick + i + 1);
-        float *z = &k[MPC_NZ * (i + 1)];
-        for (int j = 0; j < MPC_NX; ++j) {
-            z[j] = MPC_NXV[j] * y_next;
+    c->z1[MPC_NX] = u0;
+    /* v*(tick + j), j = 0 .. N + 1, as its level at j = 0 plus the steps inside the preview
+     * (the table is in tick order; mpc_reference reads it the same way). */
+    int s = 0, n = 0;
+    float level = 0.0f;
+    while (s < MPC_N_REF_STEPS && MPC_REF_TICK[s] <= tick) {
+        level = MPC_REF_VALUE[s++];
+    }
+    if (level != 0.0f) {
+        c->ref_j[n] = 0;
+        c->ref_dv[n++] = level;
+    }
+    while (s < MPC_N_REF_STEPS && MPC_REF_TICK[s] <= tick + MPC_N_PREVIEW - 1) {
+        const int32_t at = MPC_REF_TICK[s];
+        float v = MPC_REF_VALUE[s++];
+        while (s < MPC_N_REF_STEPS && MPC_REF_TICK[s] == at) {
+            v = MPC_REF_VALUE[s++];   /* several steps at one tick: the last one holds */
         }
-        z[MPC_NX] = MPC_NUV * y_prev;
-        y_prev = y_next;
-    }
-    {
-        /* z*_{N+1}: the steady state of y*_inf, taken as v* one step past the horizon. */
-        const float y_inf = mpc_reference(tick + MPC_N_CONTROL + 1);
-        float *z = &k[MPC_NZ * (MPC_N_CONTROL + 1)];
-        for (int j = 0; j < MPC_NX; ++j) {
-            z[j] = MPC_NXV[j] * y_inf;
+        if (v != level) {
+            c->ref_j[n] = (int16_t)(at - tick);
+            c->ref_dv[n++] = v - level;
+            level = v;
         }
-        z[MPC_NX] = MPC_NUV * y_inf;
     }
+    c->n_ref = n;
+    /* u_unc = sum_j z1_j K_z1[j] + sum_s dv_s K_step[j_s]: whole N-vectors (axpy), independent
+     * lanes that the host compiler vectorises. */
+    float *u = c->u_unc;
     for (int i = 0; i < MPC_N_CONTROL; ++i) {
-        c->g[i] = box_qp_dot(MPC_GAMMA[i], k, MPC_NK);
+        u[i] = c->z1[0] * MPC_K_Z1T[0][i];
+    }
+    for (int j = 1; j < MPC_NZ; ++j) {
+        const float zj = c->z1[j];
+        for (int i = 0; i < MPC_N_CONTROL; ++i) {
+            u[i] += zj * MPC_K_Z1T[j][i];
+        }
+    }
+    for (int r = 0; r < n; ++r) {
+        const float dv = c->ref_dv[r];
+        const float *col = MPC_K_STEP[c->ref_j[r]];
+        for (int i = 0; i < MPC_N_CONTROL; ++i) {
+            u[i] += dv * col[i];
+        }
+    }
+}
+
+void mpc_compute_g(mpc_core_t *c)
+{
+    float *g = c->g;
+    for (int i = 0; i < MPC_N_CONTROL; ++i) {
+        g[i] = c->z1[0] * MPC_G_Z1T[0][i];
+    }
+    for (int j = 1; j < MPC_NZ; ++j) {
+        const float zj = c->z1[j];
+        for (int i = 0; i < MPC_N_CONTROL; ++i) {
+            g[i] += zj * MPC_G_Z1T[j][i];
+        }
+    }
+    for (int r = 0; r < c->n_ref; ++r) {
+        const float dv = c->ref_dv[r];
+        const float *col = MPC_G_STEP[c->ref_j[r]];
+        for (int i = 0; i < MPC_N_CONTROL; ++i) {
+            g[i] += dv * col[i];
+        }
     }
 }
 
@@ -153,12 +198,7 @@ static float solve_general(mpc_core_t *c, int *iterations, int *converged)
 {
     float *u = c->u;
     for (int i = 0; i < MPC_N_CONTROL; ++i) {
-        u[i] = 0.0f;
-    }
-    for (int j = 0; j < MPC_N_CONTROL; ++j) {
-        for (int i = 0; i < MPC_N_CONTROL; ++i) {
-            u[i] -= MPC_H_INV[j][i] * c->g[j];
-        }
+        u[i] = c->u_unc[i];
     }
     int feasible = 1;
     for (int r = 0; r < MPC_N_INEQ; ++r) {
@@ -198,15 +238,30 @@ float mpc_solve(mpc_core_t *c, int *iterations, int *converged)
     return solve_general(c, iterations, converged);
 #elif MPC_CONSTRAINED
     box_qp_shift_status(MPC_N_CONTROL, c->status, c->warm);
-    const box_qp_result_t r = box_qp_solve(&c->qp, c->g, c->warm, c->u, c->status);
+    int inside = 1;
+    for (int i = 0; i < MPC_N_CONTROL; ++i) {
+        inside = inside && c->u_unc[i] >= MPC_U_MIN && c->u_unc[i] <= MPC_U_MAX;   /* false for NaN */
+    }
+    if (inside) {
+        /* Most ticks: no bound active, the QP's solution is u_unc (box_qp_solve's step 1). */
+        for (int i = 0; i < MPC_N_CONTROL; ++i) {
+            c->u[i] = c->u_unc[i];
+            c->status[i] = BOX_QP_FREE;
+        }
+        *iterations = 0;
+        *converged = 1;
+        return c->u[0];
+    }
+    mpc_compute_g(c);
+    const box_qp_result_t r = box_qp_solve_unc(&c->qp, c->g, c->u_unc, c->warm, c->u, c->status);
     *iterations = r.iterations;
     *converged = r.converged;
     return c->u[0];
 #else
     /* Handout part 1: the unconstrained MPC, its first move clipped to the bounds. */
-    const float s = box_qp_dot(MPC_H_INV[0], c->g, MPC_N_CONTROL);
+    const float u1 = c->u_unc[0];
     *iterations = 0;
     *converged = 1;
-    return -s < MPC_U_MIN ? MPC_U_MIN : (-s > MPC_U_MAX ? MPC_U_MAX : -s);
+    return u1 < MPC_U_MIN ? MPC_U_MIN : (u1 > MPC_U_MAX ? MPC_U_MAX : u1);
 #endif
 }

@@ -17,8 +17,12 @@
  * through their dual, a box QP in the multipliers (lambda >= 0), by the same solver. */
 typedef struct {
     float mu[MPC_NX];                 /* mu_{k+1|k} after mpc_observer_step */
-    float k[MPC_NK];                  /* [z1; z*_1 .. z*_{N+1}] */
-    float g[MPC_N_CONTROL];
+    float z1[MPC_NZ];                 /* [mu; u0] */
+    int16_t ref_j[MPC_N_PREVIEW];     /* the steps of v* in the preview: at preview index ref_j[s] */
+    float ref_dv[MPC_N_PREVIEW];      /* v* changes by ref_dv[s] (index 0: the level at this tick) */
+    int n_ref;                        /* steps in ref_j / ref_dv */
+    float u_unc[MPC_N_CONTROL];       /* unconstrained minimiser -H^-1 g */
+    float g[MPC_N_CONTROL];           /* filled by mpc_solve only when u_unc leaves the box */
     float u[MPC_N_CONTROL];           /* QP solution u_1 .. u_N */
     int8_t status[MPC_N_CONTROL];     /* its active set */
     int8_t warm[MPC_N_CONTROL];
@@ -47,10 +51,16 @@ void mpc_observer_step(mpc_core_t *c, float u0, const float y[MPC_NY]);
 /* v* at task tick `tick` (0 before the first step). */
 float mpc_reference(int32_t tick);
 
-/* k = [mu; u0; z*] for the tick `tick` (z*_i from v* at ticks tick .. tick + N + 1), then g = Gamma k. */
-void mpc_compute_g(mpc_core_t *c, float u0, int32_t tick);
+/* The prediction for the tick `tick`: z1 = [mu; u0], the steps of v* at ticks tick .. tick + N + 1
+ * and from them the unconstrained minimiser u_unc = -H^-1 Gamma k, k = [z1; z*] (eq. 17), with
+ * the gains folded offline (MPC_K_Z1T, MPC_K_STEP): N (nz + 1 + steps) multiply-adds. */
+void mpc_predict(mpc_core_t *c, float u0, int32_t tick);
 
-/* Solve the QP for c->g (constrained: warm-started box QP; else the unconstrained u_1 clipped).
+/* g = Gamma k for the last mpc_predict (MPC_G_Z1T, MPC_G_STEP), into c->g. */
+void mpc_compute_g(mpc_core_t *c);
+
+/* Solve the QP for the last mpc_predict (constrained: u_unc if inside the box, else the
+ * warm-started box QP on g; unconstrained design: u_unc's first move clipped).
  * Returns u_1 and fills iterations / converged. */
 float mpc_solve(mpc_core_t *c, int *iterations, int *converged);
 

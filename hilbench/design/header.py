@@ -96,13 +96,41 @@ def position_state(design: Design) -> tuple[int, float] | None:
     return None
 
 
+def reference_gains(design: Design) -> dict[str, np.ndarray]:
+    """g = Gamma k and u_unc = -H^-1 g as the firmware computes them, from z1 and v*'s steps.
+
+    k = [z1; z*] with z*_i = [Nx y_i; Nu y_{i-1}] (i = 1..N) and z*_{N+1} = [Nx; Nu] y_{N+1}, where
+    y_j = v*(tick + j), j = 0..N+1 (the preview), so Gamma k = Gamma_z1 z1 + R y. v* is a step
+    profile: y = y_0 1 + sum_j (y_j - y_{j-1}) [preview index >= j], so R y = sum over the steps
+    inside the preview of the step's height times S[:, j], S[:, j] = sum_{j' >= j} R[:, j'] (the
+    response to a unit step of v* from preview index j on). A tick costs N (nz + 1 + steps in
+    the preview) multiply-adds instead of N (N + 2) nz; the products with -H^-1 are folded in
+    offline in float64, so the unconstrained minimiser needs no H^-1 g either.
+
+    Returned transposed (row j: the N-vector that multiplies the j-th scalar), for axpy in C.
+    """
+    N, nx, nz = design.N, design.nx, design.nz
+    Gamma, Nx, Nu = design.Gamma, design.Nx.ravel(), float(design.Nu[0, 0])
+    R = np.zeros((N, N + 2))
+    for i in range(1, N + 1):
+        R[:, i] += Gamma[:, nz * i:nz * i + nx] @ Nx
+        R[:, i - 1] += Gamma[:, nz * i + nx] * Nu
+    last = nz * (N + 1)
+    R[:, N + 1] += Gamma[:, last:last + nx] @ Nx + Gamma[:, last + nx] * Nu
+    S = np.cumsum(R[:, ::-1], axis=1)[:, ::-1]
+    G_z1 = Gamma[:, :nz]
+    H_inv = np.linalg.inv(design.H)
+    return {"G_Z1T": G_z1.T, "G_STEP": S.T, "K_Z1T": -(H_inv @ G_z1).T, "K_STEP": -(H_inv @ S).T}
+
+
 def memory_estimate(design: Design, general_inequalities: bool = False) -> dict[str, int]:
     """Bytes the firmware needs on the F446: const matrices in flash, QP workspace in RAM."""
     n = design.N
     m = design.Lineq.shape[0] if general_inequalities else 0
-    flash = 4 * (design.Gamma.size + 2 * design.H.size + design.Ad.size + design.Bd.size + design.Lo.size
+    gains = 2 * n * (design.nz + n + 2)   # reference_gains: G and K, each nz + N + 2 rows of N
+    flash = 4 * (gains + 2 * design.H.size + design.Ad.size + design.Bd.size + design.Lo.size
                  + design.Nx.size + 8 + m * m + 2 * m * n + m + n) + FIRMWARE_FLASH_OVERHEAD_BYTES
-    ram = 4 * (n * n + 8 * n + design.Gamma.shape[1] + 4 * design.nx + m * m + 9 * m) + FIRMWARE_RAM_OVERHEAD_BYTES
+    ram = 4 * (n * n + 10 * n + design.nz + 4 * design.nx + m * m + 9 * m) + FIRMWARE_RAM_OVERHEAD_BYTES
     return {"flash": flash, "ram": ram}
 
 
@@ -145,6 +173,7 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
     H_inv = 0.5 * (H_inv + H_inv.T)   # the solver reads its rows as columns
     steps = reference_ticks(config.scenario.v_ref, design.T)
     rebase = position_state(design)
+    gains = reference_gains(design)
     m_ineq = design.Lineq.shape[0] if general_inequalities else 0
     ineq_decl: list[str] = []
     ineq_def: list[str] = []
@@ -179,6 +208,7 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         f"#define MPC_NY {ny}               /* measured outputs [phi, theta] */",
         f"#define MPC_NZ {nz}               /* augmented state [x; u_prev] */",
         "#define MPC_NK (MPC_NZ * (MPC_N_CONTROL + 2))   /* k = [z1; z*_1 .. z*_{N+1}] */",
+        "#define MPC_N_PREVIEW (MPC_N_CONTROL + 2)        /* v* previewed at ticks k .. k + N + 1 */",
         f"#define MPC_CONSTRAINED {1 if c.constrained else 0}",
         f"#define MPC_QP_MAX_ITER {c.qp_max_iter}",
         f"#define MPC_T_S {_f32(design.T)}",
@@ -216,7 +246,12 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         "extern const float MPC_LO[MPC_NX][MPC_NY];        /* predictor gain */",
         "extern const float MPC_NXV[MPC_NX];               /* Nx: steady state per unit v* */",
         "extern const float MPC_NUV;                       /* Nu: steady input per unit v* */",
-        "extern const float MPC_GAMMA[MPC_N_CONTROL][MPC_NK];  /* g = Gamma k (eq. 17) */",
+        "/* g = Gamma k (eq. 17) and u_unc = -H^-1 g, from z1 and the steps of v* in the preview",
+        " * (reference_gains in design/header.py); row j is the N-vector that multiplies scalar j. */",
+        "extern const float MPC_G_Z1T[MPC_NZ][MPC_N_CONTROL];",
+        "extern const float MPC_G_STEP[MPC_N_PREVIEW][MPC_N_CONTROL];",
+        "extern const float MPC_K_Z1T[MPC_NZ][MPC_N_CONTROL];",
+        "extern const float MPC_K_STEP[MPC_N_PREVIEW][MPC_N_CONTROL];",
         "extern const float MPC_H[MPC_N_CONTROL][MPC_N_CONTROL];",
         "extern const float MPC_H_INV[MPC_N_CONTROL][MPC_N_CONTROL];",
         *ineq_decl,
@@ -231,7 +266,10 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         *_array("MPC_LO", design.Lo),
         *_array("MPC_NXV", design.Nx.ravel()),
         f"const float MPC_NUV = {_f32(float(design.Nu[0, 0]))};",
-        *_array("MPC_GAMMA", design.Gamma),
+        *_array("MPC_G_Z1T", gains["G_Z1T"]),
+        *_array("MPC_G_STEP", gains["G_STEP"]),
+        *_array("MPC_K_Z1T", gains["K_Z1T"]),
+        *_array("MPC_K_STEP", gains["K_STEP"]),
         *_array("MPC_H", design.H),
         *_array("MPC_H_INV", H_inv),
         *ineq_def,
