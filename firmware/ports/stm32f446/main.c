@@ -23,7 +23,16 @@ int main(void)
     static const char banner[] = "hilbench MPC firmware, design " MPC_DESIGN_HASH "\n";
     port_serial_write(0, banner, sizeof banner - 1u);   /* before the task timer can run */
     for (;;) {
+        /* Check and sleep with interrupts masked (PRIMASK): a line completed by the USART2
+         * interrupt between the check and WFI would otherwise wait for the next interrupt,
+         * maybe forever (no task tick before `MPC start`). WFI still wakes on an interrupt that
+         * is pending while PRIMASK is set; its handler runs at cpsie. */
+        __asm volatile("cpsid i" ::: "memory");
         const char *line = stm32_take_line();
+        if (line == 0) {
+            __asm volatile("dsb\n wfi" ::: "memory");
+        }
+        __asm volatile("cpsie i\n isb" ::: "memory");
         if (line != 0) {
             /* The task interrupt writes the TX ring and the app state too: keep it out meanwhile. */
             stm32_task_irq_mask(1);
@@ -32,6 +41,5 @@ int main(void)
             stm32_task_irq_mask(0);
             stm32_line_done();
         }
-        __asm volatile("wfi");
     }
 }

@@ -25,6 +25,7 @@
 static volatile uint32_t tx_head, tx_tail;
 static char tx_buf[TX_BYTES];
 static volatile uint32_t rx_len;
+static volatile int rx_overrun;   /* a byte of the current line was lost (ORE) */
 static char rx_buf[STM32_LINE_BYTES];
 static volatile int line_ready;
 static char line_buf[STM32_LINE_BYTES];
@@ -151,10 +152,12 @@ void stm32_line_done(void)
 void USART2_IRQHandler(void)
 {
     const uint32_t sr = USART2_SR;
-    if (sr & (1u << 5)) {                        /* RXNE */
+    if (sr & USART_SR_RXNE) {
         const char ch = (char)(USART2_DR & 0xFFu);
         if (ch == '\r' || ch == '\n') {
-            if (rx_len > 0u && !line_ready) {     /* a line typed while one is pending is dropped */
+            if (rx_overrun) {
+                rx_overrun = 0;                   /* the corrupt line is dropped */
+            } else if (rx_len > 0u && !line_ready) {     /* a line typed while one is pending is dropped */
                 for (uint32_t i = 0; i < rx_len; ++i) {
                     line_buf[i] = rx_buf[i];
                 }
@@ -165,8 +168,17 @@ void USART2_IRQHandler(void)
         } else if (rx_len + 1u < STM32_LINE_BYTES) {
             rx_buf[rx_len++] = ch;
         }
+    } else if (sr & USART_SR_ORE) {
+        (void)USART2_DR;
     }
-    if ((sr & (1u << 7)) && (USART2_CR1 & (1u << 7))) {   /* TXE with TXEIE */
+    if (sr & USART_SR_ORE) {
+        /* Overrun: the byte after the one in DR was lost, so the line being typed is corrupt
+         * and is dropped at its end. ORE raises this interrupt too (RXNEIE) and is cleared only
+         * by the SR read above followed by a DR read (RM0390, USART_SR), also when RXNE is 0:
+         * without that read the interrupt would re-enter forever and starve the task. */
+        rx_overrun = 1;
+    }
+    if ((sr & USART_SR_TXE) && (USART2_CR1 & (1u << 7))) {   /* TXE with TXEIE */
         if (tx_tail != tx_head) {
             USART2_DR = (uint32_t)(unsigned char)tx_buf[tx_tail];
             tx_tail = (tx_tail + 1u) % TX_BYTES;

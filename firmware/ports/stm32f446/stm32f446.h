@@ -68,6 +68,9 @@
 #define USART2_DR REG32(USART2_BASE + 0x04u)
 #define USART2_BRR REG32(USART2_BASE + 0x08u)
 #define USART2_CR1 REG32(USART2_BASE + 0x0Cu)
+#define USART_SR_ORE (1u << 3)
+#define USART_SR_RXNE (1u << 5)
+#define USART_SR_TXE (1u << 7)
 
 /* Cortex-M4 core */
 #define SCB_CPACR REG32(0xE000ED88u)

@@ -23,6 +23,8 @@
 #define QUAD_RATE_HZ 200000u
 #define RX_RING 512u
 #define CON_RING 256u
+/* ADC power-up time t_STAB: 3 us max (STM32F446 datasheet, ADC characteristics), with margin. */
+#define ADC_T_STAB_CYCLES (SYSCLK_HZ / 1000000u * 5u)
 
 static shim_app app;
 
@@ -107,12 +109,23 @@ static const shim_hal hal = {now_us, set_pot, dac_code, pa12_drive_low, pa12_lev
 static void clock_init(void) {
     FLASH_ACR = (1u << 8) | (1u << 9) | (1u << 10) | 5u;   /* prefetch, I and D cache, 5 wait states */
     RCC_APB1ENR |= 1u << 28;                             /* PWR (voltage scale 1 is the reset value) */
-    RCC_PLLCFGR = 16u | (336u << 6) | (0u << 16) | (7u << 24); /* HSI/16 * 336 / 2 = 168 MHz, Q = 7 */
+    /* HSI/16 * 336 / 2 = 168 MHz, Q = 7; R = 2 (unused, but R < 2 is invalid, RM0390 6.3.2). */
+    RCC_PLLCFGR = 16u | (336u << 6) | (0u << 16) | (7u << 24) | (2u << 28);
     RCC_CR |= 1u << 24;                                  /* PLL on */
     while (!(RCC_CR & (1u << 25))) {
     }
     RCC_CFGR = (5u << 10) | (4u << 13) | 2u;             /* APB1 /4, APB2 /2, SYSCLK = PLL */
     while ((RCC_CFGR & (3u << 2)) != (2u << 2)) {
+    }
+}
+
+/* Busy-wait on the DWT cycle counter (enabled here if it is not yet): a delay in time, not in
+ * loop iterations, whatever the flash wait states and the cache do. */
+static void cycle_delay(uint32_t cycles) {
+    DEMCR |= 1u << 24;   /* TRCENA */
+    DWT_CTRL |= 1u;      /* CYCCNTENA */
+    const uint32_t start = DWT_CYCCNT;
+    while (DWT_CYCCNT - start < cycles) {
     }
 }
 
@@ -138,9 +151,13 @@ static void peripherals_init(void) {
     gpio_mode(GPIOA_BASE, 0, 3); gpio_mode(GPIOA_BASE, 4, 3);
     DAC_CR = 1u;                                          /* channel 1 on, output buffer on */
     DAC_DHR12R1 = 2048u;                                  /* mid-scale: pendulum upright */
+    /* ADCCLK = PCLK2 / 4 = 21 MHz: the reset prescaler (/2) gives 42 MHz, over the 36 MHz
+     * maximum of the datasheet. */
+    ADC_CCR = (ADC_CCR & ~(3u << 16)) | (1u << 16);
     ADC1_SMPR2 = 4u;                                      /* channel 0: 84 cycles sampling */
     ADC1_SQR1 = 0; ADC1_SQR3 = 0;
     ADC1_CR2 = (1u << 0) | (1u << 1);                     /* ADON, continuous */
+    cycle_delay(ADC_T_STAB_CYCLES);                       /* t_STAB after ADON, before the first start */
     ADC1_CR2 |= 1u << 30;                                 /* SWSTART */
     /* Quadrature lines PB6/PB7 push-pull, fast; trigger PB8 open drain with pull-up, released. */
     gpio_mode(GPIOB_BASE, 6, 1); gpio_mode(GPIOB_BASE, 7, 1);

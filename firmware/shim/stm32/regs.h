@@ -61,6 +61,11 @@
 #define ADC1_SQR1 REG(ADC1_BASE + 0x2Cu)
 #define ADC1_SQR3 REG(ADC1_BASE + 0x34u)
 #define ADC1_DR REG(ADC1_BASE + 0x4Cu)
+#define ADC_CCR REG(0x40012300u + 0x04u)   /* ADC common: ADCPRE in bits 17:16 */
+
+#define DEMCR REG(0xE000EDFCu)
+#define DWT_CTRL REG(0xE0001000u)
+#define DWT_CYCCNT REG(0xE0001004u)
 
 #define NVIC_ISER(n) REG(0xE000E100u + 4u * (n))
 #define NVIC_IPR8(irq) (*(volatile uint8_t *)(0xE000E400u + (irq)))
