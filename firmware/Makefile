@@ -4,6 +4,9 @@
 #   make arm             STM32F446 ELF; prints flash/RAM use and fails if it does not fit
 #   make qemu            ELF for qemu-system-arm's netduinoplus2 (ports/qemu: sensors and actuator over
 #                        USART2 in the serial shim protocol); QEMU_DEFS=-DQEMU_INJECT_FAULT_AT_TICK=5 for tests
+#   make hal             ELF of the HAL + FreeRTOS application (ports/hal_freertos): the same app and
+#                        core on ST's HAL and a FreeRTOS software timer, like a student's CubeIDE
+#                        project; vendored sources in third_party/ (see third_party/README.md)
 #   make test            C unit tests on the host
 #   make test-sanitize   the same under AddressSanitizer + UBSan
 #   make all             all of the above
@@ -57,9 +60,9 @@ TEST_BIN := $(BUILD)/test/test_firmware
 SAN_BIN := $(BUILD)/test/test_firmware_san
 
 
-.PHONY: all host arm qemu test test-sanitize params clean FORCE
+.PHONY: all host arm qemu hal test test-sanitize params clean FORCE
 
-all: host arm qemu test test-sanitize
+all: host arm qemu hal test test-sanitize
 
 params: $(PARAMS)
 
@@ -112,6 +115,56 @@ $(BUILD)/qemu/flags: FORCE
 $(QEMU_ELF): $(CORE_SRC) $(APP_SRC) $(QEMU_SRC) $(QEMU_HEADERS) ports/stm32f446/linker.ld $(BUILD)/qemu/flags
 	@mkdir -p $(@D)
 	$(ARM_CC) $(QEMU_CFLAGS) $(QEMU_LDFLAGS) -o $@.tmp $(CORE_SRC) $(APP_SRC) $(QEMU_SRC) -lm
+	@mv $@.tmp $@
+
+# The HAL + FreeRTOS application. Third-party code is compiled without -Werror and with the
+# warnings its vendors build it with; the project's files (port, app, core) with the project's.
+TP := third_party
+HAL_DIR := $(TP)/stm32f4xx-hal-driver
+DEV_DIR := $(TP)/cmsis-device-f4
+RTOS_DIR := $(TP)/FreeRTOS-Kernel
+HAL_PORT := ports/hal_freertos
+HAL_ELF := $(BUILD)/hal/firmware.elf
+HAL_VENDOR_SRC := $(addprefix $(HAL_DIR)/Src/stm32f4xx_hal,.c _cortex.c _rcc.c _rcc_ex.c _gpio.c _dma.c _pwr.c \
+	_tim.c _tim_ex.c _adc.c _dac.c _uart.c) \
+	$(DEV_DIR)/Source/Templates/system_stm32f4xx.c \
+	$(addprefix $(RTOS_DIR)/,tasks.c queue.c list.c timers.c portable/GCC/ARM_CM4F/port.c portable/MemMang/heap_4.c)
+HAL_STARTUP := $(DEV_DIR)/Source/Templates/gcc/startup_stm32f446xx.s
+HAL_OWN_SRC := $(HAL_PORT)/main.c $(HAL_PORT)/port_hal.c $(HAL_PORT)/stm32f4xx_hal_msp.c $(HAL_PORT)/stm32f4xx_it.c
+HAL_INCLUDES := -I$(HAL_PORT) -I$(HAL_DIR)/Inc -I$(DEV_DIR)/Include -I$(TP)/CMSIS_5/CMSIS/Core/Include \
+	-I$(RTOS_DIR)/include -I$(RTOS_DIR)/portable/GCC/ARM_CM4F
+HAL_ARCH := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+HAL_COMMON := -std=gnu11 $(HAL_ARCH) -O2 -g -ffunction-sections -fdata-sections -fno-math-errno -ffp-contract=off \
+	-DSTM32F446xx -DUSE_HAL_DRIVER $(HAL_INCLUDES)
+HAL_OBJ_DIR := $(BUILD)/hal/obj
+HAL_VENDOR_OBJ := $(patsubst %.c,$(HAL_OBJ_DIR)/%.o,$(HAL_VENDOR_SRC))
+HAL_STARTUP_OBJ := $(patsubst %.s,$(HAL_OBJ_DIR)/%.o,$(HAL_STARTUP))
+HAL_OWN_OBJ := $(patsubst %.c,$(HAL_OBJ_DIR)/%.o,$(HAL_OWN_SRC) $(CORE_SRC) $(APP_SRC))
+HAL_LDFLAGS := $(HAL_ARCH) --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
+	-Wl,-T,$(HAL_PORT)/STM32F446RETx_FLASH.ld -Wl,-Map,$(BUILD)/hal/firmware.map
+
+hal: $(HAL_ELF)
+	@$(ARM_SIZE) $(HAL_ELF)
+	@$(ARM_SIZE) $(HAL_ELF) | awk -v flash=$(FLASH_BYTES) -v ram=$(RAM_BYTES) 'NR == 2 { \
+		f = $$1 + $$2; r = $$2 + $$3; \
+		printf "HAL + FreeRTOS firmware: flash %d of %d bytes (%.1f %%), RAM: %d of %d bytes (%.1f %%, incl. 16 KB kernel heap)\n", \
+			f, flash, 100 * f / flash, r, ram, 100 * r / ram; \
+		if (f > flash || r > ram) { print "error: the firmware does not fit the STM32F446"; exit 1 } }'
+
+$(HAL_VENDOR_OBJ): $(HAL_OBJ_DIR)/%.o: %.c $(wildcard $(HAL_PORT)/*.h)
+	@mkdir -p $(@D)
+	$(ARM_CC) $(HAL_COMMON) -w -c -o $@ $<
+
+$(HAL_STARTUP_OBJ): $(HAL_OBJ_DIR)/%.o: %.s
+	@mkdir -p $(@D)
+	$(ARM_CC) $(HAL_ARCH) -c -o $@ $<
+
+$(HAL_OWN_OBJ): $(HAL_OBJ_DIR)/%.o: %.c $(HEADERS) $(wildcard $(HAL_PORT)/*.h)
+	@mkdir -p $(@D)
+	$(ARM_CC) $(HAL_COMMON) $(WARN) $(INCLUDES) -c -o $@ $<
+
+$(HAL_ELF): $(HAL_VENDOR_OBJ) $(HAL_STARTUP_OBJ) $(HAL_OWN_OBJ) $(HAL_PORT)/STM32F446RETx_FLASH.ld
+	$(ARM_CC) $(HAL_LDFLAGS) -o $@.tmp $(HAL_STARTUP_OBJ) $(HAL_VENDOR_OBJ) $(HAL_OWN_OBJ) -lm
 	@mv $@.tmp $@
 
 clean:

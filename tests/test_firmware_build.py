@@ -135,3 +135,33 @@ def test_stm32f446_elf_boots_to_its_clock_setup_in_qemu(tmp_path):
         proc.wait(timeout=10)
         proc.stdin.close()
         proc.stdout.close()
+
+
+@arm
+def test_hal_freertos_application_builds_from_the_vendored_sources(tmp_path):
+    """`make hal`: the student-style firmware (ST HAL + FreeRTOS) links the project's own app and
+    core (no copy of the controller) with only the vendored third-party files."""
+    done = make("hal", tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert re.search(r"HAL \+ FreeRTOS firmware: flash \d+ of 524288 bytes", done.stdout), done.stdout
+    for own in ("app/mpc_app.c", "core/mpc_core.c", "core/box_qp.c", "ports/hal_freertos/port_hal.c"):
+        assert own in done.stdout
+    assert "third_party/FreeRTOS-Kernel/portable/MemMang/heap_4.c" in done.stdout
+    elf = tmp_path / "hal" / "firmware.elf"
+    nm = subprocess.run(["arm-none-eabi-nm", str(elf)], capture_output=True, text=True)
+    symbols = {line.split()[-1]: line.split()[0] for line in nm.stdout.splitlines() if len(line.split()) == 3}
+    assert int(symbols["g_pfnVectors"], 16) == 0x08000000      # ST's startup: the vector table at flash start
+    assert int(symbols["_estack"], 16) == 0x20000000 + 128 * 1024
+    for name in ("HAL_TIM_Encoder_Start", "HAL_ADC_PollForConversion", "HAL_DAC_SetValue", "HAL_UART_Receive_IT",
+                 "HAL_UART_Transmit_IT", "xTimerCreate", "xTimerPendFunctionCallFromISR", "pvPortMalloc",
+                 "SVC_Handler", "PendSV_Handler", "mpc_app_tick", "mpc_predict"):
+        assert name in symbols, name
+    assert not [s for s in symbols if s.startswith(("__aeabi_d", "__adddf3", "__muldf3", "__divdf3"))]
+
+
+def test_third_party_folder_has_each_vendors_licence():
+    third_party = FIRMWARE_DIR / "third_party"
+    for vendor, licence in (("stm32f4xx-hal-driver", "LICENSE.md"), ("cmsis-device-f4", "LICENSE.md"),
+                            ("CMSIS_5", "LICENSE.txt"), ("FreeRTOS-Kernel", "LICENSE.md")):
+        assert (third_party / vendor / licence).is_file(), f"{vendor}: {licence} missing"
+        assert vendor in (third_party / "README.md").read_text()
