@@ -26,150 +26,289 @@ static inline float clamp(float x, float lo, float hi)
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
-/* In-place Cholesky of the m x m matrix a (row-major, stride m): lower factor L with a = L L'.
- * Returns 0 on success, -1 if a is not positive definite in float32. */
-static int cholesky(float *a, int m)
+/* The free variables' Hessian H_FF is kept factored, H_FF = L L' (L lower, row-major with
+ * stride n, in the order of free_idx, which is the order the variables were freed in), and is
+ * updated, not refactored, when one variable is fixed or freed: O(nf^2) per iteration instead
+ * of O(nf^3). c = g + H_:A u_A (the fixed variables' part of the gradient) is updated with one
+ * row of H per change. */
+
+/* Cholesky of M_II, I = idx[0..m), into l (stride n). Returns 0, or -1 if it is not positive
+ * definite in float32. */
+static int factor_of(const float *M, int n, const int16_t *idx, int m, float *l)
 {
     for (int j = 0; j < m; ++j) {
-        float d = a[j * m + j];
+        const float *m_row = &M[idx[j] * n];
+        float *l_j = &l[j * n];
+        float d = m_row[idx[j]];
         for (int k = 0; k < j; ++k) {
-            d -= a[j * m + k] * a[j * m + k];
+            d -= l_j[k] * l_j[k];
         }
         if (!(d > 0.0f)) {
             return -1;
         }
         d = sqrtf(d);
-        a[j * m + j] = d;
+        l_j[j] = d;
         for (int i = j + 1; i < m; ++i) {
-            float s = a[i * m + j];
+            float *l_i = &l[i * n];
+            float s = M[idx[i] * n + idx[j]];
             for (int k = 0; k < j; ++k) {
-                s -= a[i * m + k] * a[j * m + k];
+                s -= l_i[k] * l_j[k];
             }
-            a[i * m + j] = s / d;
+            l_i[j] = s / d;
         }
     }
     return 0;
 }
 
-/* Solve L L' x = b in place (b becomes x). */
-static void cholesky_solve(const float *l, int m, float *b)
+/* Solve L L' x = b in place (b becomes x); L is m x m with stride n. */
+static void factor_solve(const float *l, int n, int m, float *b)
 {
     for (int i = 0; i < m; ++i) {
+        const float *l_i = &l[i * n];
         float s = b[i];
         for (int k = 0; k < i; ++k) {
-            s -= l[i * m + k] * b[k];
+            s -= l_i[k] * b[k];
         }
-        b[i] = s / l[i * m + i];
+        b[i] = s / l_i[i];
     }
     for (int i = m - 1; i >= 0; --i) {
         float s = b[i];
         for (int k = i + 1; k < m; ++k) {
-            s -= l[k * m + i] * b[k];
+            s -= l[k * n + i] * b[k];
         }
-        b[i] = s / l[i * m + i];
+        b[i] = s / l[i * n + i];
     }
 }
 
-/* The minimiser over the free variables F with the fixed ones A at their bounds, two ways
- * that are equal in exact arithmetic; the cheaper one is taken (cost ~ size^3 of the factor):
- *
- *  - free side:  H_FF u_F = -(g_F + H_FA u_A)                     (Cholesky of H_FF, nf x nf)
- *  - fixed side: u = u_unc - P_:A w with P_AA w = u_unc_A - u_A,  P = H^-1
- *                (Cholesky of P_AA, na x na); then the gradient is H u + g = -E_A w, so the
- *                fixed bounds' multipliers come for free.
- *
- * Writes target (nf, in the order of free_idx); with the fixed side also grad_fixed (na, in the
- * order of fixed_idx) and returns 1; the free side returns 0; -1 if a factor is not positive
- * definite in float32. Without u_unc (no H^-1) only the free side is possible. */
-static int subproblem(const box_qp_t *qp, const float *g, const float *u, const float *u_unc, const int16_t *free_idx,
-                      int nf, const int16_t *fixed_idx, int na, float *factor, float *target, float *grad_fixed)
+/* Variable idx[p] leaves I: delete row and column p of M_II from its factor. Deleting row
+ * p of L leaves rows p+1.. with one entry right of the diagonal; Givens rotations of columns
+ * (j, j+1) zero it again (H_FF without p = L' L'^T is unchanged by column rotations). */
+static void factor_delete(float *l, int n, int m, int p)
 {
-    const int n = qp->n;
-    if (u_unc != NULL && na < nf) {
-        float *w = grad_fixed;
-        for (int a = 0; a < na; ++a) {
-            const int i = fixed_idx[a];
-            w[a] = u_unc[i] - u[i];
-            for (int b = 0; b < na; ++b) {
-                factor[a * na + b] = qp->H_inv[i * n + fixed_idx[b]];
-            }
-        }
-        if (na > 0) {
-            if (cholesky(factor, na) != 0) {
-                return -1;
-            }
-            cholesky_solve(factor, na, w);
-        }
-        for (int f = 0; f < nf; ++f) {
-            const float *p_row = &qp->H_inv[free_idx[f] * n];
-            float t = u_unc[free_idx[f]];
-            for (int a = 0; a < na; ++a) {
-                t -= p_row[fixed_idx[a]] * w[a];
-            }
-            target[f] = t;
-        }
-        for (int a = 0; a < na; ++a) {
-            grad_fixed[a] = -w[a];
-        }
-        return 1;
-    }
-    for (int f = 0; f < nf; ++f) {
-        const int i = free_idx[f];
-        const float *h_row = &qp->H[i * n];
-        float rhs = g[i];
-        for (int a = 0; a < na; ++a) {
-            rhs += h_row[fixed_idx[a]] * u[fixed_idx[a]];
-        }
-        target[f] = -rhs;
-        for (int b = 0; b < nf; ++b) {
-            factor[f * nf + b] = h_row[free_idx[b]];
+    for (int i = p; i + 1 < m; ++i) {
+        const float *src = &l[(i + 1) * n];
+        float *dst = &l[i * n];
+        for (int k = 0; k <= i + 1; ++k) {
+            dst[k] = src[k];
         }
     }
-    if (cholesky(factor, nf) != 0) {
+    for (int j = p; j + 1 < m; ++j) {
+        float *l_j = &l[j * n];
+        const float a = l_j[j], b = l_j[j + 1];
+        const float r = sqrtf(a * a + b * b);
+        const float cs = a / r, sn = b / r;
+        l_j[j] = r;
+        l_j[j + 1] = 0.0f;
+        for (int i = j + 1; i + 1 < m; ++i) {
+            float *l_i = &l[i * n];
+            const float x = l_i[j], y = l_i[j + 1];
+            l_i[j] = cs * x + sn * y;
+            l_i[j + 1] = cs * y - sn * x;
+        }
+    }
+}
+
+/* Variable v joins I as its last member: append a row to the factor of M_II (l_new = L^-1 M_Iv,
+ * d = sqrt(M_vv - l_new'l_new)). Returns 0, or -1 if that loses definiteness in float32. */
+static int factor_append(const float *M, int n, const int16_t *idx, int m, int v, float *l)
+{
+    float *l_m = &l[m * n];
+    const float *h_row = &M[v * n];
+    for (int i = 0; i < m; ++i) {
+        const float *l_i = &l[i * n];
+        float s = h_row[idx[i]];
+        for (int k = 0; k < i; ++k) {
+            s -= l_i[k] * l_m[k];
+        }
+        l_m[i] = s / l_i[i];
+    }
+    float d = h_row[v];
+    for (int k = 0; k < m; ++k) {
+        d -= l_m[k] * l_m[k];
+    }
+    if (!(d > 0.0f)) {
         return -1;
     }
-    cholesky_solve(factor, nf, target);
+    l_m[m] = sqrtf(d);
     return 0;
 }
 
-/* 3. Active-set iterations from a feasible u with its statuses (u_unc: the unconstrained
- * minimiser, or NULL if there is no H^-1). */
-static box_qp_result_t iterate(const box_qp_t *qp, const float *g, float *restrict u, int8_t *restrict status,
-                               float tol, const float *u_unc)
+/* c += u_v H_:v (H symmetric: row v is column v). */
+static void update_c(const float *H, int n, int v, float u_v, float *c)
+{
+    const float *h_row = &H[v * n];
+    for (int i = 0; i < n; ++i) {
+        c[i] += h_row[i] * u_v;
+    }
+}
+
+/* 3. Active-set iterations from a feasible u with its statuses: minimise over the free
+ * variables with the fixed ones at their bounds; a step that leaves the box stops at the first
+ * bound (ties: the lowest index) and fixes it; else the fixed bound with the most negative
+ * multiplier (ties: the lowest index) is freed; else the KKT conditions hold.
+ *
+ * Free side (fewer free variables than fixed ones, or no H^-1): H_FF u_F = -(g_F + H_FA u_A)
+ * with the factor of H_FF; the multipliers from the gradient H u + g at the fixed bounds. */
+/* Hand the iterations to the other side once its factor is this much smaller than ours (the
+ * margin keeps a solve from switching back and forth near n / 2). */
+#define SWITCH_MARGIN 4
+
+/* Each side runs iterations *it.. and returns 0 when done (*result filled) or 1 when the other
+ * side has become the cheaper one (then *it is the next iteration's number). */
+static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, float *restrict u,
+                             int8_t *restrict status, float tol, int *it, box_qp_result_t *result)
 {
     const int n = qp->n;
     const float *H = qp->H, *lo = qp->lo, *hi = qp->hi;
-    float *factor = qp->work;           /* n x n: the subproblem's Cholesky factor */
-    float *target = factor + n * n;     /* n: minimiser over the free variables */
+    float *l = qp->work;                /* n x n: the factor of H_FF */
+    float *target = l + n * n;          /* n: minimiser over the free variables (free_idx order) */
     float *step = target + n;           /* n */
     float *mult = step + n;             /* n: multipliers of the fixed bounds */
-    float *grad_fixed = mult + 2 * n;   /* n: gradient at the fixed bounds (fixed-side subproblem) */
-    int16_t *free_idx = qp->iwork;      /* n: indices of the free variables */
-    int16_t *fixed_idx = free_idx + n;  /* n: indices of the fixed variables */
-    box_qp_result_t result = {0, 1};
-    /* 3. Active-set iterations. */
-    for (int it = 1; it <= qp->max_iter; ++it) {
-        int nf = 0, na = 0;
-        for (int i = 0; i < n; ++i) {
-            if (status[i] == BOX_QP_FREE) {
-                free_idx[nf++] = (int16_t)i;
-            } else {
-                fixed_idx[na++] = (int16_t)i;
-            }
+    float *c = mult + 2 * n;            /* n: g + H_:A u_A (mult + n holds box_qp_solve's u_unc) */
+    int16_t *free_idx = qp->iwork;      /* n: the free variables, in the factor's order */
+    int nf = 0;
+    for (int i = 0; i < n; ++i) {
+        c[i] = g[i];
+    }
+    for (int i = 0; i < n; ++i) {
+        if (status[i] == BOX_QP_FREE) {
+            free_idx[nf++] = (int16_t)i;
+        } else {
+            update_c(H, n, i, u[i], c);
         }
-        int have_grad = 0;
+    }
+    if (factor_of(H, n, free_idx, nf, l) != 0) {
+        result->iterations = *it;
+        result->converged = 0;   /* lost definiteness in float32: keep the feasible u */
+        return 0;
+    }
+    for (; *it <= qp->max_iter; ++*it) {
         if (nf > 0) {
-            have_grad = subproblem(qp, g, u, u_unc, free_idx, nf, fixed_idx, na, factor, target, grad_fixed);
-            if (have_grad < 0) {
-                result.iterations = it;
-                result.converged = 0;   /* lost definiteness in float32: keep the feasible u */
-                return result;
+            for (int f = 0; f < nf; ++f) {
+                target[f] = -c[free_idx[f]];
             }
+            factor_solve(l, n, nf, target);
             float alpha = 1.0f;
             int block = -1, block_f = -1;
             for (int f = 0; f < nf; ++f) {
                 const int i = free_idx[f];
                 step[f] = target[f] - u[i];
+                float r;
+                if (step[f] < 0.0f && u[i] + step[f] < lo[i]) {
+                    r = (lo[i] - u[i]) / step[f];
+                } else if (step[f] > 0.0f && u[i] + step[f] > hi[i]) {
+                    r = (hi[i] - u[i]) / step[f];
+                } else {
+                    continue;
+                }
+                if (r < alpha || (r == alpha && block >= 0 && i < block)) {
+                    alpha = r;
+                    block = i;
+                    block_f = f;
+                }
+            }
+            for (int f = 0; f < nf; ++f) {
+                u[free_idx[f]] += alpha * step[f];
+            }
+            if (block >= 0) {
+                status[block] = step[block_f] < 0.0f ? BOX_QP_AT_LOWER : BOX_QP_AT_UPPER;
+                u[block] = status[block] == BOX_QP_AT_LOWER ? lo[block] : hi[block];
+                update_c(H, n, block, u[block], c);
+                factor_delete(l, n, nf, block_f);
+                for (int f = block_f; f + 1 < nf; ++f) {
+                    free_idx[f] = free_idx[f + 1];
+                }
+                --nf;
+                continue;
+            }
+        }
+        /* KKT: at a lower bound the gradient must point up (>= 0), at an upper bound down. */
+        int worst = -1;
+        for (int i = 0; i < n; ++i) {
+            mult[i] = 0.0f;
+            if (status[i] != BOX_QP_FREE) {
+                const float *h_row = &H[i * n];
+                float grad = c[i];
+                for (int f = 0; f < nf; ++f) {
+                    grad += h_row[free_idx[f]] * u[free_idx[f]];
+                }
+                mult[i] = status[i] == BOX_QP_AT_LOWER ? grad : -grad;
+            }
+            if (worst < 0 || mult[i] < mult[worst]) {
+                worst = i;
+            }
+        }
+        if (mult[worst] >= -tol) {
+            result->iterations = *it;
+            return 0;
+        }
+        status[worst] = BOX_QP_FREE;
+        if (switch_ok && nf + 1 >= n - (nf + 1) + SWITCH_MARGIN) {
+            ++*it;
+            return 1;
+        }
+        update_c(H, n, worst, -u[worst], c);
+        if (factor_append(H, n, free_idx, nf, worst, l) != 0) {
+            result->iterations = *it;
+            result->converged = 0;   /* lost definiteness in float32: keep the feasible u */
+            return 0;
+        }
+        free_idx[nf++] = (int16_t)worst;
+    }
+    result->iterations = qp->max_iter;
+    result->converged = 0;
+    return 0;
+}
+
+/* Fixed side (fewer fixed variables than free ones; needs P = H^-1 and u_unc = -P g): the same
+ * iterations, solved as u = u_unc - P_:A w with P_AA w = u_unc_A - u_A and the factor of P_AA
+ * (small while few bounds are active, the usual case); the gradient at the fixed bounds is
+ * H u + g = -w there, so the multipliers come for free. */
+static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *restrict u, int8_t *restrict status,
+                              float tol, int *it, box_qp_result_t *result)
+{
+    const int n = qp->n;
+    const float *P = qp->H_inv, *lo = qp->lo, *hi = qp->hi;
+    float *l = qp->work;                /* n x n: the factor of P_AA */
+    float *target = l + n * n;          /* n: the free variables' minimiser (index order) */
+    float *step = target + n;           /* n */
+    float *w = step + n;                /* n: P_AA w = u_unc_A - u_A (fixed_idx order) */
+    int16_t *fixed_idx = qp->iwork;     /* n: the fixed variables, in the factor's order */
+    int16_t *free_idx = fixed_idx + n;  /* n: the free variables, in index order */
+    int na = 0;
+    for (int i = 0; i < n; ++i) {
+        if (status[i] != BOX_QP_FREE) {
+            fixed_idx[na++] = (int16_t)i;
+        }
+    }
+    if (factor_of(P, n, fixed_idx, na, l) != 0) {
+        result->iterations = *it;
+        result->converged = 0;   /* lost definiteness in float32: keep the feasible u */
+        return 0;
+    }
+    for (; *it <= qp->max_iter; ++*it) {
+        int nf = 0;
+        for (int i = 0; i < n; ++i) {
+            if (status[i] == BOX_QP_FREE) {
+                free_idx[nf++] = (int16_t)i;
+            }
+        }
+        for (int a = 0; a < na; ++a) {
+            w[a] = u_unc[fixed_idx[a]] - u[fixed_idx[a]];
+        }
+        factor_solve(l, n, na, w);
+        if (nf > 0) {
+            float alpha = 1.0f;
+            int block = -1, block_f = -1;
+            for (int f = 0; f < nf; ++f) {
+                const int i = free_idx[f];
+                const float *p_row = &P[i * n];
+                float t = u_unc[i];
+                for (int a = 0; a < na; ++a) {
+                    t -= p_row[fixed_idx[a]] * w[a];
+                }
+                target[f] = t;
+                step[f] = t - u[i];
                 float r;
                 if (step[f] < 0.0f && u[i] + step[f] < lo[i]) {
                     r = (lo[i] - u[i]) / step[f];
@@ -190,33 +329,72 @@ static box_qp_result_t iterate(const box_qp_t *qp, const float *g, float *restri
             if (block >= 0) {
                 status[block] = step[block_f] < 0.0f ? BOX_QP_AT_LOWER : BOX_QP_AT_UPPER;
                 u[block] = status[block] == BOX_QP_AT_LOWER ? lo[block] : hi[block];
+                if (na + 1 >= n - (na + 1) + SWITCH_MARGIN) {
+                    ++*it;
+                    return 1;
+                }
+                if (factor_append(P, n, fixed_idx, na, block, l) != 0) {
+                    result->iterations = *it;
+                    result->converged = 0;
+                    return 0;
+                }
+                fixed_idx[na++] = (int16_t)block;
                 continue;
             }
         }
-        /* KKT: at a lower bound the gradient must point up (>= 0), at an upper bound down. */
-        for (int i = 0; i < n; ++i) {
-            mult[i] = 0.0f;
-        }
+        /* KKT: the gradient at fixed bound a is -w_a; lower bounds need it >= 0, upper <= 0. */
+        int worst = -1, worst_a = -1;
+        float worst_mult = 0.0f;
         for (int a = 0; a < na; ++a) {
             const int i = fixed_idx[a];
-            const float grad = have_grad ? grad_fixed[a] : box_qp_dot(&H[i * n], u, n) + g[i];
-            mult[i] = status[i] == BOX_QP_AT_LOWER ? grad : -grad;
-        }
-        int worst = 0;
-        for (int i = 1; i < n; ++i) {
-            if (mult[i] < mult[worst]) {
+            const float m = status[i] == BOX_QP_AT_LOWER ? -w[a] : w[a];
+            if (worst < 0 || m < worst_mult || (m == worst_mult && i < worst)) {
                 worst = i;
+                worst_a = a;
+                worst_mult = m;
             }
         }
-        if (mult[worst] >= -tol) {
-            result.iterations = it;
-            return result;
+        if (worst < 0 || worst_mult >= -tol) {
+            result->iterations = *it;
+            return 0;
         }
         status[worst] = BOX_QP_FREE;
+        factor_delete(l, n, na, worst_a);
+        for (int a = worst_a; a + 1 < na; ++a) {
+            fixed_idx[a] = fixed_idx[a + 1];
+        }
+        --na;
     }
-    result.iterations = qp->max_iter;
-    result.converged = 0;
-    return result;
+    result->iterations = qp->max_iter;
+    result->converged = 0;
+    return 0;
+}
+
+/* 3. The iterations, on the side whose factor is smaller (cost ~ size^3 of the first factor,
+ * ~ size^2 per iteration after), switching when the active set has moved far enough. */
+static box_qp_result_t iterate(const box_qp_t *qp, const float *g, const float *u_unc, float *restrict u,
+                               int8_t *restrict status, float tol)
+{
+    const int n = qp->n;
+    box_qp_result_t result = {0, 1};
+    int na = 0, it = 1;
+    for (int i = 0; i < n; ++i) {
+        na += status[i] != BOX_QP_FREE;
+    }
+    int fixed_side = u_unc != NULL && na < n - na;
+    for (;;) {
+        const int more = fixed_side ? iterate_fixed_side(qp, u_unc, u, status, tol, &it, &result)
+                                    : iterate_free_side(qp, g, u_unc != NULL, u, status, tol, &it, &result);
+        if (!more) {
+            return result;
+        }
+        if (it > qp->max_iter) {
+            result.iterations = qp->max_iter;
+            result.converged = 0;
+            return result;
+        }
+        fixed_side = !fixed_side;
+    }
 }
 
 box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *warm, float *restrict u,
@@ -248,9 +426,9 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
             result.converged = 0;
             return result;
         }
-        return iterate(qp, g, u, status, qp->tol * (1.0f + g_max), NULL);
+        return iterate(qp, g, NULL, u, status, qp->tol * (1.0f + g_max));
     }
-    /* 1. Unconstrained minimiser, into the workspace slot box_qp_solve_unc keeps it in. */
+    /* 1. Unconstrained minimiser, into a workspace slot iterate leaves alone. */
     /* u = -H^-1 g as a sum of columns (H^-1 is symmetric: row j is column j): independent
      * lanes, which the host compiler vectorises, and no long dependency chain on the M4F. */
     float *u_unc = qp->work + n * n + 3 * n;
@@ -272,7 +450,6 @@ box_qp_result_t box_qp_solve_unc(const box_qp_t *qp, const float *g, const float
 {
     const int n = qp->n;
     const float *lo = qp->lo, *hi = qp->hi;
-    float *u_unc = qp->work + n * n + 3 * n;   /* n: unconstrained minimiser (see iterate's layout) */
     box_qp_result_t result = {0, 1};
 
     int inside = 1, finite = 1;
@@ -296,20 +473,19 @@ box_qp_result_t box_qp_solve_unc(const box_qp_t *qp, const float *g, const float
     }
     /* 2. Clip, fix the clipped bounds and the warm start's bounds. */
     for (int i = 0; i < n; ++i) {
-        u_unc[i] = u_unc_in[i];
-        int8_t s = u_unc[i] < lo[i] ? BOX_QP_AT_LOWER : (u_unc[i] > hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE);
+        int8_t s = u_unc_in[i] < lo[i] ? BOX_QP_AT_LOWER : (u_unc_in[i] > hi[i] ? BOX_QP_AT_UPPER : BOX_QP_FREE);
         if (warm != NULL && warm[i] != BOX_QP_FREE) {
             s = warm[i];
         }
         status[i] = s;
-        u[i] = clamp(u_unc[i], lo[i], hi[i]);
+        u[i] = clamp(u_unc_in[i], lo[i], hi[i]);
         if (s == BOX_QP_AT_LOWER) {
             u[i] = lo[i];
         } else if (s == BOX_QP_AT_UPPER) {
             u[i] = hi[i];
         }
     }
-    return iterate(qp, g, u, status, qp->tol * (1.0f + g_max), u_unc);
+    return iterate(qp, g, u_unc_in, u, status, qp->tol * (1.0f + g_max));
 }
 
 void box_qp_shift_status(int n, const int8_t *status, int8_t *warm)

@@ -8,8 +8,8 @@
  *   1. the unconstrained minimiser -H^-1 g (most ticks hit no bound: one matrix-vector product);
  *   2. else clip it to the box and fix the bounds it was clipped to plus the bounds the warm
  *      start (last tick's active set, shifted) had active;
- *   3. repeat: minimise over the free variables with the fixed ones at their bounds (Cholesky of
- *      H_FF, or of (H^-1)_AA when fewer bounds are fixed than variables free: the same point);
+ *   3. repeat: minimise over the free variables with the fixed ones at their bounds (the
+ *      Cholesky factor of H_FF, updated, not refactored, when a variable is fixed or freed);
  *      if that step leaves the box, stop at the first bound hit and fix it; else free the fixed
  *      bound with the most negative multiplier; else the KKT conditions hold.
  *
@@ -53,7 +53,7 @@ box_qp_result_t box_qp_solve(const box_qp_t *qp, const float *g, const int8_t *w
 
 /* The same, with the unconstrained minimiser u_unc = -H^-1 g already known (qp->H_inv != NULL;
  * the MPC task gets it from gains folded offline, mpc_core.c). u_unc may alias neither u nor
- * the workspace. */
+ * qp->work. */
 box_qp_result_t box_qp_solve_unc(const box_qp_t *qp, const float *g, const float *u_unc, const int8_t *warm, float *u,
                                  int8_t *status);
 
