@@ -60,8 +60,8 @@ static int factor_of(const float *M, int n, const int16_t *idx, int m, float *l)
     return 0;
 }
 
-/* Solve L L' x = b in place (b becomes x); L is m x m with stride n. */
-static void factor_solve(const float *l, int n, int m, float *b)
+/* Solve L y = b in place (b becomes y); L is m x m with stride n. */
+static void factor_forward(const float *l, int n, int m, float *b)
 {
     for (int i = 0; i < m; ++i) {
         const float *l_i = &l[i * n];
@@ -71,6 +71,11 @@ static void factor_solve(const float *l, int n, int m, float *b)
         }
         b[i] = s / l_i[i];
     }
+}
+
+/* Solve L' x = y in place (y becomes x). */
+static void factor_back(const float *l, int n, int m, float *b)
+{
     for (int i = m - 1; i >= 0; --i) {
         float s = b[i];
         for (int k = i + 1; k < m; ++k) {
@@ -78,6 +83,13 @@ static void factor_solve(const float *l, int n, int m, float *b)
         }
         b[i] = s / l[i * n + i];
     }
+}
+
+/* Solve L L' x = b in place (b becomes x). */
+static void factor_solve(const float *l, int n, int m, float *b)
+{
+    factor_forward(l, n, m, b);
+    factor_back(l, n, m, b);
 }
 
 /* Variable idx[p] leaves I: delete row and column p of M_II from its factor. Deleting row
@@ -151,7 +163,7 @@ static void update_c(const float *H, int n, int v, float u_v, float *c)
  * with the factor of H_FF; the multipliers from the gradient H u + g at the fixed bounds. */
 /* Hand the iterations to the other side once its factor is this much smaller than ours (the
  * margin keeps a solve from switching back and forth near n / 2). */
-#define SWITCH_MARGIN 4
+#define SWITCH_MARGIN 2
 
 /* Each side runs iterations *it.. and returns 0 when done (*result filled) or 1 when the other
  * side has become the cheaper one (then *it is the next iteration's number). */
@@ -223,6 +235,10 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
             }
         }
         /* KKT: at a lower bound the gradient must point up (>= 0), at an upper bound down. */
+        float *u_free = step;   /* u_F in free_idx order (the step is spent) */
+        for (int f = 0; f < nf; ++f) {
+            u_free[f] = u[free_idx[f]];
+        }
         int worst = -1;
         for (int i = 0; i < n; ++i) {
             mult[i] = 0.0f;
@@ -230,7 +246,7 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
                 const float *h_row = &H[i * n];
                 float grad = c[i];
                 for (int f = 0; f < nf; ++f) {
-                    grad += h_row[free_idx[f]] * u[free_idx[f]];
+                    grad += h_row[free_idx[f]] * u_free[f];
                 }
                 mult[i] = status[i] == BOX_QP_AT_LOWER ? grad : -grad;
             }
@@ -273,6 +289,7 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
     float *target = l + n * n;          /* n: the free variables' minimiser (index order) */
     float *step = target + n;           /* n */
     float *w = step + n;                /* n: P_AA w = u_unc_A - u_A (fixed_idx order) */
+    float *y = w + 2 * n;               /* n: L^-1 (u_unc_A - u_A), kept as A grows (w + n: u_unc) */
     int16_t *fixed_idx = qp->iwork;     /* n: the fixed variables, in the factor's order */
     int16_t *free_idx = fixed_idx + n;  /* n: the free variables, in index order */
     int na = 0;
@@ -286,6 +303,10 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
         result->converged = 0;   /* lost definiteness in float32: keep the feasible u */
         return 0;
     }
+    for (int a = 0; a < na; ++a) {
+        y[a] = u_unc[fixed_idx[a]] - u[fixed_idx[a]];   /* the fixed u stay at their bounds */
+    }
+    factor_forward(l, n, na, y);
     for (; *it <= qp->max_iter; ++*it) {
         int nf = 0;
         for (int i = 0; i < n; ++i) {
@@ -294,9 +315,9 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
             }
         }
         for (int a = 0; a < na; ++a) {
-            w[a] = u_unc[fixed_idx[a]] - u[fixed_idx[a]];
+            w[a] = y[a];
         }
-        factor_solve(l, n, na, w);
+        factor_back(l, n, na, w);
         if (nf > 0) {
             float alpha = 1.0f;
             int block = -1, block_f = -1;
@@ -338,6 +359,14 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
                     result->converged = 0;
                     return 0;
                 }
+                {   /* one more row of L y = u_unc_A - u_A */
+                    const float *l_m = &l[na * n];
+                    float sy = u_unc[block] - u[block];
+                    for (int k = 0; k < na; ++k) {
+                        sy -= l_m[k] * y[k];
+                    }
+                    y[na] = sy / l_m[na];
+                }
                 fixed_idx[na++] = (int16_t)block;
                 continue;
             }
@@ -364,6 +393,10 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
             fixed_idx[a] = fixed_idx[a + 1];
         }
         --na;
+        for (int a = 0; a < na; ++a) {
+            y[a] = u_unc[fixed_idx[a]] - u[fixed_idx[a]];
+        }
+        factor_forward(l, n, na, y);
     }
     result->iterations = qp->max_iter;
     result->converged = 0;
