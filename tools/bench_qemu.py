@@ -4,9 +4,9 @@
 Runs the whole scenario (30 s simulated) R times with each target, taking turns so machine
 noise hits both alike, and prints the median wall time of each and their ratio, the median and
 p99 round trip of one TICK to QEMU, and the instructions per control step (p50, max, and the
-time that would be at 180 MHz with one instruction per cycle). The instruction figures are
-counted by QEMU's -icount (an instruction count, not a cycle count) and are deterministic; the
-wall times are not.
+time that would be at the board's SYSCLK, 168 MHz, read from the board port's stm32f446.h, with
+one instruction per cycle). The instruction figures are counted by QEMU's -icount (an
+instruction count, not a cycle count) and are deterministic; the wall times are not.
 
     .venv/bin/python tools/bench_qemu.py [--rounds 3] [--horizons 10 20 30]
 """
@@ -14,6 +14,7 @@ wall times are not.
 from __future__ import annotations
 
 import argparse
+import re
 import statistics
 import sys
 import time
@@ -27,12 +28,23 @@ import hilbench.assemble as assemble  # noqa: E402
 from hilbench.config import load_config  # noqa: E402
 from hilbench.mcu import make_firmware  # noqa: E402
 
+BOARD_HEADER = Path(__file__).resolve().parents[1] / "firmware" / "ports" / "stm32f446" / "stm32f446.h"
+
+
+def board_sysclk_hz() -> int:
+    """SYSCLK the board firmware programs (its SYSCLK_HZ), so the time figure is the board's."""
+    match = re.search(r"#define SYSCLK_HZ (\d+)u", BOARD_HEADER.read_text())
+    if match is None:
+        raise SystemExit(f"{BOARD_HEADER}: no '#define SYSCLK_HZ <n>u' found")
+    return int(match.group(1))
+
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--horizons", type=int, nargs="*", default=[20], help="control horizons N to count")
     args = parser.parse_args()
+    sysclk_hz = board_sysclk_hz()
     made = []
 
     def capture(name, config, design):   # keep the firmware to read its round trips afterwards
@@ -65,9 +77,10 @@ def main() -> int:
             print(f"  round trip to QEMU: median {1e6 * float(np.median(rtt)):.0f} us, "
                   f"p99 {1e6 * float(np.quantile(rtt, 0.99)):.0f} us over {len(rtt)} requests")
         if "compute_instructions_max" in metrics:
+            worst = metrics["compute_instructions_max"]
             print(f"  instructions per control step (QEMU -icount: instructions, not cycles): "
-                  f"p50 {metrics['compute_instructions_p50']:.0f}, max {metrics['compute_instructions_max']:.0f} "
-                  f"(max = {1e6 * metrics['compute_s_max_at_180mhz_1ipc']:.0f} us at 180 MHz, 1 per cycle)")
+                  f"p50 {metrics['compute_instructions_p50']:.0f}, max {worst:.0f} "
+                  f"(max = {1e6 * worst / sysclk_hz:.0f} us at the board's {sysclk_hz / 1e6:g} MHz, 1 per cycle)")
     return 0
 
 
