@@ -21,7 +21,7 @@ from hilbench.mcu import PythonFirmware, Registers
 from hilbench.mcu.c_firmware import CFirmware
 from hilbench.mcu.firmware import Firmware, Telemetry
 
-# float32 bound on the commanded voltage of every control step (measured max: about 3e-4 V).
+# float32 bound on the commanded voltage of every control step (measured max: 1.3e-4 V).
 U_PARITY_VOLTS = 1e-3
 
 
