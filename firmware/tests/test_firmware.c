@@ -224,6 +224,89 @@ static void test_box_qp_iteration_cap_stays_feasible(void)
     }
 }
 
+/* The design's QP (N variables) with g scaled so that many bounds are active, from random warm
+ * starts: the solution satisfies the KKT conditions (checked in double), whichever side the
+ * factor is on and however often the iterations switch sides. */
+static void test_box_qp_kkt_on_the_design_qp(void)
+{
+    enum { N = MPC_N_CONTROL };
+    static float work[BOX_QP_WORK_FLOATS(N)];
+    static int16_t iwork[BOX_QP_WORK_INTS(N)];
+    float lo[N], hi[N], g[N], u[N];
+    int8_t status[N], warm[N];
+    int many = 0;
+    for (int i = 0; i < N; ++i) {
+        lo[i] = MPC_U_MIN;
+        hi[i] = MPC_U_MAX;
+    }
+    box_qp_t qp = {N, &MPC_H[0][0], &MPC_H_INV[0][0], lo, hi, 100, 1e-5f, work, iwork};
+    for (int trial = 0; trial < 600; ++trial) {
+        static const float scales[] = {0.02f, 0.1f, 0.3f, 1.0f, 5.0f, 100.0f};
+        const float scale = scales[trial % 6];
+        float g_max = 0.0f;
+        for (int i = 0; i < N; ++i) {
+            g[i] = scale * rnd();
+            g_max = fabsf(g[i]) > g_max ? fabsf(g[i]) : g_max;
+            warm[i] = (int8_t)(trial % 3 == 0 ? 0 : (int)(rng_state % 3u) - 1);
+        }
+        const box_qp_result_t r = box_qp_solve(&qp, g, warm, u, status);
+        CHECK(r.converged);
+        int active = 0;
+        for (int i = 0; i < N; ++i) {
+            double grad = (double)g[i];
+            for (int j = 0; j < N; ++j) {
+                grad += (double)MPC_H[i][j] * (double)u[j];
+            }
+            const double tol = 2e-5 * (1.0 + (double)g_max);
+            CHECK(u[i] >= lo[i] && u[i] <= hi[i]);
+            if (status[i] == BOX_QP_FREE) {
+                CHECK(fabs(grad) <= tol);
+            } else {
+                active++;
+                CHECK(u[i] == (status[i] == BOX_QP_AT_LOWER ? lo[i] : hi[i]));
+                CHECK((status[i] == BOX_QP_AT_LOWER ? grad : -grad) >= -tol);
+            }
+        }
+        many += active >= N / 2;
+    }
+    CHECK(many > 60 && many < 540);   /* few and many bounds: both sides and the switch at n / 2 */
+}
+
+/* mpc_predict: the steps it keeps rebuild v* at every preview index, and its u_unc is -H^-1 g
+ * for the g of mpc_compute_g (the two sets of gains folded offline agree). */
+static void test_prediction_matches_the_reference_and_g(void)
+{
+    static mpc_core_t core;
+    mpc_core_reset(&core);
+    for (int i = 0; i < MPC_NX; ++i) {
+        core.mu[i] = 0.1f * rnd();
+    }
+    int32_t last_step = 0;
+    for (int s = 0; s < MPC_N_REF_STEPS; ++s) {
+        last_step = MPC_REF_TICK[s] > last_step ? MPC_REF_TICK[s] : last_step;
+    }
+    for (int32_t tick = 0; tick <= last_step + 5; ++tick) {
+        mpc_predict(&core, 0.5f, tick);
+        CHECK(core.z1[MPC_NX] == 0.5f);
+        for (int j = 0; j < MPC_N_PREVIEW; ++j) {
+            float v = 0.0f;
+            for (int r = 0; r < core.n_ref; ++r) {
+                v += core.ref_j[r] <= j ? core.ref_dv[r] : 0.0f;
+            }
+            CHECK(fabsf(v - mpc_reference(tick + j)) <= 1e-6f);
+        }
+        mpc_compute_g(&core);
+        for (int i = 0; i < MPC_N_CONTROL; ++i) {
+            double u = 0.0, scale = 1.0;
+            for (int j = 0; j < MPC_N_CONTROL; ++j) {
+                u -= (double)MPC_H_INV[i][j] * (double)core.g[j];
+                scale += fabs((double)MPC_H_INV[i][j] * (double)core.g[j]);
+            }
+            CHECK(fabs(u - (double)core.u_unc[i]) <= 1e-5 * scale);
+        }
+    }
+}
+
 static void test_shift_status(void)
 {
     const int8_t s[4] = {1, 0, -1, 1};
@@ -306,6 +389,8 @@ int main(void)
     test_box_qp_matches_brute_force();
     test_box_qp_without_inverse_matches_brute_force();
     test_box_qp_iteration_cap_stays_feasible();
+    test_box_qp_kkt_on_the_design_qp();
+    test_prediction_matches_the_reference_and_g();
     test_shift_status();
     test_conversions_saturate();
     test_counter_delta_wraps();
