@@ -23,7 +23,7 @@ import sys
 
 import pytest
 
-pytest.importorskip("unicorn", reason="unicorn (pip install 'hilbench[emu]') runs the ELFs' code")
+pytest.importorskip("unicorn", reason="unicorn (pip install 'hilbench[f446]') runs the ELFs' code")
 if shutil.which("arm-none-eabi-gcc") is None:
     pytest.skip("arm-none-eabi-gcc not installed (Debian gcc-arm-none-eabi)", allow_module_level=True)
 
