@@ -185,6 +185,7 @@ static void peripherals_init(void) {
 
 int main(void) {
     clock_init();
+    RCC_AHB1ENR |= (1u << 0) | (1u << 1);   /* GPIOA, GPIOB: shim_app_init already releases PB8 */
     shim_app_init(&app, &hal);   /* before the timer runs: the ISR reads app.quad */
     peripherals_init();
     uint32_t overflows_seen = 0;
