@@ -85,13 +85,6 @@ static void factor_back(const float *l, int n, int m, float *b)
     }
 }
 
-/* Solve L L' x = b in place (b becomes x). */
-static void factor_solve(const float *l, int n, int m, float *b)
-{
-    factor_forward(l, n, m, b);
-    factor_back(l, n, m, b);
-}
-
 /* Variable idx[p] leaves I: delete row and column p of M_II from its factor. Deleting row
  * p of L leaves rows p+1.. with one entry right of the diagonal; Givens rotations of columns
  * (j, j+1) zero it again (H_FF without p = L' L'^T is unchanged by column rotations). */
@@ -177,6 +170,7 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
     float *step = target + n;           /* n */
     float *mult = step + n;             /* n: multipliers of the fixed bounds */
     float *c = mult + 2 * n;            /* n: g + H_:A u_A (mult + n holds box_qp_solve's u_unc) */
+    float *y = c + n;                   /* n: L^-1 (-c_F), kept as F grows */
     int16_t *free_idx = qp->iwork;      /* n: the free variables, in the factor's order */
     int nf = 0;
     for (int i = 0; i < n; ++i) {
@@ -194,12 +188,16 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
         result->converged = 0;   /* lost definiteness in float32: keep the feasible u */
         return 0;
     }
+    for (int f = 0; f < nf; ++f) {
+        y[f] = -c[free_idx[f]];
+    }
+    factor_forward(l, n, nf, y);
     for (; *it <= qp->max_iter; ++*it) {
         if (nf > 0) {
             for (int f = 0; f < nf; ++f) {
-                target[f] = -c[free_idx[f]];
+                target[f] = y[f];
             }
-            factor_solve(l, n, nf, target);
+            factor_back(l, n, nf, target);
             float alpha = 1.0f;
             int block = -1, block_f = -1;
             for (int f = 0; f < nf; ++f) {
@@ -231,6 +229,10 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
                     free_idx[f] = free_idx[f + 1];
                 }
                 --nf;
+                for (int f = 0; f < nf; ++f) {
+                    y[f] = -c[free_idx[f]];
+                }
+                factor_forward(l, n, nf, y);
                 continue;
             }
         }
@@ -263,11 +265,21 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
             ++*it;
             return 1;
         }
-        update_c(H, n, worst, -u[worst], c);
+        const float u_v = u[worst];
+        update_c(H, n, worst, -u_v, c);
         if (factor_append(H, n, free_idx, nf, worst, l) != 0) {
             result->iterations = *it;
             result->converged = 0;   /* lost definiteness in float32: keep the feasible u */
             return 0;
+        }
+        {   /* -c_F grew by u_v H_Fv, so y by u_v L^-1 H_Fv (the new factor row); and one entry */
+            const float *l_m = &l[nf * n];
+            float s_y = -c[worst];
+            for (int f = 0; f < nf; ++f) {
+                y[f] += u_v * l_m[f];
+                s_y -= l_m[f] * y[f];
+            }
+            y[nf] = s_y / l_m[nf];
         }
         free_idx[nf++] = (int16_t)worst;
     }

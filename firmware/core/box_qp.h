@@ -27,7 +27,7 @@
 #define BOX_QP_AT_UPPER 1
 
 /* Workspace sizes for n variables. */
-#define BOX_QP_WORK_FLOATS(n) ((n) * (n) + 5 * (n))
+#define BOX_QP_WORK_FLOATS(n) ((n) * (n) + 6 * (n))
 #define BOX_QP_WORK_INTS(n) (2 * (n))
 
 typedef struct {
