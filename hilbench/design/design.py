@@ -111,15 +111,16 @@ class Design:
         """The one estimate of what the C firmware of this design takes on the F446.
 
         `hilbench design` prints it and the firmware header refuses a design that does not fit by
-        it. Flash: the const float32 arrays of mpc_params.h (Gamma, H and H^-1, the observer, Nx
+        it. Flash: the const float32 arrays of mpc_params.h (the folded reference gains, H and H^-1, the observer, Nx
         and the reference, and with general inequalities Lineq, mineq, the dual matrix and rows).
         RAM: the MPC state's k, g, u and bounds and the QP solver's N x N and N-vector workspace.
         """
         n = self.N
         m = self.Lineq.shape[0] if general_inequalities else 0
-        flash = 4 * (self.Gamma.size + 2 * self.H.size + self.Ad.size + self.Bd.size + self.Lo.size
+        gains = 2 * n * (self.nz + n + 2)   # header.reference_gains: G and K, each nz + N + 2 rows of N
+        flash = 4 * (gains + 2 * self.H.size + self.Ad.size + self.Bd.size + self.Lo.size
                      + self.Nx.size + 8 + m * m + 2 * m * n + m + n) + FIRMWARE_FLASH_OVERHEAD_BYTES
-        ram = 4 * (n * n + 8 * n + self.Gamma.shape[1] + 4 * self.nx + m * m + 9 * m) + FIRMWARE_RAM_OVERHEAD_BYTES
+        ram = 4 * (n * n + 10 * n + self.nz + 4 * self.nx + m * m + 9 * m) + FIRMWARE_RAM_OVERHEAD_BYTES
         return FirmwareMemory(flash_bytes=flash, ram_bytes=ram)
 
     def poles(self) -> dict[str, np.ndarray]:
