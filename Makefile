@@ -6,10 +6,10 @@ BIN := $(VENV)/bin
 
 .PHONY: run test setup system-deps clean
 
-$(BIN)/hilbench: pyproject.toml
+$(BIN)/hilbench: pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e ".[dev]"
+	$(BIN)/pip install --quiet -c constraints.txt -e ".[dev]"
 	touch $@
 
 setup: $(BIN)/hilbench

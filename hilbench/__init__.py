@@ -1,3 +1,43 @@
-"""hilbench: a hardware-in-the-loop bench for the embedded MPC lab (cart-pendulum + DC motor)."""
+"""hilbench: a hardware-in-the-loop bench for the embedded MPC lab (cart-pendulum + DC motor).
 
-__version__ = "0.1.0"
+The public API (README "Write your own test"):
+
+    import hilbench
+    result = hilbench.run(set={"controller.horizon": 15})
+    result.assert_passed()
+
+- `load_config(path=None, set=None)`: a bench config (default: the packaged reference bench).
+- `design(config)`: the observer and MPC design of a config.
+- `run(config=None, *, set, controller, target, elf, rig, ports, duration, record)`: a `Result`
+  (`.passed`, `.checks`, `.metrics`, `.signals`, `.design`, `.recording`, `.status`, `.reason`).
+- `replay(path)`: a recording's `Result`, its verdict re-evaluated.
+- `ConfigError` (bad input, found before anything runs; exit 2 in the CLI) and `RunFault`.
+
+Importing hilbench is cheap (no numpy or scipy): the API's modules load on first use, so the
+pytest plugin costs nothing in a test session that does not use it.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from hilbench.errors import ConfigError, HilbenchError, RunFault
+
+from hilbench.version import __version__
+
+if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.api import CheckResult, DesignSummary, Result, Signals, design, load_config, replay, run
+
+_LAZY = {"load_config", "design", "run", "replay", "Result", "CheckResult", "DesignSummary", "Signals"}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        from hilbench import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'hilbench' has no attribute {name!r}")
+
+
+__all__ = ["CheckResult", "ConfigError", "DesignSummary", "HilbenchError", "Result", "RunFault", "Signals",
+           "__version__", "design", "load_config", "replay", "run"]

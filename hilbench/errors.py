@@ -33,3 +33,10 @@ class RecordingError(HilbenchError):
 
 class OutputError(HilbenchError):
     """An output file (JSON, CSV, log, header, FMU, MAT) cannot be written: read-only folder, full disk."""
+
+
+class RunFault(HilbenchError):
+    """`hilbench.run` could not carry a run out: the firmware, a transport or the plant failed.
+
+    A fault the loop catches ends the run with `Result.status == "fault"` instead (its verdict
+    fails and names it); RunFault is raised for one that leaves `run` without a result."""

@@ -29,7 +29,8 @@ PACKAGE = "hilbench"
 
 # Bottom first. A layer may import itself and any layer before it in this list.
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    ("errors", ("hilbench.errors",)),
+    ("errors", ("hilbench.errors", "hilbench.version")),
+    ("files", ("hilbench.paths", "hilbench.outputs")),   # where sources and builds are; output paths checked
     ("config", ("hilbench.config",)),
     ("rig config", ("hilbench.rig.schema", "hilbench.rig.fieldbus")),   # the typed rig TOML, read by io/
     ("model", ("hilbench.model",)),
@@ -48,7 +49,8 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("record", ("hilbench.record",)),
     ("loop", ("hilbench.loop",)),
     ("assemble", ("hilbench.assemble",)),
-    ("cli", ("hilbench.cli", "hilbench.__main__", "hilbench")),
+    ("api", ("hilbench.api", "hilbench.junit")),   # the public API: import hilbench
+    ("cli", ("hilbench.cli", "hilbench.__main__", "hilbench.lab", "hilbench.pytest_plugin", "hilbench")),
 ]
 
 # (importer prefix, imported prefix, why): imports that the layer order allows but the design does not.

@@ -20,6 +20,7 @@ from typing import Sequence
 from xml.etree import ElementTree
 
 from hilbench.errors import ConfigError, OutputError
+from hilbench.paths import source_dir
 
 FMI_VERSIONS = (2, 3)
 BINARY_DIRS = {2: "linux64", 3: "x86_64-linux"}   # fmpy.platform, fmpy.platform_tuple on x86_64 Linux
@@ -33,8 +34,8 @@ class FmuBuildError(ConfigError):
 
 
 def reference_source_dir() -> Path:
-    """fmus/type1_dc of this checkout: the reference robot as an FMU."""
-    return Path(__file__).resolve().parents[2] / "fmus" / "type1_dc"
+    """fmus/type1_dc (of the checkout, or the installed wheel's copy): the reference robot as an FMU."""
+    return source_dir("fmus") / "type1_dc"
 
 
 def fmi_headers_dir() -> Path:

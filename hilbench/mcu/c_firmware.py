@@ -28,18 +28,19 @@ from hilbench.design.header import header_hash, write_header
 from hilbench.errors import FirmwareError
 from hilbench.mcu.firmware import Firmware, Telemetry
 from hilbench.mcu.peripherals import Registers
+from hilbench.paths import build_dir, source_dir
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
-FIRMWARE_DIR = REPO_ROOT / "firmware"
+FIRMWARE_DIR = source_dir("firmware")   # the checkout's firmware/, or the wheel's copy (hilbench/paths.py)
 BUILD_ROOT_ENV = "HILBENCH_FIRMWARE_BUILD"
 LIBRARY_NAME = "libhilfw.so"
 U32_MAX = 0xFFFFFFFF
 
 
 def default_build_root() -> Path:
-    """Where host libraries are cached, one directory per design hash (git-ignored `build/`)."""
+    """Where host libraries are cached, one directory per design hash: the checkout's git-ignored
+    `build/firmware`, or the user cache folder of an installed hilbench (hilbench/paths.py)."""
     override = os.environ.get(BUILD_ROOT_ENV)
-    return Path(override) if override else REPO_ROOT / "build" / "firmware"
+    return Path(override) if override else build_dir("firmware")
 
 
 class _Regs(ctypes.Structure):
