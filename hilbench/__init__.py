@@ -28,10 +28,15 @@ from hilbench.version import __version__
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.api import CheckResult, DesignSummary, Result, Signals, design, load_config, replay, run
 
-_LAZY = {"load_config", "design", "run", "replay", "Result", "CheckResult", "DesignSummary", "Signals"}
+_LAZY = {"load_config", "run", "replay", "Result", "CheckResult", "DesignSummary", "Signals"}
 
 
 def __getattr__(name: str) -> Any:
+    if name == "design":
+        # The design package shares the name; once imported it is `hilbench.design`, and callable.
+        import hilbench.design as design_package
+
+        return design_package
     if name in _LAZY:
         from hilbench import api
 

@@ -149,7 +149,9 @@ def _short(m: tuple[tuple[float, ...], ...]) -> str:
 
 
 def design(config: ConfigLike = None) -> "Design":
-    """The observer and MPC designed from `config` (a path, a loaded config or None: the default)."""
+    """The observer and MPC designed from `config` (a path, a loaded config or None: the default).
+
+    `hilbench.design` is also the name of the design package: the package is callable as this."""
     from hilbench.design.design import design_from_config
 
     return design_from_config(_config(config))

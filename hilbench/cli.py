@@ -9,18 +9,20 @@ before any work; a write that fails later, e.g. on a full disk, also exits 2).
 from __future__ import annotations
 
 import argparse
+import json
 import signal
 import sys
 import time
 import warnings
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Iterator, Sequence
+from typing import TYPE_CHECKING, Iterator, Sequence, TextIO
 
 from hilbench.errors import ConfigError, DesignError, HilbenchError, OutputError, RecordingError
 from hilbench.outputs import check_writable
 
 if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.api import RunPlan
     from hilbench.assemble import RunResult
     from hilbench.record.base import Recorder
     from hilbench.record.rerun_recorder import RerunRecorder, Viewer
@@ -34,21 +36,64 @@ def _add_config_arguments(parser: argparse.ArgumentParser) -> None:
                         help="override one config value, e.g. --set controller.horizon=15 (repeatable)")
 
 
+EXIT_CODES = """exit codes:
+  0  the verdict passed (or the command succeeded)
+  1  the verdict failed, or a fault ended the run (firmware, transport, plant)
+  2  bad usage or input, found before anything runs: config file or --set, design, target,
+     controller, rig or a missing port, or an output path that cannot be written"""
+
+MAIN_EXAMPLES = """examples:
+  hilbench run                                  the lab scenario on the emulated MCU (C firmware)
+  hilbench run --set controller.horizon=15      ... with one config value changed
+  hilbench run --json - --no-log | jq .metrics  the verdict as JSON on stdout
+  hilbench run --junit verdict.xml              each check as a JUnit testcase (CI, grading)
+  hilbench run --rig configs/rigs/serial_shim.toml --port /dev/ttyACM0   against the board
+  hilbench config show --set controller.horizon=15   the effective config, each key's doc and unit
+  hilbench init my_lab && cd my_lab && pytest   a lab folder with tests of your controller
+"""
+
+RUN_EXAMPLES = """examples:
+  hilbench run --duration 5 --no-log
+  hilbench run configs/type1_dc_fmu.toml --set robot.mc=1.2 --json verdict.json
+  hilbench run --controller python --junit verdict.xml
+  hilbench run --target qemu
+  hilbench run --rig configs/rigs/serial_shim.toml --port shim=/dev/ttyACM0
+"""
+
+
+def _controller_choices() -> list[str]:
+    from hilbench.targets import TARGETS
+
+    return sorted({c for target in TARGETS.values() for c in target.controllers})
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="hilbench", description="Hardware-in-the-loop bench for the embedded MPC lab.")
+    from hilbench.targets import TARGETS
+    from hilbench.version import __version__
+
+    formatter = argparse.RawDescriptionHelpFormatter
+    parser = argparse.ArgumentParser(prog="hilbench", description="Hardware-in-the-loop bench for the embedded MPC lab.",
+                                     epilog=MAIN_EXAMPLES + "\n" + EXIT_CODES, formatter_class=formatter)
+    parser.add_argument("--version", action="version", version=f"hilbench {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    run = sub.add_parser("run", help="run the scenario against the emulated MCU and print the verdict")
+    run = sub.add_parser("run", help="run the scenario against the emulated MCU and print the verdict",
+                         description="Run the bench scenario in lockstep (or in real time on a rig) and print "
+                         "the verdict.", epilog=RUN_EXAMPLES + "\n" + EXIT_CODES, formatter_class=formatter)
     _add_config_arguments(run)
     run.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: scenario.duration; "
                      "at most 3600 s and 5 000 000 plant steps)")
-    run.add_argument("--controller", default=None, help="which firmware runs: c (the C firmware, default) or python "
+    run.add_argument("--controller", default=None, metavar="{" + ",".join(_controller_choices()) + "}",
+                     help="which firmware runs: c (the C firmware, default) or python "
                      "(its Python oracle; --target emulated only)")
-    run.add_argument("--json", metavar="PATH", help="write the verdict, checks and metrics as JSON "
-                     "(every output path is checked before the run starts)")
+    run.add_argument("--json", metavar="PATH", help="write the verdict, checks, metrics and provenance as JSON; "
+                     "- for stdout (the run's report goes to stderr then). Every output path is checked "
+                     "before the run starts")
+    run.add_argument("--junit", metavar="PATH", help="write each verdict check as a JUnit XML testcase")
     run.add_argument("--csv", metavar="PATH", help="write the plant signals as CSV")
     run.add_argument("--target", default=None, metavar="NAME",
-                     help="where the firmware runs in lockstep: emulated (the emulated MCU in this process, default) "
+                     help=f"where the firmware runs in lockstep, one of {', '.join(TARGETS)}: emulated (the emulated "
+                     "MCU in this process, default) "
                      "or qemu (the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
@@ -75,6 +120,17 @@ def build_parser() -> argparse.ArgumentParser:
                         help="for --redrive: override a value of the recorded config (repeatable)")
     replay.add_argument("--tolerance", type=float, default=1e-6, metavar="VOLTS",
                         help="--redrive fails when a command differs by more than this (default 1e-6 V)")
+
+    config = sub.add_parser("config", help="show the effective bench config")
+    config_sub = config.add_subparsers(dest="config_command", required=True)
+    show = config_sub.add_parser("show", help="print the effective config (file, then --set) as TOML, each key "
+                                 "with its doc and unit", epilog="example:\n  hilbench config show --set "
+                                 "controller.horizon=15 > my_bench.toml", formatter_class=formatter)
+    _add_config_arguments(show)
+
+    init = sub.add_parser("init", help="write a lab folder: bench.toml, pytest.ini, tests/test_my_controller.py, README",
+                          epilog="example:\n  hilbench init my_lab && cd my_lab && pytest", formatter_class=formatter)
+    init.add_argument("folder", metavar="DIR", help="the lab folder to write (no file in it is overwritten)")
 
     ports = sub.add_parser("ports", help="list serial ports and say which answer the shim's hello")
     ports.add_argument("--probe", action="append", default=[], metavar="URL",
@@ -153,8 +209,8 @@ def _sigterm_as_interrupt() -> Iterator[None]:
             signal.signal(sig, handler)
 
 
-def _recorders(args: argparse.Namespace,
-               config_name: str) -> tuple[list[Recorder], RerunRecorder | None, Viewer | None]:
+def _recorders(args: argparse.Namespace, config_name: str,
+               out: TextIO) -> tuple[list[Recorder], RerunRecorder | None, Viewer | None]:
     """The rerun recorder (and viewer) `run` asked for; nothing is imported with --no-log."""
     if args.no_log and not args.view:
         return [], None, None
@@ -171,53 +227,50 @@ def _recorders(args: argparse.Namespace,
         viewer = Viewer.start()
         recorder.viewer = viewer
         where = viewer.web_url if viewer.web_url else f"native viewer ({viewer.url})"
-        print(f"viewer: {where}")
+        print(f"viewer: {where}", file=out)
     return [recorder], recorder, viewer
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from hilbench.api import DesignSummary, plan_run
     from hilbench.assemble import run_scenario
-    from hilbench.config import check_duration, load_config
     from hilbench.record.interrupts import run_scope
-    from hilbench.targets import DEFAULT_TARGET, check_target, target_named
+    from hilbench.targets import target_named
 
-    config = load_config(args.config, args.overrides)
-    if args.duration is not None:
-        check_duration(config, args.duration, "--duration")
-    for output, what in ((args.json, "verdict JSON"), (args.csv, "signals CSV")):
-        if output:
+    # Everything is checked before anything runs (exit 2): config and --set, target, controller,
+    # rig and ports, the design, and every output path.
+    for output, what in ((args.json, "verdict JSON"), (args.csv, "signals CSV"), (args.junit, "JUnit XML")):
+        if output and output != "-":
             check_writable(output, what)
-    rig = None
-    target_name = args.target or DEFAULT_TARGET
-    controller = None
-    if args.rig:
-        if args.target is not None or args.controller is not None:
-            raise ConfigError("--rig: the board runs its own firmware in real time; leave out --target and --controller")
-        from hilbench.rig import load_rig
-        rig = load_rig(args.rig, port=args.port)
-    elif args.port:
-        raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
-    else:
-        controller = check_target(target_name, args.controller)
+    if args.csv == "-" or args.junit == "-":
+        raise ConfigError("--csv and --junit write files; only --json takes - (stdout)")
+    plan = plan_run(args.config, set=args.overrides, controller=args.controller, target=args.target, rig=args.rig,
+                    ports=args.port, duration=args.duration)
+    config, rig, controller, target_name = plan.config, plan.rig, plan.controller, plan.target
+    out = sys.stderr if args.json == "-" else sys.stdout   # `--json -`: stdout carries the JSON only
     progress = _ProgressLine()
-    recorders, recorder, viewer = _recorders(args, config.name)
+    recorders, recorder, viewer = _recorders(args, config.name, out)
     if rig is None:
         print(f"hilbench run: {config.name} ({config.source}), controller {controller}, "
-              f"{target_named(target_name).description}, lockstep")
+              f"{target_named(target_name).description}, lockstep", file=out)
     else:
         print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), real time at "
-              f"{1 / config.plant.dt:g} Hz")
+              f"{1 / config.plant.dt:g} Hz", file=out)
+    print(f"  {DesignSummary.of(plan.design).header()}", file=out)
+    if plan.overrides:
+        print(f"  overrides: {' '.join(plan.overrides)}", file=out)
     if recorder is not None:
-        print(f"recording: {recorder.path}", flush=True)
+        print(f"recording: {recorder.path}", file=out, flush=True)
     code = EXIT_FAIL
     try:
         # One run scope over the run and its report: once the loop is over, a Ctrl-C or SIGTERM
         # no longer changes the outcome; the verdict is printed and its exit code stands.
         with _sigterm_as_interrupt(), run_scope():
-            result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress,
-                                  rig=rig, recorders=recorders, target=target_name)
+            started = time.time()
+            result = run_scenario(config, controller=controller, duration_s=plan.duration_s, progress=progress,
+                                  rig=rig, recorders=recorders, target=target_name, design=plan.design)
             progress.done()
-            code = _report_run(args, result, recorder)
+            code = _report_run(args, plan, result, recorder, started, out)
         if viewer is not None:
             _keep_viewer(viewer)
     finally:
@@ -227,24 +280,36 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return code
 
 
-def _report_run(args: argparse.Namespace, result: RunResult, recorder: RerunRecorder | None) -> int:
-    """Print the verdict, write --json and --csv, then say what became of the recording."""
+def _report_run(args: argparse.Namespace, plan: RunPlan, result: RunResult, recorder: RerunRecorder | None,
+                started: float, out: TextIO) -> int:
+    """Print the verdict, write --json, --csv and --junit, then say what became of the recording."""
+    from hilbench.api import result_of
     from hilbench.record import write_csv
 
+    public = result_of(plan, result, recorder.path if recorder is not None else None, started)
     for line in result.outcome.details:
-        print(line)
-    print(result.verdict.report())
+        print(line, file=out)
+    print(result.verdict.report(), file=out)
     code = EXIT_PASS if result.verdict.passed else EXIT_FAIL
     failed = {failure.where: failure for failure in result.recording_failures}
     if recorder is not None and str(recorder.path) not in failed:
         print(f"recording written to {recorder.path} ({result.outcome.status}); "
-              f"check it with `hilbench replay {recorder.path}`")
-    if args.json:
-        result.verdict.write_json(args.json)
-        print(f"verdict written to {args.json}")
+              f"check it with `hilbench replay {recorder.path}`", file=out)
+    if args.json == "-":
+        out.flush()
+        sys.stdout.write(json.dumps(public.to_dict(), indent=2) + "\n")
+        sys.stdout.flush()
+    elif args.json:
+        write_json(args.json, public.to_dict(), "verdict JSON")
+        print(f"verdict written to {args.json}", file=out)
     if args.csv:
         write_csv(args.csv, result.memory.columns("plant"))
-        print(f"signals written to {args.csv}")
+        print(f"signals written to {args.csv}", file=out)
+    if args.junit:
+        from hilbench.junit import write_junit
+
+        write_junit(args.junit, public, suite=f"hilbench.{plan.config.name}")
+        print(f"JUnit report written to {args.junit}", file=out)
     if failed:
         from hilbench.record.replay import describe_failure
 
@@ -252,6 +317,13 @@ def _report_run(args: argparse.Namespace, result: RunResult, recorder: RerunReco
             print(f"hilbench run: error: {describe_failure(failure)}", file=sys.stderr, flush=True)
         code = EXIT_FAIL
     return code
+
+
+def write_json(path: str | Path, data: object, what: str) -> None:
+    try:
+        Path(path).write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
 
 
 def _keep_viewer(viewer: Viewer) -> None:
@@ -379,7 +451,25 @@ def _cmd_ports(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
-COMMANDS = {"run": _cmd_run, "replay": _cmd_replay, "design": _cmd_design, "fmu": _cmd_fmu, "ports": _cmd_ports}
+def _cmd_config(args: argparse.Namespace) -> int:
+    from hilbench.api import load_config
+    from hilbench.config.show import describe
+
+    config = load_config(args.config, args.overrides)
+    print(describe(config, tuple(args.overrides)))
+    return EXIT_PASS
+
+
+def _cmd_init(args: argparse.Namespace) -> int:
+    from hilbench.lab import init_lab
+
+    for path in init_lab(args.folder):
+        print(f"wrote {path}")
+    print(f"next: cd {args.folder} && pytest   (the lab's tests on the software MCU)")
+    return EXIT_PASS
+
+
+COMMANDS = {"run": _cmd_run, "config": _cmd_config, "init": _cmd_init, "replay": _cmd_replay, "design": _cmd_design, "fmu": _cmd_fmu, "ports": _cmd_ports}
 
 
 MESSAGE_MAX_CHARS = 4000

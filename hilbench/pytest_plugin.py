@@ -47,6 +47,8 @@ def pytest_addoption(parser: pytest.Parser) -> None:
                     help="the rig transport's port (NAME=URL, or URL for a rig of one transport; repeatable)")
     group.addoption("--hil-record", metavar="DIR", default=None,
                     help="keep each test's rerun recording in DIR (a failure report shows its path)")
+    parser.addini("hil_config", "bench TOML for hil_config, relative to the ini file (--hil-config wins)",
+                  type="paths", default=[])
 
 
 def pytest_configure(config: pytest.Config) -> None:
@@ -81,11 +83,14 @@ def _marker(request: pytest.FixtureRequest) -> tuple[Any, Any]:
 
 @pytest.fixture
 def hil_config(request: pytest.FixtureRequest) -> "BenchConfig":
-    """The bench config of this test: --hil-config (or the packaged default), then the hil marker's."""
+    """The bench config of this test: the marker's config, else --hil-config, else the ini's
+    hil_config, else the packaged default; then the hil marker's overrides."""
     from hilbench.api import load_config
 
     marker_set, marker_config = _marker(request)
     path = marker_config if marker_config is not None else request.config.getoption("--hil-config")
+    if path is None and request.config.getini("hil_config"):
+        path = request.config.getini("hil_config")[0]
     return load_config(path, marker_set)
 
 

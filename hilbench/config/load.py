@@ -65,9 +65,20 @@ def load_config(path: str | Path | None = None, overrides: Iterable[str] = ()) -
     except OSError as exc:
         raise ConfigError(f"{where}: cannot read config file ({exc.strerror})") from exc
     raw = read_toml(text, where)
+    overrides = list(overrides)
     for item in overrides:
         apply_override(raw, item, where)
-    return parse_config(raw, where, default_name=path.stem)
+    return parse_config(raw, where, default_name=path.stem, set_keys=override_keys(overrides))
+
+
+def override_keys(overrides: Iterable[str]) -> frozenset[str]:
+    """The `section.key` each `section.key[.sub]=value` override sets: a bad value there is blamed
+    on `--set`, not on the file that did not say it."""
+    keys = set()
+    for item in overrides:
+        section, _, rest = item.partition("=")[0].strip().partition(".")
+        keys.add(f"{section}.{rest.split('.')[0]}")
+    return frozenset(keys)
 
 
 def apply_override(raw: dict[str, Any], item: str, where: str) -> None:
@@ -99,8 +110,10 @@ def apply_override(raw: dict[str, Any], item: str, where: str) -> None:
     table[leaf] = value
 
 
-def parse_config(raw: dict[str, Any], where: str, default_name: str = "bench") -> BenchConfig:
-    """Validate a raw TOML dict into a BenchConfig; `where` names the source in errors."""
+def parse_config(raw: dict[str, Any], where: str, default_name: str = "bench",
+                 set_keys: frozenset[str] = frozenset()) -> BenchConfig:
+    """Validate a raw TOML dict into a BenchConfig; `where` names the source in errors, `--set`
+    the keys in `set_keys` (given by an override)."""
     unknown = sorted(set(raw) - set(SECTIONS) - {"name"})
     if unknown:
         raise ConfigError(f"{where}: unknown section or key {shown(unknown[0])}; known sections: {', '.join(SECTIONS)}")
@@ -108,23 +121,25 @@ def parse_config(raw: dict[str, Any], where: str, default_name: str = "bench") -
     if not isinstance(name, str) or not name or not name.isprintable() or len(name) > 200:
         raise ConfigError(f"{where}: name: expected a non-empty line of at most 200 printable characters, "
                           f"got {shown(name)}")
-    sections = {sec: _parse_section(cls, raw.get(sec, {}), where, sec) for sec, cls in SECTIONS.items()}
+    sections = {sec: _parse_section(cls, raw.get(sec, {}), where, sec, set_keys) for sec, cls in SECTIONS.items()}
     config = BenchConfig(name=name, source=where, **sections)
     _check_cross_fields(config, where)
     return config
 
 
-def _parse_section(cls: type, table: Any, where: str, section: str) -> Any:
+def _parse_section(cls: type, table: Any, where: str, section: str, set_keys: frozenset[str] = frozenset()) -> Any:
     if not isinstance(table, dict):
         raise ConfigError(f"{where}: [{section}] must be a table, got {type(table).__name__}")
     fields = {f.name: f for f in dataclasses.fields(cls)}
     unknown = sorted(set(table) - set(fields))
     if unknown:
-        raise ConfigError(f"{where}: {section}.{_name(unknown[0])}: unknown key; known keys: {', '.join(fields)}")
+        key = f"{section}.{_name(unknown[0])}"
+        blamed = f"--set {key}" if f"{section}.{unknown[0]}" in set_keys else f"{where}: {key}"
+        raise ConfigError(f"{blamed}: unknown key; known keys: {', '.join(fields)}")
     values = {}
     for key, value in table.items():
         f = fields[key]
-        at = f"{where}: {section}.{key}"
+        at = f"--set {section}.{key}" if f"{section}.{key}" in set_keys else f"{where}: {section}.{key}"
         kind, optional = field_kind(f)
         parsed = None if optional and value in NONE_WORDS else _convert(value, kind, at)
         check = f.metadata["check"]
