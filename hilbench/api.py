@@ -254,6 +254,7 @@ class Result:
 
     def assert_passed(self) -> "Result":
         """Raise AssertionError with the checks table unless the verdict passed; returns self."""
+        __tracebackhide__ = True   # pytest shows the test's line, not this one
         if not self.passed:
             raise AssertionError("hilbench verdict failed\n" + self.table())
         return self

@@ -54,6 +54,9 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 def pytest_configure(config: pytest.Config) -> None:
     config.addinivalue_line("markers", "hil(set=None, config=None): hilbench overrides ({'controller.horizon': 15} "
                             "or ['section.key=value']) and bench config for this test's hil_config and hil.run()")
+    # The metrics are testcase properties: pytest writes them with any junit_family, but warns
+    # under its default xunit2 (whose schema has no per-testcase properties). They are wanted.
+    config.addinivalue_line("filterwarnings", "ignore:record_property is incompatible with junit_family")
     if config.getoption("--hil-rig") and config.getoption("--hil-target"):
         raise pytest.UsageError("--hil-rig: the board runs its own firmware; leave out --hil-target")
     if config.getoption("--hil-port") and not config.getoption("--hil-rig"):

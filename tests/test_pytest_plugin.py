@@ -46,6 +46,7 @@ def test_a_passing_and_a_failing_verdict_the_failure_shows_the_checks_table(pyte
     result.assert_outcomes(passed=1, failed=1)
     out = result.stdout.str()
     assert "AssertionError: hilbench verdict failed" in out
+    assert "api.py" not in out   # the test's own line is shown, not assert_passed's
     assert "[FAIL] theta_bounded" in out and "(limit 0.001)" in out
     assert "[PASS] controller_ran" in out
 
@@ -63,7 +64,7 @@ def test_a_bare_assert_on_the_result_reads_as_the_table(pytester):
 def test_junit_carries_the_metrics_and_the_failure_message(pytester):
     pytester.makepyfile(test_lab=PASSING_AND_FAILING)
     result = _run(pytester, "-q", "--junitxml=report.xml")
-    result.assert_outcomes(passed=1, failed=1)
+    result.assert_outcomes(passed=1, failed=1, warnings=0)   # no xunit2 warning about record_property
     root = ElementTree.parse(pytester.path / "report.xml").getroot()
     cases = {case.get("name"): case for case in root.iter("testcase")}
     props = {p.get("name"): p.get("value") for p in cases["test_lab_scenario"].iter("property")}
