@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterator, Mapping, Sequence, Union
 
-from hilbench.errors import ConfigError, HilbenchError, RunFault
+from hilbench.errors import ConfigError, DesignError, HilbenchError, OutputError, RecordingError, RunFault
 
 if TYPE_CHECKING:   # pragma: no cover
     import numpy as np
@@ -410,8 +410,8 @@ def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | N
     try:
         done = run_scenario(plan.config, controller=plan.controller, duration_s=plan.duration_s, rig=plan.rig,
                             recorders=recorders, target=plan.target, design=plan.design)
-    except ConfigError:
-        raise
+    except (ConfigError, DesignError, OutputError, RecordingError):
+        raise   # bad input or an output that cannot be written: exit 2 in the CLI, as they are
     except HilbenchError as exc:
         raise RunFault(str(exc)) from exc
     return result_of(plan, done, recording, started)

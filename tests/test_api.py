@@ -188,3 +188,18 @@ def test_init_writes_a_lab_folder_whose_pytest_passes(tmp_path):
                          capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stdout + run.stderr
     assert "3 passed" in run.stdout
+
+
+def _firmware_that_cannot_load(controller, config, design):
+    from hilbench.errors import FirmwareError
+
+    raise FirmwareError("broken.elf: not an ELF for this target")
+
+
+def test_a_target_that_fails_to_start_is_a_run_fault(monkeypatch):
+    from hilbench.targets import TARGETS, Supplies, Target
+
+    monkeypatch.setitem(TARGETS, "broken", Target("test_api:_firmware_that_cannot_load", Supplies.FIRMWARE, ("c",),
+                                                  "a target whose firmware does not load"))
+    with pytest.raises(hilbench.RunFault, match="broken.elf: not an ELF"):
+        hilbench.run(target="broken", duration=SHORT)
