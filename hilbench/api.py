@@ -159,13 +159,18 @@ def design(config: ConfigLike = None) -> "Design":
 
 @dataclass(frozen=True)
 class CheckResult:
-    """One acceptance check of the verdict: its measured value against its limit."""
+    """One acceptance check of the verdict: its measured value against its limit.
+
+    Unpacks as `value, limit, passed = result.checks["theta_bounded"]`."""
 
     value: float
     limit: float
     passed: bool
     description: str = ""
     judged: bool = True   # False: the run was too short to tell (then passed is True)
+
+    def __iter__(self) -> Iterator[Any]:
+        return iter((self.value, self.limit, self.passed))
 
 
 class Stream(Mapping[str, "np.ndarray"]):

@@ -52,6 +52,8 @@ def test_run_result_fields():
     assert set(result.checks) >= {"theta_bounded", "v_tracking", "controller_ran"}
     check = result.checks["theta_bounded"]
     assert check.passed and check.value <= check.limit == 0.35
+    value, limit, passed = check
+    assert (value, limit, passed) == (check.value, 0.35, True)
     assert result.metrics["sim_seconds"] == pytest.approx(SHORT)
     assert isinstance(result.signals["theta"], np.ndarray) and result.signals["theta"].size == 2001
     assert result.signals.mcu["t"].size == 200 and "mcu.compute_s" in result.signals

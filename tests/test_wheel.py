@@ -90,8 +90,8 @@ def test_wheel_installs_into_a_fresh_venv_and_runs(tmp_path):
     work = tmp_path / "work"   # outside the checkout: nothing of it is on the path
     work.mkdir()
     hilbench = str(bin_dir / "hilbench")
-    out = _ok(_run([hilbench, "run", "--duration", "3", "--no-log"], work, env), "hilbench run")
-    assert "controller c" in out and "verdict: PASS" in out
+    out = _ok(_run([hilbench, "run", "--duration", "3"], work, env), "hilbench run")
+    assert "controller c" in out and "verdict: PASS" in out and "recording written to" in out
     assert "site-packages" in _ok(_run([str(bin_dir / "python"), "-c", "import hilbench; print(hilbench.__file__)"],
                                        work, env), "import hilbench")
     assert any((tmp_path / "cache" / "firmware").rglob("libhilfw.so")), "the firmware was not built into the cache"
