@@ -4,7 +4,6 @@ folder (`pytester`) on a test file that uses the hil fixtures."""
 from __future__ import annotations
 
 import shutil
-import sys
 from importlib.metadata import entry_points
 from pathlib import Path
 from xml.etree import ElementTree

@@ -8,7 +8,8 @@ exactly what the timer interrupt would see on the MCU. Telemetry comes from the 
 
 The library is built on first use, never by a manual step: the header is generated from the
 config's design (`mpc_params.h`, design/header.py) and `make -C firmware host` builds it into
-`build/firmware/<design hash>/` (git-ignored); make rebuilds it when a C source changed. A
+`build/firmware/<design hash>/` (git-ignored; an installed wheel: the user cache folder,
+hilbench/paths.py); make rebuilds it when a C source changed. A
 header or library whose design hash differs from the config's design is refused.
 """
 
