@@ -205,3 +205,29 @@ def test_a_target_that_fails_to_start_is_a_run_fault(monkeypatch):
                                                   "a target whose firmware does not load"))
     with pytest.raises(hilbench.RunFault, match="broken.elf: not an ELF"):
         hilbench.run(target="broken", duration=SHORT)
+
+
+def test_record_true_writes_under_the_runs_dir(tmp_path, monkeypatch):
+    monkeypatch.setenv("HILBENCH_RUNS_DIR", str(tmp_path / "runs"))
+    result = hilbench.run(duration=SHORT, record=True, controller="python")
+    assert result.recording is not None and result.recording.parent == tmp_path / "runs"
+    assert result.recording.is_file() and result.recording.suffix == ".rrd"
+
+
+def test_build_folders_checkout_and_user_cache(tmp_path, monkeypatch):
+    from hilbench import paths
+
+    monkeypatch.delenv(paths.CACHE_DIR_ENV, raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert paths.user_cache_dir() == tmp_path / "xdg" / "hilbench"
+    monkeypatch.delenv("XDG_CACHE_HOME")
+    assert paths.user_cache_dir() == Path.home() / ".cache" / "hilbench"
+    assert paths.in_checkout() and paths.build_dir("firmware") == paths.CHECKOUT_ROOT / "build" / "firmware"
+    assert paths.source_dir("firmware") == paths.CHECKOUT_ROOT / "firmware"
+    monkeypatch.setenv(paths.CACHE_DIR_ENV, str(tmp_path / "cache"))   # wins in a checkout too
+    assert paths.build_dir("firmware") == tmp_path / "cache" / "firmware"
+    monkeypatch.setattr(paths, "CHECKOUT_ROOT", tmp_path / "site-packages")   # as an installed wheel sees it
+    monkeypatch.delenv(paths.CACHE_DIR_ENV)
+    assert not paths.in_checkout()
+    assert paths.source_dir("fmus") == paths.SHIPPED_SOURCES / "fmus"
+    assert paths.build_dir("fmu") == Path.home() / ".cache" / "hilbench" / "fmu"

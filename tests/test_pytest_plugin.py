@@ -3,6 +3,7 @@ folder (`pytester`) on a test file that uses the hil fixtures."""
 
 from __future__ import annotations
 
+import os
 import shutil
 from importlib.metadata import entry_points
 from pathlib import Path
@@ -176,3 +177,16 @@ def test_entry_point_is_declared():
 
     project = tomllib.loads((Path(__file__).resolve().parents[1] / "pyproject.toml").read_text())["project"]
     assert project["entry-points"]["pytest11"] == {"hilbench": "hilbench.pytest_plugin"}
+
+
+@pytest.mark.skipif((shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None)
+                    and not os.environ.get("HILBENCH_REQUIRE_QEMU"),
+                    reason="qemu-system-arm or arm-none-eabi-gcc is not installed (.ci/run installs them)")
+def test_hil_target_qemu_runs_the_arm_build(pytester):
+    pytester.makepyfile(test_lab="""
+        def test_lab_scenario(hil):
+            result = hil.run(duration=1)
+            assert result.provenance["target"] == "qemu"
+            assert "compute_instructions_max" in result.metrics   # counted under QEMU -icount
+        """)
+    _run(pytester, "-q", "--hil-target", "qemu").assert_outcomes(passed=1)
