@@ -29,8 +29,8 @@ PACKAGE = "hilbench"
 
 # Bottom first. A layer may import itself and any layer before it in this list.
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    # The package root matches itself only; frames.py is the tick's data; outputs.py the output-file checks.
-    ("errors", ("hilbench", "hilbench.errors", "hilbench.frames", "hilbench.outputs")),
+    ("errors", ("hilbench.errors", "hilbench.version", "hilbench.frames")),   # frames.py: the tick's data (the link branch)
+    ("files", ("hilbench.paths", "hilbench.outputs")),   # where sources and builds are; output paths checked
     ("config", ("hilbench.config",)),
     ("rig config", ("hilbench.rig.schema", "hilbench.rig.fieldbus")),   # the typed rig TOML, read by io/
     ("model", ("hilbench.model",)),
@@ -49,7 +49,9 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("record", ("hilbench.record",)),
     ("loop", ("hilbench.loop",)),
     ("assemble", ("hilbench.assemble",)),
-    ("cli", ("hilbench.cli", "hilbench.__main__")),
+    ("api", ("hilbench.api", "hilbench.junit")),   # the public API behind `import hilbench`
+    # The package root re-exports the API (lazily) and matches itself only.
+    ("cli", ("hilbench", "hilbench.cli", "hilbench.__main__", "hilbench.lab", "hilbench.pytest_plugin")),
 ]
 
 # (importer prefix, imported prefix, why): imports that the layer order allows but the design does not.

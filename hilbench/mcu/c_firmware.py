@@ -8,7 +8,8 @@ exactly what the timer interrupt would see on the MCU. Telemetry comes from the 
 
 The library is built on first use, never by a manual step: the header is generated from the
 config's design (`mpc_params.h`, design/header.py) and `make -C firmware host` builds it into
-`build/firmware/<design hash>/` (git-ignored); make rebuilds it when a C source changed. A
+`build/firmware/<design hash>/` (git-ignored; an installed wheel: the user cache folder,
+hilbench/paths.py); make rebuilds it when a C source changed. A
 header or library whose design hash differs from the config's design is refused.
 """
 
@@ -29,18 +30,19 @@ from hilbench.errors import FirmwareError
 from hilbench.frames import Telemetry
 from hilbench.mcu.firmware import Firmware
 from hilbench.mcu.peripherals import Registers
+from hilbench.paths import build_dir, source_dir
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
-FIRMWARE_DIR = REPO_ROOT / "firmware"
+FIRMWARE_DIR = source_dir("firmware")   # the checkout's firmware/, or the wheel's copy (hilbench/paths.py)
 BUILD_ROOT_ENV = "HILBENCH_FIRMWARE_BUILD"
 LIBRARY_NAME = "libhilfw.so"
 U32_MAX = 0xFFFFFFFF
 
 
 def default_build_root() -> Path:
-    """Where host libraries are cached, one directory per design hash (git-ignored `build/`)."""
+    """Where host libraries are cached, one directory per design hash: the checkout's git-ignored
+    `build/firmware`, or the user cache folder of an installed hilbench (hilbench/paths.py)."""
     override = os.environ.get(BUILD_ROOT_ENV)
-    return Path(override) if override else REPO_ROOT / "build" / "firmware"
+    return Path(override) if override else build_dir("firmware")
 
 
 class _Regs(ctypes.Structure):

@@ -35,6 +35,9 @@ class Target:
     supplies: Supplies
     controllers: tuple[str, ...]   # the --controller values it runs; the first is its default
     description: str               # what runs where, for the run's first line and --help
+    # "module:function"(config) -> (ELF path, sha256) or None: checks made before anything runs
+    # (a target that runs a prebuilt ELF builds or reads it then; bad input is a ConfigError).
+    preflight: str | None = None
 
 
 DEFAULT_TARGET = "emulated"
@@ -44,7 +47,8 @@ TARGETS: dict[str, Target] = {
                    "the C firmware's ARM ELF in qemu-system-arm (netduinoplus2, -icount shift=0; instructions "
                    "per step are reported)"),
     "f446": Target("hilbench.mcu.f446:make_f446_transport", Supplies.TRANSPORT, ("c",),
-                   "the board's ELF on an emulated STM32F446 (unicorn; instruction-count time, not cycle-accurate)"),
+                   "the board's ELF on an emulated STM32F446 (unicorn; instruction-count time, not cycle-accurate)",
+                   preflight="hilbench.mcu.f446:check_elf"),
 }
 
 
@@ -69,13 +73,22 @@ def check_target(name: str, controller: str | None) -> str:
     return controller
 
 
+def _resolve(spec: str):   # type: ignore[no-untyped-def]
+    module_name, _, function = spec.partition(":")
+    return getattr(importlib.import_module(module_name), function)
+
+
+def preflight_target(name: str, config: BenchConfig) -> tuple[str, str] | None:
+    """The target's checks before anything runs: (ELF path, sha256) for a target that runs an ELF."""
+    target = target_named(name)
+    return None if target.preflight is None else _resolve(target.preflight)(config)
+
+
 def open_target(name: str, controller: str, config: BenchConfig, design: "Design") -> "Transport":
     """The lockstep Transport of the target `name` running `controller`, powered on."""
     target = target_named(name)
     check_target(name, controller)
-    module_name, _, function = target.factory.partition(":")
-    factory = getattr(importlib.import_module(module_name), function)
-    made = factory(controller, config, design)
+    made = _resolve(target.factory)(controller, config, design)
     if target.supplies is Supplies.TRANSPORT:
         return made
     from hilbench.io.emulated import EmulatedTransport
@@ -88,4 +101,5 @@ def open_target(name: str, controller: str, config: BenchConfig, design: "Design
         raise
 
 
-__all__ = ["DEFAULT_TARGET", "TARGETS", "Supplies", "Target", "check_target", "open_target", "target_named"]
+__all__ = ["DEFAULT_TARGET", "TARGETS", "Supplies", "Target", "check_target", "open_target", "preflight_target",
+           "target_named"]
