@@ -334,8 +334,23 @@ PLAN_CRASHES_MAX = 64     # frames the decoder may crash on before replay gives 
 PLAN_TIMEOUT_S = 300.0
 
 
+_PLANS: dict[tuple[str, int, int, int], _Plan] = {}   # (path, inode, size, mtime ns) -> plan: a file read again
+PLANS_KEPT = 32
+
+
 def _isolated_plan(path: Path) -> _Plan:
-    """`_plan` in a child process, restarted past every frame that crashes it."""
+    """`_plan` in a child process, restarted past every frame that crashes it. The plan of a file
+    that has not changed since is reused."""
+    st = path.stat()
+    key = (str(path.resolve()), st.st_ino, st.st_size, st.st_mtime_ns)
+    if key not in _PLANS:
+        if len(_PLANS) >= PLANS_KEPT:
+            _PLANS.pop(next(iter(_PLANS)))
+        _PLANS[key] = _child_plan(path)
+    return _PLANS[key]
+
+
+def _child_plan(path: Path) -> _Plan:
     state: dict[str, Any] = {"no_fast": False, "single": [], "crashing": []}
     for _ in range(PLAN_CRASHES_MAX):
         try:
