@@ -1,6 +1,7 @@
 # The MCU firmware: one source, three builds.
 #
-#   make host            shared library the bench's emulated MCU loads (hilbench/mcu/c_firmware.py)
+#   make host            shared library the bench's emulated MCU loads (hilbench/mcu/c_firmware.py), with
+#                        the compiled lockstep core (ports/host/lockstep.c, hilbench/loop/compiled.py)
 #   make arm             STM32F446 ELF; prints flash/RAM use and fails if it does not fit
 #   make qemu            ELF for qemu-system-arm's netduinoplus2 (ports/qemu: sensors and actuator over
 #                        USART2 in the serial shim protocol); QEMU_DEFS=-DQEMU_INJECT_FAULT_AT_TICK=5 for tests
@@ -26,18 +27,20 @@ RAM_BYTES := 131072
 
 CORE_SRC := core/box_qp.c core/mpc_core.c core/mpc_params.c
 APP_SRC := app/mpc_app.c
-HOST_SRC := ports/host/hil_host.c
+HOST_SRC := ports/host/hil_host.c ports/host/lockstep.c
+# The compiled lockstep core (ports/host/lockstep.c) steps the plant with the FMU's model header.
+PLANT_MODEL_DIR := ../fmus/type1_dc/src
 STM32_SRC := ports/cortex_m4f/reset.c ports/stm32f446/startup.c ports/stm32f446/port_stm32f446.c ports/stm32f446/main.c
 QEMU_SRC := ports/cortex_m4f/reset.c ports/qemu/startup.c ports/qemu/main.c shim/src/shim_proto.c
-HEADERS := $(wildcard core/*.h app/*.h ports/host/*.h ports/stm32f446/*.h) $(PARAMS)
+HEADERS := $(wildcard core/*.h app/*.h ports/host/*.h ports/stm32f446/*.h) $(PLANT_MODEL_DIR)/type1_dc_model.h $(PARAMS)
 QEMU_HEADERS := $(wildcard core/*.h app/*.h ports/qemu/*.h shim/src/shim_proto.h) $(PARAMS)
 QEMU_DEFS ?=
 INCLUDES := -Icore -Iapp -I$(dir $(PARAMS))
 
 WARN := -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wmissing-prototypes -Wstrict-prototypes
-HOST_CFLAGS := -std=c11 -O3 -fPIC -ffp-contract=off $(WARN) $(INCLUDES) -Iports/host
+HOST_CFLAGS := -std=c11 -O3 -fPIC -ffp-contract=off $(WARN) $(INCLUDES) -Iports/host -I$(PLANT_MODEL_DIR)
 SAN_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
-	$(WARN) $(INCLUDES) -Iports/host
+	$(WARN) $(INCLUDES) -Iports/host -I$(PLANT_MODEL_DIR)
 ARM_CFLAGS := -std=gnu11 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -g \
 	-ffunction-sections -fdata-sections -fno-math-errno -ffp-contract=off $(WARN) $(INCLUDES) -Iports/stm32f446
 ARM_LDFLAGS := -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \

@@ -17,6 +17,7 @@ from hilbench.io.base import Transport
 from hilbench.io.emulated import EmulatedTransport
 from hilbench.loop.clock import Clock, VirtualClock
 from hilbench.loop.bench import Bench, Progress, RunOutcome
+from hilbench.loop.compiled import CompiledBench, LoopKind, choose_loop
 from hilbench.mcu import EmulatedMcu, make_firmware
 from hilbench.plants import make_plant
 from hilbench.record.base import MemoryRecorder, Recorder, RunInfo
@@ -73,7 +74,8 @@ class _CloseAfterVerdict(Recorder):
 
 def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, duration_s: float | None = None,
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
-                 design: Design | None = None, rig: "RigConfig | None" = None) -> RunResult:
+                 design: Design | None = None, rig: "RigConfig | None" = None,
+                 loop: LoopKind | None = None) -> RunResult:
     """Run the scenario in lockstep against the emulated MCU running `controller`, or, given a
     rig, in real time against the board behind the rig's transport (the board runs its own
     controller then).
@@ -83,6 +85,7 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
     held = [_CloseAfterVerdict(r) for r in recorders]
     failure: BaseException | None = None
     try:
+        bench_type = CompiledBench if choose_loop(loop, config, controller, rig) is LoopKind.COMPILED else Bench
         design = design or design_from_config(config)
         if rig is None:
             firmware = make_firmware(controller, config, design)
@@ -110,7 +113,7 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
             transport.close()   # opened first; nothing else would release the port
             raise
         memory = MemoryRecorder()
-        bench = Bench(config, plant, transport, [memory, *held],
+        bench = bench_type(config, plant, transport, [memory, *held],
                       run_info(config, design, controller, transport.name), clock=clock, progress=progress, **trigger)
         outcome = bench.run(duration_s)
         verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,

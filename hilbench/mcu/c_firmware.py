@@ -222,6 +222,19 @@ class CFirmware(Firmware):
             chunks.append(out.raw[:n].decode("ascii", "replace"))
 
     @property
+    def instance(self) -> ctypes.Array[ctypes.c_uint64]:
+        """The firmware's hil_instance_t block (the compiled lockstep core runs its task on it)."""
+        self._check_open()
+        return self._instance
+
+    def registers_from_c(self) -> None:
+        """Copy every register of the C port into `regs`, after C code other than a console line
+        or a tick (the compiled lockstep core) latched the inputs and ran the task."""
+        r, c = self.regs, self._c_regs
+        r.tim_cnt, r.adc_dr, r.pa12_idr = c.tim_cnt, c.adc_dr, c.pa12_idr
+        self._outputs_from_c()
+
+    @property
     def library(self) -> ctypes.CDLL:
         """The loaded host library (tests and tools/bench_qp.py call its hil_* exports)."""
         return self._lib

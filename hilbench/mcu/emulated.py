@@ -55,6 +55,15 @@ class EmulatedMcu:
                 self._sync_timer()
         return McuOutputs(self.peripherals.dac_volts(self.regs), bool(self.regs.pa12_odr_low), telemetry)
 
+    def task_timer(self) -> tuple[float | None, int]:
+        """The task timer: (arming time [s], or None while stopped; ticks fired since it was armed)."""
+        return self._armed_at_s, self._ticks
+
+    def resume(self, now_s: float, armed_at_s: float | None, ticks: int) -> None:
+        """Take over the time and the task timer from a loop that ran this MCU's firmware itself
+        (the compiled lockstep core, loop/compiled.py), so what follows (`MPC stop`) sees them."""
+        self.now_s, self._armed_at_s, self._ticks = now_s, armed_at_s, ticks
+
     def _sync_timer(self) -> None:
         """Arm the timer when the firmware enables it, disarm when it stops it."""
         if self.regs.task_timer_en and self._armed_at_s is None:

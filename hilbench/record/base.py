@@ -184,7 +184,11 @@ class BlockBuffer:
             return
         table = np.array(self.rows, dtype=float)
         self.rows = []
-        columns = {name: table[:, i] for i, name in enumerate(self.names)}
+        self.deliver({name: table[:, i] for i, name in enumerate(self.names)})
+
+    def deliver(self, columns: Mapping[str, np.ndarray]) -> None:
+        """Hand a block of columns (this stream's names, equal lengths) to every recorder; a loop
+        that fills whole columns itself (the compiled lockstep core) calls this directly."""
         with uninterrupted():   # every recorder gets the block, or none does
             for recorder in self.recorders:
                 recorder.record_block(self.stream, columns)

@@ -1,0 +1,211 @@
+"""Loop layer: the compiled lockstep core, the bench loop in C for the default bench.
+
+When the plant is native and the emulated MCU runs the host build of the C firmware in lockstep
+(no rig, no FMU, no QEMU, not the Python oracle), one C loop (firmware/ports/host/lockstep.c, in
+the same libhilfw.so the C firmware backend loads) runs what `Bench._loop` runs each plant tick:
+the plant (the FMU's model header, ETDRK4), the sensor wires (encoder edges, potentiometer volts
+and their noise, PA12), the emulated MCU's latch, task timer and DAC, and the firmware's own
+`mpc_app_tick`, and the eq. 18 reference. Python hands it a block of ticks at a time, in numpy
+arrays it allocates; the C loop fills the plant and MCU columns in place and the block goes to the
+recorders as it is (no copy, no per-row Python). Everything around the loop (the firmware build,
+`MPC start`, the wait for the trigger, `MPC stop`, the recorders, the verdict) is the Python
+bench's, unchanged.
+
+The Python loop is the oracle: tests/test_compiled_loop.py requires the same CSV, bit for bit,
+the same MCU stream (all but `compute_s`, the host CPU time the task measured) and the same
+verdict, on the default scenario and a perturbed one.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import enum
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from hilbench.config.schema import BenchConfig
+from hilbench.errors import ConfigError, FirmwareError
+from hilbench.loop.bench import Bench
+from hilbench.plants.base import PlantError
+from hilbench.record.base import BlockBuffer
+
+if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.rig.schema import RigConfig
+
+BLOCK_SECONDS = 0.25   # simulated time per call into C: a Ctrl-C or a progress line waits at most this
+
+
+class LoopKind(enum.Enum):
+    """Who runs the lockstep tick loop: `python` (loop/bench.py, any bench) or `compiled` (this file)."""
+
+    PYTHON = "python"
+    COMPILED = "compiled"
+
+
+def compiled_unavailable_reason(config: BenchConfig, controller: str, rig: "RigConfig | None") -> str | None:
+    """Why the compiled core cannot run this bench, or None if it can."""
+    if rig is not None:
+        return f"the bench runs in real time against the {rig.name} rig"
+    if controller == "qemu":
+        return "the firmware runs in qemu-system-arm (--target qemu)"
+    if controller != "c":
+        return f"the controller is {controller!r}; the compiled core runs only the host C firmware (--controller c)"
+    if config.plant.kind != "native":
+        return f"plant.kind is {config.plant.kind!r}; the compiled core steps only the native plant"
+    return None
+
+
+def choose_loop(requested: LoopKind | None, config: BenchConfig, controller: str,
+                rig: "RigConfig | None") -> LoopKind:
+    """The loop a run uses: the one asked for, else compiled where it applies and python otherwise.
+
+    Asking for `compiled` where it cannot run is a ConfigError naming why (exit 2, before the run)."""
+    reason = compiled_unavailable_reason(config, controller, rig)
+    if requested is LoopKind.COMPILED and reason is not None:
+        raise ConfigError(f"--loop compiled: not available here: {reason} (use --loop python, or leave --loop out)")
+    if requested is not None:
+        return requested
+    return LoopKind.PYTHON if reason is not None else LoopKind.COMPILED
+
+
+class _Lockstep(ctypes.Structure):
+    """hil_lockstep_t of firmware/ports/host/lockstep.h (the public part, in its order)."""
+
+    _fields_ = [(name, ctypes.c_double) for name in ("mc", "mp", "l", "J", "dc", "dp", "r", "K", "N", "R", "L", "g",
+                                                     "dt_s", "encoder_counts_per_rad", "wheel_radius_m",
+                                                     "pot_vref_volts", "pot_volts_per_rad", "pot_noise_volts",
+                                                     "motor_vref_volts", "motor_volts_min", "motor_volts_max")] + [
+        ("counter_modulus", ctypes.c_int64), ("adc_full_scale", ctypes.c_int64), ("dac_full_scale", ctypes.c_int64),
+        ("periph_vref_volts", ctypes.c_double), ("task_period_s", ctypes.c_double),
+        ("ref_times_s", ctypes.c_void_p), ("ref_values", ctypes.c_void_p), ("n_ref", ctypes.c_int64),
+        ("state", ctypes.c_double * 5), ("u_volts", ctypes.c_double),
+        ("next_tick", ctypes.c_int64), ("steps", ctypes.c_int64),
+        ("mcu_pulls_low", ctypes.c_int32), ("bench_pulls_low", ctypes.c_int32),
+        ("timer_armed", ctypes.c_int32), ("pad_", ctypes.c_int32), ("timer_ticks", ctypes.c_int64),
+        ("timer_armed_at_s", ctypes.c_double), ("now_s", ctypes.c_double), ("t_s", ctypes.c_double)]
+
+
+class LockstepStatus(enum.IntEnum):
+    """hil_lockstep_status_t: why a block ended."""
+
+    BLOCK_FULL = 0
+    COMPLETED = 1
+    MCU_RELEASED = 2
+    PLANT_NOT_FINITE = 3
+
+
+PLANT_COLUMN_COUNT = 14   # HIL_PLANT_COLUMNS
+
+
+def _bind(lib: ctypes.CDLL, path: object) -> None:
+    p, i64 = ctypes.c_void_p, ctypes.c_int64
+    for name, restype, argtypes in (("hil_lockstep_size", ctypes.c_uint32, []),
+                                    ("hil_lockstep_public_size", ctypes.c_uint32, []),
+                                    ("hil_lockstep_init", None, [p]),
+                                    ("hil_lockstep_run", ctypes.c_int32, [p, p, i64, i64, p, p, p, p, p])):
+        try:
+            fn = getattr(lib, name)
+        except AttributeError as exc:
+            raise FirmwareError(f"{path}: the host firmware does not export {name} (the compiled lockstep core)") from exc
+        fn.restype, fn.argtypes = restype, argtypes
+
+
+class CompiledBench(Bench):
+    """The Bench whose lockstep tick loop runs in C (everything around the loop is Bench's).
+
+    Needs an EmulatedTransport whose MCU runs a CFirmware, a NativeRobotPlant and the
+    VirtualClock: `choose_loop` says when that is the bench."""
+
+    def _loop(self, state: tuple[float, ...], steps: int, dt: float, plant_buf: BlockBuffer,
+              mcu_buf: BlockBuffer) -> tuple[str, str, float]:
+        from hilbench.io.emulated import EmulatedTransport
+        from hilbench.mcu.c_firmware import CFirmware
+        from hilbench.plants.native import NativeRobotPlant
+
+        transport, plant = self.transport, self.plant
+        if not (isinstance(transport, EmulatedTransport) and isinstance(transport.mcu.firmware, CFirmware)
+                and isinstance(plant, NativeRobotPlant) and not self.clock.realtime):
+            raise ConfigError("the compiled lockstep core needs the emulated MCU with the C firmware, the native "
+                              "plant and the lockstep clock")
+        mcu = transport.mcu
+        firmware = mcu.firmware
+        lib = firmware.library
+        _bind(lib, firmware.library_path)
+        if lib.hil_lockstep_public_size() != ctypes.sizeof(_Lockstep):
+            raise FirmwareError(f"{firmware.library_path}: hil_lockstep_t is {lib.hil_lockstep_public_size()} bytes, "
+                                f"the loader expects {ctypes.sizeof(_Lockstep)}")
+        nx = firmware.design.nx
+        if len(plant_buf.names) != PLANT_COLUMN_COUNT or len(mcu_buf.names) != 9 + nx:
+            raise FirmwareError(f"{firmware.library_path}: the compiled core writes {PLANT_COLUMN_COUNT} plant and "
+                                f"{9 + nx} mcu columns; the streams have {len(plant_buf.names)} and {len(mcu_buf.names)}")
+        memory = (ctypes.c_uint64 * ((lib.hil_lockstep_size() + 7) // 8))()   # 8-byte aligned, owned here
+        ls = _Lockstep.from_buffer(memory)
+        refs = self._fill(ls, state, steps, dt, mcu.task_timer())
+        lib.hil_lockstep_init(ctypes.byref(ls))
+
+        capacity = max(1, int(round(BLOCK_SECONDS / dt)))
+        pot = self.sensors.potentiometer
+        noise = np.zeros(1)
+        plant_rows, mcu_rows = ctypes.c_int64(0), ctypes.c_int64(0)
+        run, instance = lib.hil_lockstep_run, ctypes.addressof(firmware.instance)
+        ls_p, plant_rows_p, mcu_rows_p = ctypes.addressof(ls), ctypes.addressof(plant_rows), ctypes.addressof(mcu_rows)
+        mcu_capacity = max(2, int(capacity * dt / self.config.controller.T) + 2)
+        try:
+            while True:
+                # Fresh arrays per block: the recorders keep the views they are handed.
+                plant_table = np.empty((PLANT_COLUMN_COUNT, capacity))
+                mcu_table = np.empty((9 + nx, mcu_capacity))
+                if pot.noise_volts:   # the same draws, in the same order, as Potentiometer.volts makes
+                    noise = pot.rng.standard_normal(capacity)
+                status = LockstepStatus(run(ls_p, instance, capacity, mcu_capacity, plant_table.ctypes.data,
+                                            mcu_table.ctypes.data, noise.ctypes.data, plant_rows_p, mcu_rows_p))
+                self.t_s = t = ls.t_s
+                n, k = plant_rows.value, mcu_rows.value
+                if n:
+                    plant_buf.deliver({name: plant_table[c, :n] for c, name in enumerate(plant_buf.names)})
+                if k:
+                    mcu_buf.deliver({name: mcu_table[c, :k] for c, name in enumerate(mcu_buf.names)})
+                if self.progress is not None:
+                    self.progress(t, steps * dt)
+                if status is LockstepStatus.COMPLETED:
+                    return "completed", "", t
+                if status is LockstepStatus.MCU_RELEASED:
+                    self._event(t, "trigger", "PA12 released by the MCU: run stopped")
+                    return "aborted", "the MCU released PA12 (MPC stopped)", t
+                if status is LockstepStatus.PLANT_NOT_FINITE:
+                    outputs = tuple(ls.state)   # Plant.step's message, with the step's outputs
+                    raise PlantError(f"plant state is no longer finite at t = {t + dt:.4f} s: {outputs}")
+        finally:
+            # Hand the MCU and the plant back as the Python loop would have left them.
+            mcu.resume(ls.now_s, ls.timer_armed_at_s if ls.timer_armed else None, ls.timer_ticks)
+            firmware.registers_from_c()
+            plant.state = tuple(ls.state)
+            del refs
+
+    def _fill(self, ls: _Lockstep, state: tuple[float, ...], steps: int, dt: float,
+              timer: tuple[float | None, int]) -> tuple[np.ndarray, np.ndarray]:
+        """The parameters from the very objects the Python loop uses (same constants, same doubles)."""
+        robot = self.config.robot
+        ls.mc, ls.mp, ls.l, ls.J, ls.dc, ls.dp = robot.mc, robot.mp, robot.l, robot.J_kgm2, robot.dc, robot.dp
+        ls.r, ls.K, ls.N, ls.R, ls.L, ls.g = robot.r, robot.K, robot.N, robot.R, robot.L, robot.g
+        ls.dt_s = dt
+        s = self.sensors
+        ls.encoder_counts_per_rad, ls.wheel_radius_m = s.encoder.counts_per_rad, s.encoder.wheel_radius_m
+        pot = s.potentiometer
+        ls.pot_vref_volts, ls.pot_volts_per_rad, ls.pot_noise_volts = pot.vref_volts, pot.volts_per_rad, pot.noise_volts
+        ls.motor_vref_volts, ls.motor_volts_min, ls.motor_volts_max = s.motor.vref_volts, s.motor.u_min, s.motor.u_max
+        periph = self.transport.mcu.peripherals   # type: ignore[attr-defined]
+        ls.counter_modulus, ls.adc_full_scale = periph.counter_modulus, periph.adc_full_scale
+        ls.dac_full_scale, ls.periph_vref_volts = periph.dac_full_scale, periph.vref_volts
+        ls.task_period_s = self.transport.mcu.task_period_s   # type: ignore[attr-defined]
+        times = np.ascontiguousarray(self.reference.times, dtype=np.float64)
+        values = np.ascontiguousarray(self.reference.values, dtype=np.float64)
+        ls.ref_times_s, ls.ref_values, ls.n_ref = times.ctypes.data, values.ctypes.data, times.size
+        ls.state[:] = state
+        ls.u_volts, ls.next_tick, ls.steps = 0.0, 0, steps
+        ls.mcu_pulls_low, ls.bench_pulls_low = 1, int(s.trigger.bench_pulls_low)   # Bench._loop starts mcu_low True
+        armed_at, ticks = timer
+        ls.timer_armed, ls.timer_armed_at_s, ls.timer_ticks = int(armed_at is not None), armed_at or 0.0, ticks
+        ls.now_s = self.transport.mcu.now_s   # type: ignore[attr-defined]
+        return times, values   # kept alive by the caller while C reads them
