@@ -17,7 +17,7 @@ from hilbench.io.base import Transport
 from hilbench.io.emulated import EmulatedTransport
 from hilbench.loop.clock import Clock, VirtualClock
 from hilbench.loop.bench import Bench, Progress, RunOutcome
-from hilbench.loop.compiled import CompiledBench, LoopKind, choose_loop
+from hilbench.loop.compiled import CompiledBench, LoopKind, choose_loop, loop_for_firmware
 from hilbench.mcu import EmulatedMcu, make_firmware
 from hilbench.plants import make_plant
 from hilbench.record.base import MemoryRecorder, Recorder, RunInfo
@@ -85,11 +85,12 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
     held = [_CloseAfterVerdict(r) for r in recorders]
     failure: BaseException | None = None
     try:
-        bench_type = CompiledBench if choose_loop(loop, config, controller, rig) is LoopKind.COMPILED else Bench
+        loop_kind = choose_loop(loop, config, controller, rig)
         design = design or design_from_config(config)
         if rig is None:
             firmware = make_firmware(controller, config, design)
             try:
+                loop_kind = loop_for_firmware(loop_kind, loop, firmware)
                 mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
                 transport: Transport = EmulatedTransport(mcu)   # powers the MCU on
             except BaseException:
@@ -113,6 +114,7 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
             transport.close()   # opened first; nothing else would release the port
             raise
         memory = MemoryRecorder()
+        bench_type = CompiledBench if loop_kind is LoopKind.COMPILED else Bench
         bench = bench_type(config, plant, transport, [memory, *held],
                       run_info(config, design, controller, transport.name), clock=clock, progress=progress, **trigger)
         outcome = bench.run(duration_s)

@@ -43,6 +43,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--target", choices=("emulated", "qemu"), default="emulated",
                      help="where the firmware runs in lockstep: emulated (the emulated MCU, default) or qemu "
                      "(the C firmware's ARM ELF in qemu-system-arm; instructions per step are reported)")
+    run.add_argument("--loop", choices=("python", "compiled"), default=None,
+                     help="who runs the lockstep tick loop: compiled (one C loop of plant, sensors, emulated MCU and "
+                     "the C firmware; the default where it applies: native plant, --controller c, emulated target, "
+                     "no rig) or python (hilbench/loop/bench.py, every bench; the compiled core's oracle). "
+                     "--loop compiled where it cannot apply exits 2 and says why")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
@@ -178,13 +183,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
         rig = load_rig(args.rig, port=args.port)
     elif args.port:
         raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
+    from hilbench.loop.compiled import LoopKind, choose_loop
+    loop = choose_loop(LoopKind(args.loop) if args.loop else None, config, controller, rig)   # exit 2 before the run
     progress = _ProgressLine()
     recorders, recorder, viewer = _recorders(args, config.name)
     if controller == "qemu":
         print(f"hilbench run: {config.name} ({config.source}), C firmware ARM ELF in qemu-system-arm "
               f"(netduinoplus2, -icount shift=0), lockstep")
     elif rig is None:
-        print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep")
+        print(f"hilbench run: {config.name} ({config.source}), controller {controller}, emulated MCU, lockstep "
+              f"({loop.value} loop)")
     else:
         print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), real time at "
               f"{1 / config.plant.dt:g} Hz")
@@ -193,7 +201,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     try:
         with _sigterm_as_interrupt():
             result = run_scenario(config, controller=controller, duration_s=args.duration, progress=progress,
-                                  rig=rig, recorders=recorders)
+                                  rig=rig, recorders=recorders, loop=loop)
         progress.done()
         for line in result.outcome.details:
             print(line)

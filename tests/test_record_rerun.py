@@ -235,11 +235,13 @@ def test_recorded_config_round_trips_through_parse_config_for_every_section(tmp_
 def test_an_exception_escaping_the_run_closes_the_recording_as_a_fault(tmp_path, config, monkeypatch):
     """A bug inside the loop must not leave a recording that claims to be complete."""
     from hilbench.loop import bench as bench_module
+    from hilbench.loop.compiled import CompiledBench
 
     def broken_loop(self, *args, **kwargs):
         raise ZeroDivisionError("a bug in the loop")
 
     monkeypatch.setattr(bench_module.Bench, "_loop", broken_loop)
+    monkeypatch.setattr(CompiledBench, "_loop", broken_loop)   # the default run's loop
     path = tmp_path / "bug.rrd"
     with pytest.raises(ZeroDivisionError):
         run_scenario(config, duration_s=0.5, recorders=[RerunRecorder(path)])

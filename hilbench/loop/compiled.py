@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import ctypes
 import enum
+import time
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -31,6 +32,7 @@ from hilbench.plants.base import PlantError
 from hilbench.record.base import BlockBuffer
 
 if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.mcu.firmware import Firmware
     from hilbench.rig.schema import RigConfig
 
 BLOCK_SECONDS = 0.25   # simulated time per call into C: a Ctrl-C or a progress line waits at most this
@@ -67,6 +69,20 @@ def choose_loop(requested: LoopKind | None, config: BenchConfig, controller: str
     if requested is not None:
         return requested
     return LoopKind.PYTHON if reason is not None else LoopKind.COMPILED
+
+
+def loop_for_firmware(chosen: LoopKind, requested: LoopKind | None, firmware: "Firmware") -> LoopKind:
+    """The loop once the firmware is there: the compiled core drives only the C firmware's host
+    build (CFirmware) itself; any other firmware object (a test's shadowing wrapper) gets the
+    Python loop, or a ConfigError if the compiled loop was asked for."""
+    from hilbench.mcu.c_firmware import CFirmware
+
+    if chosen is LoopKind.PYTHON or isinstance(firmware, CFirmware):
+        return chosen
+    if requested is LoopKind.COMPILED:
+        raise ConfigError(f"--loop compiled: not available here: the firmware is a {type(firmware).__name__}, "
+                          "not the host build of the C firmware")
+    return LoopKind.PYTHON
 
 
 class _Lockstep(ctypes.Structure):
@@ -117,6 +133,15 @@ class CompiledBench(Bench):
     Needs an EmulatedTransport whose MCU runs a CFirmware, a NativeRobotPlant and the
     VirtualClock: `choose_loop` says when that is the bench."""
 
+    core_seconds = 0.0       # wall time spent inside the C loop (the floor of a compiled run)
+    core_plant_ticks = 0
+    core_task_ticks = 0
+
+    def _details(self) -> tuple[str, ...]:
+        line = (f"compiled lockstep core: {self.core_plant_ticks} plant ticks and {self.core_task_ticks} task ticks "
+                f"in {1e3 * self.core_seconds:.1f} ms of C")
+        return (*super()._details(), line)
+
     def _loop(self, state: tuple[float, ...], steps: int, dt: float, plant_buf: BlockBuffer,
               mcu_buf: BlockBuffer) -> tuple[str, str, float]:
         from hilbench.io.emulated import EmulatedTransport
@@ -158,10 +183,14 @@ class CompiledBench(Bench):
                 mcu_table = np.empty((9 + nx, mcu_capacity))
                 if pot.noise_volts:   # the same draws, in the same order, as Potentiometer.volts makes
                     noise = pot.rng.standard_normal(capacity)
+                started = time.perf_counter()
                 status = LockstepStatus(run(ls_p, instance, capacity, mcu_capacity, plant_table.ctypes.data,
                                             mcu_table.ctypes.data, noise.ctypes.data, plant_rows_p, mcu_rows_p))
+                self.core_seconds += time.perf_counter() - started
                 self.t_s = t = ls.t_s
                 n, k = plant_rows.value, mcu_rows.value
+                self.core_plant_ticks += n
+                self.core_task_ticks += k
                 if n:
                     plant_buf.deliver({name: plant_table[c, :n] for c, name in enumerate(plant_buf.names)})
                 if k:
