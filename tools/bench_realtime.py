@@ -27,17 +27,28 @@ from pathlib import Path
 
 import numpy as np
 
-from hilbench.assemble import run_scenario
+from hilbench.assemble import run_info, run_scenario
 from hilbench.config import load_config
 from hilbench.config.schema import BenchConfig
 from hilbench.design import Design, design_from_config
 from hilbench.loop.compiled import CompiledBench, LoopKind
-from hilbench.mcu import Registers, make_firmware
+from hilbench.io.emulated import EmulatedTransport
+from hilbench.mcu import EmulatedMcu, Registers, make_firmware
 from hilbench.mcu.peripherals import PeripheralModel
 from hilbench.plants import make_plant
 from hilbench.record.rerun_recorder import RerunRecorder
 
 TARGET_RECORDING, TARGET_NO_LOG = 1000.0, 2000.0
+
+
+def c_loop_seconds(config: BenchConfig, design: Design) -> float:
+    """Wall time a compiled run spends inside the C loop (no recorder, no Python per tick)."""
+    firmware = make_firmware("c", config, design)
+    transport = EmulatedTransport(EmulatedMcu(firmware, config.sensors, config.controller.T))
+    bench = CompiledBench(config, make_plant(config), transport, [], run_info(config, design, "c", transport.name))
+    outcome = bench.run()   # closes the transport and the plant
+    assert outcome.status == "completed", outcome.reason
+    return bench.core_seconds
 
 
 def loops_side_by_side(config: BenchConfig, design: Design, repeats: int) -> None:
@@ -46,41 +57,32 @@ def loops_side_by_side(config: BenchConfig, design: Design, repeats: int) -> Non
     loop_walls: dict[tuple[LoopKind, bool], list[float]] = {c: [] for c in cases}
     total_walls: dict[tuple[LoopKind, bool], list[float]] = {c: [] for c in cases}
     core_walls: list[float] = []
-    original_details = CompiledBench._details
-
-    def keep_core_time(bench: CompiledBench) -> tuple[str, ...]:
-        core_walls.append(bench.core_seconds)
-        return original_details(bench)
-
-    CompiledBench._details = keep_core_time   # type: ignore[method-assign]
-    try:
-        with tempfile.TemporaryDirectory() as tmp:
-            for r in range(repeats):
-                for loop, rec in cases:
-                    recorders = [RerunRecorder(Path(tmp) / f"{loop.value}-{r}.rrd")] if rec else []
-                    started = time.perf_counter()
-                    result = run_scenario(config, design=design, loop=loop, recorders=recorders)
-                    total_walls[(loop, rec)].append(time.perf_counter() - started)
-                    assert result.verdict.passed, result.verdict.report()
-                    loop_walls[(loop, rec)].append(result.outcome.wall_seconds)
-    finally:
-        CompiledBench._details = original_details   # type: ignore[method-assign]
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in range(repeats):
+            for loop, rec in cases:
+                recorders = [RerunRecorder(Path(tmp) / f"{loop.value}-{r}.rrd")] if rec else []
+                started = time.perf_counter()
+                result = run_scenario(config, design=design, loop=loop, recorders=recorders)
+                total_walls[(loop, rec)].append(time.perf_counter() - started)
+                assert result.verdict.passed, result.verdict.report()
+                loop_walls[(loop, rec)].append(result.outcome.wall_seconds)
+            core_walls.append(c_loop_seconds(config, design))
 
     def med(values: list[float]) -> float:
         return statistics.median(values)
 
     print(f"default scenario, C firmware: {sim:.0f} s simulated, median of {repeats} interleaved rounds")
-    print(f"  {'':30s} {'loop wall':>10s} {'x real time':>12s} {'vs python':>10s}   {'end to end':>10s} "
+    print(f"  {'':34s} {'loop wall':>10s} {'x real time':>12s} {'vs python':>10s}   {'end to end':>10s} "
           f"{'x real time':>12s} {'vs python':>10s}")
     for loop, rec in cases:
         lw, tw = med(loop_walls[(loop, rec)]), med(total_walls[(loop, rec)])
         plw, ptw = med(loop_walls[(LoopKind.PYTHON, rec)]), med(total_walls[(LoopKind.PYTHON, rec)])
         name = f"{loop.value} loop, {'recording (rerun)' if rec else '--no-log'}"
-        print(f"  {name:30s} {lw:9.4f}s {sim / lw:11.0f}x {plw / lw:9.1f}x   {tw:9.4f}s {sim / tw:11.0f}x "
+        print(f"  {name:34s} {lw:9.4f}s {sim / lw:11.0f}x {plw / lw:9.1f}x   {tw:9.4f}s {sim / tw:11.0f}x "
               f"{ptw / tw:9.1f}x")
     core = med(core_walls)
     steps = int(round(sim / config.plant.dt))
-    print(f"  {'C loop alone (the floor)':30s} {core:9.4f}s {sim / core:11.0f}x "
+    print(f"  {'C loop alone (the floor)':34s} {core:9.4f}s {sim / core:11.0f}x "
           f"{med(loop_walls[(LoopKind.PYTHON, False)]) / core:9.1f}x   ({1e9 * core / (steps + 1):.0f} ns per plant tick, "
           f"plant + sensors + MCU + firmware)")
     for rec, target in ((True, TARGET_RECORDING), (False, TARGET_NO_LOG)):
