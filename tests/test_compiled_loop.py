@@ -47,7 +47,8 @@ def test_cli_csv_and_verdict_are_the_python_loops_bit_for_bit(tmp_path, capsys, 
     outputs = {}
     for loop in ("python", "compiled"):
         csv, verdict = tmp_path / f"{loop}.csv", tmp_path / f"{loop}.json"
-        code = cli.main(["run", "--no-log", "--loop", loop, "--csv", str(csv), "--json", str(verdict), *_sets(overrides)])
+        code = cli.main(["run", "--no-log", "--loop", loop, "--csv", str(csv), "--json", str(verdict),
+                         *_sets(overrides)])
         out = capsys.readouterr().out
         assert code == 0, out
         assert f"lockstep ({loop} loop)" in out

@@ -83,7 +83,8 @@ def loops_side_by_side(config: BenchConfig, design: Design, repeats: int) -> Non
     core = med(core_walls)
     steps = int(round(sim / config.plant.dt))
     print(f"  {'C loop alone (the floor)':34s} {core:9.4f}s {sim / core:11.0f}x "
-          f"{med(loop_walls[(LoopKind.PYTHON, False)]) / core:9.1f}x   ({1e9 * core / (steps + 1):.0f} ns per plant tick, "
+          f"{med(loop_walls[(LoopKind.PYTHON, False)]) / core:9.1f}x   "
+          f"({1e9 * core / (steps + 1):.0f} ns per plant tick, "
           f"plant + sensors + MCU + firmware)")
     for rec, target in ((True, TARGET_RECORDING), (False, TARGET_NO_LOG)):
         factor = sim / med(loop_walls[(LoopKind.COMPILED, rec)])

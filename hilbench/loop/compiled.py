@@ -29,9 +29,10 @@ from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError, FirmwareError
 from hilbench.loop.bench import Bench
 from hilbench.plants.base import PlantError
-from hilbench.record.base import BlockBuffer
+from hilbench.record.base import BlockBuffer, uninterrupted
 
 if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.mcu.emulated import EmulatedMcu
     from hilbench.mcu.firmware import Firmware
     from hilbench.rig.schema import RigConfig
 
@@ -123,7 +124,8 @@ def _bind(lib: ctypes.CDLL, path: object) -> None:
         try:
             fn = getattr(lib, name)
         except AttributeError as exc:
-            raise FirmwareError(f"{path}: the host firmware does not export {name} (the compiled lockstep core)") from exc
+            raise FirmwareError(f"{path}: the host firmware does not export {name} "
+                                "(the compiled lockstep core)") from exc
         fn.restype, fn.argtypes = restype, argtypes
 
 
@@ -163,10 +165,11 @@ class CompiledBench(Bench):
         nx = firmware.design.nx
         if len(plant_buf.names) != PLANT_COLUMN_COUNT or len(mcu_buf.names) != 9 + nx:
             raise FirmwareError(f"{firmware.library_path}: the compiled core writes {PLANT_COLUMN_COUNT} plant and "
-                                f"{9 + nx} mcu columns; the streams have {len(plant_buf.names)} and {len(mcu_buf.names)}")
+                                f"{9 + nx} mcu columns; the streams have {len(plant_buf.names)} and "
+                                f"{len(mcu_buf.names)}")
         memory = (ctypes.c_uint64 * ((lib.hil_lockstep_size() + 7) // 8))()   # 8-byte aligned, owned here
         ls = _Lockstep.from_buffer(memory)
-        refs = self._fill(ls, state, steps, dt, mcu.task_timer())
+        refs = self._fill(ls, mcu, state, steps, dt)
         lib.hil_lockstep_init(ctypes.byref(ls))
 
         capacity = max(1, int(round(BLOCK_SECONDS / dt)))
@@ -183,18 +186,20 @@ class CompiledBench(Bench):
                 mcu_table = np.empty((9 + nx, mcu_capacity))
                 if pot.noise_volts:   # the same draws, in the same order, as Potentiometer.volts makes
                     noise = pot.rng.standard_normal(capacity)
-                started = time.perf_counter()
-                status = LockstepStatus(run(ls_p, instance, capacity, mcu_capacity, plant_table.ctypes.data,
-                                            mcu_table.ctypes.data, noise.ctypes.data, plant_rows_p, mcu_rows_p))
-                self.core_seconds += time.perf_counter() - started
-                self.t_s = t = ls.t_s
-                n, k = plant_rows.value, mcu_rows.value
-                self.core_plant_ticks += n
-                self.core_task_ticks += k
-                if n:
-                    plant_buf.deliver({name: plant_table[c, :n] for c, name in enumerate(plant_buf.names)})
-                if k:
-                    mcu_buf.deliver({name: mcu_table[c, :k] for c, name in enumerate(mcu_buf.names)})
+                # A Ctrl-C waits for the block to reach the recorders: what C ran is what is recorded.
+                with uninterrupted():
+                    started = time.perf_counter()
+                    status = LockstepStatus(run(ls_p, instance, capacity, mcu_capacity, plant_table.ctypes.data,
+                                                mcu_table.ctypes.data, noise.ctypes.data, plant_rows_p, mcu_rows_p))
+                    self.core_seconds += time.perf_counter() - started
+                    self.t_s = t = ls.t_s
+                    n, k = plant_rows.value, mcu_rows.value
+                    self.core_plant_ticks += n
+                    self.core_task_ticks += k
+                    if n:
+                        plant_buf.deliver({name: plant_table[c, :n] for c, name in enumerate(plant_buf.names)})
+                    if k:
+                        mcu_buf.deliver({name: mcu_table[c, :k] for c, name in enumerate(mcu_buf.names)})
                 if self.progress is not None:
                     self.progress(t, steps * dt)
                 if status is LockstepStatus.COMPLETED:
@@ -212,8 +217,8 @@ class CompiledBench(Bench):
             plant.state = tuple(ls.state)
             del refs
 
-    def _fill(self, ls: _Lockstep, state: tuple[float, ...], steps: int, dt: float,
-              timer: tuple[float | None, int]) -> tuple[np.ndarray, np.ndarray]:
+    def _fill(self, ls: _Lockstep, mcu: "EmulatedMcu", state: tuple[float, ...], steps: int,
+              dt: float) -> tuple[np.ndarray, np.ndarray]:
         """The parameters from the very objects the Python loop uses (same constants, same doubles)."""
         robot = self.config.robot
         ls.mc, ls.mp, ls.l, ls.J, ls.dc, ls.dp = robot.mc, robot.mp, robot.l, robot.J_kgm2, robot.dc, robot.dp
@@ -224,17 +229,17 @@ class CompiledBench(Bench):
         pot = s.potentiometer
         ls.pot_vref_volts, ls.pot_volts_per_rad, ls.pot_noise_volts = pot.vref_volts, pot.volts_per_rad, pot.noise_volts
         ls.motor_vref_volts, ls.motor_volts_min, ls.motor_volts_max = s.motor.vref_volts, s.motor.u_min, s.motor.u_max
-        periph = self.transport.mcu.peripherals   # type: ignore[attr-defined]
+        periph = mcu.peripherals
         ls.counter_modulus, ls.adc_full_scale = periph.counter_modulus, periph.adc_full_scale
         ls.dac_full_scale, ls.periph_vref_volts = periph.dac_full_scale, periph.vref_volts
-        ls.task_period_s = self.transport.mcu.task_period_s   # type: ignore[attr-defined]
+        ls.task_period_s = mcu.task_period_s
         times = np.ascontiguousarray(self.reference.times, dtype=np.float64)
         values = np.ascontiguousarray(self.reference.values, dtype=np.float64)
         ls.ref_times_s, ls.ref_values, ls.n_ref = times.ctypes.data, values.ctypes.data, times.size
         ls.state[:] = state
         ls.u_volts, ls.next_tick, ls.steps = 0.0, 0, steps
         ls.mcu_pulls_low, ls.bench_pulls_low = 1, int(s.trigger.bench_pulls_low)   # Bench._loop starts mcu_low True
-        armed_at, ticks = timer
+        armed_at, ticks = mcu.task_timer()
         ls.timer_armed, ls.timer_armed_at_s, ls.timer_ticks = int(armed_at is not None), armed_at or 0.0, ticks
-        ls.now_s = self.transport.mcu.now_s   # type: ignore[attr-defined]
+        ls.now_s = mcu.now_s
         return times, values   # kept alive by the caller while C reads them
