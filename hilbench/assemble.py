@@ -17,7 +17,7 @@ from hilbench.io.base import Transport
 from hilbench.io.emulated import EmulatedTransport
 from hilbench.loop.clock import Clock, VirtualClock
 from hilbench.loop.bench import Bench, Progress, RunOutcome
-from hilbench.loop.compiled import CompiledBench, LoopKind, choose_loop, loop_for_firmware
+from hilbench.loop.compiled import CompiledBench, LoopKind, choose_loop, loop_for_transport
 from hilbench.mcu import EmulatedMcu, make_firmware
 from hilbench.plants import make_plant
 from hilbench.record.base import MemoryRecorder, Recorder, RunInfo
@@ -90,11 +90,15 @@ def run_scenario(config: BenchConfig, controller: str = DEFAULT_CONTROLLER, dura
         if rig is None:
             firmware = make_firmware(controller, config, design)
             try:
-                loop_kind = loop_for_firmware(loop_kind, loop, firmware)
                 mcu = EmulatedMcu(firmware, config.sensors, config.controller.T)
                 transport: Transport = EmulatedTransport(mcu)   # powers the MCU on
             except BaseException:
                 firmware.close()   # a firmware in a process (QEMU) must not outlive a failed power-on
+                raise
+            try:
+                loop_kind = loop_for_transport(loop_kind, loop, transport)
+            except BaseException:
+                transport.close()
                 raise
             clock: Clock = VirtualClock()
             trigger = {}

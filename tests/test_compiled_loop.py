@@ -162,10 +162,15 @@ def test_loop_compiled_refuses_an_fmu_plant_before_anything_runs(tmp_path):
 def test_a_firmware_other_than_the_c_host_build_gets_the_python_loop(config, design):
     """The compiled core runs mpc_app_tick itself: a wrapping firmware (the parity tests' shadow)
     would never see a tick, so it gets the Python loop, or an error if compiled was asked for."""
-    from hilbench.loop.compiled import loop_for_firmware
-    from hilbench.mcu import PythonFirmware
+    from hilbench.io.emulated import EmulatedTransport
+    from hilbench.loop.compiled import loop_for_transport
+    from hilbench.mcu import EmulatedMcu, PythonFirmware
 
-    firmware = PythonFirmware(config, design)
-    assert loop_for_firmware(LoopKind.COMPILED, None, firmware) is LoopKind.PYTHON
-    with pytest.raises(ConfigError, match="PythonFirmware"):
-        loop_for_firmware(LoopKind.COMPILED, LoopKind.COMPILED, firmware)
+    transport = EmulatedTransport(EmulatedMcu(PythonFirmware(config, design), config.sensors, config.controller.T))
+    try:
+        assert loop_for_transport(LoopKind.COMPILED, None, transport) is LoopKind.PYTHON
+        assert loop_for_transport(LoopKind.PYTHON, LoopKind.PYTHON, transport) is LoopKind.PYTHON
+        with pytest.raises(ConfigError, match="PythonFirmware"):
+            loop_for_transport(LoopKind.COMPILED, LoopKind.COMPILED, transport)
+    finally:
+        transport.close()

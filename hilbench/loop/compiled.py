@@ -32,8 +32,8 @@ from hilbench.plants.base import PlantError
 from hilbench.record.base import BlockBuffer, uninterrupted
 
 if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.io.base import Transport
     from hilbench.mcu.emulated import EmulatedMcu
-    from hilbench.mcu.firmware import Firmware
     from hilbench.rig.schema import RigConfig
 
 BLOCK_SECONDS = 0.25   # simulated time per call into C: a Ctrl-C or a progress line waits at most this
@@ -46,12 +46,16 @@ class LoopKind(enum.Enum):
     COMPILED = "compiled"
 
 
-def compiled_unavailable_reason(config: BenchConfig, controller: str, rig: "RigConfig | None") -> str | None:
-    """Why the compiled core cannot run this bench, or None if it can."""
+def compiled_unavailable_reason(config: BenchConfig, controller: str, rig: "RigConfig | None",
+                                target: str = "emulated") -> str | None:
+    """Why the compiled core cannot run this bench, or None if it can (decided from the config
+    and the command line, before anything is built)."""
     if rig is not None:
         return f"the bench runs in real time against the {rig.name} rig"
-    if controller == "qemu":
+    if controller == "qemu" or target == "qemu":
         return "the firmware runs in qemu-system-arm (--target qemu)"
+    if target != "emulated":
+        return f"--target {target}: the firmware runs there, not in this process"
     if controller != "c":
         return f"the controller is {controller!r}; the compiled core runs only the host C firmware (--controller c)"
     if config.plant.kind != "native":
@@ -60,11 +64,11 @@ def compiled_unavailable_reason(config: BenchConfig, controller: str, rig: "RigC
 
 
 def choose_loop(requested: LoopKind | None, config: BenchConfig, controller: str,
-                rig: "RigConfig | None") -> LoopKind:
+                rig: "RigConfig | None", target: str = "emulated") -> LoopKind:
     """The loop a run uses: the one asked for, else compiled where it applies and python otherwise.
 
     Asking for `compiled` where it cannot run is a ConfigError naming why (exit 2, before the run)."""
-    reason = compiled_unavailable_reason(config, controller, rig)
+    reason = compiled_unavailable_reason(config, controller, rig, target)
     if requested is LoopKind.COMPILED and reason is not None:
         raise ConfigError(f"--loop compiled: not available here: {reason} (use --loop python, or leave --loop out)")
     if requested is not None:
@@ -72,17 +76,29 @@ def choose_loop(requested: LoopKind | None, config: BenchConfig, controller: str
     return LoopKind.PYTHON if reason is not None else LoopKind.COMPILED
 
 
-def loop_for_firmware(chosen: LoopKind, requested: LoopKind | None, firmware: "Firmware") -> LoopKind:
-    """The loop once the firmware is there: the compiled core drives only the C firmware's host
-    build (CFirmware) itself; any other firmware object (a test's shadowing wrapper) gets the
-    Python loop, or a ConfigError if the compiled loop was asked for."""
+def compiled_can_drive(transport: "Transport") -> str | None:
+    """Why the compiled core cannot drive this transport, or None: it runs the firmware's
+    mpc_app_tick itself, so it needs the emulated MCU running the host build of the C firmware."""
+    from hilbench.io.emulated import EmulatedTransport
     from hilbench.mcu.c_firmware import CFirmware
 
-    if chosen is LoopKind.PYTHON or isinstance(firmware, CFirmware):
+    if not isinstance(transport, EmulatedTransport):
+        return f"the transport is the {transport.name}, not the emulated MCU"
+    if not isinstance(transport.mcu.firmware, CFirmware):
+        return f"the firmware is a {type(transport.mcu.firmware).__name__}, not the host build of the C firmware"
+    return None
+
+
+def loop_for_transport(chosen: LoopKind, requested: LoopKind | None, transport: "Transport") -> LoopKind:
+    """The loop once the transport is open: any firmware object other than the C host build (a
+    test's shadowing wrapper) gets the Python loop, or a ConfigError if compiled was asked for."""
+    if chosen is LoopKind.PYTHON:
+        return chosen
+    reason = compiled_can_drive(transport)
+    if reason is None:
         return chosen
     if requested is LoopKind.COMPILED:
-        raise ConfigError(f"--loop compiled: not available here: the firmware is a {type(firmware).__name__}, "
-                          "not the host build of the C firmware")
+        raise ConfigError(f"--loop compiled: not available here: {reason}")
     return LoopKind.PYTHON
 
 
@@ -151,10 +167,14 @@ class CompiledBench(Bench):
         from hilbench.plants.native import NativeRobotPlant
 
         transport, plant = self.transport, self.plant
-        if not (isinstance(transport, EmulatedTransport) and isinstance(transport.mcu.firmware, CFirmware)
-                and isinstance(plant, NativeRobotPlant) and not self.clock.realtime):
-            raise ConfigError("the compiled lockstep core needs the emulated MCU with the C firmware, the native "
-                              "plant and the lockstep clock")
+        reason = compiled_can_drive(transport)
+        if reason is None and not isinstance(plant, NativeRobotPlant):
+            reason = f"the plant is a {type(plant).__name__}, not the native plant"
+        if reason is None and self.clock.realtime:
+            reason = "the clock is a wall clock"
+        if reason is not None:
+            raise ConfigError(f"the compiled lockstep core cannot run this bench: {reason}")
+        assert isinstance(transport, EmulatedTransport) and isinstance(transport.mcu.firmware, CFirmware)
         mcu = transport.mcu
         firmware = mcu.firmware
         lib = firmware.library
