@@ -177,7 +177,11 @@ def test_a_file_cut_mid_frame_is_read_up_to_the_cut_and_called_truncated(log, tm
     out = capsys.readouterr().out
     assert "TRUNCATED" in out and "last frame is incomplete" in out
     rec = replay.read_recording(path)
-    assert rec.truncated and 0 < rec.streams["plant"]["t"].size < 30001
+    # Less than the whole run, in whatever order the columns were sent (the compiled loop's 10 ms
+    # run goes out in one send: the cut then keeps whole plant columns and loses the mcu stream).
+    samples = {name: stream["t"].size for name, stream in rec.streams.items()}
+    whole = {name: stream["t"].size for name, stream in replay.read_recording(log).streams.items()}
+    assert rec.truncated and 0 < sum(samples.values()) < sum(whole.values())
     assert rec.streams["plant"]["t"].size == rec.streams["plant"]["theta"].size
 
 
