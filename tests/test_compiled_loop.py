@@ -92,9 +92,15 @@ def test_the_compiled_run_leaves_the_mcu_and_plant_where_the_python_loop_does():
     assert stops[LoopKind.COMPILED] == stops[LoopKind.PYTHON] == ["MPC stop -> MPC stopped"]
 
 
-def test_a_plant_that_blows_up_is_the_same_fault_in_both_loops():
+@pytest.mark.parametrize("overrides", [
     # Cart damping far beyond what explicit RK4 at 1 ms can hold (h dc / m ~ 80): it overflows in a few steps.
-    config = load_config(None, ["robot.dc=1e5", "scenario.duration=2"])
+    ("robot.dc=1e5",),
+    # A motor force constant 1000x the default: theta reaches inf inside a step, where math.sin raised
+    # ValueError (a traceback, not a fault) before RobotModel.mechanical_rates took it as NaN like C does.
+    ("robot.K=1", "robot.N=50"),
+], ids=["cart-damping", "huge-gyrator"])
+def test_a_plant_that_blows_up_is_the_same_fault_in_both_loops(overrides):
+    config = load_config(None, [*overrides, "scenario.duration=2"])
     python = run_scenario(config, loop=LoopKind.PYTHON)
     compiled = run_scenario(config, loop=LoopKind.COMPILED)
     assert python.outcome.status == compiled.outcome.status == "fault"
@@ -104,6 +110,13 @@ def test_a_plant_that_blows_up_is_the_same_fault_in_both_loops():
     for name in PLANT_COLUMNS:
         assert _same_bits(compiled.memory.columns("plant")[name], python.memory.columns("plant")[name]), name
     assert not compiled.verdict.passed
+
+
+def test_an_infinite_angle_gives_nan_rates_not_an_exception():
+    from hilbench.model.robot import RobotModel
+
+    rates = RobotModel(load_config().robot).mechanical_rates(0.0, 0.0, float("inf"), 0.0)
+    assert np.isnan(rates[0]) and np.isnan(rates[1])
 
 
 def test_ctrl_c_between_blocks_ends_the_compiled_run_as_aborted():

@@ -58,7 +58,10 @@ class RobotModel:
 
     def mechanical_rates(self, v: float, omega: float, theta: float, current: float) -> tuple[float, ...]:
         """[v', omega', x', theta'] from the Lagrangian equations, solving the 2x2 M(theta) exactly."""
-        s, c = math.sin(theta), math.cos(theta)
+        try:
+            s, c = math.sin(theta), math.cos(theta)
+        except ValueError:   # theta is +-inf, the state blew up: NaN, as C's sin, so Plant.step reports it
+            s = c = math.nan
         m12 = self.mpl * c
         rhs1 = self.gyrator * current - self.dc * v + self.mpl * s * omega * omega
         rhs2 = self.mpl * self.g * s - self.dp * omega

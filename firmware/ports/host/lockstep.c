@@ -91,7 +91,8 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         const double t = (double)i * dt;
         ls->t_s = t;
         /* Sensors on the wires (Encoder.edges, Potentiometer.volts, Trigger.level_high). */
-        const int64_t edges = (int64_t)floor(m->s[2] / ls->wheel_radius_m * ls->encoder_counts_per_rad);
+        /* In double: Python's integer is exact at any size, and so is a double's floor and fmod. */
+        const double edges = floor(m->s[2] / ls->wheel_radius_m * ls->encoder_counts_per_rad);
         double pot_volts = 0.5 * ls->pot_vref_volts + m->s[3] * ls->pot_volts_per_rad;
         if (ls->pot_noise_volts != 0.0) {
             pot_volts += ls->pot_noise_volts * noise[rows];
@@ -100,11 +101,11 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         const int pa12_high = !(ls->mcu_pulls_low || ls->bench_pulls_low);
         /* EmulatedMcu.exchange: latch the registers, fire the task timer when due. */
         ls->now_s = t;
-        int64_t cnt = edges % ls->counter_modulus;
-        if (cnt < 0) {
-            cnt += ls->counter_modulus;   /* Python's % is never negative */
+        double cnt = fmod(edges, (double)ls->counter_modulus);
+        if (cnt < 0.0) {
+            cnt += (double)ls->counter_modulus;   /* Python's % is never negative */
         }
-        h->regs.tim_cnt = (uint32_t)((uint64_t)cnt & 0xFFFFFFFFu);
+        h->regs.tim_cnt = isfinite(cnt) ? (uint32_t)cnt : 0u;   /* an infinite x: Python raises; no UB here */
         const double code = nearbyint(pot_volts / ls->periph_vref_volts * (double)ls->adc_full_scale);   /* round() */
         h->regs.adc_dr = (uint32_t)clamp_py(code, 0.0, (double)ls->adc_full_scale);
         h->regs.pa12_idr = pa12_high ? 1u : 0u;
@@ -136,7 +137,7 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         p[5 * capacity] = m->s[4];
         p[6 * capacity] = reference_at(ls, t);
         p[7 * capacity] = u;
-        p[8 * capacity] = (double)edges;
+        p[8 * capacity] = edges;
         p[9 * capacity] = pot_volts;
         p[10 * capacity] = dac_volts;
         p[11 * capacity] = pa12_high ? 1.0 : 0.0;
