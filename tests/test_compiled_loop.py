@@ -5,6 +5,7 @@ stream and the same verdict; and which loop a run gets."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -157,6 +158,8 @@ def test_the_default_run_is_compiled_where_it_applies(monkeypatch):
 @pytest.mark.parametrize("argv, words", [
     (["--controller", "python"], "the controller is 'python'"),
     (["--target", "qemu"], "qemu-system-arm"),
+    (["--rig", str(Path(__file__).parents[1] / "configs" / "rigs" / "serial_shim.toml"), "--port", "loop://"],
+     "in real time against the serial_shim rig"),
 ])
 def test_loop_compiled_where_it_cannot_apply_exits_2_naming_why(capsys, argv, words):
     code = cli.main(["run", "--no-log", "--loop", "compiled", *argv])
