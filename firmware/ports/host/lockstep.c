@@ -107,7 +107,8 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         }
         h->regs.tim_cnt = isfinite(cnt) ? (uint32_t)cnt : 0u;   /* an infinite x: Python raises; no UB here */
         const double code = nearbyint(pot_volts / ls->periph_vref_volts * (double)ls->adc_full_scale);   /* round() */
-        h->regs.adc_dr = (uint32_t)clamp_py(code, 0.0, (double)ls->adc_full_scale);
+        const double adc = clamp_py(code, 0.0, (double)ls->adc_full_scale);
+        h->regs.adc_dr = adc == adc ? (uint32_t)adc : 0u;   /* NaN volts (unreachable: Plant.step's check) */
         h->regs.pa12_idr = pa12_high ? 1u : 0u;
         const mpc_telemetry_t *tm = 0;
         if (ls->timer_armed) {
