@@ -140,7 +140,7 @@ def test_the_default_run_is_compiled_where_it_applies(monkeypatch):
     assert choose_loop(LoopKind.PYTHON, config, "c", None) is LoopKind.PYTHON
     # Where it cannot apply, the Python loop, silently.
     assert choose_loop(None, config, "python", None) is LoopKind.PYTHON
-    assert choose_loop(None, config, "qemu", None) is LoopKind.PYTHON
+    assert choose_loop(None, config, "c", None, "qemu") is LoopKind.PYTHON
     used = []
     original = CompiledBench._loop
 
@@ -157,7 +157,7 @@ def test_the_default_run_is_compiled_where_it_applies(monkeypatch):
 
 @pytest.mark.parametrize("argv, words", [
     (["--controller", "python"], "the controller is 'python'"),
-    (["--target", "qemu"], "qemu-system-arm"),
+    (["--target", "qemu"], "--target qemu: the firmware runs there"),
     (["--rig", str(Path(__file__).parents[1] / "configs" / "rigs" / "serial_shim.toml"), "--port", "loop://"],
      "in real time against the serial_shim rig"),
 ])

@@ -20,14 +20,17 @@ from hilbench.cli import EXIT_FAIL
 from hilbench.record import replay
 
 LONG_RUN_S = "3000"        # far longer than any test waits: the signal always lands mid-run
+# The Python loop: the compiled core (the default) runs 3000 s in seconds, bound by the recorder,
+# and keeps every sample in memory meanwhile; one test signals a compiled run too.
 GROWN_BYTES = 300_000      # a few flushed sends
 
 
-def start_run(tmp_path: Path) -> tuple[subprocess.Popen[str], Path]:
+def start_run(tmp_path: Path, loop: str = "python") -> tuple[subprocess.Popen[str], Path]:
     log = tmp_path / "long.rrd"
     # SIGINT back to its default in the child: a runner started in the background (SIGINT ignored)
     # would otherwise pass that on, and Python installs no Ctrl-C handler for an ignored SIGINT.
-    proc = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--duration", LONG_RUN_S, "--log", str(log)],
+    proc = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--duration", LONG_RUN_S, "--log", str(log),
+                             "--loop", loop],
                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
@@ -53,12 +56,24 @@ def finish(proc: subprocess.Popen[str]) -> tuple[int, str, str]:
     return proc.returncode, out, err
 
 
-def assert_complete_and_aborted(log: Path) -> replay.Recording:
+REASONS = {signal.SIGINT: "interrupted (Ctrl-C)", signal.SIGTERM: "terminated (SIGTERM)"}
+
+
+def wait_until_grown(log: Path, beyond: int, proc: subprocess.Popen[str]) -> None:
+    """Until the recording holds more than `beyond` bytes (another send reached the file)."""
+    deadline = time.monotonic() + 60
+    while log.stat().st_size <= beyond:
+        if proc.poll() is not None or time.monotonic() > deadline:
+            pytest.fail(f"the recording stopped growing at {log.stat().st_size} bytes")
+        time.sleep(0.02)
+
+
+def assert_complete_and_aborted(log: Path, reason: str = "interrupted") -> replay.Recording:
     with warnings.catch_warnings():
         warnings.simplefilter("error")   # a footer-less file would warn here
         rec = replay.read_recording(log)
     assert rec.status == "aborted" and not rec.truncated, rec.truncation
-    assert "interrupted" in rec.reason()
+    assert reason in rec.reason()
     kinds = [e.kind for e in rec.events]
     assert {"start", "stop", "aborted"} <= set(kinds) and kinds[-1] == "verdict"
     plant, mcu = rec.streams["plant"], rec.streams["mcu"]
@@ -69,16 +84,17 @@ def assert_complete_and_aborted(log: Path) -> replay.Recording:
     return rec
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
-def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_path, sig):
-    proc, log = start_run(tmp_path)
+@pytest.mark.parametrize("sig, loop", [(signal.SIGINT, "python"), (signal.SIGTERM, "python"),
+                                       (signal.SIGINT, "compiled")], ids=["SIGINT", "SIGTERM", "SIGINT-compiled"])
+def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_path, sig, loop):
+    proc, log = start_run(tmp_path, loop)
     os.kill(proc.pid, sig)
     code, out, err = finish(proc)
     assert code == EXIT_FAIL, out + err
     assert "Traceback" not in err
-    assert "verdict: FAIL (run aborted: interrupted (Ctrl-C))" in out
+    assert f"verdict: FAIL (run aborted: {REASONS[sig]})" in out   # SIGTERM is not called a Ctrl-C
     assert "(aborted)" in out
-    assert_complete_and_aborted(log)
+    assert_complete_and_aborted(log, REASONS[sig])
     replayed = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True,
                               text=True, timeout=120)
     assert replayed.returncode == EXIT_FAIL and "status: aborted" in replayed.stdout
@@ -87,7 +103,7 @@ def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_p
 
 def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
     proc, log = start_run(tmp_path)
-    time.sleep(0.3)
+    wait_until_grown(log, log.stat().st_size, proc)
     os.kill(proc.pid, signal.SIGKILL)
     finish(proc)
     rec = replay.read_recording(log)

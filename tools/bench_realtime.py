@@ -27,26 +27,29 @@ from pathlib import Path
 
 import numpy as np
 
-from hilbench.assemble import run_info, run_scenario
+from hilbench.assemble import run_scenario
 from hilbench.config import load_config
 from hilbench.config.schema import BenchConfig
 from hilbench.design import Design, design_from_config
 from hilbench.loop.compiled import CompiledBench, LoopKind
-from hilbench.io.emulated import EmulatedTransport
-from hilbench.mcu import EmulatedMcu, Registers, make_firmware
+from hilbench.mcu import Registers, make_firmware
 from hilbench.mcu.peripherals import PeripheralModel
 from hilbench.plants import make_plant
 from hilbench.record.rerun_recorder import RerunRecorder
+from hilbench.targets import open_target
 
 TARGET_RECORDING, TARGET_NO_LOG = 1000.0, 2000.0
 
 
 def c_loop_seconds(config: BenchConfig, design: Design) -> float:
     """Wall time a compiled run spends inside the C loop (no recorder, no Python per tick)."""
-    firmware = make_firmware("c", config, design)
-    transport = EmulatedTransport(EmulatedMcu(firmware, config.sensors, config.controller.T))
-    bench = CompiledBench(config, make_plant(config), transport, [], run_info(config, design, "c", transport.name))
-    outcome = bench.run()   # closes the transport and the plant
+    with open_target("emulated", "c", config, design) as transport:
+        plant = make_plant(config)
+        try:
+            bench = CompiledBench(config, plant, transport, [])
+            outcome = bench.run()
+        finally:
+            plant.close()
     assert outcome.status == "completed", outcome.reason
     return bench.core_seconds
 

@@ -29,7 +29,9 @@ from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError, FirmwareError
 from hilbench.loop.bench import Bench
 from hilbench.plants.base import PlantError
-from hilbench.record.base import BlockBuffer, uninterrupted
+from hilbench.record.base import BlockBuffer, EventKind
+from hilbench.record.interrupts import uninterrupted
+from hilbench.scenario.status import RunStatus
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.io.base import Transport
@@ -52,10 +54,8 @@ def compiled_unavailable_reason(config: BenchConfig, controller: str, rig: "RigC
     and the command line, before anything is built)."""
     if rig is not None:
         return f"the bench runs in real time against the {rig.name} rig"
-    if controller == "qemu" or target == "qemu":
-        return "the firmware runs in qemu-system-arm (--target qemu)"
     if target != "emulated":
-        return f"--target {target}: the firmware runs there, not in this process"
+        return f"--target {target}: the firmware runs there, not in this process's emulated MCU"
     if controller != "c":
         return f"the controller is {controller!r}; the compiled core runs only the host C firmware (--controller c)"
     if config.plant.kind != "native":
@@ -161,7 +161,7 @@ class CompiledBench(Bench):
         return (*super()._details(), line)
 
     def _loop(self, state: tuple[float, ...], steps: int, dt: float, plant_buf: BlockBuffer,
-              mcu_buf: BlockBuffer) -> tuple[str, str, float]:
+              mcu_buf: BlockBuffer) -> tuple[RunStatus, str, float]:
         from hilbench.io.emulated import EmulatedTransport
         from hilbench.mcu.c_firmware import CFirmware
         from hilbench.plants.native import NativeRobotPlant
@@ -223,10 +223,10 @@ class CompiledBench(Bench):
                 if self.progress is not None:
                     self.progress(t, steps * dt)
                 if status is LockstepStatus.COMPLETED:
-                    return "completed", "", t
+                    return RunStatus.COMPLETED, "", t
                 if status is LockstepStatus.MCU_RELEASED:
-                    self._event(t, "trigger", "PA12 released by the MCU: run stopped")
-                    return "aborted", "the MCU released PA12 (MPC stopped)", t
+                    self._event(t, EventKind.TRIGGER, "PA12 released by the MCU: run stopped")
+                    return RunStatus.ABORTED, "the MCU released PA12 (MPC stopped)", t
                 if status is LockstepStatus.PLANT_NOT_FINITE:
                     outputs = tuple(ls.state)   # Plant.step's message, with the step's outputs
                     raise PlantError(f"plant state is no longer finite at t = {t + dt:.4f} s: {outputs}")
