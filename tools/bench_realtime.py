@@ -7,8 +7,8 @@ in one process so machine noise hits them alike; medians. Two wall times per run
 (`wall_seconds` of the verdict, what `hilbench run` prints as "x real time": trigger to the end
 of the loop, blocks handed to the recorders included) and end to end (`run_scenario`: firmware
 load, recorder open, loop, verdict, and the rerun file finished). The floor is the time the
-compiled runs spent inside the C loop itself. Ratios are against the Python loop of the same
-rounds. Targets: the compiled core >= 1000x real time recording, >= 2000x with --no-log.
+compiled runs spent inside the C loop itself (a run of its own each round, no recorder; the best
+round). Ratios are against the Python loop of the same rounds. Targets: the compiled core >= 1000x real time recording, >= 2000x with --no-log.
 
 Part 2, the Python loop's breakdown (--controller, default python): the plant alone (the same
 inputs) and the controller alone (the recorded sensor stream fed to a fresh firmware);
@@ -83,9 +83,9 @@ def loops_side_by_side(config: BenchConfig, design: Design, repeats: int) -> Non
         name = f"{loop.value} loop, {'recording (rerun)' if rec else '--no-log'}"
         print(f"  {name:34s} {lw:9.4f}s {sim / lw:11.0f}x {plw / lw:9.1f}x   {tw:9.4f}s {sim / tw:11.0f}x "
               f"{ptw / tw:9.1f}x")
-    core = med(core_walls)
+    core = min(core_walls)   # a floor: the best of the rounds
     steps = int(round(sim / config.plant.dt))
-    print(f"  {'C loop alone (the floor)':34s} {core:9.4f}s {sim / core:11.0f}x "
+    print(f"  {f'C loop alone (best of {repeats})':34s} {core:9.4f}s {sim / core:11.0f}x "
           f"{med(loop_walls[(LoopKind.PYTHON, False)]) / core:9.1f}x   "
           f"({1e9 * core / (steps + 1):.0f} ns per plant tick, "
           f"plant + sensors + MCU + firmware)")
