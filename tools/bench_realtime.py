@@ -50,8 +50,8 @@ def c_loop_seconds(config: BenchConfig, design: Design) -> float:
             outcome = bench.run()
         finally:
             plant.close()
-    assert outcome.status == "completed", outcome.reason
-    return bench.core_seconds
+    assert outcome.status == "completed" and bench.core is not None, outcome.reason
+    return bench.core.seconds
 
 
 def loops_side_by_side(config: BenchConfig, design: Design, repeats: int) -> None:

@@ -21,7 +21,8 @@ from __future__ import annotations
 import ctypes
 import enum
 import time
-from typing import TYPE_CHECKING
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
@@ -35,7 +36,9 @@ from hilbench.scenario.status import RunStatus
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.io.base import Transport
+    from hilbench.mcu.c_firmware import CFirmware
     from hilbench.mcu.emulated import EmulatedMcu
+    from hilbench.plants.native import NativeRobotPlant
     from hilbench.rig.schema import RigConfig
 
 BLOCK_SECONDS = 0.25   # simulated time per call into C: a Ctrl-C or a progress line waits at most this
@@ -129,6 +132,7 @@ class LockstepStatus(enum.IntEnum):
 
 
 PLANT_COLUMN_COUNT = 14   # HIL_PLANT_COLUMNS
+MCU_FIXED_COLUMNS = 9     # HIL_MCU_COLUMNS less the MPC_NX observer states
 
 
 def _bind(lib: ctypes.CDLL, path: object) -> None:
@@ -145,20 +149,121 @@ def _bind(lib: ctypes.CDLL, path: object) -> None:
         fn.restype, fn.argtypes = restype, argtypes
 
 
+@dataclass(frozen=True)
+class CoreBlock:
+    """What one call into C ran: why it stopped, the time of its last tick, its rows as columns."""
+
+    status: LockstepStatus
+    t_s: float
+    plant: dict[str, np.ndarray]   # PLANT_COLUMNS -> views of one array C filled (empty dict: no rows)
+    mcu: dict[str, np.ndarray]     # MCU_COLUMNS -> views, for the task ticks that fired
+
+
+class LockstepCore:
+    """One run's C loop (hil_lockstep_t), parameterised from the very objects the Python loop
+    uses (the same constants, the same doubles), started from the plant state at the trigger and
+    the emulated MCU's task timer as the trigger left it."""
+
+    def __init__(self, bench: Bench, mcu: "EmulatedMcu", firmware: "CFirmware", state: tuple[float, ...],
+                 steps: int, dt: float, plant_names: Sequence[str], mcu_names: Sequence[str]) -> None:
+        lib = firmware.library
+        _bind(lib, firmware.library_path)
+        if lib.hil_lockstep_public_size() != ctypes.sizeof(_Lockstep):
+            raise FirmwareError(f"{firmware.library_path}: hil_lockstep_t is {lib.hil_lockstep_public_size()} bytes, "
+                                f"the loader expects {ctypes.sizeof(_Lockstep)}")
+        nx = firmware.design.nx
+        if len(plant_names) != PLANT_COLUMN_COUNT or len(mcu_names) != MCU_FIXED_COLUMNS + nx:
+            raise FirmwareError(f"{firmware.library_path}: the compiled core writes {PLANT_COLUMN_COUNT} plant and "
+                                f"{MCU_FIXED_COLUMNS + nx} mcu columns; the streams have {len(plant_names)} and "
+                                f"{len(mcu_names)}")
+        self.plant_names, self.mcu_names = tuple(plant_names), tuple(mcu_names)
+        self._memory = (ctypes.c_uint64 * ((lib.hil_lockstep_size() + 7) // 8))()   # 8-byte aligned, owned here
+        self.ls = _Lockstep.from_buffer(self._memory)
+        self._references = self._fill(bench, mcu, state, steps, dt)   # C reads these arrays: kept alive here
+        lib.hil_lockstep_init(ctypes.byref(self.ls))
+        self.capacity = max(1, int(round(BLOCK_SECONDS / dt)))
+        self.mcu_capacity = max(2, int(self.capacity * dt / mcu.task_period_s) + 2)   # a tick fires at most once
+        self.potentiometer = bench.sensors.potentiometer
+        self._noise = np.zeros(1)
+        self._rows = (ctypes.c_int64 * 2)()
+        self._run = lib.hil_lockstep_run
+        self._pointers = (ctypes.addressof(self.ls), ctypes.addressof(firmware.instance))
+        self.seconds = 0.0       # wall time spent inside C
+        self.plant_ticks = 0
+        self.task_ticks = 0
+
+    def run_block(self) -> CoreBlock:
+        """Up to BLOCK_SECONDS of ticks, into fresh arrays (the recorders keep the views)."""
+        plant_table = np.empty((PLANT_COLUMN_COUNT, self.capacity))
+        mcu_table = np.empty((len(self.mcu_names), self.mcu_capacity))
+        pot = self.potentiometer
+        if pot.noise_volts:   # the same draws, in the same order, as Potentiometer.volts makes
+            self._noise = pot.rng.standard_normal(self.capacity)
+        rows = self._rows
+        started = time.perf_counter()
+        status = self._run(*self._pointers, self.capacity, self.mcu_capacity, plant_table.ctypes.data,
+                           mcu_table.ctypes.data, self._noise.ctypes.data, ctypes.addressof(rows),
+                           ctypes.addressof(rows) + 8)
+        self.seconds += time.perf_counter() - started
+        n, k = rows[0], rows[1]
+        self.plant_ticks += n
+        self.task_ticks += k
+        return CoreBlock(LockstepStatus(status), self.ls.t_s,
+                         {name: plant_table[c, :n] for c, name in enumerate(self.plant_names)} if n else {},
+                         {name: mcu_table[c, :k] for c, name in enumerate(self.mcu_names)} if k else {})
+
+    @property
+    def state(self) -> tuple[float, ...]:
+        """The plant state [v, omega, x, theta, I] after the last tick run (or the step that failed)."""
+        return tuple(self.ls.state)
+
+    def hand_back(self, mcu: "EmulatedMcu", firmware: "CFirmware", plant: "NativeRobotPlant") -> None:
+        """Leave the MCU, its registers and the plant as the Python loop would have left them."""
+        ls = self.ls
+        mcu.resume(ls.now_s, ls.timer_armed_at_s if ls.timer_armed else None, ls.timer_ticks)
+        firmware.registers_from_c()
+        plant.state = self.state
+
+    def _fill(self, bench: Bench, mcu: "EmulatedMcu", state: tuple[float, ...], steps: int,
+              dt: float) -> tuple[np.ndarray, np.ndarray]:
+        ls, robot, s = self.ls, bench.config.robot, bench.sensors
+        ls.mc, ls.mp, ls.l, ls.J, ls.dc, ls.dp = robot.mc, robot.mp, robot.l, robot.J_kgm2, robot.dc, robot.dp
+        ls.r, ls.K, ls.N, ls.R, ls.L, ls.g = robot.r, robot.K, robot.N, robot.R, robot.L, robot.g
+        ls.dt_s = dt
+        ls.encoder_counts_per_rad, ls.wheel_radius_m = s.encoder.counts_per_rad, s.encoder.wheel_radius_m
+        pot = s.potentiometer
+        ls.pot_vref_volts, ls.pot_volts_per_rad, ls.pot_noise_volts = pot.vref_volts, pot.volts_per_rad, pot.noise_volts
+        ls.motor_vref_volts, ls.motor_volts_min, ls.motor_volts_max = s.motor.vref_volts, s.motor.u_min, s.motor.u_max
+        periph = mcu.peripherals
+        ls.counter_modulus, ls.adc_full_scale = periph.counter_modulus, periph.adc_full_scale
+        ls.dac_full_scale, ls.periph_vref_volts = periph.dac_full_scale, periph.vref_volts
+        ls.task_period_s = mcu.task_period_s
+        times = np.ascontiguousarray(bench.reference.times, dtype=np.float64)
+        values = np.ascontiguousarray(bench.reference.values, dtype=np.float64)
+        ls.ref_times_s, ls.ref_values, ls.n_ref = times.ctypes.data, values.ctypes.data, times.size
+        ls.state[:] = state
+        ls.u_volts, ls.next_tick, ls.steps = 0.0, 0, steps
+        ls.mcu_pulls_low, ls.bench_pulls_low = 1, int(s.trigger.bench_pulls_low)   # Bench._loop starts mcu_low True
+        armed_at, ticks = mcu.task_timer()
+        ls.timer_armed, ls.timer_armed_at_s, ls.timer_ticks = int(armed_at is not None), armed_at or 0.0, ticks
+        ls.now_s = mcu.now_s
+        return times, values
+
+
 class CompiledBench(Bench):
     """The Bench whose lockstep tick loop runs in C (everything around the loop is Bench's).
 
     Needs an EmulatedTransport whose MCU runs a CFirmware, a NativeRobotPlant and the
-    VirtualClock: `choose_loop` says when that is the bench."""
+    VirtualClock: `choose_loop` and `loop_for_transport` say when that is the bench."""
 
-    core_seconds = 0.0       # wall time spent inside the C loop (the floor of a compiled run)
-    core_plant_ticks = 0
-    core_task_ticks = 0
+    core: LockstepCore | None = None   # the last run's C loop (its time in C: core.seconds)
 
     def _details(self) -> tuple[str, ...]:
-        line = (f"compiled lockstep core: {self.core_plant_ticks} plant ticks and {self.core_task_ticks} task ticks "
-                f"in {1e3 * self.core_seconds:.1f} ms of C")
-        return (*super()._details(), line)
+        core = self.core
+        if core is None:
+            return super()._details()
+        return (*super()._details(), f"compiled lockstep core: {core.plant_ticks} plant ticks and {core.task_ticks} "
+                                     f"task ticks in {1e3 * core.seconds:.1f} ms of C")
 
     def _loop(self, state: tuple[float, ...], steps: int, dt: float, plant_buf: BlockBuffer,
               mcu_buf: BlockBuffer) -> tuple[RunStatus, str, float]:
@@ -175,91 +280,27 @@ class CompiledBench(Bench):
         if reason is not None:
             raise ConfigError(f"the compiled lockstep core cannot run this bench: {reason}")
         assert isinstance(transport, EmulatedTransport) and isinstance(transport.mcu.firmware, CFirmware)
-        mcu = transport.mcu
-        firmware = mcu.firmware
-        lib = firmware.library
-        _bind(lib, firmware.library_path)
-        if lib.hil_lockstep_public_size() != ctypes.sizeof(_Lockstep):
-            raise FirmwareError(f"{firmware.library_path}: hil_lockstep_t is {lib.hil_lockstep_public_size()} bytes, "
-                                f"the loader expects {ctypes.sizeof(_Lockstep)}")
-        nx = firmware.design.nx
-        if len(plant_buf.names) != PLANT_COLUMN_COUNT or len(mcu_buf.names) != 9 + nx:
-            raise FirmwareError(f"{firmware.library_path}: the compiled core writes {PLANT_COLUMN_COUNT} plant and "
-                                f"{9 + nx} mcu columns; the streams have {len(plant_buf.names)} and "
-                                f"{len(mcu_buf.names)}")
-        memory = (ctypes.c_uint64 * ((lib.hil_lockstep_size() + 7) // 8))()   # 8-byte aligned, owned here
-        ls = _Lockstep.from_buffer(memory)
-        refs = self._fill(ls, mcu, state, steps, dt)
-        lib.hil_lockstep_init(ctypes.byref(ls))
-
-        capacity = max(1, int(round(BLOCK_SECONDS / dt)))
-        pot = self.sensors.potentiometer
-        noise = np.zeros(1)
-        plant_rows, mcu_rows = ctypes.c_int64(0), ctypes.c_int64(0)
-        run, instance = lib.hil_lockstep_run, ctypes.addressof(firmware.instance)
-        ls_p, plant_rows_p, mcu_rows_p = ctypes.addressof(ls), ctypes.addressof(plant_rows), ctypes.addressof(mcu_rows)
-        mcu_capacity = max(2, int(capacity * dt / self.config.controller.T) + 2)
+        assert isinstance(plant, NativeRobotPlant)
+        mcu, firmware = transport.mcu, transport.mcu.firmware
+        core = self.core = LockstepCore(self, mcu, firmware, state, steps, dt, plant_buf.names, mcu_buf.names)
         try:
             while True:
-                # Fresh arrays per block: the recorders keep the views they are handed.
-                plant_table = np.empty((PLANT_COLUMN_COUNT, capacity))
-                mcu_table = np.empty((9 + nx, mcu_capacity))
-                if pot.noise_volts:   # the same draws, in the same order, as Potentiometer.volts makes
-                    noise = pot.rng.standard_normal(capacity)
                 # A Ctrl-C waits for the block to reach the recorders: what C ran is what is recorded.
                 with uninterrupted():
-                    started = time.perf_counter()
-                    status = LockstepStatus(run(ls_p, instance, capacity, mcu_capacity, plant_table.ctypes.data,
-                                                mcu_table.ctypes.data, noise.ctypes.data, plant_rows_p, mcu_rows_p))
-                    self.core_seconds += time.perf_counter() - started
-                    self.t_s = t = ls.t_s
-                    n, k = plant_rows.value, mcu_rows.value
-                    self.core_plant_ticks += n
-                    self.core_task_ticks += k
-                    if n:
-                        plant_buf.deliver({name: plant_table[c, :n] for c, name in enumerate(plant_buf.names)})
-                    if k:
-                        mcu_buf.deliver({name: mcu_table[c, :k] for c, name in enumerate(mcu_buf.names)})
+                    block = core.run_block()
+                    self.t_s = t = block.t_s
+                    if block.plant:
+                        plant_buf.deliver(block.plant)
+                    if block.mcu:
+                        mcu_buf.deliver(block.mcu)
                 if self.progress is not None:
                     self.progress(t, steps * dt)
-                if status is LockstepStatus.COMPLETED:
+                if block.status is LockstepStatus.COMPLETED:
                     return RunStatus.COMPLETED, "", t
-                if status is LockstepStatus.MCU_RELEASED:
+                if block.status is LockstepStatus.MCU_RELEASED:
                     self._event(t, EventKind.TRIGGER, "PA12 released by the MCU: run stopped")
                     return RunStatus.ABORTED, "the MCU released PA12 (MPC stopped)", t
-                if status is LockstepStatus.PLANT_NOT_FINITE:
-                    outputs = tuple(ls.state)   # Plant.step's message, with the step's outputs
-                    raise PlantError(f"plant state is no longer finite at t = {t + dt:.4f} s: {outputs}")
+                if block.status is LockstepStatus.PLANT_NOT_FINITE:   # Plant.step's message
+                    raise PlantError(f"plant state is no longer finite at t = {t + dt:.4f} s: {core.state}")
         finally:
-            # Hand the MCU and the plant back as the Python loop would have left them.
-            mcu.resume(ls.now_s, ls.timer_armed_at_s if ls.timer_armed else None, ls.timer_ticks)
-            firmware.registers_from_c()
-            plant.state = tuple(ls.state)
-            del refs
-
-    def _fill(self, ls: _Lockstep, mcu: "EmulatedMcu", state: tuple[float, ...], steps: int,
-              dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """The parameters from the very objects the Python loop uses (same constants, same doubles)."""
-        robot = self.config.robot
-        ls.mc, ls.mp, ls.l, ls.J, ls.dc, ls.dp = robot.mc, robot.mp, robot.l, robot.J_kgm2, robot.dc, robot.dp
-        ls.r, ls.K, ls.N, ls.R, ls.L, ls.g = robot.r, robot.K, robot.N, robot.R, robot.L, robot.g
-        ls.dt_s = dt
-        s = self.sensors
-        ls.encoder_counts_per_rad, ls.wheel_radius_m = s.encoder.counts_per_rad, s.encoder.wheel_radius_m
-        pot = s.potentiometer
-        ls.pot_vref_volts, ls.pot_volts_per_rad, ls.pot_noise_volts = pot.vref_volts, pot.volts_per_rad, pot.noise_volts
-        ls.motor_vref_volts, ls.motor_volts_min, ls.motor_volts_max = s.motor.vref_volts, s.motor.u_min, s.motor.u_max
-        periph = mcu.peripherals
-        ls.counter_modulus, ls.adc_full_scale = periph.counter_modulus, periph.adc_full_scale
-        ls.dac_full_scale, ls.periph_vref_volts = periph.dac_full_scale, periph.vref_volts
-        ls.task_period_s = mcu.task_period_s
-        times = np.ascontiguousarray(self.reference.times, dtype=np.float64)
-        values = np.ascontiguousarray(self.reference.values, dtype=np.float64)
-        ls.ref_times_s, ls.ref_values, ls.n_ref = times.ctypes.data, values.ctypes.data, times.size
-        ls.state[:] = state
-        ls.u_volts, ls.next_tick, ls.steps = 0.0, 0, steps
-        ls.mcu_pulls_low, ls.bench_pulls_low = 1, int(s.trigger.bench_pulls_low)   # Bench._loop starts mcu_low True
-        armed_at, ticks = mcu.task_timer()
-        ls.timer_armed, ls.timer_armed_at_s, ls.timer_ticks = int(armed_at is not None), armed_at or 0.0, ticks
-        ls.now_s = mcu.now_s
-        return times, values   # kept alive by the caller while C reads them
+            core.hand_back(mcu, firmware, plant)
