@@ -20,6 +20,7 @@ from hilbench.design.design import Design, design_from_config
 from hilbench.io.base import Transport
 from hilbench.loop.bench import Bench, Progress, RunOutcome
 from hilbench.loop.clock import Clock, VirtualClock
+from hilbench.loop.compiled import CompiledBench, LoopKind, choose_loop, loop_for_transport
 from hilbench.plants import make_plant
 from hilbench.record.base import EventKind, MemoryRecorder, Recorder, RecorderFailure, RunInfo
 from hilbench.record.interrupts import interrupt_reason, run_ending, run_scope
@@ -89,10 +90,14 @@ class _Recording:
 def run_scenario(config: BenchConfig, controller: str | None = None, duration_s: float | None = None,
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
                  design: Design | None = None, rig: "RigConfig | None" = None,
-                 target: str = DEFAULT_TARGET) -> RunResult:
+                 target: str = DEFAULT_TARGET, loop: LoopKind | None = None) -> RunResult:
     """Run the scenario in lockstep on `target` (hilbench/targets/) running `controller` (default:
     the target's first, the C firmware), or, given a rig, in real time against the board behind
     the rig's transport (the board runs its own controller then).
+
+    loop: who runs the lockstep tick loop (loop/compiled.py): None picks the compiled core where it
+    applies (native plant, host C firmware on the emulated target, no rig) and the Python loop
+    otherwise; asking for LoopKind.COMPILED where it cannot apply is a ConfigError.
 
     `recorders` see the whole run, then the verdict, and are closed last, whatever ends the run. A
     recorder that fails mid-run (a full disk) does not end the run: it is named in
@@ -100,6 +105,7 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
     """
     if rig is None:
         controller = check_target(target, controller)
+    loop_kind = choose_loop(loop, config, controller if rig is None else BOARD_CONTROLLER, rig, target)
     design = design or design_from_config(config)
     memory = MemoryRecorder()
     recording = _Recording([memory, *recorders])
@@ -107,6 +113,7 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         clock: Clock
         if rig is None:
             transport: Transport = stack.enter_context(open_target(target, controller, config, design))
+            loop_kind = loop_for_transport(loop_kind, loop, transport)
             clock = VirtualClock()
             info = run_info(config, design, controller, transport.name, target=target)
         else:
@@ -124,8 +131,9 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         stack.enter_context(recording.opened(info))
         # A target may drive the trigger itself (--target f446 with f446.start = "trigger").
         trigger = rig.trigger if rig is not None else getattr(transport, "trigger", None)
-        bench = Bench(config, plant, transport, recording.recorders, clock=clock, progress=progress,
-                      trigger=trigger)
+        bench_type = CompiledBench if loop_kind is LoopKind.COMPILED else Bench
+        bench = bench_type(config, plant, transport, recording.recorders, clock=clock, progress=progress,
+                           trigger=trigger)
         try:
             outcome = bench.run(duration_s)
         finally:

@@ -104,6 +104,11 @@ def build_parser() -> argparse.ArgumentParser:
                      "[f446] config section says; sets f446.elf)")
     run.add_argument("--strict", action="store_true", help="--target f446: rule-check warnings (RM0390, the "
                      "datasheet) end the run as faults (sets f446.strict)")
+    run.add_argument("--loop", choices=("python", "compiled"), default=None,
+                     help="who runs the lockstep tick loop: compiled (one C loop of plant, sensors, emulated MCU and "
+                     "the C firmware; the default where it applies: native plant, --controller c, --target emulated, "
+                     "no rig) or python (hilbench/loop/bench.py, every bench; the compiled core's oracle). "
+                     "--loop compiled where it cannot apply exits 2 and says why")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
@@ -289,6 +294,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     plan = plan_run(args.config, set=overrides, controller=args.controller, target=args.target, elf=args.elf,
                     rig=args.rig, ports=args.port, duration=args.duration)
     config, rig, controller, target_name = plan.config, plan.rig, plan.controller, plan.target
+    from hilbench.loop.compiled import LoopKind, choose_loop
+    loop = choose_loop(LoopKind(args.loop) if args.loop else None, config, controller or "board", rig,
+                       target_name)   # exit 2 before anything runs
     out = sys.stderr if args.json == "-" else sys.stdout   # `--json -`: stdout carries the JSON only
     progress = _ProgressLine()
     exports = _export_recorders(args)   # before the viewer starts: a bad path must not leave one running
@@ -296,7 +304,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     recorders += exports
     if rig is None:
         print(f"hilbench run: {config.name} ({config.source}), controller {controller}, "
-              f"{target_named(target_name).description}, lockstep", file=out)
+              f"{target_named(target_name).description}, lockstep ({loop.value} loop)", file=out)
         if plan.elf is not None:
             print(f"  ELF {plan.elf[0]} (sha256 {plan.elf[1]})", file=out)
     else:
@@ -314,7 +322,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         with _sigterm_as_interrupt(), run_scope():
             started = time.time()
             result = run_scenario(config, controller=controller, duration_s=plan.duration_s, progress=progress,
-                                  rig=rig, recorders=recorders, target=target_name, design=plan.design)
+                                  rig=rig, recorders=recorders, target=target_name, design=plan.design, loop=loop)
             progress.done()
             code = _report_run(args, plan, result, recorder, started, out)
             _report_exports(exports)

@@ -20,14 +20,17 @@ from hilbench.cli import EXIT_FAIL
 from hilbench.record import replay
 
 LONG_RUN_S = "3000"        # far longer than any test waits: the signal always lands mid-run
+# The Python loop: the compiled core (the default) runs 3000 s in seconds, bound by the recorder,
+# and keeps every sample in memory meanwhile; one test signals a compiled run too.
 GROWN_BYTES = 300_000      # a few flushed sends
 
 
-def start_run(tmp_path: Path) -> tuple[subprocess.Popen[str], Path]:
+def start_run(tmp_path: Path, loop: str = "python") -> tuple[subprocess.Popen[str], Path]:
     log = tmp_path / "long.rrd"
     # SIGINT back to its default in the child: a runner started in the background (SIGINT ignored)
     # would otherwise pass that on, and Python installs no Ctrl-C handler for an ignored SIGINT.
-    proc = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--duration", LONG_RUN_S, "--log", str(log)],
+    proc = subprocess.Popen([sys.executable, "-m", "hilbench", "run", "--duration", LONG_RUN_S, "--log", str(log),
+                             "--loop", loop],
                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
@@ -81,9 +84,10 @@ def assert_complete_and_aborted(log: Path, reason: str = "interrupted") -> repla
     return rec
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
-def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_path, sig):
-    proc, log = start_run(tmp_path)
+@pytest.mark.parametrize("sig, loop", [(signal.SIGINT, "python"), (signal.SIGTERM, "python"),
+                                       (signal.SIGINT, "compiled")], ids=["SIGINT", "SIGTERM", "SIGINT-compiled"])
+def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_path, sig, loop):
+    proc, log = start_run(tmp_path, loop)
     os.kill(proc.pid, sig)
     code, out, err = finish(proc)
     assert code == EXIT_FAIL, out + err
