@@ -41,7 +41,7 @@ QEMU_DEFS ?=
 INCLUDES := -Icore -Iapp -I$(dir $(PARAMS))
 
 WARN := -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wmissing-prototypes -Wstrict-prototypes
-HOST_CFLAGS := -std=c11 -O3 -fPIC -ffp-contract=off $(WARN) $(INCLUDES) -Iports/host -I$(PLANT_MODEL_DIR)
+HOST_CFLAGS := -std=c11 -O3 -fPIC -ffp-contract=off -DMPC_PARAM_CONST= $(WARN) $(INCLUDES) -Iports/host -I$(PLANT_MODEL_DIR)
 SAN_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
 	$(WARN) $(INCLUDES) -Iports/host -I$(PLANT_MODEL_DIR)
 ARM_CFLAGS := -std=gnu11 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -g \

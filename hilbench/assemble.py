@@ -18,12 +18,15 @@ from typing import TYPE_CHECKING, Iterator, Sequence
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design, design_from_config
 from hilbench.io.base import Transport
+from hilbench.errors import ConfigError
 from hilbench.loop.bench import Bench, Progress, RunOutcome
+from hilbench.loop.calibration import Calibrator
 from hilbench.loop.clock import Clock, VirtualClock
 from hilbench.loop.compiled import CompiledBench, LoopKind, choose_loop, loop_for_transport
 from hilbench.plants import make_plant
 from hilbench.record.base import EventKind, MemoryRecorder, Recorder, RecorderFailure, RunInfo
 from hilbench.record.interrupts import interrupt_reason, run_ending, run_scope
+from hilbench.scenario.schedule import Schedule, check_schedule
 from hilbench.scenario.status import RunStatus
 from hilbench.scenario.verdict import Verdict, evaluate
 from hilbench.targets import DEFAULT_TARGET, check_target, open_target
@@ -90,7 +93,8 @@ class _Recording:
 def run_scenario(config: BenchConfig, controller: str | None = None, duration_s: float | None = None,
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
                  design: Design | None = None, rig: "RigConfig | None" = None,
-                 target: str = DEFAULT_TARGET, loop: LoopKind | None = None) -> RunResult:
+                 target: str = DEFAULT_TARGET, loop: LoopKind | None = None, schedule: Schedule | None = None,
+                 pace: float | None = None) -> RunResult:
     """Run the scenario in lockstep on `target` (hilbench/targets/) running `controller` (default:
     the target's first, the C firmware), or, given a rig, in real time against the board behind
     the rig's transport (the board runs its own controller then).
@@ -99,12 +103,28 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
     applies (native plant, host C firmware on the emulated target, no rig) and the Python loop
     otherwise; asking for LoopKind.COMPILED where it cannot apply is a ConfigError.
 
+    schedule: timed changes (scenario/schedule.py) applied during the run; pace: run at this
+    multiple of wall-clock time (1.0 real time) instead of as fast as possible. Both run the
+    Python loop (the compiled core runs whole blocks in C); asking for --loop compiled with them
+    is a ConfigError.
+
     `recorders` see the whole run, then the verdict, and are closed last, whatever ends the run. A
     recorder that fails mid-run (a full disk) does not end the run: it is named in
     `recording_failures`, with an event in the others.
     """
     if rig is None:
         controller = check_target(target, controller)
+    schedule = schedule or Schedule(())
+    check_schedule(schedule, config, target, controller, realtime_rig=rig is not None)
+    if pace is not None and not (isinstance(pace, (int, float)) and 0 < pace < float("inf")):
+        raise ConfigError(f"--pace {pace!r}: expected a finite number > 0 (1.0: wall-clock pace, 0.25: slow motion)")
+    if pace is not None and rig is not None:
+        raise ConfigError("--pace: a rig runs in real time already")
+    if schedule or pace is not None:
+        if loop is LoopKind.COMPILED:
+            raise ConfigError("--loop compiled: not available with --schedule or --pace (they run the Python "
+                              "loop; leave --loop out)")
+        loop = LoopKind.PYTHON
     loop_kind = choose_loop(loop, config, controller if rig is None else BOARD_CONTROLLER, rig, target)
     design = design or design_from_config(config)
     memory = MemoryRecorder()
@@ -114,7 +134,13 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         if rig is None:
             transport: Transport = stack.enter_context(open_target(target, controller, config, design))
             loop_kind = loop_for_transport(loop_kind, loop, transport)
-            clock = VirtualClock()
+            if pace is None:
+                clock = VirtualClock()
+            else:
+                from hilbench.loop.realtime import PacedClock
+
+                clock = PacedClock(config.plant.dt, pace)
+                stack.callback(clock.stop)
             info = run_info(config, design, controller, transport.name, target=target)
         else:
             from hilbench.loop.realtime import WallClock
@@ -131,9 +157,16 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         stack.enter_context(recording.opened(info))
         # A target may drive the trigger itself (--target f446 with f446.start = "trigger").
         trigger = rig.trigger if rig is not None else getattr(transport, "trigger", None)
-        bench_type = CompiledBench if loop_kind is LoopKind.COMPILED else Bench
-        bench = bench_type(config, plant, transport, recording.recorders, clock=clock, progress=progress,
-                           trigger=trigger)
+        calibrator = None
+        if schedule:
+            firmware = getattr(getattr(transport, "mcu", None), "firmware", None)
+            calibrator = Calibrator(schedule, config, design, plant, firmware, recording.event)
+        if loop_kind is LoopKind.COMPILED:
+            bench: Bench = CompiledBench(config, plant, transport, recording.recorders, clock=clock, progress=progress,
+                                         trigger=trigger)
+        else:
+            bench = Bench(config, plant, transport, recording.recorders, clock=clock, progress=progress,
+                          trigger=trigger, calibrator=calibrator)
         try:
             outcome = bench.run(duration_s)
         finally:

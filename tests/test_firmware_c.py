@@ -174,7 +174,8 @@ def test_header_has_the_lab_sizes_and_float_arrays(config, design):
     assert f'#define MPC_DESIGN_HASH "{design.design_hash}"' in text
     assert "enum { POT_FULL_SCALE = 4095 };" in text
     for name in ("MPC_AOBS", "MPC_BOBS", "MPC_LO", "MPC_G_Z1T", "MPC_G_STEP", "MPC_K_Z1T", "MPC_K_STEP", "MPC_H", "MPC_H_INV", "MPC_NXV"):
-        assert f"const float {name}[" in text
+        assert f"MPC_PARAM_CONST float {name}[" in text
+    assert "#define MPC_PARAM_CONST const" in text   # flash on the MCU; the host port builds it writable
     assert "#define MPC_REBASE_STATE 2" in text   # the cart position: translation invariant
 
 

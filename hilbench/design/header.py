@@ -3,7 +3,7 @@
 The lab's automation tip: nothing is copied from the design into C by hand. `render_header`
 turns a `Design` (and the sensor constants of its config) into `mpc_params.h`: the sizes as
 macros (MPC_N_CONTROL, MPC_N_INEQ, ...), the potentiometer module's full-scale enum, and the
-matrices as `const float` arrays, each rounded once from the float64 design to float32 and
+matrices as `MPC_PARAM_CONST float` arrays (`const` but in the host port), each rounded once from the float64 design to float32 and
 printed with 9 significant digits so the C compiler reads back exactly that float32.
 
 The arrays are defined only in the one translation unit that defines MPC_PARAMS_IMPLEMENTATION
@@ -46,7 +46,7 @@ def _array(name: str, values: np.ndarray, per_line: int = 6) -> list[str]:
     rows = values.shape[-1] if values.ndim > 1 else per_line
     body = ["    {" + ", ".join(flat[i:i + rows]) + "}," if values.ndim > 1 else
             "    " + ", ".join(flat[i:i + rows]) + "," for i in range(0, len(flat), rows)]
-    return [f"const float {name}{dims} = {{", *body, "};"]
+    return [f"MPC_PARAM_CONST float {name}{dims} = {{", *body, "};"]
 
 
 def reference_ticks(steps: tuple[tuple[float, ...], ...], T: float) -> list[tuple[int, float]]:
@@ -116,6 +116,18 @@ def reference_gains(design: Design) -> dict[str, np.ndarray]:
     return {"G_Z1T": G_z1.T, "G_STEP": S.T, "K_Z1T": -(H_inv @ G_z1).T, "K_STEP": -(H_inv @ S).T}
 
 
+def design_arrays(design: Design) -> dict[str, np.ndarray]:
+    """The design's arrays of mpc_params.h by their C names (without MPC_), float64 before the one
+    rounding to float32: the header prints them, the host port's hil_load_design takes them."""
+    H_inv = np.linalg.inv(design.H)
+    H_inv = 0.5 * (H_inv + H_inv.T)   # the solver reads its rows as columns
+    gains = reference_gains(design)
+    return {"AOBS": design.Ad - design.Lo @ design.Cm, "BOBS": (design.Bd - design.Lo @ design.Dm).ravel(),
+            "LO": design.Lo, "NXV": design.Nx.ravel(), "NUV": np.array([float(design.Nu[0, 0])]),
+            "G_Z1T": gains["G_Z1T"], "G_STEP": gains["G_STEP"], "K_Z1T": gains["K_Z1T"], "K_STEP": gains["K_STEP"],
+            "H": design.H, "H_INV": H_inv}
+
+
 def feasible_point(Lineq: np.ndarray, mineq: np.ndarray) -> np.ndarray:
     """A strictly feasible u of Lineq u <= mineq (the Chebyshev centre, by LP), for the firmware's
     fallback: it never returns an infeasible u, whatever its dual solve did."""
@@ -147,24 +159,22 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
     s, c = config.sensors, config.controller
     nx, nz, ny = design.nx, design.nz, design.Cm.shape[0]
     N = design.N
-    Aobs = design.Ad - design.Lo @ design.Cm
-    Bobs = (design.Bd - design.Lo @ design.Dm).ravel()
-    H_inv = np.linalg.inv(design.H)
-    H_inv = 0.5 * (H_inv + H_inv.T)   # the solver reads its rows as columns
+    arrays = design_arrays(design)
+    Aobs, Bobs, H_inv = arrays["AOBS"], arrays["BOBS"], arrays["H_INV"]
     steps = reference_ticks(config.scenario.v_ref, design.T)
     rebase = position_state(design)
-    gains = reference_gains(design)
+    gains = arrays
     m_ineq = design.Lineq.shape[0] if general_inequalities else 0
     ineq_decl: list[str] = []
     ineq_def: list[str] = []
     if m_ineq:
         PLt = design.Lineq @ H_inv          # row r: H^-1 a_r (H^-1 symmetric)
         ineq_decl = [
-            "extern const float MPC_LINEQ[MPC_N_INEQ][MPC_N_CONTROL];",
-            "extern const float MPC_MINEQ[MPC_N_INEQ];",
-            "extern const float MPC_M_DUAL[MPC_N_INEQ][MPC_N_INEQ];   /* Lineq H^-1 Lineq' */",
-            "extern const float MPC_PLT[MPC_N_INEQ][MPC_N_CONTROL];   /* row r: H^-1 Lineq_r' */",
-            "extern const float MPC_U_FEASIBLE[MPC_N_CONTROL];       /* strictly feasible u */",
+            "extern MPC_PARAM_CONST float MPC_LINEQ[MPC_N_INEQ][MPC_N_CONTROL];",
+            "extern MPC_PARAM_CONST float MPC_MINEQ[MPC_N_INEQ];",
+            "extern MPC_PARAM_CONST float MPC_M_DUAL[MPC_N_INEQ][MPC_N_INEQ];   /* Lineq H^-1 Lineq' */",
+            "extern MPC_PARAM_CONST float MPC_PLT[MPC_N_INEQ][MPC_N_CONTROL];   /* row r: H^-1 Lineq_r' */",
+            "extern MPC_PARAM_CONST float MPC_U_FEASIBLE[MPC_N_CONTROL];       /* strictly feasible u */",
         ]
         ineq_def = [*_array("MPC_LINEQ", design.Lineq), *_array("MPC_MINEQ", design.mineq),
                     *_array("MPC_M_DUAL", PLt @ design.Lineq.T), *_array("MPC_PLT", PLt),
@@ -221,21 +231,27 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         "",
         "#include <stdint.h>",
         "",
+        "/* The design's arrays are const (flash on the MCU); the host port builds them writable",
+        " * (-DMPC_PARAM_CONST=) so hil_load_design can swap a redesign in during a run. */",
+        "#ifndef MPC_PARAM_CONST",
+        "#define MPC_PARAM_CONST const",
+        "#endif",
+        "",
         "extern const int32_t MPC_REF_TICK[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1];",
         "extern const float MPC_REF_VALUE[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1];",
-        "extern const float MPC_AOBS[MPC_NX][MPC_NX];      /* Ad - Lo Cm (eq. 8) */",
-        "extern const float MPC_BOBS[MPC_NX];              /* Bd - Lo Dm */",
-        "extern const float MPC_LO[MPC_NX][MPC_NY];        /* predictor gain */",
-        "extern const float MPC_NXV[MPC_NX];               /* Nx: steady state per unit v* */",
-        "extern const float MPC_NUV;                       /* Nu: steady input per unit v* */",
+        "extern MPC_PARAM_CONST float MPC_AOBS[MPC_NX][MPC_NX];      /* Ad - Lo Cm (eq. 8) */",
+        "extern MPC_PARAM_CONST float MPC_BOBS[MPC_NX];              /* Bd - Lo Dm */",
+        "extern MPC_PARAM_CONST float MPC_LO[MPC_NX][MPC_NY];        /* predictor gain */",
+        "extern MPC_PARAM_CONST float MPC_NXV[MPC_NX];               /* Nx: steady state per unit v* */",
+        "extern MPC_PARAM_CONST float MPC_NUV;                       /* Nu: steady input per unit v* */",
         "/* g = Gamma k (eq. 17) and u_unc = -H^-1 g, from z1 and the steps of v* in the preview",
         " * (reference_gains in design/header.py); row j is the N-vector that multiplies scalar j. */",
-        "extern const float MPC_G_Z1T[MPC_NZ][MPC_N_CONTROL];",
-        "extern const float MPC_G_STEP[MPC_N_PREVIEW][MPC_N_CONTROL];",
-        "extern const float MPC_K_Z1T[MPC_NZ][MPC_N_CONTROL];",
-        "extern const float MPC_K_STEP[MPC_N_PREVIEW][MPC_N_CONTROL];",
-        "extern const float MPC_H[MPC_N_CONTROL][MPC_N_CONTROL];",
-        "extern const float MPC_H_INV[MPC_N_CONTROL][MPC_N_CONTROL];",
+        "extern MPC_PARAM_CONST float MPC_G_Z1T[MPC_NZ][MPC_N_CONTROL];",
+        "extern MPC_PARAM_CONST float MPC_G_STEP[MPC_N_PREVIEW][MPC_N_CONTROL];",
+        "extern MPC_PARAM_CONST float MPC_K_Z1T[MPC_NZ][MPC_N_CONTROL];",
+        "extern MPC_PARAM_CONST float MPC_K_STEP[MPC_N_PREVIEW][MPC_N_CONTROL];",
+        "extern MPC_PARAM_CONST float MPC_H[MPC_N_CONTROL][MPC_N_CONTROL];",
+        "extern MPC_PARAM_CONST float MPC_H_INV[MPC_N_CONTROL][MPC_N_CONTROL];",
         *ineq_decl,
         "",
         "#ifdef MPC_PARAMS_IMPLEMENTATION",
@@ -247,7 +263,7 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         *_array("MPC_BOBS", Bobs),
         *_array("MPC_LO", design.Lo),
         *_array("MPC_NXV", design.Nx.ravel()),
-        f"const float MPC_NUV = {_f32(float(design.Nu[0, 0]))};",
+        f"MPC_PARAM_CONST float MPC_NUV = {_f32(float(design.Nu[0, 0]))};",
         *_array("MPC_G_Z1T", gains["G_Z1T"]),
         *_array("MPC_G_STEP", gains["G_STEP"]),
         *_array("MPC_K_Z1T", gains["K_Z1T"]),

@@ -23,7 +23,7 @@ from __future__ import annotations
 import gc
 import time
 from dataclasses import dataclass
-from typing import Callable, Sequence
+from typing import TYPE_CHECKING, Callable, Sequence
 
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import HilbenchError, TransportError
@@ -37,6 +37,9 @@ from hilbench.rig.schema import TriggerConfig
 from hilbench.scenario.reference import StepReference
 from hilbench.scenario.status import RunStatus
 from hilbench.sensors.signals import SensorSuite
+
+if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.loop.calibration import Calibrator
 
 Progress = Callable[[float, float], None]
 BLOCK_SECONDS = 0.1   # recorders get a block of samples ten times per simulated second
@@ -56,9 +59,10 @@ class Bench:
 
     def __init__(self, config: BenchConfig, plant: Plant, transport: Transport, recorders: Sequence[Recorder],
                  clock: Clock | None = None, progress: Progress | None = None,
-                 trigger: TriggerConfig | None = None) -> None:
+                 trigger: TriggerConfig | None = None, calibrator: "Calibrator | None" = None) -> None:
         """`recorders` are open already (their owner closes them); `trigger`: a rig's PA12 settings,
-        None in lockstep (the MCU pulls PA12 within 1000 frames or the run faults)."""
+        None in lockstep (the MCU pulls PA12 within 1000 frames or the run faults); `calibrator`:
+        a schedule's timed changes (loop/calibration.py), applied at plant-tick boundaries."""
         self.config = config
         self.plant = plant
         self.transport = transport
@@ -66,6 +70,7 @@ class Bench:
         self.clock = clock or VirtualClock()
         self.progress = progress
         self.trigger = trigger
+        self.calibrator = calibrator
         self.sensors = SensorSuite(config.sensors, config.robot, seed=config.plant.seed)
         self.reference = StepReference(config.scenario.v_ref)
         self.t_s = 0.0
@@ -165,8 +170,11 @@ class Bench:
         edges_of, volts_of, level_high = encoder.edges, pot.volts, trigger.level_high
         plant_row, mcu_row, armature_volts = plant_buf.append, mcu_buf.append, motor.armature_volts
         t, u, i = 0.0, 0.0, 0
+        calibrator = self.calibrator
         while i <= steps:
             t = self.t_s = i * dt   # kept on self: an interrupt's stop event is stamped where it landed
+            if calibrator is not None and calibrator.due(t):
+                state = calibrator.apply(t, state)   # before the exchange: the next task tick sees it
             late = wait(t)
             overrun = 0.0
             if clock.overran:   # a wall clock found this deadline passed (never in lockstep)

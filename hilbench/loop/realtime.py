@@ -185,3 +185,22 @@ class WallClock(Clock):
         return RealtimeStats(self._n, self.overruns, self.missed_ticks, q(late, 0.5), q(late, 0.99),
                              float(late.max()) if late.size else 0.0, q(comp, 0.5), q(comp, 0.99),
                              float(comp.max()) if comp.size else 0.0, tuple(self.notes))
+
+
+class PacedClock(WallClock):
+    """The lockstep bench at a multiple of wall-clock pace (`hilbench run --pace`): simulated
+    time t_s is due at t0 + t_s / pace (1.0: real time, a person can interact; 0.25: slow
+    motion, 4 wall seconds per simulated second). Lateness is in wall seconds; a tick the
+    machine could not keep up with is skipped as on a rig (policy skip)."""
+
+    def __init__(self, period_s: float, pace: float) -> None:
+        if not pace > 0 or pace != pace or pace == float("inf"):
+            raise ValueError(f"pace {pace!r}: expected a finite number > 0")
+        super().__init__(period_s / pace, policy="skip")
+        self.pace = pace
+
+    def wait_until(self, t_s: float) -> float:
+        return super().wait_until(t_s / self.pace)
+
+    def summary(self) -> str:
+        return f"paced at {self.pace:g} x wall-clock time; " + super().summary()

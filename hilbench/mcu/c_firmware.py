@@ -23,9 +23,11 @@ import subprocess
 from pathlib import Path
 from typing import Sequence
 
+import numpy as np
+
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
-from hilbench.design.header import header_hash, write_header
+from hilbench.design.header import design_arrays, header_hash, write_header
 from hilbench.errors import FirmwareError
 from hilbench.frames import Telemetry
 from hilbench.mcu.firmware import Firmware
@@ -36,6 +38,10 @@ FIRMWARE_DIR = source_dir("firmware")   # the checkout's firmware/, or the wheel
 BUILD_ROOT_ENV = "HILBENCH_FIRMWARE_BUILD"
 LIBRARY_NAME = "libhilfw.so"
 U32_MAX = 0xFFFFFFFF
+# Libraries whose design arrays a live redesign overwrote: ctypes maps a library once per
+# process, so the next firmware loaded from it puts its own design back first.
+_SWAPPED_LIBRARIES: set[Path] = set()
+_LOAD_ORDER = ("AOBS", "BOBS", "LO", "NXV", "NUV", "G_Z1T", "G_STEP", "K_Z1T", "K_STEP", "H", "H_INV")
 
 
 def default_build_root() -> Path:
@@ -152,6 +158,10 @@ class CFirmware(Firmware):
         self._reply = ctypes.create_string_buffer(256)
         self.regs = Registers()
         self._closed = False
+        self.general_inequalities = general_inequalities
+        self.built_design = design     # the design compiled into the library
+        if self.library_path in _SWAPPED_LIBRARIES:
+            self._load_arrays(design)
 
     def _bind(self, lib: ctypes.CDLL) -> None:
         p = ctypes.c_void_p
@@ -165,6 +175,7 @@ class CFirmware(Firmware):
                 ("hil_theta_rad", ctypes.c_float, [ctypes.c_uint32]),
                 ("hil_volts_to_dac", ctypes.c_uint32, [ctypes.c_float]),
                 ("hil_count_delta", ctypes.c_int32, [ctypes.c_uint32, ctypes.c_uint32]),
+                ("hil_load_design", ctypes.c_uint32, [p, p, p, p, p, ctypes.c_float, p, p, p, p, p, p]),
                 ("hil_qp_bench", ctypes.c_double, [p, ctypes.c_uint32, ctypes.c_uint32, p, p])):
             try:
                 fn = getattr(lib, name)
@@ -237,6 +248,33 @@ class CFirmware(Firmware):
         r.tim_cnt, r.adc_dr, r.pa12_idr = c.tim_cnt, c.adc_dr, c.pa12_idr
         self._outputs_from_c()
 
+    def load_design(self, design: Design) -> None:
+        """Swap a redesign (new Qy, Ru) in at a tick boundary through the host port's
+        hil_load_design; the estimate and the warm start carry over. A design of other sizes
+        (another horizon) or a build with general inequalities is refused with a FirmwareError
+        and the firmware keeps the design it had."""
+        self._check_open()
+        if design.N != self.built_design.N or design.nx != self.built_design.nx:
+            raise FirmwareError(f"controller.horizon = {design.N}: the C firmware was built for N = "
+                                f"{self.built_design.N} (MPC_N_CONTROL is a compile-time size); only Qy and Ru "
+                                "change during a run")
+        if self.general_inequalities:
+            raise FirmwareError("the C firmware was built with general inequalities; its design is not swappable")
+        self._load_arrays(design)
+        self.design = design
+
+    def _load_arrays(self, design: Design) -> None:
+        arrays = design_arrays(design)
+        buffers = [np.ascontiguousarray(arrays[name], dtype=np.float32).ravel() for name in _LOAD_ORDER]
+        ptrs = [b.ctypes.data_as(ctypes.c_void_p) for b in buffers]
+        nuv = ctypes.c_float(float(buffers[4][0]))
+        if self._lib.hil_load_design(self._instance, *ptrs[:4], nuv, *ptrs[5:]) != 0:
+            raise FirmwareError(f"{self.library_path}: hil_load_design refused the design")
+        if design is self.built_design:
+            _SWAPPED_LIBRARIES.discard(self.library_path)
+        else:
+            _SWAPPED_LIBRARIES.add(self.library_path)
+
     @property
     def library(self) -> ctypes.CDLL:
         """The loaded host library (tests and tools/bench_qp.py call its hil_* exports)."""
@@ -244,4 +282,6 @@ class CFirmware(Firmware):
 
     def close(self) -> None:
         # The library stays mapped (ctypes cannot unload safely); the instance block is ours.
+        if not self._closed and self.design is not self.built_design:
+            self._load_arrays(self.built_design)   # the next firmware of this library finds its own design
         self._closed = True

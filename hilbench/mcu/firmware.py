@@ -105,6 +105,19 @@ class PythonFirmware(Firmware):
         self.running = False
         self._reset_task()
 
+    def load_design(self, design: Design) -> None:
+        """Swap a redesign in at a tick boundary: the estimate, the stored input and the warm start
+        carry over (a new horizon restarts the warm start, whose length it changes)."""
+        old_n = self.design.N
+        self.design = design
+        self.qp = BoxQP(design.H, np.full(design.N, design.u_min), np.full(design.N, design.u_max),
+                        max_iter=self.qp.max_iter)
+        self.Aobs = design.Ad - design.Lo @ design.Cm
+        self.Bobs = (design.Bd - design.Lo @ design.Dm).ravel()
+        self.Nx, self.Nu = design.Nx.ravel(), float(design.Nu[0, 0])
+        if design.N != old_n:
+            self.status = np.zeros(design.N, dtype=int)
+
     def _reset_task(self) -> None:
         self.tick_count = 0
         self.mu = np.zeros(self.design.nx)

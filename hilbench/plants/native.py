@@ -45,6 +45,25 @@ class NativeRobotPlant(Plant):
         self._h = math.nan
         self._coef = etd_coefficients(self._c, 1e-3)
 
+    def set_robot(self, robot: RobotConfig) -> None:
+        """New physical parameters from the next step on (a live change; the state carries over)."""
+        self.model = RobotModel(robot)
+        self._c = -robot.R / robot.L
+        self._h = math.nan   # the ETD coefficients depend on R / L
+
+    def push(self, impulse_ns: float) -> PlantOutputs:
+        """A horizontal impulse of `impulse_ns` N s on the pendulum's centre of mass, now: the
+        velocities jump by M(theta)^-1 [J; J l cos(theta)] (the impulse's generalised forces on
+        x and theta). Returns the new state."""
+        m = self.model
+        v, w, x, th, i = self.state
+        c = math.cos(th)
+        m12 = m.mpl * c
+        fx, fth = impulse_ns, impulse_ns * m.params.l * c
+        det = m.m_total * m.J_pivot - m12 * m12
+        self.state = (v + (m.J_pivot * fx - m12 * fth) / det, w + (m.m_total * fth - m12 * fx) / det, x, th, i)
+        return self.state
+
     def _reset(self, seed: int | None) -> PlantOutputs:
         self.state = self.initial
         return self.state

@@ -93,6 +93,8 @@ class EventKind(StrEnum):
     FAULT = RunStatus.FAULT.value
     RECORDING = "recording"   # a recorder failed mid-run (a full disk)
     WARNING = "warning"       # a rule check of an emulated target (--target f446) found a problem
+    CALIBRATION = "calibration"   # a scheduled change applied during the run (old -> new values, a push)
+    REFUSED = "refused"       # a scheduled change the firmware could not take; the run went on without it
     VERDICT = "verdict"
 
 

@@ -62,6 +62,38 @@ uint32_t hil_console(hil_instance_t *h, const char *line, char *out, uint32_t ou
     return mpc_app_console(&h->app, line, out, out_size);
 }
 
+static void copy_floats(float *dst, const float *src, uint32_t n)
+{
+    for (uint32_t i = 0; i < n; ++i) {
+        dst[i] = src[i];
+    }
+}
+
+uint32_t hil_load_design(hil_instance_t *h, const float *aobs, const float *bobs, const float *lo,
+                         const float *nxv, float nuv, const float *g_z1t, const float *g_step,
+                         const float *k_z1t, const float *k_step, const float *h_mat, const float *h_inv)
+{
+    (void)h;   /* the arrays are the build's (one instance per library in the bench) */
+#if MPC_N_INEQ > 0
+    (void)aobs; (void)bobs; (void)lo; (void)nxv; (void)nuv; (void)g_z1t; (void)g_step; (void)k_z1t;
+    (void)k_step; (void)h_mat; (void)h_inv;
+    return 1u;
+#else
+    copy_floats(&MPC_AOBS[0][0], aobs, MPC_NX * MPC_NX);
+    copy_floats(MPC_BOBS, bobs, MPC_NX);
+    copy_floats(&MPC_LO[0][0], lo, MPC_NX * MPC_NY);
+    copy_floats(MPC_NXV, nxv, MPC_NX);
+    MPC_NUV = nuv;
+    copy_floats(&MPC_G_Z1T[0][0], g_z1t, MPC_NZ * MPC_N_CONTROL);
+    copy_floats(&MPC_G_STEP[0][0], g_step, MPC_N_PREVIEW * MPC_N_CONTROL);
+    copy_floats(&MPC_K_Z1T[0][0], k_z1t, MPC_NZ * MPC_N_CONTROL);
+    copy_floats(&MPC_K_STEP[0][0], k_step, MPC_N_PREVIEW * MPC_N_CONTROL);
+    copy_floats(&MPC_H[0][0], h_mat, MPC_N_CONTROL * MPC_N_CONTROL);
+    copy_floats(&MPC_H_INV[0][0], h_inv, MPC_N_CONTROL * MPC_N_CONTROL);
+    return 0u;
+#endif
+}
+
 void hil_tick(hil_instance_t *h, mpc_telemetry_t *out)
 {
     *out = *mpc_app_tick(&h->app);

@@ -40,6 +40,15 @@ HIL_EXPORT void hil_power_on(hil_instance_t *h);
 HIL_EXPORT uint32_t hil_console(hil_instance_t *h, const char *line, char *out, uint32_t out_size);
 HIL_EXPORT void hil_tick(hil_instance_t *h, mpc_telemetry_t *out);
 HIL_EXPORT uint32_t hil_serial_read(hil_instance_t *h, char *out, uint32_t out_size);
+/* Swap a redesign in (live calibration of Qy, Ru): the design arrays of mpc_params.h, row-major
+ * float32 in the header's layout and sizes, copied over the build's own at a tick boundary (call
+ * it between two hil_tick). The estimate, the stored input and the QP warm start carry over, as
+ * they would if the new design had been running; the sizes (N, nx) are the build's and cannot
+ * change. Returns 0, or 1 if the build uses general inequalities (MPC_N_INEQ > 0: not swappable). */
+HIL_EXPORT uint32_t hil_load_design(hil_instance_t *h, const float *aobs, const float *bobs, const float *lo,
+                                    const float *nxv, float nuv, const float *g_z1t, const float *g_step,
+                                    const float *k_z1t, const float *k_step, const float *h_mat,
+                                    const float *h_inv);
 /* Conversions, exported for the tests. */
 HIL_EXPORT float hil_theta_rad(uint32_t adc_code);
 HIL_EXPORT uint32_t hil_volts_to_dac(float u_volts);

@@ -1,0 +1,88 @@
+"""Loop layer: a schedule's changes applied to a running bench, at plant-tick boundaries.
+
+The bench asks `due(t_s)` every tick (one float compare) and calls `apply(t_s, state)` when a
+change is due, before that tick's exchange with the MCU, so a redesign is in place for the next
+task tick of the firmware. Every change is an event (EventKind.CALIBRATION) with its old and new
+values; a change the firmware cannot take (a design that does not fit the MCU, another horizon
+in the C firmware's build) is an EventKind.REFUSED event and the run goes on with what it had.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Callable
+
+from hilbench.config.schema import BenchConfig
+from hilbench.design.design import Design, design_from_config
+from hilbench.errors import HilbenchError
+from hilbench.plants.base import Plant, PlantOutputs
+from hilbench.record.base import EventKind
+from hilbench.scenario.schedule import Change, ChangeKind, Schedule
+
+EventSink = Callable[[float, str, str], None]
+
+
+def _shown(value: Any) -> str:
+    if isinstance(value, tuple) and value and isinstance(value[0], tuple):
+        return "[" + ", ".join("[" + ", ".join(f"{v:g}" for v in row) + "]" for row in value) + "]"
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+class Calibrator:
+    """Applies a schedule to this run's plant and firmware; `config`/`design` follow the changes."""
+
+    def __init__(self, schedule: Schedule, config: BenchConfig, design: Design, plant: Plant,
+                 firmware: Any, event: EventSink) -> None:
+        """firmware: the emulated MCU's firmware (with load_design), or None where the controller
+        cannot be changed (check_schedule refused such a schedule before the run)."""
+        self.pending = list(schedule.changes)
+        self.config = config
+        self.design = design
+        self.plant = plant
+        self.firmware = firmware
+        self.event = event
+        self.next_t_s = self.pending[0].t_s if self.pending else float("inf")
+
+    def due(self, t_s: float) -> bool:
+        return t_s >= self.next_t_s - 1e-9
+
+    def apply(self, t_s: float, state: PlantOutputs) -> PlantOutputs:
+        """Every change due at t_s, in schedule order; returns the plant's state after them."""
+        while self.pending and self.pending[0].t_s <= t_s + 1e-9:
+            change = self.pending.pop(0)
+            state = self._apply(t_s, change, state)
+        self.next_t_s = self.pending[0].t_s if self.pending else float("inf")
+        return state
+
+    def _apply(self, t_s: float, change: Change, state: PlantOutputs) -> PlantOutputs:
+        if change.kind is ChangeKind.PUSH:
+            state = self.plant.push(change.value)   # type: ignore[attr-defined]
+            self.event(t_s, EventKind.CALIBRATION, f"push {change.value:g} N s on the pendulum "
+                       f"(omega {state[1]:.4g} rad/s after it)")
+            return state
+        section = getattr(self.config, change.section)
+        old = getattr(section, change.name)
+        what = f"{change.key}: {_shown(old)} -> {_shown(change.value)}"
+        new_config = dataclasses.replace(self.config, **{
+            change.section: dataclasses.replace(section, **{change.name: change.value})})
+        if change.section == "robot":
+            self.plant.set_robot(new_config.robot)   # type: ignore[attr-defined]
+            self.config = new_config
+            self.event(t_s, EventKind.CALIBRATION, what)
+            return state
+        design = design_from_config(new_config)   # check_schedule made this design before the run
+        memory = design.firmware_memory()
+        if not memory.fits:
+            self.event(t_s, EventKind.REFUSED, f"{what} refused: the design would need {memory.report()}; "
+                       f"the run goes on with design {self.design.design_hash}")
+            return state
+        try:
+            self.firmware.load_design(design)
+        except HilbenchError as exc:
+            self.event(t_s, EventKind.REFUSED, f"{what} refused: {exc}; the run goes on with design "
+                       f"{self.design.design_hash}")
+            return state
+        self.event(t_s, EventKind.CALIBRATION, f"{what} (design {self.design.design_hash} -> {design.design_hash}, "
+                   "swapped in at this tick)")
+        self.config, self.design = new_config, design
+        return state
