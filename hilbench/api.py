@@ -32,6 +32,7 @@ if TYPE_CHECKING:   # pragma: no cover
     from hilbench.design.design import Design
     from hilbench.record.base import Recorder
     from hilbench.rig.schema import RigConfig
+    from hilbench.scenario.schedule import ScheduleLike
     from hilbench.scenario.status import RunStatus
     from hilbench.scenario.verdict import Verdict
 
@@ -385,7 +386,8 @@ def result_of(plan: RunPlan, run: "RunResult", recording: Path | None, started_u
 def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | None = None,
         target: str | None = None, elf: PathLike | None = None, rig: PathLike | None = None,
         ports: Mapping[str, str] | Sequence[str] | str | None = None, duration: float | None = None,
-        record: bool | PathLike | None = None) -> Result:
+        record: bool | PathLike | None = None, schedule: "ScheduleLike" = None,
+        pace: float | None = None) -> Result:
     """Run the scenario and judge it, as `hilbench run` does.
 
     config: a bench TOML path, a config from `load_config`, or None (the packaged default).
@@ -396,14 +398,20 @@ def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | N
     rig, ports: a real-time rig TOML and its ports (`{"shim": "/dev/ttyACM0"}`) instead of a target.
     duration: simulated seconds (default scenario.duration).
     record: None/False no recording, True a new file under runs/ ($HILBENCH_RUNS_DIR), or a path.
+    schedule: timed changes during the run (`hilbench run --schedule`): a schedule file's path, a
+    list of its lines (`["at 12 s set controller.Ru = 0.05", "at 15 s push 0.2 N s"]`) or a Schedule.
+    pace: run at this multiple of wall-clock time (`--pace`; None: as fast as possible).
 
     Raises ConfigError for anything wrong before the run starts, RunFault if the run could not
     be carried out; a failed verdict is a Result with passed False.
     """
-    from hilbench.assemble import run_scenario
+    from hilbench.assemble import check_live_run, run_scenario
+    from hilbench.scenario.schedule import as_schedule
 
     plan = plan_run(config, set=set, controller=controller, target=target, elf=elf, rig=rig, ports=ports,
                     duration=duration)
+    timed = as_schedule(schedule)
+    check_live_run(plan.config, timed, pace, plan.target, plan.controller, plan.rig, None)
     recorders: list[Recorder] = []
     recording: Path | None = None
     if record:
@@ -416,7 +424,7 @@ def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | N
     started = time.time()
     try:
         done = run_scenario(plan.config, controller=plan.controller, duration_s=plan.duration_s, rig=plan.rig,
-                            recorders=recorders, target=plan.target, design=plan.design)
+                            recorders=recorders, target=plan.target, design=plan.design, schedule=timed, pace=pace)
     except (ConfigError, DesignError, OutputError, RecordingError):
         raise   # bad input or an output that cannot be written: exit 2 in the CLI, as they are
     except HilbenchError as exc:

@@ -90,6 +90,24 @@ class _Recording:
         return tuple(r.failure for r in self.recorders if r.failure is not None)
 
 
+def check_live_run(config: BenchConfig, schedule: Schedule, pace: float | None, target: str,
+                   controller: str | None, rig: "RigConfig | None", loop: LoopKind | None) -> LoopKind | None:
+    """What --schedule and --pace need, checked before anything runs (ConfigError: exit 2); returns
+    the loop to ask for: both run the Python loop (the compiled core runs whole blocks in C)."""
+    check_schedule(schedule, config, target, controller, realtime_rig=rig is not None)
+    if pace is not None and (isinstance(pace, bool) or not isinstance(pace, (int, float))
+                             or not 0 < pace < float("inf")):
+        raise ConfigError(f"--pace {pace!r}: expected a finite number > 0 (1.0: wall-clock pace, 0.25: slow motion)")
+    if pace is not None and rig is not None:
+        raise ConfigError("--pace: a rig runs in real time already")
+    if schedule or pace is not None:
+        if loop is LoopKind.COMPILED:
+            raise ConfigError("--loop compiled: not available with --schedule or --pace (they run the Python "
+                              "loop; leave --loop out)")
+        return LoopKind.PYTHON
+    return loop
+
+
 def run_scenario(config: BenchConfig, controller: str | None = None, duration_s: float | None = None,
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
                  design: Design | None = None, rig: "RigConfig | None" = None,
@@ -115,16 +133,7 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
     if rig is None:
         controller = check_target(target, controller)
     schedule = schedule or Schedule(())
-    check_schedule(schedule, config, target, controller, realtime_rig=rig is not None)
-    if pace is not None and not (isinstance(pace, (int, float)) and 0 < pace < float("inf")):
-        raise ConfigError(f"--pace {pace!r}: expected a finite number > 0 (1.0: wall-clock pace, 0.25: slow motion)")
-    if pace is not None and rig is not None:
-        raise ConfigError("--pace: a rig runs in real time already")
-    if schedule or pace is not None:
-        if loop is LoopKind.COMPILED:
-            raise ConfigError("--loop compiled: not available with --schedule or --pace (they run the Python "
-                              "loop; leave --loop out)")
-        loop = LoopKind.PYTHON
+    loop = check_live_run(config, schedule, pace, target, controller, rig, loop)
     loop_kind = choose_loop(loop, config, controller if rig is None else BOARD_CONTROLLER, rig, target)
     design = design or design_from_config(config)
     memory = MemoryRecorder()

@@ -109,6 +109,14 @@ def build_parser() -> argparse.ArgumentParser:
                      "the C firmware; the default where it applies: native plant, --controller c, --target emulated, "
                      "no rig) or python (hilbench/loop/bench.py, every bench; the compiled core's oracle). "
                      "--loop compiled where it cannot apply exits 2 and says why")
+    run.add_argument("--pace", type=float, metavar="X", default=None,
+                     help="run the lockstep bench at X times wall-clock pace (1.0: real time, so a person can "
+                     "watch and interact; 0.25: slow motion) instead of as fast as possible (the default); "
+                     "runs the Python loop")
+    run.add_argument("--schedule", metavar="FILE", default=None,
+                     help="timed changes during the run, one a line: `at 12 s set controller.Ru = 0.05`, "
+                     "`at 8 s set robot.mp = 0.25`, `at 15 s push 0.2 N s` (README: Live changes). Controller "
+                     "changes only on --target emulated; runs the Python loop")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
@@ -294,9 +302,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
     plan = plan_run(args.config, set=overrides, controller=args.controller, target=args.target, elf=args.elf,
                     rig=args.rig, ports=args.port, duration=args.duration)
     config, rig, controller, target_name = plan.config, plan.rig, plan.controller, plan.target
+    from hilbench.assemble import check_live_run
     from hilbench.loop.compiled import LoopKind, choose_loop
-    loop = choose_loop(LoopKind(args.loop) if args.loop else None, config, controller or "board", rig,
-                       target_name)   # exit 2 before anything runs
+    from hilbench.scenario.schedule import Schedule, load_schedule
+    schedule = load_schedule(args.schedule) if args.schedule else Schedule(())
+    requested = check_live_run(config, schedule, args.pace, target_name, controller, rig,
+                               LoopKind(args.loop) if args.loop else None)
+    loop = choose_loop(requested, config, controller or "board", rig, target_name)   # exit 2 before anything runs
     out = sys.stderr if args.json == "-" else sys.stdout   # `--json -`: stdout carries the JSON only
     progress = _ProgressLine()
     exports = _export_recorders(args)   # before the viewer starts: a bad path must not leave one running
@@ -304,7 +316,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     recorders += exports
     if rig is None:
         print(f"hilbench run: {config.name} ({config.source}), controller {controller}, "
-              f"{target_named(target_name).description}, lockstep ({loop.value} loop)", file=out)
+              f"{target_named(target_name).description}, lockstep ({loop.value} loop"
+              + (f", paced at {args.pace:g} x wall-clock time" if args.pace is not None else "") + ")", file=out)
+        if schedule:
+            print(f"  schedule: {len(schedule.changes)} changes from {schedule.source}", file=out)
         if plan.elf is not None:
             print(f"  ELF {plan.elf[0]} (sha256 {plan.elf[1]})", file=out)
     else:
@@ -322,7 +337,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
         with _sigterm_as_interrupt(), run_scope():
             started = time.time()
             result = run_scenario(config, controller=controller, duration_s=plan.duration_s, progress=progress,
-                                  rig=rig, recorders=recorders, target=target_name, design=plan.design, loop=loop)
+                                  rig=rig, recorders=recorders, target=target_name, design=plan.design, loop=loop,
+                                  schedule=schedule, pace=args.pace)
             progress.done()
             code = _report_run(args, plan, result, recorder, started, out)
             _report_exports(exports)

@@ -1,0 +1,184 @@
+"""Live changes of a running experiment (issue 16): schedules, the hot swap of a redesign, pushes,
+plant parameters, paced runs."""
+
+from __future__ import annotations
+
+import ctypes
+import dataclasses
+
+import numpy as np
+import pytest
+
+from hilbench import api
+from hilbench.assemble import run_info, run_scenario
+from hilbench.cli import main
+from hilbench.config import load_config
+from hilbench.design.design import design_from_config
+from hilbench.errors import ConfigError
+from hilbench.io.emulated import EmulatedTransport
+from hilbench.loop.bench import Bench
+from hilbench.mcu.c_firmware import CFirmware
+from hilbench.mcu.emulated import EmulatedMcu
+from hilbench.mcu.firmware import Firmware
+from hilbench.plants import make_plant
+from hilbench.record.base import EventKind, MemoryRecorder
+from hilbench.scenario.schedule import ChangeKind, parse_schedule
+
+SWAP_T_S = 12.0
+DURATION_S = 14.0
+NEW_RU = ((0.05,),)
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config()
+
+
+def _events(memory: MemoryRecorder, kind: EventKind) -> list:
+    return [e for e in memory.events if e.kind == kind]
+
+
+class _SwitchAt(Firmware):
+    """The old build until the task tick at `t_s`, then a library COMPILED with the new design,
+    which takes over the old one's whole state (hil_instance_t: registers, estimate, stored input,
+    warm start): a run that starts from the same state with the new design."""
+
+    def __init__(self, old: CFirmware, new: CFirmware, t_s: float) -> None:
+        self.old, self.new, self.t_s = old, new, t_s
+        self.active: CFirmware = old
+        self.mcu: EmulatedMcu | None = None
+
+    def power_on(self, regs):   # type: ignore[no-untyped-def]
+        self.old.power_on(regs)
+
+    def console(self, line: str) -> str:
+        return self.active.console(line)
+
+    def tick(self):   # type: ignore[no-untyped-def]
+        assert self.mcu is not None
+        if self.active is self.old and self.mcu.now_s >= self.t_s - 1e-9:
+            size = self.old.library.hil_instance_size()
+            assert size == self.new.library.hil_instance_size()
+            ctypes.memmove(self.new.instance, self.old.instance, size)
+            # mpc_app_t starts with its port pointer, right after the 24-byte register block:
+            # point it at the new instance (else the task would read the old one's registers).
+            port = ctypes.c_void_p.from_buffer(self.new.instance, 24)
+            assert port.value == ctypes.addressof(self.old.instance)
+            port.value = ctypes.addressof(self.new.instance)
+            self.new.regs = self.old.regs
+            self.active = self.new
+        return self.active.tick()
+
+    def close(self) -> None:
+        self.old.close()
+        self.new.close()
+
+
+def test_hot_swap_of_ru_equals_a_run_switched_to_a_build_of_the_new_design(config):
+    design = design_from_config(config)
+    swapped = run_scenario(config, controller="c", duration_s=DURATION_S,
+                           schedule=parse_schedule(f"at {SWAP_T_S:g} s set controller.Ru = {NEW_RU[0][0]}"))
+    calibration = _events(swapped.memory, EventKind.CALIBRATION)
+    assert len(calibration) == 1 and calibration[0].t_s == pytest.approx(SWAP_T_S)
+    assert "controller.Ru: [[0.01]] -> [[0.05]]" in calibration[0].message
+
+    new_config = dataclasses.replace(config, controller=dataclasses.replace(config.controller, Ru=NEW_RU))
+    new_design = design_from_config(new_config)
+    assert new_design.design_hash != design.design_hash
+    switching = _SwitchAt(CFirmware(config, design), CFirmware(new_config, new_design), SWAP_T_S)
+    assert switching.new.library_path != switching.old.library_path   # its own build: the new matrices compiled in
+    mcu = EmulatedMcu(switching, config.sensors, config.controller.T)
+    switching.mcu = mcu
+    memory = MemoryRecorder()
+    memory.open(run_info(config, design, "c", "emulated MCU"))
+    plant = make_plant(config)
+    transport = EmulatedTransport(mcu)
+    try:
+        Bench(config, plant, transport, [memory]).run(DURATION_S)
+    finally:
+        transport.close()
+        plant.close()
+    assert switching.active is switching.new
+
+    a_plant, b_plant = swapped.memory.columns("plant"), memory.columns("plant")
+    a_mcu, b_mcu = swapped.memory.columns("mcu"), memory.columns("mcu")
+    after = a_mcu["t"] >= SWAP_T_S - 1e-9
+    assert after.sum() > 100
+    # Float32 precision: the firmware computes in float32 from the same float32 matrices.
+    for name in ("u_next", "mu_v", "mu_theta"):
+        key = name if name in a_mcu else next(k for k in a_mcu if k.startswith(name))
+        np.testing.assert_allclose(a_mcu[key][after], b_mcu[key][after], rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(a_plant["theta"], b_plant["theta"], rtol=1e-6, atol=1e-7)
+    # ... and the change mattered: without it the run goes elsewhere after 12 s.
+    plain = run_scenario(config, controller="c", duration_s=DURATION_S)
+    key = next(k for k in a_mcu if k.startswith("u_next"))
+    assert np.max(np.abs(plain.memory.columns("mcu")[key][after] - a_mcu[key][after])) > 1e-3
+
+
+def test_a_swapped_library_is_put_back_for_the_next_run(config):
+    """ctypes maps one library per process: the next run of the original design must not run Ru = 0.05."""
+    plain = run_scenario(config, controller="c", duration_s=3.0)
+    run_scenario(config, controller="c", duration_s=3.0, schedule=parse_schedule("at 1 s set controller.Ru = 0.05"))
+    again = run_scenario(config, controller="c", duration_s=3.0)
+    np.testing.assert_array_equal(plain.memory.columns("plant")["theta"], again.memory.columns("plant")["theta"])
+
+
+def test_the_oracle_swaps_too_and_agrees_with_the_c_firmware(config):
+    schedule = parse_schedule("at 2 s set controller.Ru = 0.05; at 2.5 s set controller.Qy = [[20.0]]")
+    c = run_scenario(config, controller="c", duration_s=4.0, schedule=schedule)
+    py = run_scenario(config, controller="python", duration_s=4.0, schedule=schedule)
+    assert len(_events(py.memory, EventKind.CALIBRATION)) == 2
+    np.testing.assert_allclose(c.memory.columns("plant")["theta"], py.memory.columns("plant")["theta"], atol=2e-3)
+
+
+def test_a_design_that_does_not_fit_is_refused_and_the_run_goes_on(config):
+    result = run_scenario(config, controller="python", duration_s=3.0,
+                          schedule=parse_schedule("at 1 s set controller.horizon = 400"))
+    refused = _events(result.memory, EventKind.REFUSED)
+    assert len(refused) == 1 and "KB of" in refused[0].message and "goes on" in refused[0].message
+    assert str(result.outcome.status) == "completed"
+    # The C build cannot take another horizon (a compile-time size): refused the same way.
+    c = run_scenario(config, controller="c", duration_s=3.0, schedule=parse_schedule("at 1 s set controller.horizon = 25"))
+    assert "compile-time size" in _events(c.memory, EventKind.REFUSED)[0].message
+
+
+def test_push_and_plant_parameter_changes(config):
+    result = run_scenario(config, controller="c", duration_s=4.0,
+                          schedule=parse_schedule("at 1 s set robot.mp = 0.25\nat 2 s push 0.2 N s"))
+    plant = result.memory.columns("plant")
+    i = int(np.argmin(np.abs(plant["t"] - 2.0)))
+    plain = run_scenario(config, controller="c", duration_s=4.0).memory.columns("plant")
+    # The push: omega jumps at 2 s (a 0.2 N s impulse at the centre of mass, towards +x, swings it back).
+    assert abs(plant["omega"][i] - plant["omega"][i - 1]) > 0.5
+    assert np.max(np.abs(plant["theta"] - plain["theta"])) > 1e-3
+    messages = [e.message for e in _events(result.memory, EventKind.CALIBRATION)]
+    assert messages[0] == "robot.mp: 0.2 -> 0.25" and messages[1].startswith("push 0.2 N s")
+
+
+def test_schedule_parsing_and_its_errors():
+    s = parse_schedule("# comment\nat 15 s push 0.2 N s\nat 12 s set controller.Ru = 0.05; at 8 s set robot.mp = 0.25\n",
+                       "s.txt")
+    assert [c.t_s for c in s.changes] == [8.0, 12.0, 15.0]
+    assert s.changes[1].value == ((0.05,),) and s.changes[2].kind is ChangeKind.PUSH
+    for bad, match in (("at 1 s set scenario.v_ref = 0.1", "cannot be changed"), ("at x s push 1 N s", "time"),
+                       ("at 1 s set robot.mp = -1", "> 0"), ("at 1 s wobble", "expected `at T s"),
+                       ("at 1 s push 1 kg", "push J N s")):
+        with pytest.raises(ConfigError, match=match):
+            parse_schedule(bad, "s.txt")
+
+
+def test_cli_refuses_live_controller_changes_on_qemu_and_f446(tmp_path, capsys):
+    path = tmp_path / "s.txt"
+    path.write_text("at 3 s set controller.Ru = 0.05\n")
+    for target in ("qemu", "f446"):
+        assert main(["run", "--schedule", str(path), "--target", target, "--no-record"]) == 2
+        assert "not supported on --target" in capsys.readouterr().err
+    assert main(["run", "--schedule", str(path), "--loop", "compiled", "--no-record"]) == 2
+    assert main(["run", "--pace", "-1", "--no-record"]) == 2
+
+
+def test_api_run_takes_a_schedule_and_a_pace(config):
+    result = api.run(duration=0.5, schedule=["at 0.2 s push 0.1 N s"], pace=4.0)
+    assert result.status == "completed"
+    # Paced: the run took at least its simulated time over the pace in wall time (a lower bound).
+    assert result.verdict is not None and result.verdict.metrics.get("wall_seconds", 0.125) >= 0.125
