@@ -427,7 +427,6 @@ def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | N
 def replay(path: PathLike) -> Result:
     """A recording read back and its verdict re-evaluated from the recorded signals
     (`hilbench replay LOG`); `Result.recording` is its path, `.provenance` what it recorded."""
-    import numpy as np
 
     from hilbench.design.design import design_from_config
     from hilbench.record import replay as _replay

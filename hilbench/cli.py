@@ -399,7 +399,7 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     from hilbench.record import replay
 
     replay.check_export_paths({"verdict JSON": args.json, "CSV": args.csv, "MAT capture": args.mat,
-                               "PNG plots": args.png})   # before any work: exit 2 with one line
+                               "PNG figure": args.png, "MF4": args.mf4})   # before any work: exit 2, one line
     recording = replay.read_recording(args.log)
     print(replay.summary(recording))
     code = EXIT_PASS

@@ -10,7 +10,10 @@ from __future__ import annotations
 
 import os
 import tempfile
+import uuid
+from contextlib import contextmanager
 from pathlib import Path
+from typing import Iterator
 
 from hilbench.errors import OutputError
 
@@ -47,3 +50,44 @@ def check_writable(path: str | Path, what: str, *, create_parents: bool = False)
     except OSError as exc:
         raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
     return path
+
+
+@contextmanager
+def written(path: Path, what: str) -> Iterator[None]:
+    """A write into `path` that fails (a full disk) is OutputError and leaves no half-written new file."""
+    existed = path.exists()
+    try:
+        yield
+    except OSError as exc:
+        if path.is_file() and not existed:
+            path.unlink(missing_ok=True)
+        raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
+
+
+@contextmanager
+def replaced_atomically(path: Path, what: str) -> Iterator[Path]:
+    """A file to write into that replaces `path` only once whole (a temporary file beside it).
+
+    A failed or interrupted write leaves the old file (or none), never half a file; Ctrl-C is
+    held back until the file is in place. A `path` that exists and is not a regular file (a
+    device, a FIFO) is written directly: renaming over it would replace the device node.
+    """
+    from hilbench.record.interrupts import uninterrupted
+
+    check_writable(path, what)
+    if path.exists() and not path.is_file():
+        with written(path, what):
+            yield path
+        return
+    with uninterrupted():
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.partial")
+        try:
+            with written(tmp, what):
+                open(tmp, "xb").close()   # created with the user's umask, like the file it becomes
+                yield tmp
+                os.replace(tmp, path)
+        except OutputError as exc:
+            raise OutputError(str(exc).replace(str(tmp), str(path), 1)) from None
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)

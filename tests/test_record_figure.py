@@ -185,4 +185,4 @@ def test_bad_figure_paths_exit_2(recording, tmp_path, capsys):
     assert main(["run", "--log", str(log), "--png", str(tmp_path / "figure")]) == EXIT_USAGE
     assert "no file extension to choose the figure's format by" in capsys.readouterr().err and not log.exists()
     assert main(["run", "--no-log", "--png", str(tmp_path / "no" / "f.png")]) == EXIT_USAGE
-    assert "cannot write PNG figure (no directory" in capsys.readouterr().err
+    assert "cannot write the PNG figure" in capsys.readouterr().err

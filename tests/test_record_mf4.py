@@ -266,15 +266,16 @@ def test_a_name_without_the_mf4_extension_is_written_as_given(recording, tmp_pat
 def test_bad_mf4_paths_exit_2_before_the_run(tmp_path, capsys):
     log = tmp_path / "never.rrd"
     assert main(["run", "--log", str(log), "--mf4", str(tmp_path / "no" / "x.mf4")]) == EXIT_USAGE
-    assert "cannot write MF4 (no directory" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "cannot write the MF4 (" in err and "no such folder" in err, err
     assert not log.exists()   # refused before anything ran
     assert main(["run", "--no-log", "--mf4", str(tmp_path)]) == EXIT_USAGE
-    assert "is a directory, cannot write MF4" in capsys.readouterr().err
+    assert "is a folder, expected the MF4 file to write" in capsys.readouterr().err
 
 
 def test_replay_to_an_unwritable_mf4_path_exits_2(recording, tmp_path, capsys):
     assert main(["replay", str(recording.path), "--mf4", str(tmp_path / "no" / "x.mf4")]) == EXIT_USAGE
-    assert "cannot write MF4" in capsys.readouterr().err
+    assert "cannot write the MF4" in capsys.readouterr().err
 
 
 def test_without_asammdf_the_error_says_what_to_install(monkeypatch):

@@ -281,7 +281,6 @@ def _viewer_of(bench_pid: int) -> int:
 
 
 def _gone(pid: int, within_s: float) -> bool:
-    import os
     import time
 
     deadline = time.monotonic() + within_s

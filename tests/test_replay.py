@@ -206,7 +206,7 @@ def test_unwritable_export_paths(log, tmp_path, capsys):
                  "cannot write the CSV")
     _usage_error(["replay", str(log), "--mat", str(tmp_path)], capsys, "is a folder, expected the MAT capture file")
     _usage_error(["replay", str(log), "--png", str(tmp_path / "missing" / "x.png")], capsys,
-                 "cannot write the PNG plots")
+                 "cannot write the PNG figure")
 
 
 @pytest.fixture
@@ -228,18 +228,19 @@ def readonly_dir(tmp_path):
 def test_replay_write_failures_are_one_line_and_exit_2(log, readonly_dir, capsys, option):
     """A read-only folder (found before replay reads anything) and a full disk (/dev/full: every
     write fails with ENOSPC) give one line of ours and the exit code of every other write failure."""
-    _usage_error(["replay", str(log), option, str(readonly_dir / "out")], capsys, "cannot write the")
+    _usage_error(["replay", str(log), option, str(readonly_dir / "out.png")], capsys, "cannot write the")
+    if option == "--png":
+        return   # /dev/full has no extension to choose a figure's format by (test_record_figure.py)
     assert main(["replay", str(log), option, "/dev/full"]) == EXIT_USAGE
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "/dev/full: cannot write the" in err and "No space left on device" in err, err
     assert "Reader needs file name" not in err and "Traceback" not in err
 
 
-def test_frame_scanner_keeps_only_whole_frames(tmp_path):
+def test_frame_scanner_keeps_only_whole_frames():
     frames = b"RRF2" + bytes([0, 41, 0, 0, 1, 2, 0, 0])
     for payload in (b"a" * 5, b"b" * 9):
         frames += struct.pack("<QQ", 2, len(payload)) + payload
-    path = tmp_path / "f.rrd"
     scan = replay.scan_frames(frames + struct.pack("<QQ", 2, 100) + b"c" * 10)
     assert [(offset, kind, n) for offset, kind, n in scan.frames] == [(12, 2, 5), (33, 2, 9)]
     assert scan.cut_bytes == 26 and not scan.skipped and not scan.ended
@@ -434,7 +435,7 @@ def test_random_damage_never_yields_altered_rows(log, tmp_path):
 def test_a_half_file_says_what_it_knows(log, tmp_path):
     """Cut in half: the wall time is unknown, not 'infx real time'; the MCU checks of an emulated
     run are not 'not observable on this rig'; controller_ran compares over the time both streams
-    cover (the MCU stream is sent after the plant stream, so it lags)."""
+    cover (one stream lags the other in the file)."""
     data = log.read_bytes()
     for name, size in (("half.rrd", len(data) // 2), ("start.rrd", 400_000)):
         path = tmp_path / name
@@ -447,7 +448,11 @@ def test_a_half_file_says_what_it_knows(log, tmp_path):
         rec = replay.read_recording(path)
         verdict = replay.reevaluate(rec)
         checks = {c.name: c for c in verdict.checks}
-        if rec.streams["mcu"]["t"].size:
+        if not rec.streams["plant"]["t"].size:
+            # The MCU stream is sent first (a full disk then still keeps it): a cut this early
+            # holds no plant row, and the verdict says so instead of judging anything.
+            assert not checks["recorded"].passed and "no samples were recorded" in out.stdout
+        elif rec.streams["mcu"]["t"].size:
             assert checks["controller_ran"].passed, checks["controller_ran"]
         else:
             assert "controller_ran" not in checks and "not in the recording (cut before any MCU row)" in out.stdout

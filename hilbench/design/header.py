@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
-from hilbench.design.design import F446_FLASH_BYTES, F446_RAM_BYTES, Design, design_hash
+from hilbench.design.design import Design, design_hash
 from hilbench.errors import DesignError, OutputError
 
 HASH_PATTERN = re.compile(r'^#define MPC_DESIGN_HASH "([0-9a-f]+)"', re.MULTILINE)

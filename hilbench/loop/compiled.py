@@ -131,7 +131,7 @@ class LockstepStatus(enum.IntEnum):
     PLANT_NOT_FINITE = 3
 
 
-PLANT_COLUMN_COUNT = 14   # HIL_PLANT_COLUMNS
+PLANT_COLUMN_COUNT = 15   # HIL_PLANT_COLUMNS
 MCU_FIXED_COLUMNS = 9     # HIL_MCU_COLUMNS less the MPC_NX observer states
 
 

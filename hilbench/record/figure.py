@@ -26,7 +26,8 @@ import numpy as np
 from hilbench.errors import ConfigError, HilbenchError, RecordingError
 from hilbench.record.base import Event
 from hilbench.record.channels import ESTIMATE_PREFIX, PROBLEM_EVENT_KINDS, STATE_UNITS, is_change
-from hilbench.record.measurement import FileExport, Measurement, check_output_path, replaced_atomically
+from hilbench.outputs import check_writable, replaced_atomically
+from hilbench.record.measurement import FileExport, Measurement
 from hilbench.scenario.status import RunStatus
 
 if TYPE_CHECKING:   # pragma: no cover
@@ -375,7 +376,7 @@ def draw_figure(measurement: Measurement) -> "Figure":
 def _checked(path: str | Path, error: type[HilbenchError] = RecordingError) -> tuple[Path, str]:
     path = Path(path)
     fmt = figure_format(path, error)
-    return check_output_path(path, f"{fmt.upper()} figure", error), fmt
+    return check_writable(path, f"{fmt.upper()} figure"), fmt
 
 
 def write_figure(measurement: Measurement, path: str | Path) -> Path:

@@ -9,20 +9,16 @@ ended the run (completed, aborted, fault), so an interrupted run still leaves it
 from __future__ import annotations
 
 import json
-import os
 import time
-import uuid
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Iterator, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
-from hilbench.errors import ConfigError, HilbenchError, RecordingError
+from hilbench.errors import ConfigError, HilbenchError
 from hilbench.record.base import Event, MemoryRecorder, RunInfo
-from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import RunStatus
 
 if TYPE_CHECKING:   # pragma: no cover
@@ -155,37 +151,3 @@ class ExportRecorder(MemoryRecorder):
                 failure = failure or exc
         if failure is not None:
             raise failure
-
-
-def check_output_path(path: str | Path, what: str, error: type[HilbenchError] = RecordingError) -> Path:
-    """A file the export can write: not a directory, in a directory that exists."""
-    path = Path(path)
-    if path.is_dir():
-        raise error(f"{path}: is a directory, cannot write {what}")
-    if not path.parent.exists():
-        raise error(f"{path}: cannot write {what} (no directory {path.parent})")
-    return path
-
-
-@contextmanager
-def replaced_atomically(path: Path, what: str) -> Iterator[Path]:
-    """A temporary file beside `path` to write into; it replaces `path` only once whole.
-
-    A failed or interrupted write leaves the old file (or none), never half a file; Ctrl-C
-    is held back until the file is in place (`uninterrupted`).
-    """
-    check_output_path(path, what)
-    with uninterrupted():
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.partial")
-        try:
-            open(tmp, "xb").close()   # created with the user's umask, like the file it becomes
-        except OSError as exc:
-            raise RecordingError(f"{path}: cannot write {what} ({exc.strerror or exc})") from exc
-        try:
-            yield tmp
-            os.replace(tmp, path)
-        except OSError as exc:
-            raise RecordingError(f"{path}: cannot write {what} ({exc.strerror or exc})") from exc
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)

@@ -25,10 +25,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from hilbench.errors import ConfigError, RecordingError
+from hilbench.errors import RecordingError
 from hilbench.record.base import Event, EventKind
 from hilbench.record.channels import PROBLEM_EVENT_KINDS, channel_info, is_change
-from hilbench.record.measurement import FileExport, Measurement, check_output_path, replaced_atomically
+from hilbench.outputs import check_writable, replaced_atomically
+from hilbench.record.measurement import FileExport, Measurement
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.record.replay import Recording
@@ -157,7 +158,7 @@ def write_mf4(measurement: Measurement, path: str | Path) -> Path:
 
 def export_mf4(recording: "Recording", path: str | Path) -> Path:
     """`hilbench replay --mf4`: a recording read back (`replay.read_recording`) as MF4."""
-    path = check_output_path(path, "MF4")
+    path = check_writable(path, "MF4")
     return write_mf4(Measurement.from_recording(recording), path)
 
 
@@ -165,4 +166,4 @@ def mf4_export(path: str | Path) -> FileExport:
     """`hilbench run --mf4`: the run's MF4, written when the run ends (an `ExportRecorder` export).
     asammdf and the path are checked now, before anything runs."""
     import_asammdf()
-    return FileExport(check_output_path(path, "MF4", ConfigError), write_mf4, "MF4 measurement")
+    return FileExport(check_writable(path, "MF4"), write_mf4, "MF4 measurement")

@@ -15,7 +15,6 @@ Exports: CSV (the run CSV's plant columns), MAT shaped like a dSPACE ControlDesk
 from __future__ import annotations
 
 import dataclasses
-import io
 import json
 import os
 import re
@@ -26,15 +25,15 @@ import sys
 import tempfile
 import warnings
 import zlib
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError, OutputError, RecordingError
+from hilbench.outputs import check_writable, written
 from hilbench.record.base import STREAMS, Event, EventKind, RecorderFailure
 from hilbench.record.rerun_recorder import (
     DERIVED,
@@ -791,43 +790,11 @@ def integrity_lines(recording: Recording) -> list[str]:
 
 # -- exports -------------------------------------------------------------------------------------
 
-def _writable(path: Path, what: str) -> None:
-    """Refuse an export path that cannot take a `what` file now (OutputError, exit 2): a folder, a
-    missing folder, a folder that is read-only. Nothing is left behind by the probe."""
-    if path.is_dir():
-        raise OutputError(f"{path}: is a folder, expected the {what} file to write")
-    folder = path.parent
-    if not folder.is_dir():
-        raise OutputError(f"{path}: cannot write the {what} ({folder}: "
-                          f"{'is not a folder' if folder.exists() else 'no such folder'})")
-    try:
-        if path.exists():
-            with open(path, "ab"):
-                pass
-        else:
-            with tempfile.TemporaryFile(dir=folder):
-                pass
-    except OSError as exc:
-        raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
-
-
 def check_export_paths(paths: Mapping[str, str | os.PathLike[str] | None]) -> None:
     """Every export path `replay` was given ({what: path}), checked before it reads anything."""
     for what, path in paths.items():
         if path is not None:
-            _writable(Path(path), what)
-
-
-@contextmanager
-def _written(path: Path, what: str) -> Iterator[None]:
-    """A write that fails (a full disk) is OutputError, and leaves no half-written regular file."""
-    existed = path.exists()
-    try:
-        yield
-    except OSError as exc:
-        if path.is_file() and not existed:
-            path.unlink(missing_ok=True)
-        raise OutputError(f"{path}: cannot write the {what} ({exc.strerror or exc})") from None
+            check_writable(Path(path), what)
 
 
 def export_csv(recording: Recording, path: str | Path) -> None:
@@ -835,7 +802,7 @@ def export_csv(recording: Recording, path: str | Path) -> None:
     from hilbench.record.base import write_csv
 
     path = Path(path)
-    _writable(path, "CSV")
+    check_writable(path, "CSV")
     existed = path.exists()
     try:
         write_csv(path, recording.streams["plant"])
@@ -896,9 +863,9 @@ def export_mat(recording: Recording, path: str | Path) -> str:
     import scipy.io
 
     path = Path(path)
-    _writable(path, "MAT capture")
+    check_writable(path, "MAT capture")
     name = _matlab_name(path.stem)
-    with _written(path, "MAT capture"):
+    with written(path, "MAT capture"):
         # Our own file object: given a path it cannot open, scipy says only "Reader needs file name".
         with open(path, "wb") as handle:
             scipy.io.savemat(handle, {name: controldesk_struct(recording)}, oned_as="row", do_compression=True)

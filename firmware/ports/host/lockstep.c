@@ -144,6 +144,7 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         p[11 * capacity] = pa12_high ? 1.0 : 0.0;
         p[12 * capacity] = 0.0;   /* lateness_s: lockstep */
         p[13 * capacity] = 0.0;   /* rt_overrun */
+        p[14 * capacity] = 0.0;   /* reply_missed: lockstep has no reply to miss */
         rows++;
         if (tm != 0) {   /* The MCU row (MCU_COLUMNS order). */
             double *q = mcu_cols + mrows;

@@ -20,7 +20,7 @@
 #include "hil_host.h"
 
 /* Columns of one plant row and one MCU row: hilbench/record/base.py PLANT_COLUMNS, MCU_COLUMNS. */
-#define HIL_PLANT_COLUMNS 14
+#define HIL_PLANT_COLUMNS 15
 #define HIL_MCU_COLUMNS (9 + MPC_NX)
 
 typedef enum {
