@@ -133,7 +133,7 @@ def test_the_oracle_swaps_too_and_agrees_with_the_c_firmware(config):
 
 def test_a_design_that_does_not_fit_is_refused_and_the_run_goes_on(config):
     result = run_scenario(config, controller="python", duration_s=3.0,
-                          schedule=parse_schedule("at 1 s set controller.horizon = 400"))
+                          schedule=parse_schedule("at 1 s set controller.horizon = 200"))
     refused = _events(result.memory, EventKind.REFUSED)
     assert len(refused) == 1 and "KB of" in refused[0].message and "goes on" in refused[0].message
     assert str(result.outcome.status) == "completed"
@@ -171,14 +171,16 @@ def test_cli_refuses_live_controller_changes_on_qemu_and_f446(tmp_path, capsys):
     path = tmp_path / "s.txt"
     path.write_text("at 3 s set controller.Ru = 0.05\n")
     for target in ("qemu", "f446"):
-        assert main(["run", "--schedule", str(path), "--target", target, "--no-record"]) == 2
+        assert main(["run", "--schedule", str(path), "--target", target, "--no-log"]) == 2
         assert "not supported on --target" in capsys.readouterr().err
-    assert main(["run", "--schedule", str(path), "--loop", "compiled", "--no-record"]) == 2
-    assert main(["run", "--pace", "-1", "--no-record"]) == 2
+    assert main(["run", "--schedule", str(path), "--loop", "compiled", "--no-log"]) == 2
+    assert main(["run", "--pace", "-1", "--no-log"]) == 2
 
 
 def test_api_run_takes_a_schedule_and_a_pace(config):
     result = api.run(duration=0.5, schedule=["at 0.2 s push 0.1 N s"], pace=4.0)
     assert result.status == "completed"
     # Paced: the run took at least its simulated time over the pace in wall time (a lower bound).
-    assert result.verdict is not None and result.verdict.metrics.get("wall_seconds", 0.125) >= 0.125
+    assert result.metrics["wall_seconds"] >= 0.5 / 4.0
+    plain = api.run(duration=0.5)   # lockstep, no push: the pendulum ends near 0.05 rad, pushed near 0.1
+    assert abs(result.metrics["theta_final_abs_rad"] - plain.metrics["theta_final_abs_rad"]) > 0.02
