@@ -184,3 +184,23 @@ def test_api_run_takes_a_schedule_and_a_pace(config):
     assert result.metrics["wall_seconds"] >= 0.5 / 4.0
     plain = api.run(duration=0.5)   # lockstep, no push: the pendulum ends near 0.05 rad, pushed near 0.1
     assert abs(result.metrics["theta_final_abs_rad"] - plain.metrics["theta_final_abs_rad"]) > 0.02
+
+
+def test_replay_shows_the_changes_and_the_figure_marks_them(tmp_path, capsys):
+    from hilbench.record.channels import PROBLEM_EVENT_KINDS, is_change
+    from hilbench.record.replay import read_recording
+
+    schedule = tmp_path / "changes.txt"
+    schedule.write_text("at 1 s set controller.Ru = 0.05\nat 1.5 s push 0.1 N s\nat 2 s set controller.horizon = 25\n")
+    log = tmp_path / "run.rrd"
+    main(["run", "--schedule", str(schedule), "--duration", "3", "--log", str(log)])
+    capsys.readouterr()
+    events = read_recording(log).events
+    changes = [e for e in events if is_change(e.kind)]
+    assert [(e.t_s, e.message.split(" (")[0]) for e in changes] == [
+        (1.0, "controller.Ru: [[0.01]] -> [[0.05]]"), (1.5, "push 0.1 N s on the pendulum")]
+    refused = [e for e in events if e.kind == EventKind.REFUSED]
+    assert len(refused) == 1 and refused[0].kind in PROBLEM_EVENT_KINDS
+    assert main(["replay", str(log)]) in (0, 1)
+    out = capsys.readouterr().out
+    assert "calibration: controller.Ru: [[0.01]] -> [[0.05]]" in out and "refused: controller.horizon: 20 -> 25" in out

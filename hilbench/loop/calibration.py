@@ -13,7 +13,7 @@ import dataclasses
 from typing import Any, Callable
 
 from hilbench.config.schema import BenchConfig
-from hilbench.design.design import Design, design_from_config
+from hilbench.design.design import F446_FLASH_BYTES, F446_RAM_BYTES, Design, design_from_config
 from hilbench.errors import HilbenchError
 from hilbench.plants.base import Plant, PlantOutputs
 from hilbench.record.base import EventKind
@@ -73,16 +73,15 @@ class Calibrator:
         design = design_from_config(new_config)   # check_schedule made this design before the run
         memory = design.firmware_memory()
         if not memory.fits:
-            self.event(t_s, EventKind.REFUSED, f"{what} refused: the design would need {memory.report()}; "
-                       f"the run goes on with design {self.design.design_hash}")
+            self.event(t_s, EventKind.REFUSED, f"{what} refused: the design does not fit the STM32F446 (flash "
+                       f"{memory.flash_bytes / 1024:.0f} KB of {F446_FLASH_BYTES // 1024} KB, RAM "
+                       f"{memory.ram_bytes / 1024:.0f} KB of {F446_RAM_BYTES // 1024} KB); the run goes on with the old design")
             return state
         try:
             self.firmware.load_design(design)
         except HilbenchError as exc:
-            self.event(t_s, EventKind.REFUSED, f"{what} refused: {exc}; the run goes on with design "
-                       f"{self.design.design_hash}")
+            self.event(t_s, EventKind.REFUSED, f"{what} refused ({exc}); the run goes on with the old design")
             return state
-        self.event(t_s, EventKind.CALIBRATION, f"{what} (design {self.design.design_hash} -> {design.design_hash}, "
-                   "swapped in at this tick)")
+        self.event(t_s, EventKind.CALIBRATION, f"{what} (design {self.design.design_hash} -> {design.design_hash})")
         self.config, self.design = new_config, design
         return state

@@ -255,9 +255,8 @@ class CFirmware(Firmware):
         and the firmware keeps the design it had."""
         self._check_open()
         if design.N != self.built_design.N or design.nx != self.built_design.nx:
-            raise FirmwareError(f"controller.horizon = {design.N}: the C firmware was built for N = "
-                                f"{self.built_design.N} (MPC_N_CONTROL is a compile-time size); only Qy and Ru "
-                                "change during a run")
+            raise FirmwareError(f"the C firmware's build has N = {self.built_design.N}, a compile-time size; "
+                                "only Qy and Ru change during a run")
         if self.general_inequalities:
             raise FirmwareError("the C firmware was built with general inequalities; its design is not swappable")
         self._load_arrays(design)

@@ -62,11 +62,13 @@ def channel_info(column: str) -> ChannelInfo:
 
 
 # The events the run itself records (record/base.py EventKind, and a status's name at its end).
-# Every other kind a recording holds (a calibration, a push, a plant reset, a new design) is a
-# change made to the running experiment: `is_change`.
-RUN_EVENT_KINDS = frozenset({*(kind.value for kind in EventKind), *(status.value for status in RunStatus)})
+# Every other kind a recording holds, and EventKind.CALIBRATION (a scheduled change: a new
+# design, a plant parameter, a push), is a change made to the running experiment: `is_change`.
+CHANGE_EVENT_KINDS = frozenset({EventKind.CALIBRATION.value})
+RUN_EVENT_KINDS = frozenset({*(kind.value for kind in EventKind), *(status.value for status in RunStatus)}) \
+    - CHANGE_EVENT_KINDS
 PROBLEM_EVENT_KINDS = frozenset({EventKind.OVERRUN.value, EventKind.FAULT.value, EventKind.ABORTED.value,
-                                 EventKind.RECORDING.value})
+                                 EventKind.RECORDING.value, EventKind.REFUSED.value})
 
 
 def is_change(kind: str) -> bool:
