@@ -160,7 +160,7 @@ def test_schedule_parsing_and_its_errors():
                        "s.txt")
     assert [c.t_s for c in s.changes] == [8.0, 12.0, 15.0]
     assert s.changes[1].value == ((0.05,),) and s.changes[2].kind is ChangeKind.PUSH
-    for bad, match in (("at 1 s set scenario.v_ref = 0.1", "cannot be changed"), ("at x s push 1 N s", "time"),
+    for bad, match in (("at 1 s set scenario.x0 = 0.1", "cannot be changed"), ("at 1 s set scenario.v_ref = [1]", "finite number"), ("at x s push 1 N s", "time"),
                        ("at 1 s set robot.mp = -1", "> 0"), ("at 1 s wobble", "expected `at T s"),
                        ("at 1 s push 1 kg", "push J N s")):
         with pytest.raises(ConfigError, match=match):
@@ -204,3 +204,21 @@ def test_replay_shows_the_changes_and_the_figure_marks_them(tmp_path, capsys):
     assert main(["replay", str(log)]) in (0, 1)
     out = capsys.readouterr().out
     assert "calibration: controller.Ru: [[0.01]] -> [[0.05]]" in out and "refused: controller.horizon: 20 -> 25" in out
+
+
+def test_a_v_ref_override_reaches_the_bench_and_both_firmwares(config):
+    schedule = parse_schedule("at 3 s set scenario.v_ref = 0.5")
+    runs = {ctl: run_scenario(config, controller=ctl, duration_s=8.0, schedule=schedule) for ctl in ("c", "python")}
+    for ctl, result in runs.items():
+        plant = result.memory.columns("plant")
+        t = plant["t"]
+        np.testing.assert_array_equal(plant["v_ref"][t >= 3.0], 0.5)
+        assert np.all(plant["v_ref"][t < 3.0] == 0.0)
+        assert abs(float(np.mean(plant["v"][(t > 6.0)])) - 0.5) < 0.05, ctl   # the controller tracks it
+        assert "scenario.v_ref: 0 -> 0.5 m/s from t = 3 s on" in _events(result.memory, EventKind.CALIBRATION)[0].message
+    # float32 C and float64 oracle drift apart in closed loop by up to 0.03 m/s without any change too.
+    np.testing.assert_allclose(runs["c"].memory.columns("plant")["v"], runs["python"].memory.columns("plant")["v"],
+                               atol=0.05)
+    # The C library's own table is back for the next run (v* steps at 10 s and 20 s configured).
+    again = run_scenario(config, controller="c", duration_s=12.0).memory.columns("plant")
+    assert abs(float(np.mean(again["v"][again["t"] > 11.5])) - 1.0) < 0.1

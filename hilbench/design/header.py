@@ -232,13 +232,14 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         "#include <stdint.h>",
         "",
         "/* The design's arrays are const (flash on the MCU); the host port builds them writable",
-        " * (-DMPC_PARAM_CONST=) so hil_load_design can swap a redesign in during a run. */",
+        " * (-DMPC_PARAM_CONST=) so hil_load_design / hil_load_reference can swap a redesign or a new",
+        " * reference in during a run. */",
         "#ifndef MPC_PARAM_CONST",
         "#define MPC_PARAM_CONST const",
         "#endif",
         "",
-        "extern const int32_t MPC_REF_TICK[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1];",
-        "extern const float MPC_REF_VALUE[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1];",
+        "extern MPC_PARAM_CONST int32_t MPC_REF_TICK[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1];",
+        "extern MPC_PARAM_CONST float MPC_REF_VALUE[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1];",
         "extern MPC_PARAM_CONST float MPC_AOBS[MPC_NX][MPC_NX];      /* Ad - Lo Cm (eq. 8) */",
         "extern MPC_PARAM_CONST float MPC_BOBS[MPC_NX];              /* Bd - Lo Dm */",
         "extern MPC_PARAM_CONST float MPC_LO[MPC_NX][MPC_NY];        /* predictor gain */",
@@ -255,9 +256,9 @@ def render_header(config: BenchConfig, design: Design, general_inequalities: boo
         *ineq_decl,
         "",
         "#ifdef MPC_PARAMS_IMPLEMENTATION",
-        "const int32_t MPC_REF_TICK[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1] = {"
+        "MPC_PARAM_CONST int32_t MPC_REF_TICK[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1] = {"
         + ", ".join(str(k) for k, _ in steps) + (" 0" if not steps else "") + "};",
-        "const float MPC_REF_VALUE[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1] = {"
+        "MPC_PARAM_CONST float MPC_REF_VALUE[MPC_N_REF_STEPS > 0 ? MPC_N_REF_STEPS : 1] = {"
         + ", ".join(_f32(v) for _, v in steps) + (" 0.0f" if not steps else "") + "};",
         *_array("MPC_AOBS", Aobs),
         *_array("MPC_BOBS", Bobs),

@@ -175,6 +175,9 @@ class Bench:
             t = self.t_s = i * dt   # kept on self: an interrupt's stop event is stamped where it landed
             if calibrator is not None and calibrator.due(t):
                 state = calibrator.apply(t, state)   # before the exchange: the next task tick sees it
+                if calibrator.config.scenario.v_ref != self.reference.steps:
+                    self.reference = StepReference(calibrator.config.scenario.v_ref)
+                    v_ref = self.reference.at
             late = wait(t)
             overrun = 0.0
             if clock.overran:   # a wall clock found this deadline passed (never in lockstep)

@@ -54,12 +54,30 @@ class Calibrator:
         self.next_t_s = self.pending[0].t_s if self.pending else float("inf")
         return state
 
+    def _set_v_ref(self, t_s: float, change: Change, state: PlantOutputs) -> PlantOutputs:
+        from hilbench.scenario.reference import StepReference
+
+        old_steps = self.config.scenario.v_ref
+        old = StepReference(old_steps).at(t_s)
+        steps = tuple(s for s in old_steps if s[0] < t_s - 1e-9) + ((t_s, change.value),)
+        what = f"scenario.v_ref: {old:g} -> {change.value:g} m/s from t = {t_s:g} s on"
+        try:
+            self.firmware.set_reference(steps, t_s)
+        except HilbenchError as exc:
+            self.event(t_s, EventKind.REFUSED, f"{what} refused ({exc}); the run goes on with the old reference")
+            return state
+        self.config = dataclasses.replace(self.config, scenario=dataclasses.replace(self.config.scenario, v_ref=steps))
+        self.event(t_s, EventKind.CALIBRATION, what)
+        return state
+
     def _apply(self, t_s: float, change: Change, state: PlantOutputs) -> PlantOutputs:
         if change.kind is ChangeKind.PUSH:
             state = self.plant.push(change.value)   # type: ignore[attr-defined]
             self.event(t_s, EventKind.CALIBRATION, f"push {change.value:g} N s on the pendulum "
                        f"(omega {state[1]:.4g} rad/s after it)")
             return state
+        if change.key == "scenario.v_ref":
+            return self._set_v_ref(t_s, change, state)
         section = getattr(self.config, change.section)
         old = getattr(section, change.name)
         what = f"{change.key}: {_shown(old)} -> {_shown(change.value)}"

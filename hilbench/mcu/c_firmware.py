@@ -27,7 +27,7 @@ import numpy as np
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
-from hilbench.design.header import design_arrays, header_hash, write_header
+from hilbench.design.header import design_arrays, header_hash, reference_ticks, write_header
 from hilbench.errors import FirmwareError
 from hilbench.frames import Telemetry
 from hilbench.mcu.firmware import Firmware
@@ -160,8 +160,11 @@ class CFirmware(Firmware):
         self._closed = False
         self.general_inequalities = general_inequalities
         self.built_design = design     # the design compiled into the library
+        self.built_reference = reference_ticks(config.scenario.v_ref, design.T)   # its v* table
+        self._reference_changed = False
         if self.library_path in _SWAPPED_LIBRARIES:
             self._load_arrays(design)
+            self._load_reference_table(self.built_reference)
 
     def _bind(self, lib: ctypes.CDLL) -> None:
         p = ctypes.c_void_p
@@ -176,6 +179,7 @@ class CFirmware(Firmware):
                 ("hil_volts_to_dac", ctypes.c_uint32, [ctypes.c_float]),
                 ("hil_count_delta", ctypes.c_int32, [ctypes.c_uint32, ctypes.c_uint32]),
                 ("hil_load_design", ctypes.c_uint32, [p, p, p, p, p, ctypes.c_float, p, p, p, p, p, p]),
+                ("hil_n_ref_steps", ctypes.c_uint32, []), ("hil_load_reference", None, [p, p, p]),
                 ("hil_qp_bench", ctypes.c_double, [p, ctypes.c_uint32, ctypes.c_uint32, p, p])):
             try:
                 fn = getattr(lib, name)
@@ -262,6 +266,32 @@ class CFirmware(Firmware):
         self._load_arrays(design)
         self.design = design
 
+    def set_reference(self, steps: tuple[tuple[float, float], ...], now_s: float) -> None:
+        """A new v* profile (a live override) in the firmware's table, whose length MPC_N_REF_STEPS
+        is the build's: the steps before `now_s` collapse into one (the firmware never looks back),
+        the table is padded by repeating the last entry; more steps than that is a FirmwareError."""
+        self._check_open()
+        n = self._lib.hil_n_ref_steps()
+        table = reference_ticks(steps, self.design.T)
+        now_tick = int(round(now_s / self.design.T))
+        passed = [entry for entry in table if entry[0] <= now_tick]
+        table = passed[-1:] + [entry for entry in table if entry[0] > now_tick]
+        if n == 0 or len(table) > n:
+            raise FirmwareError(f"the C firmware's build holds {n} reference steps (MPC_N_REF_STEPS, a compile-time "
+                                f"size); the new v* profile has {len(table)} from now on")
+        table += [table[-1]] * (n - len(table))
+        self._load_reference_table(table)
+        _SWAPPED_LIBRARIES.add(self.library_path)
+        self._reference_changed = True
+
+    def _load_reference_table(self, table: Sequence[tuple[int, float]]) -> None:
+        n = self._lib.hil_n_ref_steps()
+        if n == 0:
+            return
+        ticks = (ctypes.c_int32 * n)(*[int(k) for k, _ in table[:n]])
+        values = (ctypes.c_float * n)(*[float(np.float32(v)) for _, v in table[:n]])
+        self._lib.hil_load_reference(self._instance, ticks, values)
+
     def _load_arrays(self, design: Design) -> None:
         arrays = design_arrays(design)
         buffers = [np.ascontiguousarray(arrays[name], dtype=np.float32).ravel() for name in _LOAD_ORDER]
@@ -283,4 +313,7 @@ class CFirmware(Firmware):
         # The library stays mapped (ctypes cannot unload safely); the instance block is ours.
         if not self._closed and self.design is not self.built_design:
             self._load_arrays(self.built_design)   # the next firmware of this library finds its own design
+        if not self._closed and self._reference_changed:
+            self._load_reference_table(self.built_reference)
+            self._reference_changed = False
         self._closed = True

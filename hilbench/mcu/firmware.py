@@ -118,6 +118,10 @@ class PythonFirmware(Firmware):
         if design.N != old_n:
             self.status = np.zeros(design.N, dtype=int)
 
+    def set_reference(self, steps: tuple[tuple[float, float], ...], now_s: float) -> None:
+        """A new v* profile (a live override), previewed from the next tick on."""
+        self.reference = StepReference(steps)
+
     def _reset_task(self) -> None:
         self.tick_count = 0
         self.mu = np.zeros(self.design.nx)

@@ -14,6 +14,7 @@ class StepReference:
     """v*(t) = value of the last step whose start time is <= t (0 before the first)."""
 
     def __init__(self, steps: Steps) -> None:
+        self.steps = steps
         self.times = [float(s[0]) for s in steps]
         self.values = [float(s[1]) for s in steps]
 

@@ -9,9 +9,12 @@ by `;`), `#` starts a comment:
     at 13 s set controller.Qy = [[20.0]]
     at 15 s push 0.2 N s
     at 8 s set robot.mp = 0.25
+    at 5 s set scenario.v_ref = 0.5
 
 Times are seconds after the PA12 trigger (the run's t = 0); values are TOML values (a number, or
-an array of arrays for a matrix; a number is a 1 x 1 matrix). `push J N s` is a horizontal
+an array of arrays for a matrix; a number is a 1 x 1 matrix). `scenario.v_ref = V` overrides the
+cart-velocity reference: V m/s from then on (the configured steps after that time are dropped),
+in the bench's v_ref column, the verdict and the firmware's previewed reference alike. `push J N s` is a horizontal
 impulse of J newton seconds on the pendulum's centre of mass (positive: towards +x).
 
 Which changes a run can take depends on where it runs; `check_schedule` says so before the run
@@ -74,7 +77,7 @@ class Schedule:
 
     @property
     def changes_controller(self) -> bool:
-        return any(c.section == "controller" for c in self.changes)
+        return any(c.section in ("controller", "scenario") for c in self.changes)
 
     @property
     def changes_plant(self) -> bool:
@@ -113,6 +116,8 @@ def _value(key: str, text: str, where: str) -> Any:
         return value
     if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
         raise ConfigError(f"{where}: {key}: expected a finite number, got {text!r}")
+    if section == "scenario":
+        return float(value)   # v_ref [m/s]: any sign
     if name in _NON_NEGATIVE_ROBOT_KEYS and value < 0 or name not in _NON_NEGATIVE_ROBOT_KEYS and value <= 0:
         bound = ">= 0" if name in _NON_NEGATIVE_ROBOT_KEYS else "> 0"
         raise ConfigError(f"{where}: {key}: expected a number {bound}, got {text!r}")
@@ -146,8 +151,9 @@ def parse_schedule(text: str, source: str = "schedule") -> Schedule:
             section, _, name = key.partition(".")
             if not eq or not value_text.strip():
                 raise ConfigError(f"{where}: expected `set section.key = value`, got {line!r}")
-            if not ((section == "controller" and name in CONTROLLER_KEYS) or (section == "robot" and name in ROBOT_KEYS)):
-                known = [f"controller.{k}" for k in CONTROLLER_KEYS] + [f"robot.{k}" for k in ROBOT_KEYS]
+            if not ((section == "controller" and name in CONTROLLER_KEYS) or (section == "robot" and name in ROBOT_KEYS)
+                    or key == "scenario.v_ref"):
+                known = [f"controller.{k}" for k in CONTROLLER_KEYS] + ["scenario.v_ref"] + [f"robot.{k}" for k in ROBOT_KEYS]
                 raise ConfigError(f"{where}: {key!r} cannot be changed during a run; changeable: {', '.join(known)}")
             changes.append(Change(t_s, ChangeKind.SET, key, _value(key, value_text.strip(), where), where))
     changes.sort(key=lambda c: c.t_s)
@@ -193,7 +199,7 @@ def check_schedule(schedule: Schedule, config: BenchConfig, target: str, control
         if change.t_s > duration:
             raise ConfigError(f"{change.where}: at {change.t_s:g} s lies after the run's end ({duration:g} s)")
     if schedule.changes_controller and target not in LIVE_CONTROLLER_TARGETS:
-        c = next(c for c in schedule.changes if c.section == "controller")
+        c = next(c for c in schedule.changes if c.section in ("controller", "scenario"))
         raise ConfigError(f"{c.where}: {c.key}: live controller changes are not supported on --target {target}; "
                           "they are on --target emulated (--controller c or python)")
     if schedule.changes_plant and config.plant.kind != "native":

@@ -94,6 +94,17 @@ uint32_t hil_load_design(hil_instance_t *h, const float *aobs, const float *bobs
 #endif
 }
 
+uint32_t hil_n_ref_steps(void) { return MPC_N_REF_STEPS; }
+
+void hil_load_reference(hil_instance_t *h, const int32_t *ticks, const float *values)
+{
+    (void)h;
+    for (uint32_t i = 0; i < MPC_N_REF_STEPS; ++i) {
+        MPC_REF_TICK[i] = ticks[i];
+        MPC_REF_VALUE[i] = values[i];
+    }
+}
+
 void hil_tick(hil_instance_t *h, mpc_telemetry_t *out)
 {
     *out = *mpc_app_tick(&h->app);

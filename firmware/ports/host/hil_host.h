@@ -49,6 +49,10 @@ HIL_EXPORT uint32_t hil_load_design(hil_instance_t *h, const float *aobs, const 
                                     const float *nxv, float nuv, const float *g_z1t, const float *g_step,
                                     const float *k_z1t, const float *k_step, const float *h_mat,
                                     const float *h_inv);
+/* A new reference table (a live v* override): MPC_N_REF_STEPS entries (tick order; repeated
+ * ticks: the last holds), copied over the build's own between two hil_tick. */
+HIL_EXPORT uint32_t hil_n_ref_steps(void);
+HIL_EXPORT void hil_load_reference(hil_instance_t *h, const int32_t *ticks, const float *values);
 /* Conversions, exported for the tests. */
 HIL_EXPORT float hil_theta_rad(uint32_t adc_code);
 HIL_EXPORT uint32_t hil_volts_to_dac(float u_volts);
