@@ -411,7 +411,7 @@ def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | N
     plan = plan_run(config, set=set, controller=controller, target=target, elf=elf, rig=rig, ports=ports,
                     duration=duration)
     timed = as_schedule(schedule)
-    check_live_run(plan.config, timed, pace, plan.target, plan.controller, plan.rig, None)
+    check_live_run(plan.config, timed, pace, plan.target, plan.controller, plan.rig, None, plan.duration_s)
     recorders: list[Recorder] = []
     recording: Path | None = None
     if record:

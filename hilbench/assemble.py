@@ -91,10 +91,11 @@ class _Recording:
 
 
 def check_live_run(config: BenchConfig, schedule: Schedule, pace: float | None, target: str,
-                   controller: str | None, rig: "RigConfig | None", loop: LoopKind | None) -> LoopKind | None:
+                   controller: str | None, rig: "RigConfig | None", loop: LoopKind | None,
+                   duration_s: float | None = None) -> LoopKind | None:
     """What --schedule and --pace need, checked before anything runs (ConfigError: exit 2); returns
     the loop to ask for: both run the Python loop (the compiled core runs whole blocks in C)."""
-    check_schedule(schedule, config, target, controller, realtime_rig=rig is not None)
+    check_schedule(schedule, config, target, controller, realtime_rig=rig is not None, duration_s=duration_s)
     if pace is not None and (isinstance(pace, bool) or not isinstance(pace, (int, float))
                              or not 0 < pace < float("inf")):
         raise ConfigError(f"--pace {pace!r}: expected a finite number > 0 (1.0: wall-clock pace, 0.25: slow motion)")
@@ -133,7 +134,7 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
     if rig is None:
         controller = check_target(target, controller)
     schedule = schedule or Schedule(())
-    loop = check_live_run(config, schedule, pace, target, controller, rig, loop)
+    loop = check_live_run(config, schedule, pace, target, controller, rig, loop, duration_s)
     loop_kind = choose_loop(loop, config, controller if rig is None else BOARD_CONTROLLER, rig, target)
     design = design or design_from_config(config)
     memory = MemoryRecorder()

@@ -307,7 +307,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.scenario.schedule import Schedule, load_schedule
     schedule = load_schedule(args.schedule) if args.schedule else Schedule(())
     requested = check_live_run(config, schedule, args.pace, target_name, controller, rig,
-                               LoopKind(args.loop) if args.loop else None)
+                               LoopKind(args.loop) if args.loop else None, plan.duration_s)
     loop = choose_loop(requested, config, controller or "board", rig, target_name)   # exit 2 before anything runs
     out = sys.stderr if args.json == "-" else sys.stdout   # `--json -`: stdout carries the JSON only
     progress = _ProgressLine()

@@ -131,15 +131,46 @@ def test_the_oracle_swaps_too_and_agrees_with_the_c_firmware(config):
     np.testing.assert_allclose(c.memory.columns("plant")["theta"], py.memory.columns("plant")["theta"], atol=2e-3)
 
 
-def test_a_design_that_does_not_fit_is_refused_and_the_run_goes_on(config):
-    result = run_scenario(config, controller="python", duration_s=3.0,
-                          schedule=parse_schedule("at 1 s set controller.horizon = 200"))
-    refused = _events(result.memory, EventKind.REFUSED)
-    assert len(refused) == 1 and "KB of" in refused[0].message and "goes on" in refused[0].message
-    assert str(result.outcome.status) == "completed"
-    # The C build cannot take another horizon (a compile-time size): refused the same way.
+def test_a_change_the_firmware_cannot_take_is_refused_and_the_run_goes_on(config):
+    # The C build cannot take another horizon (a compile-time size): refused, the old design runs on.
     c = run_scenario(config, controller="c", duration_s=3.0, schedule=parse_schedule("at 1 s set controller.horizon = 25"))
-    assert "compile-time size" in _events(c.memory, EventKind.REFUSED)[0].message
+    refused = _events(c.memory, EventKind.REFUSED)
+    assert len(refused) == 1 and "compile-time size" in refused[0].message and "goes on" in refused[0].message
+    assert str(c.outcome.status) == "completed"
+    plain = run_scenario(config, controller="c", duration_s=3.0)
+    np.testing.assert_array_equal(c.memory.columns("plant")["theta"], plain.memory.columns("plant")["theta"])
+    # The oracle takes the new horizon.
+    py = run_scenario(config, controller="python", duration_s=3.0,
+                      schedule=parse_schedule("at 1 s set controller.horizon = 25"))
+    assert not _events(py.memory, EventKind.REFUSED) and len(_events(py.memory, EventKind.CALIBRATION)) == 1
+    # A build with a one-step reference table takes an override too: the passed steps collapse.
+    one_step = dataclasses.replace(config, scenario=dataclasses.replace(config.scenario, v_ref=((0.0, 0.3),)))
+    over = run_scenario(one_step, controller="c", duration_s=6.0, schedule=parse_schedule("at 1 s set scenario.v_ref = 0.6"))
+    assert not _events(over.memory, EventKind.REFUSED)
+    plant = over.memory.columns("plant")
+    assert abs(float(np.mean(plant["v"][plant["t"] > 5.0])) - 0.6) < 0.05
+
+
+def test_a_design_that_does_not_fit_the_mcu_is_refused(config):
+    """The guard behind the config's horizon bound: a design beyond the F446's memory never loads."""
+    from hilbench.loop.calibration import Calibrator
+    from hilbench.mcu.firmware import PythonFirmware
+    from hilbench.scenario.schedule import Change, Schedule
+
+    design = design_from_config(config)
+    firmware = PythonFirmware(config, design)
+    events: list = []
+    change = Change(1.0, ChangeKind.SET, "controller.horizon", 200, "test")
+    calibrator = Calibrator(Schedule((change,)), config, design, make_plant(config), firmware,
+                            lambda t, kind, message: events.append((t, kind, message)))
+    calibrator.apply(1.0, (0.0,) * 5)
+    assert events[0][1] == EventKind.REFUSED and "does not fit the STM32F446" in events[0][2]
+    assert firmware.design is design and calibrator.design is design
+
+
+def test_a_horizon_outside_the_config_bound_is_bad_input():
+    with pytest.raises(ConfigError, match=r"s.txt:1: controller.horizon: expected an integer in \[1, 128\]"):
+        parse_schedule("at 1 s set controller.horizon = 200", "s.txt")
 
 
 def test_push_and_plant_parameter_changes(config):
@@ -175,6 +206,8 @@ def test_cli_refuses_live_controller_changes_on_qemu_and_f446(tmp_path, capsys):
         assert "not supported on --target" in capsys.readouterr().err
     assert main(["run", "--schedule", str(path), "--loop", "compiled", "--no-log"]) == 2
     assert main(["run", "--pace", "-1", "--no-log"]) == 2
+    assert main(["run", "--schedule", str(path), "--duration", "2", "--no-log"]) == 2
+    assert "lies after the run's end (2 s)" in capsys.readouterr().err
 
 
 def test_api_run_takes_a_schedule_and_a_pace(config):

@@ -269,7 +269,8 @@ class CFirmware(Firmware):
     def set_reference(self, steps: tuple[tuple[float, float], ...], now_s: float) -> None:
         """A new v* profile (a live override) in the firmware's table, whose length MPC_N_REF_STEPS
         is the build's: the steps before `now_s` collapse into one (the firmware never looks back),
-        the table is padded by repeating the last entry; more steps than that is a FirmwareError."""
+        the table is padded by repeating the last entry; more steps ahead than that (not from an
+        override, which drops the later steps) is a FirmwareError."""
         self._check_open()
         n = self._lib.hil_n_ref_steps()
         table = reference_ticks(steps, self.design.T)

@@ -111,8 +111,11 @@ def _value(key: str, text: str, where: str) -> Any:
             raise ConfigError(f"{where}: {key}: expected a number or a matrix [[...], ...] of finite numbers, got {text!r}")
         return tuple(tuple(float(v) for v in r) for r in value)
     if section == "controller" and name == "horizon":
-        if not isinstance(value, int) or isinstance(value, bool) or value < 1:
-            raise ConfigError(f"{where}: {key}: expected an integer >= 1, got {text!r}")
+        from hilbench.config.schema import MAX_HORIZON
+
+        if not isinstance(value, int) or isinstance(value, bool) or not 1 <= value <= MAX_HORIZON:
+            raise ConfigError(f"{where}: {key}: expected an integer in [1, {MAX_HORIZON}] (as in the config), "
+                              f"got {text!r}")
         return value
     if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
         raise ConfigError(f"{where}: {key}: expected a finite number, got {text!r}")
@@ -186,7 +189,7 @@ def as_schedule(schedule: ScheduleLike) -> Schedule:
 
 
 def check_schedule(schedule: Schedule, config: BenchConfig, target: str, controller: str | None,
-                   realtime_rig: bool) -> None:
+                   realtime_rig: bool, duration_s: float | None = None) -> None:
     """What this run cannot take, as a ConfigError before anything runs (exit 2)."""
     if not schedule:
         return
@@ -194,7 +197,7 @@ def check_schedule(schedule: Schedule, config: BenchConfig, target: str, control
     if realtime_rig:
         raise ConfigError(f"{first.where}: --schedule: not supported on a rig (the board runs its own "
                           "firmware and the plant is real)")
-    duration = config.scenario.duration
+    duration = config.scenario.duration if duration_s is None else duration_s
     for change in schedule.changes:
         if change.t_s > duration:
             raise ConfigError(f"{change.where}: at {change.t_s:g} s lies after the run's end ({duration:g} s)")
