@@ -255,3 +255,14 @@ def test_a_v_ref_override_reaches_the_bench_and_both_firmwares(config):
     # The C library's own table is back for the next run (v* steps at 10 s and 20 s configured).
     again = run_scenario(config, controller="c", duration_s=12.0).memory.columns("plant")
     assert abs(float(np.mean(again["v"][again["t"] > 11.5])) - 1.0) < 0.1
+
+
+def test_a_paced_run_computes_what_the_lockstep_run_computes(config):
+    from hilbench.loop.compiled import LoopKind
+
+    paced = run_scenario(config, controller="c", duration_s=0.5, pace=4.0)
+    plain = run_scenario(config, controller="c", duration_s=0.5, loop=LoopKind.PYTHON)
+    for name in ("t", "theta", "v", "u_volts"):
+        np.testing.assert_array_equal(paced.memory.columns("plant")[name], plain.memory.columns("plant")[name])
+    assert paced.outcome.wall_seconds >= 0.5 / 4.0   # it waited for its deadlines (a lower bound)
+    assert any("paced at 4 x wall-clock time" in line for line in paced.outcome.details)

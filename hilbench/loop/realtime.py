@@ -190,17 +190,23 @@ class WallClock(Clock):
 class PacedClock(WallClock):
     """The lockstep bench at a multiple of wall-clock pace (`hilbench run --pace`): simulated
     time t_s is due at t0 + t_s / pace (1.0: real time, a person can interact; 0.25: slow
-    motion, 4 wall seconds per simulated second). Lateness is in wall seconds; a tick the
-    machine could not keep up with is skipped as on a rig (policy skip)."""
+    motion, 4 wall seconds per simulated second). It only paces: a tick the machine was late
+    for runs at once and is never skipped (the MCU is emulated, nothing real waits), so a paced
+    run computes exactly what the lockstep run does; its lateness (wall seconds) is recorded and
+    the late ticks are counted in the summary."""
 
     def __init__(self, period_s: float, pace: float) -> None:
-        if not pace > 0 or pace != pace or pace == float("inf"):
+        if not 0 < pace < float("inf"):
             raise ValueError(f"pace {pace!r}: expected a finite number > 0")
         super().__init__(period_s / pace, policy="skip")
         self.pace = pace
 
     def wait_until(self, t_s: float) -> float:
-        return super().wait_until(t_s / self.pace)
+        late = super().wait_until(t_s / self.pace)
+        self.missed_ticks -= self.missed   # caught up, not skipped
+        self.overran, self.missed = False, 0
+        return late
 
     def summary(self) -> str:
-        return f"paced at {self.pace:g} x wall-clock time; " + super().summary()
+        return (f"paced at {self.pace:g} x wall-clock time: {self.overruns} ticks started late and were caught up; "
+                + super().summary())
