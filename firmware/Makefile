@@ -42,7 +42,7 @@ INCLUDES := -Icore -Iapp -I$(dir $(PARAMS))
 
 WARN := -Wall -Wextra -Werror -Wshadow -Wdouble-promotion -Wmissing-prototypes -Wstrict-prototypes
 HOST_CFLAGS := -std=c11 -O3 -fPIC -ffp-contract=off -DMPC_PARAM_CONST= $(WARN) $(INCLUDES) -Iports/host -I$(PLANT_MODEL_DIR)
-SAN_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all \
+SAN_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all -DMPC_PARAM_CONST= \
 	$(WARN) $(INCLUDES) -Iports/host -I$(PLANT_MODEL_DIR)
 ARM_CFLAGS := -std=gnu11 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -g \
 	-ffunction-sections -fdata-sections -fno-math-errno -ffp-contract=off $(WARN) $(INCLUDES) -Iports/stm32f446

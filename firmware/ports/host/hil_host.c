@@ -62,12 +62,14 @@ uint32_t hil_console(hil_instance_t *h, const char *line, char *out, uint32_t ou
     return mpc_app_console(&h->app, line, out, out_size);
 }
 
+#if MPC_N_INEQ == 0
 static void copy_floats(float *dst, const float *src, uint32_t n)
 {
     for (uint32_t i = 0; i < n; ++i) {
         dst[i] = src[i];
     }
 }
+#endif
 
 uint32_t hil_load_design(hil_instance_t *h, const float *aobs, const float *bobs, const float *lo,
                          const float *nxv, float nuv, const float *g_z1t, const float *g_step,
