@@ -130,7 +130,7 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         stack.callback(plant.close)
         stack.enter_context(recording.opened(info))
         # A target may drive the trigger itself (--target f446 with f446.start = "trigger").
-        trigger = rig.trigger if rig is not None else getattr(transport, "trigger", None)
+        trigger = rig.trigger if rig is not None else transport.trigger
         bench_type = CompiledBench if loop_kind is LoopKind.COMPILED else Bench
         bench = bench_type(config, plant, transport, recording.recorders, clock=clock, progress=progress,
                            trigger=trigger)
@@ -141,7 +141,7 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         run_ending()   # a signal from here on is noted: the verdict is evaluated, recorded and printed
         verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
                            outcome.status, outcome.reason, mcu_observable=transport.reports_telemetry)
-        if getattr(transport, "elf_info", None):
+        if transport.elf_info is not None:
             verdict.extra["elf"] = transport.elf_info   # --target f446: the bytes that ran
         for recorder in recorders:   # the verdict came from the memory recorder: it needs no copy
             recorder.verdict(outcome.end_t_s, verdict.to_dict())

@@ -68,26 +68,24 @@ def written(path: Path, what: str) -> Iterator[None]:
 def replaced_atomically(path: Path, what: str) -> Iterator[Path]:
     """A file to write into that replaces `path` only once whole (a temporary file beside it).
 
-    A failed or interrupted write leaves the old file (or none), never half a file; Ctrl-C is
-    held back until the file is in place. A `path` that exists and is not a regular file (a
-    device, a FIFO) is written directly: renaming over it would replace the device node.
+    A failed write leaves the old file (or none), never half a file (a caller that must not be
+    cut short by Ctrl-C holds it back around this, e.g. `record.interrupts.uninterrupted`). A
+    `path` that exists and is not a regular file (a device, a FIFO) is written directly:
+    renaming over it would replace the device node.
     """
-    from hilbench.record.interrupts import uninterrupted
-
     check_writable(path, what)
     if path.exists() and not path.is_file():
         with written(path, what):
             yield path
         return
-    with uninterrupted():
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.partial")
-        try:
-            with written(tmp, what):
-                open(tmp, "xb").close()   # created with the user's umask, like the file it becomes
-                yield tmp
-                os.replace(tmp, path)
-        except OutputError as exc:
-            raise OutputError(str(exc).replace(str(tmp), str(path), 1)) from None
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.partial")
+    try:
+        with written(tmp, what):
+            open(tmp, "xb").close()   # created with the user's umask, like the file it becomes
+            yield tmp
+            os.replace(tmp, path)
+    except OutputError as exc:
+        raise OutputError(str(exc).replace(str(tmp), str(path), 1)) from None
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)

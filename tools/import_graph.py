@@ -86,12 +86,26 @@ def modules() -> dict[str, Path]:
     return {module_name(p): p for p in sorted((ROOT / PACKAGE).rglob("*.py"))}
 
 
-def imports_of(name: str, path: Path, known: dict[str, Path]) -> set[str]:
-    """The package modules `name` imports (a `from pkg import mod` names the submodule)."""
+def _type_only_nodes(tree: ast.AST) -> set[int]:
+    """ids of the nodes under `if TYPE_CHECKING:`: imports for annotations, never run."""
+    inside: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+            for statement in node.body:
+                inside.update(id(n) for n in ast.walk(statement))
+    return inside
+
+
+def imports_of(name: str, path: Path, known: dict[str, Path], *, type_only: bool = True) -> set[str]:
+    """The package modules `name` imports (a `from pkg import mod` names the submodule);
+    type_only=False leaves out the imports under `if TYPE_CHECKING:`, which never run."""
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    skip = set() if type_only else _type_only_nodes(tree)
     found: set[str] = set()
     for node in ast.walk(tree):
+        if id(node) in skip:
+            continue
         if isinstance(node, ast.Import):
             targets = [alias.name for alias in node.names]
         elif isinstance(node, ast.ImportFrom):
@@ -172,7 +186,9 @@ def analyse() -> tuple[dict[str, set[str]], list[Violation], list[list[str]]]:
                 if (importer == src or importer.startswith(src + ".")) and \
                         (imported == dst or imported.startswith(dst + ".")):
                     violations.append(Violation(importer, imported, why))
-    return graph, violations, cycles(graph)
+    # A circle needs imports that run: one closed only by `if TYPE_CHECKING:` imports is none.
+    runtime = {name: imports_of(name, path, known, type_only=False) for name, path in known.items()}
+    return graph, violations, cycles(runtime)
 
 
 def main(argv: list[str] | None = None) -> int:

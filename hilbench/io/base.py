@@ -9,12 +9,26 @@ BusABC.recv -> _recv_internal).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from hilbench.errors import TransportError
-from hilbench.frames import ActuatorFrame, SensorFrame
+from hilbench.frames import ActuatorFrame, SensorFrame, Telemetry
 from hilbench.protocol.link import LinkCounters
 
-__all__ = ["ActuatorFrame", "SensorFrame", "Transport"]
+if TYPE_CHECKING:   # pragma: no cover
+    from hilbench.rig.schema import TriggerConfig
+
+__all__ = ["ActuatorFrame", "SensorFrame", "Transport", "TransportEvent"]
+
+
+@dataclass(frozen=True)
+class TransportEvent:
+    """Something a transport saw itself (an emulated board's rule warning), for the run's events."""
+
+    t_s: float
+    kind: str       # an EventKind value (hilbench/record/base.py)
+    message: str
 
 
 class Transport(ABC):
@@ -24,6 +38,10 @@ class Transport(ABC):
     reports_telemetry = True   # False: the MCU's task telemetry never comes (a real board behind a shim)
     has_console = True         # False: `console()` cannot reach the board (a DAQ or CAN node has none)
     realtime_link = False      # True: a device answers each tick within a deadline (counted in `counters`)
+    # What a lockstep target knows of itself (the emulated F446): the PA12 trigger it has the bench
+    # drive (None: the rig's, or the MCU's own), and the ELF it runs ({"path", "sha256"}).
+    trigger: "TriggerConfig | None" = None
+    elf_info: dict[str, str] | None = None
 
     def __init__(self) -> None:
         self._closed = False
@@ -71,6 +89,14 @@ class Transport(ABC):
     def _summary_extra(self) -> str:
         """What a backend adds to its summary line (requests per exchange, the shim's error bits)."""
         return ""
+
+    def drain_events(self) -> list[TransportEvent]:
+        """Events the transport collected since the last call (none, unless a backend collects them)."""
+        return []
+
+    def finish_telemetry(self) -> list[Telemetry]:
+        """After the last tick: task telemetry still on its way (a board prints a tick's line after it)."""
+        return []
 
     def close(self) -> None:
         """Release the port or device; safe to call twice."""

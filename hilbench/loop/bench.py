@@ -108,10 +108,8 @@ class Bench:
 
     def _transport_events(self) -> None:
         """Events a transport collected itself (the emulated F446's rule warnings), with their times."""
-        drain = getattr(self.transport, "drain_events", None)
-        if callable(drain):
-            for ev in drain():
-                self._event(ev.t_s, ev.kind, ev.message)
+        for ev in self.transport.drain_events():
+            self._event(ev.t_s, ev.kind, ev.message)
 
     def _details(self) -> tuple[str, ...]:
         """One summary line from the clock and one from the transport, where they offer one."""
@@ -209,11 +207,10 @@ class Bench:
         that would have completed as aborted, stamped with the time the loop had reached.
         """
         self.clock.stop()
-        finish = getattr(self.transport, "finish_telemetry", None)
-        if callable(finish) and status == RunStatus.COMPLETED:
+        if status == RunStatus.COMPLETED:
             # A board prints a tick's telemetry line after the tick: the lines still on the wire belong to the run.
             try:
-                for tm in finish():
+                for tm in self.transport.finish_telemetry():
                     mcu_buf.append(mcu_row_of(t, tm))
             except HilbenchError as exc:
                 self._event(t, EventKind.FAULT, f"telemetry after the run: {exc}")

@@ -13,7 +13,6 @@ from __future__ import annotations
 import csv
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
-from enum import StrEnum
 from pathlib import Path
 from typing import Callable, Mapping, NamedTuple, Sequence
 
@@ -21,7 +20,7 @@ import numpy as np
 
 from hilbench.errors import HilbenchError, OutputError
 from hilbench.record.interrupts import uninterrupted
-from hilbench.scenario.status import RunStatus
+from hilbench.scenario.status import EventKind, RunStatus  # noqa: F401 (EventKind: the record layer's name for it too)
 
 class PlantRow(NamedTuple):
     """One plant tick of the `plant` stream (the plant rate)."""
@@ -80,20 +79,6 @@ class RunInfo:
     config: Mapping[str, object] = field(default_factory=dict)
     target: str = "emulated"   # where the firmware ran: a lockstep target (emulated, qemu, ...) or "rig"
     rig: str = ""              # the rig's name on a real-time run
-
-
-class EventKind(StrEnum):
-    """What an event of a run says; the run's end is an event of its status's name (aborted, fault)."""
-
-    START = "start"           # `MPC start` typed, with the board's answer
-    TRIGGER = "trigger"       # PA12 pulled low (plant restarted) or released
-    OVERRUN = "overrun"       # a real-time rig skipped missed ticks
-    STOP = "stop"             # `MPC stop` typed, with the board's answer
-    ABORTED = RunStatus.ABORTED.value
-    FAULT = RunStatus.FAULT.value
-    RECORDING = "recording"   # a recorder failed mid-run (a full disk)
-    WARNING = "warning"       # a rule check of an emulated target (--target f446) found a problem
-    VERDICT = "verdict"
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,7 @@ from hilbench.errors import ConfigError, HilbenchError, RecordingError
 from hilbench.record.base import Event
 from hilbench.record.channels import ESTIMATE_PREFIX, PROBLEM_EVENT_KINDS, STATE_UNITS, is_change
 from hilbench.outputs import check_writable, replaced_atomically
+from hilbench.record.interrupts import uninterrupted
 from hilbench.record.measurement import FileExport, Measurement
 from hilbench.scenario.status import RunStatus
 
@@ -385,7 +386,7 @@ def write_figure(measurement: Measurement, path: str | Path) -> Path:
     fig = draw_figure(measurement)
     headline, design, _ = title_lines(measurement)
     metadata = {"Title": f"{headline}; {design}"} if fmt in ("png", "pdf", "svg") else None
-    with replaced_atomically(path, f"{fmt.upper()} figure") as tmp:
+    with uninterrupted(), replaced_atomically(path, f"{fmt.upper()} figure") as tmp:
         fig.savefig(tmp, format=fmt, dpi=PNG_DPI, metadata=metadata)
     return path
 

@@ -29,6 +29,7 @@ from hilbench.errors import RecordingError
 from hilbench.record.base import Event, EventKind
 from hilbench.record.channels import PROBLEM_EVENT_KINDS, channel_info, is_change
 from hilbench.outputs import check_writable, replaced_atomically
+from hilbench.record.interrupts import uninterrupted
 from hilbench.record.measurement import FileExport, Measurement
 
 if TYPE_CHECKING:   # pragma: no cover
@@ -147,7 +148,7 @@ def write_mf4(measurement: Measurement, path: str | Path) -> Path:
                        comment=f"{STREAM_COMMENTS[stream]}, {rate_hz:g} Hz")
         for event in m.events:
             mdf.events.append(_event_block(event))
-        with replaced_atomically(path, "MF4") as tmp, open(tmp, "wb+") as handle:
+        with uninterrupted(), replaced_atomically(path, "MF4") as tmp, open(tmp, "wb+") as handle:
             # A file object, not a name: asammdf would rename a name that does not end in .mf4.
             # Transposed deflate is the MDF 4.1 compression every 4.1 reader has (zstd/lz4 are 4.3).
             mdf.save(handle, overwrite=True, compression=v4c.CompressionAlgorithm.TRANSPOSED_DEFLATE)

@@ -1,4 +1,5 @@
-"""Scenario layer: how a run ended (or that it has not), one name for the loop, the verdict and the recordings.
+"""Scenario layer: how a run ended (or that it has not) and what its events say, one name for the
+loop, the targets, the verdict and the recordings.
 
 The values are the strings recordings, `--json` files and the docs have always used
 ("completed", "aborted", "fault"), so a `RunStatus` compares equal to them and old recordings
@@ -33,3 +34,17 @@ class RunStatus(StrEnum):
 
 
 CLOSED_STATUSES = frozenset({RunStatus.COMPLETED, RunStatus.ABORTED, RunStatus.FAULT})
+
+
+class EventKind(StrEnum):
+    """What an event of a run says; the run's end is an event of its status's name (aborted, fault)."""
+
+    START = "start"           # `MPC start` typed, with the board's answer
+    TRIGGER = "trigger"       # PA12 pulled low (plant restarted) or released
+    OVERRUN = "overrun"       # a real-time rig skipped missed ticks
+    STOP = "stop"             # `MPC stop` typed, with the board's answer
+    ABORTED = RunStatus.ABORTED.value
+    FAULT = RunStatus.FAULT.value
+    RECORDING = "recording"   # a recorder failed mid-run (a full disk)
+    WARNING = "warning"       # a rule check of an emulated target (--target f446) found a problem
+    VERDICT = "verdict"

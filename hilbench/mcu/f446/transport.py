@@ -17,27 +17,19 @@ rate the firmware programmed; or, with `start = "trigger"`, the bench pulls PA12
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass
 
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import FirmwareError
-from hilbench.io.base import ActuatorFrame, SensorFrame, Transport
+from hilbench.io.base import ActuatorFrame, SensorFrame, Transport, TransportEvent
 from hilbench.mcu.f446.board import Board
 from hilbench.mcu.f446.elf import FirmwareImage
 from hilbench.mcu.f446.rules import RuleChecker
 from hilbench.mcu.f446.telemetry import LineBuffer, TelemetryParser
 from hilbench.mcu.firmware import Telemetry
-from hilbench.record.base import EventKind
+from hilbench.scenario.status import EventKind
 from hilbench.rig.schema import TriggerConfig
 
 REPLY_WAIT_S = 0.2          # virtual time a command's answer may take
-
-
-@dataclass(frozen=True)
-class RunEvent:
-    t_s: float
-    kind: str
-    message: str
 
 
 class F446Transport(Transport):
@@ -49,7 +41,7 @@ class F446Transport(Transport):
         self.f446 = f = config.f446
         self.image = image
         self.dt_s = config.plant.dt
-        self.events: list[RunEvent] = []
+        self.events: list[TransportEvent] = []
         self._t_s = 0.0
         self.rules = RuleChecker(strict=f.strict if strict is None else strict, sink=self._warning)
         self.board = Board(image, hse_hz=f.hse_hz, vref_volts=config.sensors.vref_volts, rules=self.rules,
@@ -71,7 +63,7 @@ class F446Transport(Transport):
     # -- what the firmware says --
 
     def _warning(self, kind: str, message: str) -> None:
-        self.events.append(RunEvent(self._t_s, EventKind.WARNING, message))
+        self.events.append(TransportEvent(self._t_s, EventKind.WARNING, message))
 
     def _console_byte(self, byte: int) -> None:
         line = self.lines.feed(byte)
@@ -82,7 +74,7 @@ class F446Transport(Transport):
             self.telemetry.append(tm)
             self.ticks += 1
 
-    def drain_events(self) -> list[RunEvent]:
+    def drain_events(self) -> list[TransportEvent]:
         events, self.events = self.events, []
         return events
 
