@@ -186,7 +186,7 @@ def test_the_memory_summary_agrees_with_the_fit_check(capsys):
     shares = [float(s) for s in re.findall(r"\(([\d.]+) %", printed)]
     assert len(shares) == 2 and all(0 < s < 100 for s in shares), printed
 
-    config = load_config(overrides=["controller.horizon=126"])
+    config = load_config(overrides=["controller.horizon=175"])
     design = design_from_config(config)
     memory = design.firmware_memory()
     assert not memory.fits

@@ -163,8 +163,8 @@ def test_header_does_not_depend_on_where_the_config_came_from(tmp_path):
 
 
 def test_horizon_that_does_not_fit_the_f446_is_a_design_error():
-    config = load_config(overrides=["controller.horizon=200"])
-    with pytest.raises(DesignError, match="controller.horizon = 200: .* KB of 128 KB"):
+    config = load_config(overrides=["controller.horizon=175"])
+    with pytest.raises(DesignError, match="controller.horizon = 175: .* KB of 128 KB"):
         render_header(config, design_from_config(config))
 
 
@@ -208,8 +208,8 @@ def test_emulated_mcu_ticks_the_c_firmware_at_the_task_rate(config, design):
 
 
 def test_cli_run_with_a_horizon_too_long_for_the_f446_is_a_usage_error(capsys):
-    assert main(["run", "--set", "controller.horizon=200", "--duration", "0.1"]) == 2
-    assert "controller.horizon = 200" in capsys.readouterr().err
+    assert main(["run", "--set", "controller.horizon=175", "--duration", "0.1"]) == 2
+    assert "controller.horizon = 175" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("T", [0.01, 0.005, 0.003, 0.0125])

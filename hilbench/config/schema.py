@@ -320,7 +320,7 @@ def _number(x: float | None) -> str:
 
 MAX_DURATION_S = 3600.0
 MAX_PLANT_STEPS = 5_000_000
-MAX_HORIZON = 128
+MAX_HORIZON = 181
 MAX_TEXT_CHARS = 4096
 MAX_TABLE_ENTRIES = 1000
 
@@ -341,14 +341,14 @@ BOUNDS: dict[str, Bound] = {
     "robot.L": Bound(1e-6, 100.0, _ROBOT),
     "robot.g": Bound(1e-6, 100.0, _ROBOT),
     "controller.T": Bound(1e-4, 1.0, "the MCU task runs at 1 Hz to 10 kHz (the lab's is 100 Hz)"),
-    "controller.horizon": Bound(1, MAX_HORIZON, "the firmware's const H, H^-1 and Gamma take ~32 N^2 bytes: "
-                                "beyond 128 they can never fit the STM32F446's 512 KB flash"),
+    "controller.horizon": Bound(1, MAX_HORIZON, "the QP's N x N float32 workspace alone takes 4 N^2 bytes: "
+                                "beyond 181 it can never fit the STM32F446's 128 KB RAM"),
     "controller.Qy": Bound(-1e12, 1e12, _WEIGHT),
     "controller.Ru": Bound(-1e12, 1e12, _WEIGHT),
     "controller.u_min": Bound(-1e3, 1e3, _VOLTS),
     "controller.u_max": Bound(-1e3, 1e3, _VOLTS),
     "controller.qp_max_iter": Bound(1, 100_000, "the firmware counts iterations in a C int, and 1e5 "
-                                    "iterations of an N = 128 QP already take far longer than a task period"),
+                                    "iterations of an N = 181 QP already take far longer than a task period"),
     "observer.Qo": Bound(-1e12, 1e12, _WEIGHT),
     "observer.Ro": Bound(-1e12, 1e12, _WEIGHT),
     "sensors.encoder_counts_per_rev": Bound(1, 1 << 20, "quadrature encoders stop well below 2^20 events per "

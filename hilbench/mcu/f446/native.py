@@ -66,8 +66,9 @@ def _unicorn_dirs() -> tuple[Path, Path]:
 
 
 def build_root() -> Path:
-    from hilbench.mcu.c_firmware import REPO_ROOT
-    return REPO_ROOT / "build" / "f446hooks"
+    """The checkout's build/f446hooks, or the user cache's for an installed wheel (hilbench/paths.py)."""
+    from hilbench.paths import build_dir
+    return build_dir("f446hooks")
 
 
 def library_path() -> Path:
