@@ -129,6 +129,9 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         plant = make_plant(config)
         stack.callback(plant.close)
         stack.enter_context(recording.opened(info))
+        faults = config.faults.active()
+        if faults:   # the recording names what was injected, beside the config it holds
+            recording.event(0.0, EventKind.FAULTS, "faults injected: " + ", ".join(f"{k}={v}" for k, v in faults.items()))
         bench_type = CompiledBench if loop_kind is LoopKind.COMPILED else Bench
         bench = bench_type(config, plant, transport, recording.recorders, clock=clock, progress=progress,
                       trigger=rig.trigger if rig is not None else None)

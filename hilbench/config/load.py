@@ -194,8 +194,28 @@ def _check_cross_fields(config: BenchConfig, where: str) -> None:
                               f"{', '.join(PLANT_SIGNALS)}")
     if p.kind == "fmu" and p.path is None:
         raise ConfigError(f"{where}: plant.path: expected the .fmu file (relative to the config file) for kind = \"fmu\"")
+    _check_faults(config, where)
     if config.scenario.v_ref[0][0] != 0.0:
         raise ConfigError(f"{where}: scenario.v_ref: the first step must start at t = 0")
+
+
+def _check_faults(config: BenchConfig, where: str) -> None:
+    """The spread maps name [robot] keys; the plant faults need a plant that takes them."""
+    robot_keys = [f.name for f in dataclasses.fields(config.robot)]
+    f = config.faults
+    for key in ("robot_scale", "robot_offset", "robot_sigma_rel"):
+        for name, value in getattr(f, key):
+            if name not in robot_keys:
+                raise ConfigError(f"{where}: faults.{key}.{name}: unknown robot parameter; expected one of "
+                                  f"{', '.join(robot_keys)}")
+            if isinstance(value, bool):
+                raise ConfigError(f"{where}: faults.{key}.{name}: expected a number, got {value!r}")
+            if key == "robot_sigma_rel" and value < 0:
+                raise ConfigError(f"{where}: faults.{key}.{name}: expected a standard deviation >= 0, got {value!r}")
+    plant_faults = [k for k in ("disturbance_torque_nm", "push_impulse_nms", "coulomb_friction_n") if getattr(f, k)]
+    if plant_faults and config.plant.kind != "native":
+        raise ConfigError(f"{where}: faults.{plant_faults[0]}: acts inside the native plant's dynamics; "
+                          f"plant.kind is {config.plant.kind!r} (set plant.kind = \"native\")")
 
 
 def _shape(m: Matrix) -> tuple[int, int]:

@@ -9,10 +9,15 @@ the lab handout (robot.mc, controller.T, ...).
 
 from __future__ import annotations
 
+import dataclasses
+import enum
 import math
 import types
 from dataclasses import Field, dataclass, field
-from typing import Any, Callable, NewType, get_args
+from typing import TYPE_CHECKING, Any, Callable, NewType, get_args
+
+if TYPE_CHECKING:   # pragma: no cover
+    import numpy as np
 
 Matrix = tuple[tuple[float, ...], ...]   # a number (1x1), a list (diagonal) or a list of rows in TOML
 Steps = NewType("Steps", Matrix)          # [[t_s, value], ...] with increasing times from 0
@@ -178,6 +183,90 @@ class VerdictConfig:
                                     "allowed excess of |u| over the controller bounds [V]")
 
 
+def _fraction(value: float) -> bool:
+    return 0.0 <= value <= 1.0
+
+
+def _gain_error(value: float) -> bool:
+    return -1.0 < value < 1.0
+
+
+class FaultStream(enum.IntEnum):
+    """Which seeded random stream a fault draws from: numpy's default_rng([plant.seed, stream]).
+    The potentiometer noise keeps default_rng(plant.seed) (sensors/signals.py), as before faults."""
+
+    SPREAD = 1
+    ENCODER = 2
+    TASK_JITTER = 3
+    LINK_DROP = 4
+
+
+def fault_rng(seed: int, stream: FaultStream) -> "np.random.Generator":
+    import numpy as np
+
+    return np.random.default_rng([seed, int(stream)])
+
+
+@dataclass(frozen=True)
+class FaultsConfig:
+    """Faults injected into a run and variation of the plant (README "Fault injection").
+
+    Every key's default injects nothing. Random faults draw from streams seeded by plant.seed
+    (one stream per fault), so a run is repeatable. The design (observer, MPC) always uses the
+    nominal [robot]; the spread and the faults act on the plant and the wires only.
+    """
+
+    robot_scale: ValueMap = spec((), ValueMap, None, "",
+                                 "plant parameter spread, relative: [robot] NAME -> factor [-] on the plant's value "
+                                 "(faults.robot_scale.mc=1.2 is a 20 % heavier cart)")
+    robot_offset: ValueMap = spec((), ValueMap, None, "",
+                                  "plant parameter spread, absolute: [robot] NAME -> offset in the key's unit, added "
+                                  "after robot_scale")
+    robot_sigma_rel: ValueMap = spec((), ValueMap, None, "",
+                                     "plant parameter spread, random: [robot] NAME -> relative standard deviation [-] "
+                                     "of a seeded Gaussian factor 1 + sigma N(0, 1), applied after the others")
+    pot_noise_volts: float = spec(0.0, float, _non_negative, "a standard deviation in V >= 0",
+                                  "white noise on the potentiometer voltage [V rms], combined with "
+                                  "sensors.pot_noise_volts as sqrt(a^2 + b^2)")
+    encoder_missed_per_s: float = spec(0.0, float, _non_negative, "a rate in counts/s >= 0",
+                                       "encoder edges lost while the wheel turns [counts/s, Poisson]")
+    encoder_extra_per_s: float = spec(0.0, float, _non_negative, "a rate in counts/s >= 0",
+                                      "spurious encoder edges in the direction of motion [counts/s, Poisson]")
+    adc_offset_volts: float = spec(0.0, float, _finite, "a voltage in V", "ADC offset error on the potentiometer [V]")
+    adc_gain_error: float = spec(0.0, float, _gain_error, "a relative error in (-1, 1)",
+                                 "ADC gain error [-]: the ADC converts (1 + e) v + offset")
+    dac_offset_volts: float = spec(0.0, float, _finite, "a voltage in V", "DAC output offset error [V]")
+    dac_gain_error: float = spec(0.0, float, _gain_error, "a relative error in (-1, 1)",
+                                 "DAC gain error [-]: the DAC pin carries (1 + e) v + offset")
+    dac_delay_s: float = spec(0.0, float, _non_negative, "a delay in s >= 0",
+                              "delay of the DAC output before the motor drive [s], rounded to whole plant steps")
+    disturbance_torque_nm: float = spec(0.0, float, _finite, "a torque in N m",
+                                        "constant disturbance torque on the pendulum joint [N m], + tilts theta up")
+    push_time_s: float = spec(0.0, float, _non_negative, "a time in s >= 0",
+                              "time of the impulse push on the pendulum [s after the trigger]")
+    push_impulse_nms: float = spec(0.0, float, _finite, "an angular impulse in N m s",
+                                   "angular impulse of the push [N m s], given over the one plant step at push_time_s")
+    coulomb_friction_n: float = spec(0.0, float, _non_negative, "a force in N >= 0",
+                                     "Coulomb friction on the cart [N], opposing the sign of v")
+    motor_deadzone_volts: float = spec(0.0, float, _non_negative, "a voltage in V >= 0",
+                                       "motor dead-zone [V]: |u| below it drives nothing, above it u - sign(u) dz")
+    task_jitter_s: float = spec(0.0, float, _non_negative, "a time in s >= 0",
+                                "jitter of the control task's period [s]: each tick fires up to this late "
+                                "(uniform, seeded), deadlines still counted from the arming time")
+    link_drop_probability: float = spec(0.0, float, _fraction, "a probability in 0..1",
+                                        "dropped ticks on the link [-]: each plant tick's exchange is lost with this "
+                                        "probability and the bench holds the last answer (a rig link or the emulated MCU)")
+
+    def active(self) -> dict[str, object]:
+        """The faults this run injects: every key away from its default, by name (maps as dicts)."""
+        out: dict[str, object] = {}
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if value != f.default:
+                out[f.name] = dict(value) if isinstance(value, tuple) else value
+        return out
+
+
 @dataclass(frozen=True)
 class BenchConfig:
     """A whole bench: robot, controller, observer, sensors, plant, scenario and verdict."""
@@ -191,6 +280,7 @@ class BenchConfig:
     plant: PlantConfig
     scenario: ScenarioConfig
     verdict: VerdictConfig
+    faults: FaultsConfig = field(default_factory=FaultsConfig)
 
 
 SECTIONS: dict[str, type] = {
@@ -201,4 +291,5 @@ SECTIONS: dict[str, type] = {
     "plant": PlantConfig,
     "scenario": ScenarioConfig,
     "verdict": VerdictConfig,
+    "faults": FaultsConfig,
 }

@@ -25,12 +25,14 @@ import time
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from hilbench.config.schema import BenchConfig
+from hilbench.config.schema import BenchConfig, FaultStream, fault_rng
 from hilbench.errors import HilbenchError, TransportError
 from hilbench.io.base import SensorFrame, Transport
+from hilbench.io.faults import dropping_exchange
 from hilbench.loop.clock import Clock, VirtualClock, wall_seconds
 from hilbench.io.base import Telemetry
 from hilbench.plants.base import Plant
+from hilbench.plants.faults import plant_robot
 from hilbench.record.base import BlockBuffer, EventKind, McuRow, PlantRow, Recorder
 from hilbench.record.interrupts import interrupt_reason, noted_signal, run_ending, run_scope, signal_name
 from hilbench.rig.schema import TriggerConfig
@@ -66,7 +68,9 @@ class Bench:
         self.clock = clock or VirtualClock()
         self.progress = progress
         self.trigger = trigger
-        self.sensors = SensorSuite(config.sensors, config.robot, seed=config.plant.seed)
+        # The wires see the plant's robot (its spread wheel radius) and the [faults] on them.
+        self.sensors = SensorSuite(config.sensors, plant_robot(config), seed=config.plant.seed, faults=config.faults,
+                                   dt_s=config.plant.dt)
         self.reference = StepReference(config.scenario.v_ref)
         self.t_s = 0.0
 
@@ -162,6 +166,9 @@ class Bench:
         report_every = max(1, steps // 100)
         # Bound methods in locals: this loop is the lockstep run's hot path.
         wait, exchange, step = clock.wait_until, transport.exchange, plant.step
+        if self.config.faults.link_drop_probability:
+            exchange = dropping_exchange(exchange, self.config.faults.link_drop_probability,
+                                         fault_rng(self.config.plant.seed, FaultStream.LINK_DROP))
         edges_of, volts_of, level_high = encoder.edges, pot.volts, trigger.level_high
         plant_row, mcu_row, armature_volts = plant_buf.append, mcu_buf.append, motor.armature_volts
         t, u, i = 0.0, 0.0, 0

@@ -34,6 +34,8 @@ from hilbench.record.base import BlockBuffer, EventKind
 from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import RunStatus
 
+from hilbench.plants.faults import plant_robot
+
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.io.base import Transport
     from hilbench.mcu.c_firmware import CFirmware
@@ -42,6 +44,11 @@ if TYPE_CHECKING:   # pragma: no cover
     from hilbench.rig.schema import RigConfig
 
 BLOCK_SECONDS = 0.25   # simulated time per call into C: a Ctrl-C or a progress line waits at most this
+
+
+# The [faults] keys the compiled core runs (the spread is the plant's robot, the noise the
+# potentiometer's draws); a run with any other fault active takes the Python loop.
+COMPILED_FAULTS = frozenset({"robot_scale", "robot_offset", "robot_sigma_rel", "pot_noise_volts"})
 
 
 class LoopKind(enum.Enum):
@@ -63,6 +70,9 @@ def compiled_unavailable_reason(config: BenchConfig, controller: str, rig: "RigC
         return f"the controller is {controller!r}; the compiled core runs only the host C firmware (--controller c)"
     if config.plant.kind != "native":
         return f"plant.kind is {config.plant.kind!r}; the compiled core steps only the native plant"
+    python_only = sorted(set(config.faults.active()) - COMPILED_FAULTS)
+    if python_only:
+        return f"faults.{python_only[0]} is injected by the Python loop only (the compiled core has {', '.join(sorted(COMPILED_FAULTS))})"
     return None
 
 
@@ -226,7 +236,7 @@ class LockstepCore:
 
     def _fill(self, bench: Bench, mcu: "EmulatedMcu", state: tuple[float, ...], steps: int,
               dt: float) -> tuple[np.ndarray, np.ndarray]:
-        ls, robot, s = self.ls, bench.config.robot, bench.sensors
+        ls, robot, s = self.ls, plant_robot(bench.config), bench.sensors   # the plant's robot: with its spread
         ls.mc, ls.mp, ls.l, ls.J, ls.dc, ls.dp = robot.mc, robot.mp, robot.l, robot.J_kgm2, robot.dc, robot.dp
         ls.r, ls.K, ls.N, ls.R, ls.L, ls.g = robot.r, robot.K, robot.N, robot.R, robot.L, robot.g
         ls.dt_s = dt

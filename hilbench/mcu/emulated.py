@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from hilbench.config.schema import SensorsConfig
+from hilbench.config.schema import FaultStream, SensorsConfig, fault_rng
 from hilbench.mcu.firmware import Firmware, Telemetry
 from hilbench.mcu.peripherals import PeripheralModel, Registers
 
@@ -24,8 +24,14 @@ class McuOutputs:
 class EmulatedMcu:
     """Peripherals + firmware + the task timer, driven by the bench's (virtual) time."""
 
-    def __init__(self, firmware: Firmware, sensors: SensorsConfig, task_period_s: float) -> None:
+    def __init__(self, firmware: Firmware, sensors: SensorsConfig, task_period_s: float,
+                 task_jitter_s: float = 0.0, seed: int = 0) -> None:
+        """task_jitter_s: faults.task_jitter_s, each task tick fires up to this late (uniform,
+        drawn from the seeded FaultStream.TASK_JITTER); deadlines still count from the arming time."""
         self.firmware = firmware
+        self.task_jitter_s = task_jitter_s
+        self._jitter_rng = fault_rng(seed, FaultStream.TASK_JITTER) if task_jitter_s else None
+        self._late_s = 0.0   # how late the next tick fires
         self.peripherals = PeripheralModel(sensors)
         self.task_period_s = task_period_s
         self.regs = Registers()
@@ -49,8 +55,12 @@ class EmulatedMcu:
         telemetry = None
         if self._armed_at_s is not None:
             due = self._armed_at_s + (self._ticks + 1) * self.task_period_s
+            if self._jitter_rng is not None:
+                due += self._late_s
             if t_s >= due - 1e-9 * self.task_period_s:
                 self._ticks += 1
+                if self._jitter_rng is not None:
+                    self._late_s = float(self._jitter_rng.uniform(0.0, self.task_jitter_s))
                 telemetry = self.firmware.tick()
                 self._sync_timer()
         return McuOutputs(self.peripherals.dac_volts(self.regs), bool(self.regs.pa12_odr_low), telemetry)

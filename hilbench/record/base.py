@@ -90,6 +90,7 @@ class EventKind(StrEnum):
     ABORTED = RunStatus.ABORTED.value
     FAULT = RunStatus.FAULT.value
     RECORDING = "recording"   # a recorder failed mid-run (a full disk)
+    FAULTS = "faults"         # the [faults] injected in the run, named at its start
     VERDICT = "verdict"
 
 

@@ -527,7 +527,8 @@ def redrive(recording: Recording, controller: str | None = None, overrides: Sequ
     # re-drive runs on the emulated MCU whatever the recorded target was (QEMU runs the C firmware).
     controller = controller or (recorded if recorded in CONTROLLERS else "python")
     design = design_from_config(config)
-    mcu = EmulatedMcu(make_firmware(controller, config, design), config.sensors, config.controller.T)
+    mcu = EmulatedMcu(make_firmware(controller, config, design), config.sensors, config.controller.T,
+                      task_jitter_s=config.faults.task_jitter_s, seed=config.plant.seed)
     p, m = recording.streams["plant"], recording.streams["mcu"]
     for column in ("t", "encoder_count", "pot_volts", "pa12_high", "dac_volts"):
         if column not in p:

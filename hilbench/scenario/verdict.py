@@ -73,6 +73,10 @@ class Verdict:
                          f"{1e6 * m['compute_s_max_at_180mhz_1ipc']:.1f} us at 180 MHz if 1 instruction per cycle)")
         if self.extra.get("not_observable"):
             lines.append(f"  not observable on this rig (no board telemetry): {', '.join(self.extra['not_observable'])}")
+        if self.extra.get("faults"):
+            faults = self.extra["faults"]
+            assert isinstance(faults, dict)
+            lines.append("  faults injected: " + ", ".join(f"{k}={v}" for k, v in faults.items()))
         head = "PASS" if self.passed else "FAIL"
         if self.status != RunStatus.COMPLETED:
             head += f" (run {self.status}: {self.reason})"
@@ -147,6 +151,9 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
         Check("qp_converged", not_converged == 0, not_converged, 0, "ticks whose QP hit the iteration cap"),
     )
     extra: dict[str, object] = {}
+    faults = config.faults.active()
+    if faults:   # the run's injected faults, by their [faults] keys (README "Fault injection")
+        extra["faults"] = faults
     if not mcu_observable:
         mcu_checks = ("controller_ran", "compute_in_period", "qp_converged")
         checks = tuple(ch for ch in checks if ch.name not in mcu_checks)

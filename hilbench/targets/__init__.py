@@ -79,7 +79,8 @@ def open_target(name: str, controller: str, config: BenchConfig, design: "Design
     from hilbench.mcu.emulated import EmulatedMcu
 
     try:
-        return EmulatedTransport(EmulatedMcu(made, config.sensors, config.controller.T))   # powers the MCU on
+        return EmulatedTransport(EmulatedMcu(made, config.sensors, config.controller.T,
+                                                     task_jitter_s=config.faults.task_jitter_s, seed=config.plant.seed))   # powers the MCU on
     except BaseException:
         made.close()   # a firmware in a process (QEMU) must not outlive a failed power-on
         raise
