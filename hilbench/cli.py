@@ -98,6 +98,9 @@ def build_parser() -> argparse.ArgumentParser:
     info.add_argument("--config", help="check it as the plant of this bench TOML (default: the packaged type1_dc.toml)")
     info.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
                       help="override one config value for the check, e.g. --set plant.map.theta=phi")
+    from hilbench.sweep.command import add_parser as add_sweep_parser
+
+    add_sweep_parser(sub)
     return parser
 
 
@@ -367,7 +370,14 @@ def _cmd_ports(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
-COMMANDS = {"run": _cmd_run, "replay": _cmd_replay, "design": _cmd_design, "fmu": _cmd_fmu, "ports": _cmd_ports}
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from hilbench.sweep.command import cmd_sweep
+
+    return cmd_sweep(args)
+
+
+COMMANDS = {"run": _cmd_run, "replay": _cmd_replay, "design": _cmd_design, "fmu": _cmd_fmu, "ports": _cmd_ports,
+            "sweep": _cmd_sweep}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -92,6 +92,11 @@ def build_library(header: Path, build_dir: Path) -> Path:
     return library
 
 
+# The host libraries this process has built from a generated header, by build folder (the
+# folder is named by the design hash, so the same folder is the same design).
+_built_libraries: dict[Path, Path] = {}
+
+
 class CFirmware(Firmware):
     """The C firmware (firmware/app + core) running in-process through its host port."""
 
@@ -104,8 +109,14 @@ class CFirmware(Firmware):
         root = Path(build_root) if build_root is not None else default_build_root()
         if header is None:
             self.build_dir = root / (design.design_hash + ("-ineq" if general_inequalities else ""))
-            self.header = write_header(config, design, self.build_dir / "gen" / "mpc_params.h",
-                                       general_inequalities)
+            self.header = self.build_dir / "gen" / "mpc_params.h"
+        built = _built_libraries.get(self.build_dir) if header is None else None
+        if built is not None and built.is_file():
+            # This process built this design's library already (a sweep's runs share designs):
+            # the header and make would find nothing to do, at ~20 ms a run.
+            self.library_path = built
+        elif header is None:
+            self.header = write_header(config, design, self.header, general_inequalities)
         else:
             self.header = Path(header)
             if not self.header.is_file():
@@ -123,7 +134,10 @@ class CFirmware(Firmware):
                 copy.parent.mkdir(parents=True, exist_ok=True)
                 copy.write_text(text)
             self.header = copy
-        self.library_path = build_library(self.header, self.build_dir)
+        if built is None or not built.is_file():
+            self.library_path = build_library(self.header, self.build_dir)
+            if header is None:
+                _built_libraries[self.build_dir] = self.library_path
         try:
             lib = ctypes.CDLL(str(self.library_path))
         except OSError as exc:

@@ -1,0 +1,14 @@
+"""Sweep layer: `hilbench sweep CAMPAIGN.toml`, a grid and/or Monte Carlo campaign of runs.
+
+campaign.py reads the campaign file into jobs (one per run: the `--set` overrides it applies);
+worker.py runs one job in a worker process (designs cached by hash, the base config parsed once);
+engines.py hands the jobs to worker processes: `local` (this machine's cores, long-lived worker
+processes of its own) or `dask` (a Dask distributed scheduler); store.py keeps every row in one
+Parquet file with a CSV summary beside it and says which rows a re-run may skip; report.py draws
+the progress bar, the yield table and the robustness figure. run.py ties them together.
+"""
+
+from hilbench.sweep.campaign import Campaign, Job, load_campaign
+from hilbench.sweep.run import SweepResult, run_campaign
+
+__all__ = ["Campaign", "Job", "SweepResult", "load_campaign", "run_campaign"]

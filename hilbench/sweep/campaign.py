@@ -1,0 +1,285 @@
+"""Sweep layer: a campaign file (TOML) read into the jobs of a campaign.
+
+    name = "mass-theta0-noise"
+    config = "../type1_dc.toml"   # the bench config, relative to this file (default: the packaged one)
+    set = ["scenario.duration=30"]   # --set overrides for every run
+    seed = 1                      # seeds the Monte Carlo draws and each run's plant.seed
+    samples = 4                   # runs per grid point (Monte Carlo samples)
+    loop = "compiled"             # optional: python or compiled (default: as `hilbench run`)
+
+    [grid]                        # every combination of these values
+    "faults.robot_scale.mc" = [0.8, 1.0, 1.2]
+    "scenario.theta0" = { linspace = [0.0, 0.25, 6] }
+
+    [random]                      # drawn for every run
+    "faults.pot_noise_volts" = { uniform = [0.0, 0.01] }
+
+    [plot]                        # --png: the figure's axes and what it colours
+    x = "faults.robot_scale.mc"
+    y = "scenario.theta0"
+    metric = "pass"
+
+Keys are the `--set` names (`section.key`, faults included). Every error names the campaign
+file and the key.
+"""
+
+from __future__ import annotations
+
+import copy
+import enum
+import hashlib
+import itertools
+import json
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from hilbench.config.load import apply_override, default_config_path, parse_config
+from hilbench.errors import ConfigError
+from hilbench.loop.compiled import LoopKind
+
+CAMPAIGN_KEYS = ("name", "config", "set", "seed", "samples", "loop", "seed_runs", "grid", "random", "plot")
+PASS_METRIC = "pass"   # [plot] metric: the verdict itself (1 pass, 0 fail or error)
+
+
+class Distribution(enum.Enum):
+    """A [random] key's draw: { NAME = [parameters] }."""
+
+    UNIFORM = "uniform"     # [low, high]
+    NORMAL = "normal"       # [mean, standard deviation]
+    INTEGERS = "integers"   # [low, high): whole numbers
+    CHOICE = "choice"       # [value, value, ...]
+
+
+@dataclass(frozen=True)
+class RandomKey:
+    key: str
+    distribution: Distribution
+    parameters: tuple[Any, ...]
+
+    def draw(self, rng: np.random.Generator) -> Any:
+        p = self.parameters
+        if self.distribution is Distribution.UNIFORM:
+            return float(rng.uniform(p[0], p[1]))
+        if self.distribution is Distribution.NORMAL:
+            return float(rng.normal(p[0], p[1]))
+        if self.distribution is Distribution.INTEGERS:
+            return int(rng.integers(p[0], p[1]))
+        return p[int(rng.integers(0, len(p)))]
+
+
+@dataclass(frozen=True)
+class Job:
+    """One run of a campaign: its number and the `--set` overrides it adds to the campaign's."""
+
+    run_id: int
+    values: tuple[tuple[str, Any], ...]   # swept key -> value, grid keys first, in file order
+
+    def overrides(self) -> list[str]:
+        return [f"{key}={toml_value(value)}" for key, value in self.values]
+
+
+@dataclass(frozen=True)
+class Campaign:
+    name: str
+    source: str                      # the campaign file
+    config_text: str                 # the bench config's TOML text (workers parse it, wherever they run)
+    config_source: str               # where it came from, for error messages
+    fixed: tuple[str, ...]           # `set`: overrides of every run
+    seed: int
+    samples: int
+    loop: LoopKind | None
+    grid: tuple[tuple[str, tuple[Any, ...]], ...]
+    random: tuple[RandomKey, ...]
+    seed_runs: bool                  # each run gets plant.seed from the campaign seed (unless plant.seed is swept)
+    plot_x: str | None
+    plot_y: str | None
+    plot_metric: str
+
+    @property
+    def swept_keys(self) -> tuple[str, ...]:
+        keys = [k for k, _ in self.grid] + [r.key for r in self.random]
+        if self.seeds_runs:
+            keys.append("plant.seed")
+        return tuple(keys)
+
+    @property
+    def seeds_runs(self) -> bool:
+        return self.seed_runs and "plant.seed" not in [k for k, _ in self.grid] + [r.key for r in self.random]
+
+    @property
+    def size(self) -> int:
+        return math.prod(len(v) for _, v in self.grid) * self.samples
+
+    def identity(self) -> str:
+        """A hash of everything that decides the jobs and their results: a re-run may reuse the
+        rows of an output folder only if it holds the same campaign."""
+        text = json.dumps([self.config_text, self.fixed, self.seed, self.samples, self.loop and self.loop.value,
+                           [[k, list(v)] for k, v in self.grid],
+                           [[r.key, r.distribution.value, list(r.parameters)] for r in self.random], self.seed_runs],
+                          default=str)
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+    def jobs(self) -> list[Job]:
+        """Every run: the grid's product (first key slowest) times `samples`, with the random draws
+        and plant.seed drawn from the campaign seed in run order (the same jobs every time)."""
+        rng = np.random.default_rng(self.seed)
+        jobs = []
+        points = itertools.product(*(values for _, values in self.grid)) if self.grid else [()]
+        run_id = 0
+        for point in points:
+            for _ in range(self.samples):
+                values = list(zip((k for k, _ in self.grid), point))
+                values += [(r.key, r.draw(rng)) for r in self.random]
+                if self.seeds_runs:
+                    values.append(("plant.seed", int(rng.integers(0, 2**31 - 1))))
+                jobs.append(Job(run_id, tuple(values)))
+                run_id += 1
+        return jobs
+
+
+def toml_value(value: Any) -> str:
+    """A value as the TOML text `--set` reads."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value) if isinstance(value, int) or math.isfinite(value) else str(value)
+    if isinstance(value, str):
+        return json.dumps(value)
+    raise ConfigError(f"value {value!r}: expected a number, a boolean or a string")
+
+
+def load_campaign(path: str | Path) -> Campaign:
+    """Read and check a campaign file; every run's config is checked before any runs (exit 2)."""
+    path = Path(path)
+    where = str(path)
+    try:
+        raw = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ConfigError(f"{where}: no such campaign file") from None
+    except OSError as exc:
+        raise ConfigError(f"{where}: cannot read campaign file ({exc.strerror})") from exc
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{where}: not valid TOML: {exc}") from exc
+    unknown = sorted(set(raw) - set(CAMPAIGN_KEYS))
+    if unknown:
+        raise ConfigError(f"{where}: {unknown[0]}: unknown key; known keys: {', '.join(CAMPAIGN_KEYS)}")
+
+    def get(key: str, kind: type | tuple[type, ...], default: Any) -> Any:
+        value = raw.get(key, default)
+        if isinstance(value, bool) and kind is not bool:
+            raise ConfigError(f"{where}: {key}: expected {getattr(kind, '__name__', kind)}, got {value!r}")
+        if not isinstance(value, kind):
+            raise ConfigError(f"{where}: {key}: expected {getattr(kind, '__name__', kind)}, got {value!r}")
+        return value
+
+    name = get("name", str, path.stem) or path.stem
+    config_path = Path(get("config", str, "")) if raw.get("config") else None
+    if config_path is not None and not config_path.is_absolute():
+        config_path = path.parent / config_path
+    config_path = config_path or default_config_path()
+    try:
+        config_text = config_path.read_text(encoding="utf-8")
+    except OSError:
+        raise ConfigError(f"{where}: config: no such bench config {str(config_path)!r}") from None
+    fixed = get("set", list, [])
+    if not all(isinstance(item, str) for item in fixed):
+        raise ConfigError(f"{where}: set: expected a list of \"section.key=value\" strings")
+    seed = get("seed", int, 0)
+    samples = get("samples", int, 1)
+    if samples < 1:
+        raise ConfigError(f"{where}: samples: expected an integer >= 1, got {samples}")
+    loop_name = raw.get("loop")
+    try:
+        loop = LoopKind(loop_name) if loop_name is not None else None
+    except ValueError:
+        raise ConfigError(f"{where}: loop: expected \"python\" or \"compiled\", got {loop_name!r}") from None
+    seed_runs = get("seed_runs", bool, True)
+    grid = tuple((key, _grid_values(where, key, value)) for key, value in get("grid", dict, {}).items())
+    random = tuple(_random_key(where, key, value) for key, value in get("random", dict, {}).items())
+    keys = [k for k, _ in grid] + [r.key for r in random]
+    if len(set(keys)) != len(keys):
+        raise ConfigError(f"{where}: a key is both in [grid] and in [random]")
+    plot = get("plot", dict, {})
+    unknown = sorted(set(plot) - {"x", "y", "metric"})
+    if unknown:
+        raise ConfigError(f"{where}: plot.{unknown[0]}: unknown key; known keys: x, y, metric")
+    plot_x = plot.get("x", keys[0] if keys else None)
+    plot_y = plot.get("y", keys[1] if len(keys) > 1 else None)
+    for axis, key in (("x", plot_x), ("y", plot_y)):
+        if key is not None and key not in keys:
+            raise ConfigError(f"{where}: plot.{axis}: {key!r} is not a swept key; swept: {', '.join(keys)}")
+    campaign = Campaign(name=name, source=where, config_text=config_text, config_source=str(config_path),
+                        fixed=tuple(fixed), seed=seed, samples=samples, loop=loop, grid=grid, random=random,
+                        seed_runs=seed_runs, plot_x=plot_x, plot_y=plot_y,
+                        plot_metric=str(plot.get("metric", PASS_METRIC)))
+    _check_keys(campaign)
+    return campaign
+
+
+def _grid_values(where: str, key: str, value: Any) -> tuple[Any, ...]:
+    at = f"{where}: grid.\"{key}\""
+    if isinstance(value, dict):
+        if set(value) != {"linspace"} or not isinstance(value["linspace"], list) or len(value["linspace"]) != 3:
+            raise ConfigError(f"{at}: expected a list of values or {{ linspace = [start, stop, count] }}")
+        start, stop, count = value["linspace"]
+        if not isinstance(count, int) or count < 1 or not all(isinstance(v, (int, float)) for v in (start, stop)):
+            raise ConfigError(f"{at}: linspace: expected [start, stop, count] with a whole count >= 1")
+        return tuple(float(v) for v in np.linspace(start, stop, count))
+    if not isinstance(value, list) or not value:
+        raise ConfigError(f"{at}: expected a non-empty list of values or {{ linspace = [start, stop, count] }}")
+    for item in value:
+        if not isinstance(item, (bool, int, float, str)):
+            raise ConfigError(f"{at}: expected numbers, booleans or strings, got {item!r}")
+    return tuple(value)
+
+
+def _random_key(where: str, key: str, value: Any) -> RandomKey:
+    at = f"{where}: random.\"{key}\""
+    names = ", ".join(d.value for d in Distribution)
+    if not isinstance(value, dict) or len(value) != 1:
+        raise ConfigError(f"{at}: expected {{ DISTRIBUTION = [parameters] }} with one of {names}")
+    (name, params), = value.items()
+    try:
+        distribution = Distribution(name)
+    except ValueError:
+        raise ConfigError(f"{at}: unknown distribution {name!r}; known: {names}") from None
+    if not isinstance(params, list) or not params:
+        raise ConfigError(f"{at}: {name}: expected a list of parameters")
+    if distribution is not Distribution.CHOICE:
+        if len(params) != 2 or not all(isinstance(p, (int, float)) and not isinstance(p, bool) for p in params):
+            raise ConfigError(f"{at}: {name}: expected two numbers, got {params!r}")
+        if distribution is Distribution.INTEGERS and not all(isinstance(p, int) for p in params):
+            raise ConfigError(f"{at}: integers: expected two integers [low, high), got {params!r}")
+        if params[1] < params[0] or (distribution is Distribution.INTEGERS and params[1] == params[0]):
+            raise ConfigError(f"{at}: {name}: expected low < high (mean, sd >= 0), got {params!r}")
+    return RandomKey(key, distribution, tuple(params))
+
+
+def _check_keys(campaign: Campaign) -> None:
+    """Each swept value, alone on the fixed overrides, must make a valid config (exit 2 before any run)."""
+    try:
+        raw = tomllib.loads(campaign.config_text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{campaign.config_source}: not valid TOML: {exc}") from exc
+    where = f"{campaign.source} (config {campaign.config_source})"
+    base = copy.deepcopy(raw)
+    for item in campaign.fixed:
+        apply_override(base, item, where)
+    parse_config(base, where)
+    trials: list[tuple[str, Any]] = [(k, v) for k, values in campaign.grid for v in values]
+    for r in campaign.random:
+        if r.distribution is Distribution.CHOICE:
+            trials += [(r.key, v) for v in r.parameters]
+        elif r.distribution is Distribution.NORMAL:
+            trials.append((r.key, float(r.parameters[0])))
+        else:
+            trials += [(r.key, r.parameters[0]), (r.key, r.parameters[1] - (r.distribution is Distribution.INTEGERS))]
+    for key, value in trials:
+        trial = copy.deepcopy(base)
+        apply_override(trial, f"{key}={toml_value(value)}", where)
+        parse_config(trial, f"{where}, {key} = {value!r}")
