@@ -229,7 +229,7 @@ def _grid_values(where: str, key: str, value: Any) -> tuple[Any, ...]:
         start, stop, count = value["linspace"]
         if not isinstance(count, int) or count < 1 or not all(isinstance(v, (int, float)) for v in (start, stop)):
             raise ConfigError(f"{at}: linspace: expected [start, stop, count] with a whole count >= 1")
-        return tuple(float(v) for v in np.linspace(start, stop, count))
+        return tuple(float(f"{v:.12g}") for v in np.linspace(start, stop, count))   # 0.15, not 0.15000000000000002
     if not isinstance(value, list) or not value:
         raise ConfigError(f"{at}: expected a non-empty list of values or {{ linspace = [start, stop, count] }}")
     for item in value:

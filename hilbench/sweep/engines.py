@@ -195,7 +195,7 @@ class DaskEngine:
                                        key=f"hilbench-run-{token}-{job.run_id}")
                 futures[future] = job
             try:
-                for future in as_completed(futures):
+                for future in as_completed(futures, loop=client.loop):
                     job = futures[future]
                     try:
                         row = future.result()

@@ -1,0 +1,257 @@
+"""`hilbench sweep` (hilbench/sweep/): campaign files, the local engine and a Dask LocalCluster,
+killed workers, resumed campaigns, the Parquet rows, the yield table and the figure."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+from processes import children_of
+
+from hilbench import cli
+from hilbench.sweep import load_campaign
+from hilbench.sweep import worker as sweep_worker
+from hilbench.sweep.worker import RunContext, run_job
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLE = ROOT / "configs" / "campaigns" / "mass_theta0_noise.toml"
+TIMING = ("metric.wall_seconds", "metric.realtime_factor", "metric.compute_s_max", "metric.compute_s_p50",
+          "run_wall_seconds", "worker", "verdict_json")
+
+
+def _campaign(tmp_path: Path, body: str, name: str = "c.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(body, encoding="utf-8")
+    return path
+
+
+SMALL = """
+name = "small"
+seed = 5
+samples = 2
+set = ["scenario.duration=3"]
+[grid]
+"faults.robot_scale.mc" = [0.8, 1.2]
+"scenario.theta0" = { linspace = [0.0, 0.2, 2] }
+[random]
+"faults.pot_noise_volts" = { uniform = [0.0, 0.004] }
+"""
+
+SLOW = """
+name = "slow"
+seed = 2
+samples = 3
+loop = "python"
+[grid]
+"scenario.theta0" = [0.02, 0.05]
+"""
+
+
+def _rows(out: Path) -> list[dict]:
+    return sorted(pq.read_table(out / "runs.parquet").to_pylist(), key=lambda r: r["run_id"])
+
+
+def test_campaign_jobs_are_the_grid_times_samples_with_seeded_draws():
+    campaign = load_campaign(EXAMPLE)
+    jobs = campaign.jobs()
+    assert campaign.size == len(jobs) == 5 * 6 * 4
+    assert campaign.swept_keys == ("faults.robot_scale.mc", "scenario.theta0", "faults.pot_noise_volts", "plant.seed")
+    first = dict(jobs[0].values)
+    assert first["faults.robot_scale.mc"] == 0.8 and first["scenario.theta0"] == 0.0
+    assert 0.0 <= first["faults.pot_noise_volts"] <= 0.01
+    assert {dict(j.values)["scenario.theta0"] for j in jobs} == {0.0, 0.05, 0.1, 0.15, 0.2, 0.25}
+    assert len({dict(j.values)["plant.seed"] for j in jobs}) == len(jobs)
+    assert [j.values for j in load_campaign(EXAMPLE).jobs()] == [j.values for j in jobs]   # the same every time
+
+
+@pytest.mark.parametrize("body, words", [
+    ("nme = 'x'", "nme: unknown key"),
+    ("[grid]\n'faults.nope' = [1.0]", "faults.nope: unknown key"),
+    ("[grid]\n'robot.mc' = [-1.0]", "robot.mc: expected a mass"),
+    ("[random]\n'robot.mc' = { gauss = [1, 2] }", "unknown distribution 'gauss'"),
+    ("[grid]\n'robot.mc' = []", "expected a non-empty list"),
+    ("samples = 0", "samples: expected an integer >= 1"),
+    ("[grid]\n'robot.mc' = [1.0]\n[plot]\nx = 'robot.mp'", "plot.x: 'robot.mp' is not a swept key"),
+])
+def test_a_bad_campaign_exits_2_naming_the_file_and_key(tmp_path, capsys, body, words):
+    path = _campaign(tmp_path, body)
+    assert cli.main(["sweep", str(path), "--out", str(tmp_path / "out"), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and words in err
+    assert not (tmp_path / "out" / "runs.parquet").exists()
+
+
+def test_designs_are_cached_when_only_plant_and_fault_keys_change():
+    campaign = load_campaign(EXAMPLE)
+    context = RunContext(campaign.config_text, campaign.config_source, ("scenario.duration=0.5",), None)
+    before = sweep_worker.design_builds
+    rows = [run_job(context, j.run_id, j.values) for j in campaign.jobs()[:6]]
+    assert all(r["outcome"] in ("pass", "fail") for r in rows)
+    assert len({r["design_hash"] for r in rows}) == 1
+    assert sweep_worker.design_builds - before <= 1
+    other = run_job(context, 99, (("controller.horizon", 12),))
+    assert other["design_hash"] != rows[0]["design_hash"]
+
+
+def test_a_run_that_cannot_run_is_a_row_with_its_error():
+    campaign = load_campaign(EXAMPLE)
+    context = RunContext(campaign.config_text, campaign.config_source, (), None)
+    row = run_job(context, 3, (("faults.robot_scale.mc", -1.0),))
+    assert row["outcome"] == "error" and "robot.mc" in row["error"] and row["run_id"] == 3
+
+
+def test_local_sweep_writes_parquet_csv_and_prints_the_yield_table(tmp_path, capsys):
+    path, out, png = _campaign(tmp_path, SMALL), tmp_path / "out", tmp_path / "fig.png"
+    assert cli.main(["sweep", str(path), "--out", str(out), "--workers", "2", "--png", str(png)]) == 0
+    captured = capsys.readouterr()
+    assert "yield: " in captured.out and "pass fraction by faults.robot_scale.mc (rows) and scenario.theta0" in captured.out
+    assert "8/8 done" in captured.err and "runs/s" in captured.err and "ETA" in captured.err
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    rows = _rows(out)
+    assert [r["run_id"] for r in rows] == list(range(8))
+    for row in rows:
+        assert row["outcome"] in ("pass", "fail") and row["status"] == "completed"
+        verdict = json.loads(row["verdict_json"])
+        assert verdict["metrics"]["theta_max_abs_rad"] == row["metric.theta_max_abs_rad"]
+        assert json.loads(row["faults"])["robot_scale"] == {"mc": row["faults.robot_scale.mc"]}
+        assert row["check.theta_bounded"] in (True, False)
+    summary = (out / "summary.csv").read_text().splitlines()
+    assert summary[0].startswith("run_id,faults.robot_scale.mc,scenario.theta0,faults.pot_noise_volts,plant.seed,outcome")
+    assert len(summary) == 9
+    # A re-run finds every row done and runs nothing.
+    assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 0
+    assert "0 runs, 8 done before" in capsys.readouterr().out
+    assert _rows(out) == rows
+
+
+def test_another_campaign_in_the_same_folder_exits_2(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert cli.main(["sweep", str(_campaign(tmp_path, SMALL)), "--out", str(out), "--no-progress"]) == 0
+    other = _campaign(tmp_path, SMALL.replace("seed = 5", "seed = 6"), "d.toml")
+    assert cli.main(["sweep", str(other), "--out", str(out), "--no-progress"]) == 2
+    assert "holds the rows of another campaign" in capsys.readouterr().err
+
+
+def _kill_one_child_when_busy(parent: int, pids: list[int], delay_s: float) -> threading.Thread:
+    def kill() -> None:
+        give_up = time.monotonic() + 60
+        while time.monotonic() < give_up:
+            children = sorted(children_of(parent))
+            if len(children) >= 2:
+                time.sleep(delay_s)
+                os.kill(children[0], signal.SIGKILL)
+                pids.append(children[0])
+                return
+            time.sleep(0.02)
+
+    thread = threading.Thread(target=kill)
+    thread.start()
+    return thread
+
+
+def test_local_killed_worker_is_a_row_with_its_error_and_a_rerun_resumes(tmp_path, capsys):
+    path, out = _campaign(tmp_path, SLOW), tmp_path / "out"
+    killed: list[int] = []
+    killer = _kill_one_child_when_busy(os.getpid(), killed, delay_s=1.0)
+    try:
+        code = cli.main(["sweep", str(path), "--out", str(out), "--workers", "2", "--no-progress"])
+    finally:
+        killer.join()
+    assert killed
+    capsys.readouterr()
+    rows = _rows(out)
+    assert [r["run_id"] for r in rows] == list(range(6))   # the campaign is whole: no row lost
+    errors = [r for r in rows if r["outcome"] == "error"]
+    assert code == (1 if errors else 0)
+    assert len(errors) <= 1
+    for row in errors:
+        assert "WorkerCrashed" in row["error"] and "SIGKILL" in row["error"]
+    finished = {r["run_id"]: r for r in rows if r["outcome"] != "error"}
+    # The re-run runs only the rows without a verdict and keeps the others as they were.
+    assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 0
+    assert f"{len(errors)} runs" in capsys.readouterr().out
+    again = _rows(out)
+    assert all(r["outcome"] in ("pass", "fail") for r in again)
+    for row in again:
+        if row["run_id"] in finished:
+            assert row == finished[row["run_id"]]
+
+
+@pytest.fixture(scope="module")
+def dask_cluster():
+    """A LocalCluster of two worker processes on 127.0.0.1 in a helper process (tests/dask_cluster.py);
+    its end is checked: no process of it is left. Dask's offload thread (a module-level pool that
+    lives until exit) starts here, before the leak checks' baseline."""
+    from distributed.utils import _offload_executor
+
+    _offload_executor.submit(lambda: None).result()
+    proc = subprocess.Popen([sys.executable, str(ROOT / "tests" / "dask_cluster.py"), "2"], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, text=True, cwd=ROOT,
+                            env={**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])})
+    try:
+        assert proc.stdout is not None
+        address = proc.stdout.readline().strip()
+        worker_pids = [int(p) for p in proc.stdout.readline().split()]
+        assert address.startswith("tcp://127.0.0.1:"), address
+        yield address, worker_pids, proc.pid
+    finally:
+        assert proc.stdin is not None
+        proc.stdin.close()
+        try:
+            proc.wait(30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+        proc.stdout.close()  # type: ignore[union-attr]
+    assert proc.returncode == 0
+    time.sleep(0.5)
+    assert not children_of(proc.pid)
+
+
+def test_dask_sweep_gives_the_local_engines_rows(tmp_path, capsys, dask_cluster):
+    address, _, _ = dask_cluster
+    path = _campaign(tmp_path, SMALL)
+    assert cli.main(["sweep", str(path), "--out", str(tmp_path / "local"), "--no-progress"]) == 0
+    assert cli.main(["sweep", str(path), "--out", str(tmp_path / "dask"), "--engine", "dask", "--scheduler", address,
+                     "--no-progress"]) == 0
+    assert f"dask engine, scheduler {address}" in capsys.readouterr().out
+    local, dask = _rows(tmp_path / "local"), _rows(tmp_path / "dask")
+    strip = lambda r: {k: v for k, v in r.items() if k not in TIMING}  # noqa: E731
+    assert [strip(r) for r in dask] == [strip(r) for r in local]
+    assert {r["worker"].rpartition(":")[2] for r in dask} != {str(os.getpid())}
+
+
+def test_dask_killed_worker_loses_no_row(tmp_path, capsys, dask_cluster):
+    address, worker_pids, _ = dask_cluster
+    path, out = _campaign(tmp_path, SLOW), tmp_path / "out"
+
+    def kill() -> None:
+        time.sleep(1.5)
+        os.kill(worker_pids[0], signal.SIGKILL)
+
+    killer = threading.Thread(target=kill)
+    killer.start()
+    try:
+        code = cli.main(["sweep", str(path), "--out", str(out), "--engine", "dask", "--scheduler", address,
+                         "--no-progress"])
+    finally:
+        killer.join()
+    capsys.readouterr()
+    rows = _rows(out)
+    assert [r["run_id"] for r in rows] == list(range(6))
+    # Dask reruns the killed worker's task on the other worker (its nanny restarts the dead one).
+    assert code == 0 and all(r["outcome"] in ("pass", "fail") for r in rows)
+
+
+def test_dask_without_a_reachable_scheduler_exits_2(tmp_path, capsys):
+    path = _campaign(tmp_path, SMALL)
+    assert cli.main(["sweep", str(path), "--engine", "dask", "--no-progress", "--out", str(tmp_path / "o")]) == 2
+    assert "--scheduler tcp://HOST:PORT is required" in capsys.readouterr().err
