@@ -155,9 +155,11 @@ def test_parameter_spread_scales_offsets_and_draws_seeded_factors():
 
 
 def test_spread_and_noise_run_compiled_and_the_rest_falls_back_to_python():
-    compiled = load_config(None, ["faults.robot_scale.mc=0.8", "faults.pot_noise_volts=0.003"])
+    compiled = load_config(None, ["faults.robot_scale.mc=0.8", "faults.pot_noise_volts=0.003",
+                                  "faults.adc_gain_error=0.01", "faults.dac_delay_s=0.002",
+                                  "faults.motor_deadzone_volts=0.2", "faults.dac_offset_volts=-0.01"])
     assert choose_loop(None, compiled, "c", None) is LoopKind.COMPILED
-    for key in ("dac_delay_s=0.002", "task_jitter_s=0.001", "coulomb_friction_n=0.1", "adc_gain_error=0.01",
+    for key in ("task_jitter_s=0.001", "coulomb_friction_n=0.1", "disturbance_torque_nm=0.01",
                 "encoder_missed_per_s=1", "link_drop_probability=0.01", "push_impulse_nms=0.01"):
         config = load_config(None, [f"faults.{key}"])
         assert choose_loop(None, config, "c", None) is LoopKind.PYTHON
@@ -165,10 +167,16 @@ def test_spread_and_noise_run_compiled_and_the_rest_falls_back_to_python():
             choose_loop(LoopKind.COMPILED, config, "c", None)
 
 
-def test_compiled_core_is_the_python_loop_bit_for_bit_with_faults_active(tmp_path, capsys):
+WIRE_FAULTS = ("faults.adc_offset_volts=0.003", "faults.adc_gain_error=-0.01", "faults.dac_offset_volts=0.002",
+               "faults.dac_gain_error=0.01", "faults.dac_delay_s=0.003", "faults.motor_deadzone_volts=0.3")
+
+
+@pytest.mark.parametrize("extra", [(), WIRE_FAULTS, WIRE_FAULTS[:2], WIRE_FAULTS[4:]],
+                         ids=["spread-noise", "all-wire-faults", "adc-only", "drive-only"])
+def test_compiled_core_is_the_python_loop_bit_for_bit_with_faults_active(tmp_path, capsys, extra):
     sets = ["--set", "faults.robot_scale.mc=1.15", "--set", "faults.robot_sigma_rel.dp=0.2", "--set",
             "faults.robot_offset.r=0.001", "--set", "faults.pot_noise_volts=0.004", "--set", "plant.seed=3",
-            "--set", "scenario.theta0=0.1"]
+            "--set", "scenario.theta0=0.1", *[a for e in extra for a in ("--set", e)]]
     csvs = {}
     for loop in ("python", "compiled"):
         csv, verdict = tmp_path / f"{loop}.csv", tmp_path / f"{loop}.json"

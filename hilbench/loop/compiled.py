@@ -48,7 +48,9 @@ BLOCK_SECONDS = 0.25   # simulated time per call into C: a Ctrl-C or a progress 
 
 # The [faults] keys the compiled core runs (the spread is the plant's robot, the noise the
 # potentiometer's draws); a run with any other fault active takes the Python loop.
-COMPILED_FAULTS = frozenset({"robot_scale", "robot_offset", "robot_sigma_rel", "pot_noise_volts"})
+COMPILED_FAULTS = frozenset({"robot_scale", "robot_offset", "robot_sigma_rel", "pot_noise_volts", "adc_offset_volts",
+                             "adc_gain_error", "dac_offset_volts", "dac_gain_error", "dac_delay_s",
+                             "motor_deadzone_volts"})
 
 
 class LoopKind(enum.Enum):
@@ -129,7 +131,11 @@ class _Lockstep(ctypes.Structure):
         ("next_tick", ctypes.c_int64), ("steps", ctypes.c_int64),
         ("mcu_pulls_low", ctypes.c_int32), ("bench_pulls_low", ctypes.c_int32),
         ("timer_armed", ctypes.c_int32), ("pad_", ctypes.c_int32), ("timer_ticks", ctypes.c_int64),
-        ("timer_armed_at_s", ctypes.c_double), ("now_s", ctypes.c_double), ("t_s", ctypes.c_double)]
+        ("timer_armed_at_s", ctypes.c_double), ("now_s", ctypes.c_double), ("t_s", ctypes.c_double)] + [
+        (name, ctypes.c_double) for name in ("adc_gain", "adc_offset_volts", "dac_gain", "dac_offset_volts",
+                                             "deadzone_volts")] + [
+        ("dac_line", ctypes.c_void_p), ("dac_line_len", ctypes.c_int64), ("dac_line_head", ctypes.c_int64),
+        ("wire_faults", ctypes.c_int32), ("dac_line_filled", ctypes.c_int32)]
 
 
 class LockstepStatus(enum.IntEnum):
@@ -142,6 +148,7 @@ class LockstepStatus(enum.IntEnum):
 
 
 PLANT_COLUMN_COUNT = 14   # HIL_PLANT_COLUMNS
+WIRE_ADC, WIRE_DRIVE = 1, 2   # HIL_WIRE_ADC, HIL_WIRE_DRIVE
 MCU_FIXED_COLUMNS = 9     # HIL_MCU_COLUMNS less the MPC_NX observer states
 
 
@@ -257,6 +264,19 @@ class LockstepCore:
         armed_at, ticks = mcu.task_timer()
         ls.timer_armed, ls.timer_armed_at_s, ls.timer_ticks = int(armed_at is not None), armed_at or 0.0, ticks
         ls.now_s = mcu.now_s
+        # Wire faults (sensors/faults.py): the very gains and offsets the Python objects hold.
+        from hilbench.sensors.faults import FaultyMotorDrive, MiscalibratedPotentiometer
+
+        ls.adc_gain, ls.adc_offset_volts, ls.dac_gain, ls.dac_offset_volts, ls.deadzone_volts = 1.0, 0.0, 1.0, 0.0, 0.0
+        line = np.zeros(1)
+        if isinstance(pot, MiscalibratedPotentiometer):
+            ls.wire_faults, ls.adc_gain, ls.adc_offset_volts = WIRE_ADC, pot.gain, pot.offset_volts
+        if isinstance(s.motor, FaultyMotorDrive):
+            ls.wire_faults |= WIRE_DRIVE
+            ls.dac_gain, ls.dac_offset_volts, ls.deadzone_volts = s.motor.gain, s.motor.offset_volts, s.motor.deadzone_volts
+            line = np.zeros(s.motor.delay_steps + 1)
+        ls.dac_line, ls.dac_line_len, ls.dac_line_head, ls.dac_line_filled = line.ctypes.data, line.size, 0, 0
+        self._dac_line = line   # C writes it: kept alive here
         return times, values
 
 

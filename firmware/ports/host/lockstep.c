@@ -98,6 +98,9 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
             pot_volts += ls->pot_noise_volts * noise[rows];
         }
         pot_volts = clamp_py(pot_volts, 0.0, ls->pot_vref_volts);
+        if (ls->wire_faults & HIL_WIRE_ADC) {
+            pot_volts = pot_volts * ls->adc_gain + ls->adc_offset_volts;   /* MiscalibratedPotentiometer.volts */
+        }
         const int pa12_high = !(ls->mcu_pulls_low || ls->bench_pulls_low);
         /* EmulatedMcu.exchange: latch the registers, fire the task timer when due. */
         ls->now_s = t;
@@ -125,9 +128,28 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         }
         const double dac_volts = (double)dac_code / (double)ls->dac_full_scale * ls->periph_vref_volts;
         const int mcu_low = h->regs.pa12_odr_low != 0u;
-        /* MotorDrive.armature_volts */
-        const double dac = clamp_py(dac_volts, 0.0, ls->motor_vref_volts);
+        /* MotorDrive.armature_volts (FaultyMotorDrive.armature_volts with wire faults) */
+        double drive_in = dac_volts;
+        if (ls->wire_faults & HIL_WIRE_DRIVE) {
+            const double pin = dac_volts * ls->dac_gain + ls->dac_offset_volts;
+            double *line = ls->dac_line;
+            if (!ls->dac_line_filled) {   /* the line starts full of the first value */
+                for (int64_t k = 0; k < ls->dac_line_len; ++k) {
+                    line[k] = pin;
+                }
+                ls->dac_line_filled = 1;
+                ls->dac_line_head = 0;
+            } else {
+                line[ls->dac_line_head] = pin;   /* the newest replaces the oldest */
+                ls->dac_line_head = (ls->dac_line_head + 1) % ls->dac_line_len;
+            }
+            drive_in = line[ls->dac_line_head];   /* the oldest: deque[0] */
+        }
+        const double dac = clamp_py(drive_in, 0.0, ls->motor_vref_volts);
         u = ls->motor_volts_min + (ls->motor_volts_max - ls->motor_volts_min) * dac / ls->motor_vref_volts;
+        if ((ls->wire_faults & HIL_WIRE_DRIVE) && ls->deadzone_volts != 0.0) {
+            u = fabs(u) <= ls->deadzone_volts ? 0.0 : u - copysign(ls->deadzone_volts, u);
+        }
         /* The plant row (PLANT_COLUMNS order). */
         double *p = plant_cols + rows;
         p[0 * capacity] = t;

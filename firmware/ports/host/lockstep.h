@@ -23,6 +23,9 @@
 #define HIL_PLANT_COLUMNS 14
 #define HIL_MCU_COLUMNS (9 + MPC_NX)
 
+#define HIL_WIRE_ADC 1     /* hil_lockstep_t.wire_faults: the ADC's gain and offset */
+#define HIL_WIRE_DRIVE 2   /* the DAC's gain and offset, its delay line and the dead-zone */
+
 typedef enum {
     HIL_LOCKSTEP_BLOCK_FULL = 0,     /* capacity rows written, the run goes on */
     HIL_LOCKSTEP_COMPLETED = 1,      /* the last tick (index steps) is written */
@@ -55,6 +58,15 @@ typedef struct {
     int64_t timer_ticks;             /* EmulatedMcu._ticks */
     double timer_armed_at_s, now_s;  /* EmulatedMcu._armed_at_s, now_s */
     double t_s;                      /* time of the last tick run */
+    /* Wire faults of [faults] (hilbench/sensors/faults.py), identity when off: the ADC sees
+     * adc_gain * v + adc_offset_volts, the DAC pin carries dac_gain * v + dac_offset_volts, which
+     * reaches the drive through a line of dac_line_len values (dac_delay_s in plant steps + 1;
+     * Python owns dac_line), and the drive's output has a dead-zone of deadzone_volts. */
+    double adc_gain, adc_offset_volts, dac_gain, dac_offset_volts, deadzone_volts;
+    double *dac_line;
+    int64_t dac_line_len, dac_line_head;
+    int32_t wire_faults;             /* HIL_WIRE_ADC | HIL_WIRE_DRIVE: which of the above apply */
+    int32_t dac_line_filled;
 } hil_lockstep_t;
 
 HIL_EXPORT uint32_t hil_lockstep_size(void);
