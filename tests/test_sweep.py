@@ -170,8 +170,11 @@ def test_local_killed_worker_is_a_row_with_its_error_and_a_rerun_resumes(tmp_pat
     rows = _rows(out)
     assert [r["run_id"] for r in rows] == list(range(6))   # the campaign is whole: no row lost
     errors = [r for r in rows if r["outcome"] == "error"]
-    assert code == (1 if errors else 0)
-    assert len(errors) <= 1
+    # Both workers are busy from their start to the campaign's end (3 runs of ~1 s each): the
+    # kill lands in a run, which becomes the one error row; the other worker and the replacement
+    # finish the rest.
+    assert code == 1
+    assert len(errors) == 1
     for row in errors:
         assert "WorkerCrashed" in row["error"] and "SIGKILL" in row["error"]
     finished = {r["run_id"]: r for r in rows if r["outcome"] != "error"}

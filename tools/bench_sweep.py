@@ -6,13 +6,13 @@ mass +-20 % x theta0 0..0.25 rad x potentiometer noise) with enough Monte Carlo 
 local engine over all cores, into a fresh folder. Target: 1000 runs in <= 60 s on the 2-core machine.
 
 Part 2: the same DASK_RUNS runs on a Dask LocalCluster (worker processes on 127.0.0.1) of one
-worker and of two workers, one after the other in this process, twice, best round of each;
-the ratio is the speed-up of two workers against one. Target: >= 1.8x.
+worker and on one of two workers, both clusters up, alternated for ROUNDS rounds; the ratio
+of the medians is the speed-up of two workers against one. Target: >= 1.8x.
 
 The machine's load average is printed beside the figures: the machine is shared, and a
 loaded machine gives lower figures (both parts measure wall time).
 
-    .venv/bin/python tools/bench_sweep.py [--runs 1000] [--dask-runs 200] [--no-dask]
+    .venv/bin/python tools/bench_sweep.py [--runs 1000] [--dask-runs 200] [--rounds 4] [--no-dask] [--no-local]
 """
 
 from __future__ import annotations
@@ -61,42 +61,53 @@ def local_part(folder: Path, runs: int) -> None:
     print(f"  {result.passed} pass, {result.failed} fail, {result.errors} errors; {_load()}")
 
 
-def dask_part(folder: Path, runs: int, rounds: int = 2) -> None:
+def dask_part(folder: Path, runs: int, rounds: int) -> None:
+    import statistics
+
     from distributed import LocalCluster
 
     campaign_path = _campaign(folder, runs, "dask")
-    best: dict[int, float] = {}
-    for r in range(rounds):
-        for workers in (1, 2):
-            with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                              dashboard_address=None, silence_logs=40) as cluster:
-                engine = DaskEngine(cluster.scheduler_address)
-                warm = load_campaign(campaign_path)   # each worker imports hilbench and builds the design first
-                run_campaign(warm, folder / f"warm-{r}-{workers}", engine, progress=False)
+    walls: dict[int, list[float]] = {1: [], 2: []}
+    clusters = {n: LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                dashboard_address=None, silence_logs=40) for n in (1, 2)}
+    try:
+        engines = {n: DaskEngine(c.scheduler_address) for n, c in clusters.items()}
+        for n, engine in engines.items():   # each worker imports hilbench and builds the design first
+            run_campaign(load_campaign(campaign_path), folder / f"warm-{n}", engine, progress=False)
+        for r in range(rounds):
+            order = (1, 2) if r % 2 == 0 else (2, 1)   # alternate, so a load change hits both alike
+            for n in order:
                 started = time.perf_counter()
                 # A new output folder: every run runs again (the campaign identity is the same).
-                result = run_campaign(load_campaign(campaign_path), folder / f"dask-{r}-{workers}", engine,
-                                      progress=False)
+                result = run_campaign(load_campaign(campaign_path), folder / f"dask-{r}-{n}", engines[n], progress=False)
                 wall = time.perf_counter() - started
-                best[workers] = min(best.get(workers, wall), wall)
-                print(f"  round {r + 1}: dask, {workers} worker{'s' if workers > 1 else ''}: {result.ran} runs in "
-                      f"{wall:.2f} s ({result.ran / wall:.1f} runs/s)")
-    ratio = best[1] / best[2]
-    print(f"dask LocalCluster: 2 workers against 1: {ratio:.2f}x (best rounds {best[1]:.2f} s and {best[2]:.2f} s); "
-          f"target >= 1.8x: {'met' if ratio >= 1.8 else 'NOT met'}; {_load()}")
+                walls[n].append(wall)
+                print(f"  round {r + 1}: dask, {n} worker{'s' if n > 1 else ''}: {result.ran} runs in {wall:.2f} s "
+                      f"({result.ran / wall:.1f} runs/s)", flush=True)
+    finally:
+        for cluster in clusters.values():
+            cluster.close()
+    one, two = statistics.median(walls[1]), statistics.median(walls[2])
+    ratio = one / two
+    pairs = ", ".join(f"{a / b:.2f}" for a, b in zip(walls[1], walls[2]))
+    print(f"dask LocalCluster: 2 workers against 1: {ratio:.2f}x (medians {one:.2f} s and {two:.2f} s over {rounds} "
+          f"rounds; per round {pairs}); target >= 1.8x: {'met' if ratio >= 1.8 else 'NOT met'}; {_load()}")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=1000)
     parser.add_argument("--dask-runs", type=int, default=200)
+    parser.add_argument("--rounds", type=int, default=4, help="Dask rounds of 1 and 2 workers, alternated")
     parser.add_argument("--no-dask", action="store_true")
+    parser.add_argument("--no-local", action="store_true")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        local_part(folder, args.runs)
+        if not args.no_local:
+            local_part(folder, args.runs)
         if not args.no_dask:
-            dask_part(folder, args.dask_runs)
+            dask_part(folder, args.dask_runs, args.rounds)
 
 
 if __name__ == "__main__":

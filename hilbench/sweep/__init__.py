@@ -8,7 +8,22 @@ Parquet file with a CSV summary beside it and says which rows a re-run may skip;
 the progress bar, the yield table and the robustness figure. run.py ties them together.
 """
 
-from hilbench.sweep.campaign import Campaign, Job, load_campaign
-from hilbench.sweep.run import SweepResult, run_campaign
+from __future__ import annotations
+
+from typing import Any
 
 __all__ = ["Campaign", "Job", "SweepResult", "load_campaign", "run_campaign"]
+
+
+def __getattr__(name: str) -> Any:
+    """The public names, imported on first use: `hilbench run` builds the sweep's parser without
+    importing pyarrow or numpy's draws."""
+    if name in ("Campaign", "Job", "load_campaign"):
+        from hilbench.sweep import campaign
+
+        return getattr(campaign, name)
+    if name in ("SweepResult", "run_campaign"):
+        from hilbench.sweep import run
+
+        return getattr(run, name)
+    raise AttributeError(f"module 'hilbench.sweep' has no attribute {name!r}")
