@@ -258,3 +258,17 @@ def test_dask_without_a_reachable_scheduler_exits_2(tmp_path, capsys):
     path = _campaign(tmp_path, SMALL)
     assert cli.main(["sweep", str(path), "--engine", "dask", "--no-progress", "--out", str(tmp_path / "o")]) == 2
     assert "--scheduler tcp://HOST:PORT is required" in capsys.readouterr().err
+
+
+def test_a_process_builds_a_designs_firmware_library_once(monkeypatch, config, design):
+    from hilbench.mcu import c_firmware
+
+    c_firmware.CFirmware(config, design).close()
+    builds: list[object] = []
+    real = c_firmware.build_library
+    monkeypatch.setattr(c_firmware, "build_library", lambda *a: builds.append(a) or real(*a))
+    again = c_firmware.CFirmware(config, design)
+    try:
+        assert builds == [] and again.library_path.is_file()
+    finally:
+        again.close()
