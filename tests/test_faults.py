@@ -157,10 +157,12 @@ def test_parameter_spread_scales_offsets_and_draws_seeded_factors():
 def test_spread_and_noise_run_compiled_and_the_rest_falls_back_to_python():
     compiled = load_config(None, ["faults.robot_scale.mc=0.8", "faults.pot_noise_volts=0.003",
                                   "faults.adc_gain_error=0.01", "faults.dac_delay_s=0.002",
-                                  "faults.motor_deadzone_volts=0.2", "faults.dac_offset_volts=-0.01"])
+                                  "faults.motor_deadzone_volts=0.2", "faults.dac_offset_volts=-0.01",
+                                  "faults.coulomb_friction_n=0.1", "faults.disturbance_torque_nm=0.01",
+                                  "faults.push_time_s=3", "faults.push_impulse_nms=0.01"])
     assert choose_loop(None, compiled, "c", None) is LoopKind.COMPILED
-    for key in ("task_jitter_s=0.001", "coulomb_friction_n=0.1", "disturbance_torque_nm=0.01",
-                "encoder_missed_per_s=1", "link_drop_probability=0.01", "push_impulse_nms=0.01"):
+    for key in ("task_jitter_s=0.001", "encoder_missed_per_s=1", "encoder_extra_per_s=1",
+                "link_drop_probability=0.01"):
         config = load_config(None, [f"faults.{key}"])
         assert choose_loop(None, config, "c", None) is LoopKind.PYTHON
         with pytest.raises(ConfigError, match=f"faults.{key.partition('=')[0]}"):
@@ -171,8 +173,13 @@ WIRE_FAULTS = ("faults.adc_offset_volts=0.003", "faults.adc_gain_error=-0.01", "
                "faults.dac_gain_error=0.01", "faults.dac_delay_s=0.003", "faults.motor_deadzone_volts=0.3")
 
 
-@pytest.mark.parametrize("extra", [(), WIRE_FAULTS, WIRE_FAULTS[:2], WIRE_FAULTS[4:]],
-                         ids=["spread-noise", "all-wire-faults", "adc-only", "drive-only"])
+PLANT_FORCES = ("faults.disturbance_torque_nm=0.002", "faults.push_time_s=12.3456", "faults.push_impulse_nms=0.01",
+                "faults.coulomb_friction_n=0.3")
+
+
+@pytest.mark.parametrize("extra", [(), WIRE_FAULTS, WIRE_FAULTS[:2], WIRE_FAULTS[4:], PLANT_FORCES,
+                                   WIRE_FAULTS + PLANT_FORCES],
+                         ids=["spread-noise", "all-wire-faults", "adc-only", "drive-only", "plant-forces", "all"])
 def test_compiled_core_is_the_python_loop_bit_for_bit_with_faults_active(tmp_path, capsys, extra):
     sets = ["--set", "faults.robot_scale.mc=1.15", "--set", "faults.robot_sigma_rel.dp=0.2", "--set",
             "faults.robot_offset.r=0.001", "--set", "faults.pot_noise_volts=0.004", "--set", "plant.seed=3",

@@ -34,7 +34,7 @@ from hilbench.record.base import BlockBuffer, EventKind
 from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import RunStatus
 
-from hilbench.plants.faults import plant_robot
+from hilbench.plants.faults import DisturbedNativePlant, plant_robot
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.io.base import Transport
@@ -47,10 +47,13 @@ BLOCK_SECONDS = 0.25   # simulated time per call into C: a Ctrl-C or a progress 
 
 
 # The [faults] keys the compiled core runs (the spread is the plant's robot, the noise the
-# potentiometer's draws); a run with any other fault active takes the Python loop.
+# potentiometer's draws, the wire faults and plant forces are in lockstep.c); a run with any other
+# fault active (encoder miscounts, task jitter, link drops: random draws inside the loop) takes
+# the Python loop.
 COMPILED_FAULTS = frozenset({"robot_scale", "robot_offset", "robot_sigma_rel", "pot_noise_volts", "adc_offset_volts",
                              "adc_gain_error", "dac_offset_volts", "dac_gain_error", "dac_delay_s",
-                             "motor_deadzone_volts"})
+                             "motor_deadzone_volts", "disturbance_torque_nm", "push_time_s", "push_impulse_nms",
+                             "coulomb_friction_n"})
 
 
 class LoopKind(enum.Enum):
@@ -135,7 +138,9 @@ class _Lockstep(ctypes.Structure):
         (name, ctypes.c_double) for name in ("adc_gain", "adc_offset_volts", "dac_gain", "dac_offset_volts",
                                              "deadzone_volts")] + [
         ("dac_line", ctypes.c_void_p), ("dac_line_len", ctypes.c_int64), ("dac_line_head", ctypes.c_int64),
-        ("wire_faults", ctypes.c_int32), ("dac_line_filled", ctypes.c_int32)]
+        ("wire_faults", ctypes.c_int32), ("dac_line_filled", ctypes.c_int32)] + [
+        (name, ctypes.c_double) for name in ("torque_nm", "push_time_s", "push_impulse_nms", "coulomb_n")] + [
+        ("plant_forces", ctypes.c_int32), ("pad2_", ctypes.c_int32)]
 
 
 class LockstepStatus(enum.IntEnum):
@@ -277,6 +282,10 @@ class LockstepCore:
             line = np.zeros(s.motor.delay_steps + 1)
         ls.dac_line, ls.dac_line_len, ls.dac_line_head, ls.dac_line_filled = line.ctypes.data, line.size, 0, 0
         self._dac_line = line   # C writes it: kept alive here
+        plant = bench.plant
+        if isinstance(plant, DisturbedNativePlant):   # its forces, as its _step gives them
+            ls.plant_forces, ls.torque_nm, ls.coulomb_n = 1, plant.torque_nm, plant.model.coulomb_n
+            ls.push_time_s, ls.push_impulse_nms = plant.push_time_s, plant.push_impulse_nms
         return times, values
 
 

@@ -35,6 +35,9 @@ void hil_lockstep_init(hil_lockstep_t *ls)
     m->u_volts = 0.0;
     m->time = 0.0;
     model_initialise(m);   /* RobotModel.__init__'s folded constants; h_coef = NaN as NativeRobotPlant._h */
+    m->forces = ls->plant_forces != 0;
+    m->coulomb_n = ls->coulomb_n;
+    m->torque_nm = 0.0;
 }
 
 static double clamp_py(double x, double lo, double hi)
@@ -191,6 +194,14 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         }
         if (i < ls->steps) {
             m->u_volts = u;
+            if (ls->plant_forces) {   /* DisturbedNativePlant._step */
+                double torque = ls->torque_nm;
+                const double until_push = ls->push_time_s - t;
+                if (ls->push_impulse_nms != 0.0 && -0.5 * dt <= until_push && until_push < 0.5 * dt) {
+                    torque += ls->push_impulse_nms / dt;
+                }
+                m->torque_nm = torque;
+            }
             model_substep(m, dt);
             if (!isfinite(m->s[3]) || !isfinite(m->s[0])) {
                 i++;

@@ -67,6 +67,11 @@ typedef struct {
     int64_t dac_line_len, dac_line_head;
     int32_t wire_faults;             /* HIL_WIRE_ADC | HIL_WIRE_DRIVE: which of the above apply */
     int32_t dac_line_filled;
+    /* Plant forces of [faults] (hilbench/plants/faults.py DisturbedNativePlant), when plant_forces:
+     * a constant torque on the pendulum [N m], an impulse push [N m s] over the plant step at
+     * push_time_s, Coulomb friction on the cart [N]. */
+    double torque_nm, push_time_s, push_impulse_nms, coulomb_n;
+    int32_t plant_forces, pad2_;
 } hil_lockstep_t;
 
 HIL_EXPORT uint32_t hil_lockstep_size(void);

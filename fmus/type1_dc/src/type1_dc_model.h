@@ -39,6 +39,11 @@ typedef struct {
     double m_total, mpl, J_pivot, gyrator, c;
     /* ETDRK4 coefficients for the current internal step h_coef */
     double h_coef, E, E2, half, f1, f2, f3;
+    /* External forces (hilbench [faults], the compiled lockstep core only; 0 in the FMUs): a torque
+     * on the pendulum joint [N m] and Coulomb friction on the cart [N], applied when `forces`
+     * (hilbench/plants/faults.py DisturbedRobotModel, in the same order of operations). */
+    double torque_nm, coulomb_n;
+    int forces;
 } Type1DcModel;
 
 static void model_defaults(Type1DcModel *m) {
@@ -53,6 +58,7 @@ static void model_defaults(Type1DcModel *m) {
     m->steps = 0;
     m->s[0] = 0.0; m->s[1] = 0.0; m->s[2] = m->x0; m->s[3] = m->theta0; m->s[4] = 0.0;
     m->h_coef = NAN;
+    m->torque_nm = 0.0; m->coulomb_n = 0.0; m->forces = 0;
 }
 
 /* NULL if the parameters make a robot, else what is wrong (for the FMU's log). */
@@ -104,6 +110,10 @@ static void mechanical_rates(const Type1DcModel *m, double v, double omega, doub
     double m12 = m->mpl * c;
     double rhs1 = m->gyrator * current - m->dc * v + m->mpl * s * omega * omega;
     double rhs2 = m->mpl * m->g * s - m->dp * omega;
+    if (m->forces) {
+        rhs1 = rhs1 - m->coulomb_n * (v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0);
+        rhs2 = rhs2 + m->torque_nm;
+    }
     double det = m->m_total * m->J_pivot - m12 * m12;
     out[0] = (m->J_pivot * rhs1 - m12 * rhs2) / det;
     out[1] = (m->m_total * rhs2 - m12 * rhs1) / det;
