@@ -4,9 +4,10 @@
   job at a time over a pipe. A run costs a few milliseconds on the compiled core, so there is no
   process start-up per run. A worker that dies (a crash, a kill) turns the job it held into an
   error row naming its exit; a new worker takes its place.
-- `dask`: a Dask distributed scheduler (`--scheduler tcp://HOST:PORT`); each job is one task.
-  Dask reschedules the tasks of a worker that dies; a task that keeps killing workers comes back
-  as KilledWorker, which becomes that run's error row.
+- `dask`: a Dask distributed scheduler (`--scheduler tcp://HOST:PORT`); each task runs a batch
+  of up to 16 jobs (about eight tasks per worker thread), the campaign's context scattered to
+  the workers once. Dask reschedules the tasks of a worker that dies; a task that keeps killing
+  workers comes back as KilledWorker, which becomes the error row of each run of its batch.
 """
 
 from __future__ import annotations
@@ -24,9 +25,10 @@ from typing import Iterator, Sequence
 
 from hilbench.errors import ConfigError
 from hilbench.sweep.campaign import Job
-from hilbench.sweep.worker import Row, RunContext, error_row, run_job
+from hilbench.sweep.worker import Row, RunContext, error_row, run_jobs
 
 WORKER_STOP_S = 5.0   # a worker asked to stop (stdin closed) is killed after this
+MAX_BATCH = 16        # runs per Dask task at most
 
 
 class EngineKind(enum.Enum):
@@ -178,6 +180,13 @@ class DaskEngine:
     def describe(self) -> str:
         return f"dask engine, scheduler {self.scheduler}"
 
+    @staticmethod
+    def batch_size(jobs: int, threads: int) -> int:
+        """Runs per Dask task: enough that the scheduler's cost per task (a millisecond or two of
+        its CPU, on a machine whose cores run the workers) is small beside the runs' ~20 ms each,
+        few enough that every worker gets about eight tasks and the progress bar moves."""
+        return max(1, min(MAX_BATCH, jobs // (8 * max(threads, 1))))
+
     def run(self, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
         import uuid
 
@@ -189,20 +198,23 @@ class DaskEngine:
             raise ConfigError(f"--scheduler {self.scheduler}: cannot reach the Dask scheduler ({exc})") from exc
         token = uuid.uuid4().hex[:8]
         with client:
+            batch = self.batch_size(len(jobs), sum(client.nthreads().values()))
+            context_future = client.scatter(context, broadcast=True)   # sent to each worker once
             futures = {}
-            for job in jobs:
-                future = client.submit(run_job, context, job.run_id, job.values, pure=False,
-                                       key=f"hilbench-run-{token}-{job.run_id}")
-                futures[future] = job
+            for start in range(0, len(jobs), batch):
+                chunk = list(jobs[start:start + batch])
+                future = client.submit(run_jobs, context_future, [(j.run_id, j.values) for j in chunk], pure=False,
+                                       key=f"hilbench-runs-{token}-{chunk[0].run_id}")
+                futures[future] = chunk
             try:
                 for future in as_completed(futures, loop=client.loop):
-                    job = futures[future]
+                    chunk = futures[future]
                     try:
-                        row = future.result()
-                    except Exception as exc:   # KilledWorker: the run took workers down with it
-                        row = error_row(job.run_id, job.values, f"{type(exc).__name__}: {exc}")
+                        rows = future.result()
+                    except Exception as exc:   # KilledWorker: a run of the batch took workers down with it
+                        rows = [error_row(j.run_id, j.values, f"{type(exc).__name__}: {exc}") for j in chunk]
                     future.release()
-                    yield row
+                    yield from rows
             finally:
                 for future in futures:
                     future.cancel()

@@ -124,6 +124,11 @@ def run_job(context: RunContext, run_id: int, values: list[tuple[str, Any]] | tu
     return row
 
 
+def run_jobs(context: RunContext, jobs: list[tuple[int, Any]]) -> list[Row]:
+    """A batch of jobs (a Dask task): their rows, in order."""
+    return [run_job(context, run_id, values) for run_id, values in jobs]
+
+
 def main(argv: list[str]) -> int:
     """The local engine's worker: context line, then job lines on stdin; rows to the pipe argv[0]."""
     out = os.fdopen(int(argv[0]), "w", encoding="utf-8")
