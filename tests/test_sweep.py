@@ -272,3 +272,22 @@ def test_a_process_builds_a_designs_firmware_library_once(monkeypatch, config, d
         assert builds == [] and again.library_path.is_file()
     finally:
         again.close()
+
+
+def test_an_unreachable_scheduler_is_a_config_error_naming_it():
+    from hilbench.errors import ConfigError
+    from hilbench.sweep.engines import DaskEngine
+
+    campaign = load_campaign(EXAMPLE)
+    context = RunContext(campaign.config_text, campaign.config_source, (), None)
+    engine = DaskEngine("tcp://127.0.0.1:9", connect_timeout_s=1.0)
+    with pytest.raises(ConfigError, match="--scheduler tcp://127.0.0.1:9: cannot reach the Dask scheduler"):
+        list(engine.run(context, campaign.jobs()[:2]))
+
+
+def test_dask_batches_are_small_beside_the_workers():
+    from hilbench.sweep.engines import MAX_BATCH, DaskEngine
+
+    assert DaskEngine.batch_size(8, 2) == 1
+    assert DaskEngine.batch_size(200, 2) == 12
+    assert DaskEngine.batch_size(100000, 2) == MAX_BATCH

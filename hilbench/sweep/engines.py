@@ -17,11 +17,12 @@ import json
 import os
 import selectors
 import signal
+import socket
 import subprocess
 import sys
 import time
 from pathlib import Path
-from typing import Iterator, Sequence
+from typing import Any, Iterator, Sequence
 
 from hilbench.errors import ConfigError
 from hilbench.sweep.campaign import Job
@@ -188,34 +189,54 @@ class DaskEngine:
         return max(1, min(MAX_BATCH, jobs // (8 * max(threads, 1))))
 
     def run(self, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
-        import uuid
-
         from distributed import Client, as_completed
 
+        self._probe()
         try:
             client = Client(self.scheduler, timeout=self.connect_timeout_s, set_as_default=False)
         except (OSError, TimeoutError) as exc:
             raise ConfigError(f"--scheduler {self.scheduler}: cannot reach the Dask scheduler ({exc})") from exc
-        token = uuid.uuid4().hex[:8]
         with client:
-            batch = self.batch_size(len(jobs), sum(client.nthreads().values()))
-            context_future = client.scatter(context, broadcast=True)   # sent to each worker once
-            futures = {}
-            for start in range(0, len(jobs), batch):
-                chunk = list(jobs[start:start + batch])
-                future = client.submit(run_jobs, context_future, [(j.run_id, j.values) for j in chunk], pure=False,
-                                       key=f"hilbench-runs-{token}-{chunk[0].run_id}")
-                futures[future] = chunk
-            try:
-                for future in as_completed(futures, loop=client.loop):
-                    chunk = futures[future]
-                    try:
-                        rows = future.result()
-                    except Exception as exc:   # KilledWorker: a run of the batch took workers down with it
-                        rows = [error_row(j.run_id, j.values, f"{type(exc).__name__}: {exc}") for j in chunk]
-                    future.release()
-                    yield from rows
-            finally:
-                for future in futures:
-                    future.cancel()
-                    future.release()
+            yield from self._run(client, as_completed, context, jobs)
+
+    def _probe(self) -> None:
+        """A tcp:// scheduler must accept a connection before a Client is made: a Client that
+        fails to connect leaves its IO loop thread running."""
+        scheme, _, rest = self.scheduler.partition("://")
+        if scheme != "tcp":
+            return
+        host, _, port = rest.rpartition(":")
+        try:
+            with socket.create_connection((host.strip("[]"), int(port)), timeout=self.connect_timeout_s):
+                pass
+        except ValueError:
+            raise ConfigError(f"--scheduler {self.scheduler}: expected tcp://HOST:PORT") from None
+        except OSError as exc:
+            raise ConfigError(f"--scheduler {self.scheduler}: cannot reach the Dask scheduler ({exc})") from exc
+
+    def _run(self, client: Any, as_completed: Any, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
+        """Submit the batches, yield their rows as they finish; release every future at the end."""
+        import uuid
+
+        token = uuid.uuid4().hex[:8]
+        batch = self.batch_size(len(jobs), sum(client.nthreads().values()))
+        context_future = client.scatter(context, broadcast=True)   # sent to each worker once
+        futures = {}
+        for start in range(0, len(jobs), batch):
+            chunk = list(jobs[start:start + batch])
+            future = client.submit(run_jobs, context_future, [(j.run_id, j.values) for j in chunk], pure=False,
+                                   key=f"hilbench-runs-{token}-{chunk[0].run_id}")
+            futures[future] = chunk
+        try:
+            for future in as_completed(futures, loop=client.loop):
+                chunk = futures[future]
+                try:
+                    rows = future.result()
+                except Exception as exc:   # KilledWorker: a run of the batch took workers down with it
+                    rows = [error_row(j.run_id, j.values, f"{type(exc).__name__}: {exc}") for j in chunk]
+                future.release()
+                yield from rows
+        finally:
+            for future in futures:
+                future.cancel()
+                future.release()
