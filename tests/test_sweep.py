@@ -48,7 +48,7 @@ set = ["scenario.duration=3"]
 SLOW = """
 name = "slow"
 seed = 2
-samples = 3
+samples = 4
 loop = "python"
 [grid]
 "scenario.theta0" = [0.02, 0.05]
@@ -168,9 +168,9 @@ def test_local_killed_worker_is_a_row_with_its_error_and_a_rerun_resumes(tmp_pat
     assert killed
     capsys.readouterr()
     rows = _rows(out)
-    assert [r["run_id"] for r in rows] == list(range(6))   # the campaign is whole: no row lost
+    assert [r["run_id"] for r in rows] == list(range(8))   # the campaign is whole: no row lost
     errors = [r for r in rows if r["outcome"] == "error"]
-    # Both workers are busy from their start to the campaign's end (3 runs of ~1 s each): the
+    # Both workers are busy from their start to the campaign's end (4 runs of 0.4-1 s each): the
     # kill lands in a run, which becomes the one error row; the other worker and the replacement
     # finish the rest.
     assert code == 1
@@ -236,20 +236,25 @@ def test_dask_killed_worker_loses_no_row(tmp_path, capsys, dask_cluster):
     address, worker_pids, _ = dask_cluster
     path, out = _campaign(tmp_path, SLOW), tmp_path / "out"
 
+    killed_at: list[float] = []
+
     def kill() -> None:
-        time.sleep(1.5)
+        time.sleep(0.5)   # the workers are warm (the test before ran the same design): both are in a run
         os.kill(worker_pids[0], signal.SIGKILL)
+        killed_at.append(time.monotonic())
 
     killer = threading.Thread(target=kill)
     killer.start()
     try:
         code = cli.main(["sweep", str(path), "--out", str(out), "--engine", "dask", "--scheduler", address,
                          "--no-progress"])
+        ended = time.monotonic()
     finally:
         killer.join()
     capsys.readouterr()
+    assert killed_at and killed_at[0] < ended   # the kill landed while the campaign ran
     rows = _rows(out)
-    assert [r["run_id"] for r in rows] == list(range(6))
+    assert [r["run_id"] for r in rows] == list(range(8))
     # Dask reruns the killed worker's task on the other worker (its nanny restarts the dead one).
     assert code == 0 and all(r["outcome"] in ("pass", "fail") for r in rows)
 

@@ -1,7 +1,8 @@
 """Sweep layer: a campaign's rows in one Parquet file, a CSV summary beside it, and resuming.
 
 The output folder holds:
-  campaign.json   the campaign's identity (a hash of its config, keys, seed and samples) and file
+  campaign.json   the campaign's identity (a hash of its config, keys, seed and samples), its file,
+                  bench config, fixed overrides, seed and sample count
   runs.parquet    one row per run: run_id, the swept keys, outcome (pass, fail or error), status,
                   reason, error, metric.NAME, check.NAME, faults, design_hash, worker,
                   run_wall_seconds, verdict_json
@@ -64,7 +65,8 @@ class ResultStore:
             raise ConfigError(f"--out {self.out_dir}: cannot create the output folder ({exc.strerror})") from exc
         identity_path = self.out_dir / IDENTITY_NAME
         identity = {"campaign": campaign.name, "file": campaign.source, "identity": campaign.identity(),
-                    "runs": campaign.size, "swept": list(campaign.swept_keys)}
+                    "runs": campaign.size, "swept": list(campaign.swept_keys), "config": campaign.config_source,
+                    "set": list(campaign.fixed), "seed": campaign.seed, "samples": campaign.samples}
         if identity_path.exists():
             try:
                 held = json.loads(identity_path.read_text(encoding="utf-8"))
