@@ -294,5 +294,5 @@ def test_dask_batches_are_small_beside_the_workers():
     from hilbench.sweep.engines import MAX_BATCH, DaskEngine
 
     assert DaskEngine.batch_size(8, 2) == 1
-    assert DaskEngine.batch_size(200, 2) == 12
+    assert DaskEngine.batch_size(200, 2) == 3
     assert DaskEngine.batch_size(100000, 2) == MAX_BATCH

@@ -5,7 +5,7 @@
   process start-up per run. A worker that dies (a crash, a kill) turns the job it held into an
   error row naming its exit; a new worker takes its place.
 - `dask`: a Dask distributed scheduler (`--scheduler tcp://HOST:PORT`); each task runs a batch
-  of up to 16 jobs (about eight tasks per worker thread), the campaign's context scattered to
+  of up to 8 jobs (about 32 tasks per worker thread), the campaign's context scattered to
   the workers once. Dask reschedules the tasks of a worker that dies; a task that keeps killing
   workers comes back as KilledWorker, which becomes the error row of each run of its batch.
 """
@@ -29,7 +29,7 @@ from hilbench.sweep.campaign import Job
 from hilbench.sweep.worker import Row, RunContext, error_row, run_jobs
 
 WORKER_STOP_S = 5.0   # a worker asked to stop (stdin closed) is killed after this
-MAX_BATCH = 16        # runs per Dask task at most
+MAX_BATCH = 8         # runs per Dask task at most
 
 
 class EngineKind(enum.Enum):
@@ -185,8 +185,9 @@ class DaskEngine:
     def batch_size(jobs: int, threads: int) -> int:
         """Runs per Dask task: enough that the scheduler's cost per task (a millisecond or two of
         its CPU, on a machine whose cores run the workers) is small beside the runs' ~20 ms each,
-        few enough that every worker gets about eight tasks and the progress bar moves."""
-        return max(1, min(MAX_BATCH, jobs // (8 * max(threads, 1))))
+        few enough that every worker gets about 32 tasks (a short tail at the end) and the
+        progress bar moves."""
+        return max(1, min(MAX_BATCH, jobs // (32 * max(threads, 1))))
 
     def run(self, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
         from distributed import Client, as_completed
