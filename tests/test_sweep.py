@@ -108,6 +108,14 @@ def test_a_run_that_cannot_run_is_a_row_with_its_error():
     assert row["outcome"] == "error" and "robot.mc" in row["error"] and row["run_id"] == 3
 
 
+def test_a_run_that_faults_is_a_failed_row_with_its_reason():
+    campaign = load_campaign(EXAMPLE)
+    context = RunContext(campaign.config_text, campaign.config_source, ("scenario.duration=1",), None)
+    row = run_job(context, 4, (("faults.push_time_s", 0.5), ("faults.push_impulse_nms", 1e3)))
+    assert row["outcome"] == "fail" and row["status"] == "fault"
+    assert "plant state is no longer finite at t = 0.50" in row["reason"]
+
+
 def test_local_sweep_writes_parquet_csv_and_prints_the_yield_table(tmp_path, capsys):
     path, out, png = _campaign(tmp_path, SMALL), tmp_path / "out", tmp_path / "fig.png"
     assert cli.main(["sweep", str(path), "--out", str(out), "--workers", "2", "--png", str(png)]) == 0
@@ -257,6 +265,11 @@ def test_dask_killed_worker_loses_no_row(tmp_path, capsys, dask_cluster):
     assert [r["run_id"] for r in rows] == list(range(8))
     # Dask reruns the killed worker's task on the other worker (its nanny restarts the dead one).
     assert code == 0 and all(r["outcome"] in ("pass", "fail") for r in rows)
+    # Resumed on Dask: every row is done, nothing runs again.
+    assert cli.main(["sweep", str(path), "--out", str(out), "--engine", "dask", "--scheduler", address,
+                     "--no-progress"]) == 0
+    assert "0 runs, 8 done before" in capsys.readouterr().out
+    assert _rows(out) == rows
 
 
 def test_dask_without_a_reachable_scheduler_exits_2(tmp_path, capsys):
