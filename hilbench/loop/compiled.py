@@ -30,11 +30,10 @@ from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError, FirmwareError
 from hilbench.loop.bench import Bench
 from hilbench.plants.base import PlantError
+from hilbench.plants.faults import DisturbedNativePlant, plant_robot
 from hilbench.record.base import BlockBuffer, EventKind
 from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import RunStatus
-
-from hilbench.plants.faults import DisturbedNativePlant, plant_robot
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.io.base import Transport
