@@ -50,6 +50,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("loop", ("hilbench.loop",)),
     ("assemble", ("hilbench.assemble",)),
     ("api", ("hilbench.api", "hilbench.junit")),   # the public API behind `import hilbench`
+    ("sweep", ("hilbench.sweep",)),   # campaigns: many runs of run_scenario on local or Dask workers
     # The package root re-exports the API (lazily) and matches itself only.
     ("cli", ("hilbench", "hilbench.cli", "hilbench.__main__", "hilbench.lab", "hilbench.pytest_plugin")),
 ]

@@ -46,5 +46,6 @@ class EventKind(StrEnum):
     ABORTED = RunStatus.ABORTED.value
     FAULT = RunStatus.FAULT.value
     RECORDING = "recording"   # a recorder failed mid-run (a full disk)
+    FAULTS = "faults"         # the [faults] injected in the run, named at its start
     WARNING = "warning"       # a rule check of an emulated target (--target f446) found a problem
     VERDICT = "verdict"

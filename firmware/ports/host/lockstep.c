@@ -35,6 +35,9 @@ void hil_lockstep_init(hil_lockstep_t *ls)
     m->u_volts = 0.0;
     m->time = 0.0;
     model_initialise(m);   /* RobotModel.__init__'s folded constants; h_coef = NaN as NativeRobotPlant._h */
+    m->forces = ls->plant_forces != 0;
+    m->coulomb_n = ls->coulomb_n;
+    m->torque_nm = 0.0;
 }
 
 static double clamp_py(double x, double lo, double hi)
@@ -98,6 +101,9 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
             pot_volts += ls->pot_noise_volts * noise[rows];
         }
         pot_volts = clamp_py(pot_volts, 0.0, ls->pot_vref_volts);
+        if (ls->wire_faults & HIL_WIRE_ADC) {
+            pot_volts = pot_volts * ls->adc_gain + ls->adc_offset_volts;   /* MiscalibratedPotentiometer.volts */
+        }
         const int pa12_high = !(ls->mcu_pulls_low || ls->bench_pulls_low);
         /* EmulatedMcu.exchange: latch the registers, fire the task timer when due. */
         ls->now_s = t;
@@ -125,9 +131,28 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         }
         const double dac_volts = (double)dac_code / (double)ls->dac_full_scale * ls->periph_vref_volts;
         const int mcu_low = h->regs.pa12_odr_low != 0u;
-        /* MotorDrive.armature_volts */
-        const double dac = clamp_py(dac_volts, 0.0, ls->motor_vref_volts);
+        /* MotorDrive.armature_volts (FaultyMotorDrive.armature_volts with wire faults) */
+        double drive_in = dac_volts;
+        if (ls->wire_faults & HIL_WIRE_DRIVE) {
+            const double pin = dac_volts * ls->dac_gain + ls->dac_offset_volts;
+            double *line = ls->dac_line;
+            if (!ls->dac_line_filled) {   /* the line starts full of the first value */
+                for (int64_t k = 0; k < ls->dac_line_len; ++k) {
+                    line[k] = pin;
+                }
+                ls->dac_line_filled = 1;
+                ls->dac_line_head = 0;
+            } else {
+                line[ls->dac_line_head] = pin;   /* the newest replaces the oldest */
+                ls->dac_line_head = (ls->dac_line_head + 1) % ls->dac_line_len;
+            }
+            drive_in = line[ls->dac_line_head];   /* the oldest: deque[0] */
+        }
+        const double dac = clamp_py(drive_in, 0.0, ls->motor_vref_volts);
         u = ls->motor_volts_min + (ls->motor_volts_max - ls->motor_volts_min) * dac / ls->motor_vref_volts;
+        if ((ls->wire_faults & HIL_WIRE_DRIVE) && ls->deadzone_volts != 0.0) {
+            u = fabs(u) <= ls->deadzone_volts ? 0.0 : u - copysign(ls->deadzone_volts, u);
+        }
         /* The plant row (PLANT_COLUMNS order). */
         double *p = plant_cols + rows;
         p[0 * capacity] = t;
@@ -170,6 +195,14 @@ int32_t hil_lockstep_run(hil_lockstep_t *ls, hil_instance_t *h, int64_t capacity
         }
         if (i < ls->steps) {
             m->u_volts = u;
+            if (ls->plant_forces) {   /* DisturbedNativePlant._step */
+                double torque = ls->torque_nm;
+                const double until_push = ls->push_time_s - t;
+                if (ls->push_impulse_nms != 0.0 && -0.5 * dt <= until_push && until_push < 0.5 * dt) {
+                    torque += ls->push_impulse_nms / dt;
+                }
+                m->torque_nm = torque;
+            }
             model_substep(m, dt);
             if (!isfinite(m->s[3]) || !isfinite(m->s[0])) {
                 i++;
