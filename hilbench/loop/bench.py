@@ -38,7 +38,7 @@ from hilbench.record.interrupts import interrupt_reason, noted_signal, run_endin
 from hilbench.rig.schema import TriggerConfig
 from hilbench.scenario.reference import StepReference
 from hilbench.scenario.status import RunStatus
-from hilbench.sensors.signals import SensorSuite
+from hilbench.sensors.suite import SensorSuite
 
 Progress = Callable[[float, float], None]
 BLOCK_SECONDS = 0.1   # recorders get a block of samples ten times per simulated second

@@ -1,5 +1,6 @@
 """Sensors layer: encoder, potentiometer, motor drive and trigger between bench and MCU."""
 
-from hilbench.sensors.signals import Encoder, MotorDrive, Potentiometer, SensorSuite, Trigger
+from hilbench.sensors.signals import Encoder, MotorDrive, Potentiometer, Trigger
+from hilbench.sensors.suite import SensorSuite
 
 __all__ = ["Encoder", "MotorDrive", "Potentiometer", "SensorSuite", "Trigger"]
