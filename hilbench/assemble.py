@@ -165,8 +165,11 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         plant = make_plant(config)
         stack.callback(plant.close)
         stack.enter_context(recording.opened(info))
+        faults = config.faults.active()
+        if faults:   # the recording names what was injected, beside the config it holds
+            recording.event(0.0, EventKind.FAULTS, "faults injected: " + ", ".join(f"{k}={v}" for k, v in faults.items()))
         # A target may drive the trigger itself (--target f446 with f446.start = "trigger").
-        trigger = rig.trigger if rig is not None else getattr(transport, "trigger", None)
+        trigger = rig.trigger if rig is not None else transport.trigger
         calibrator = None
         if schedule:
             firmware = getattr(getattr(transport, "mcu", None), "firmware", None)
@@ -184,7 +187,7 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         run_ending()   # a signal from here on is noted: the verdict is evaluated, recorded and printed
         verdict = evaluate(config, memory.columns("plant"), memory.columns("mcu"), outcome.wall_seconds,
                            outcome.status, outcome.reason, mcu_observable=transport.reports_telemetry)
-        if getattr(transport, "elf_info", None):
+        if transport.elf_info is not None:
             verdict.extra["elf"] = transport.elf_info   # --target f446: the bytes that ran
         for recorder in recorders:   # the verdict came from the memory recorder: it needs no copy
             recorder.verdict(outcome.end_t_s, verdict.to_dict())

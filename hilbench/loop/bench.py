@@ -25,18 +25,20 @@ import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Callable, Sequence
 
-from hilbench.config.schema import BenchConfig
+from hilbench.config.schema import BenchConfig, FaultStream, fault_rng
 from hilbench.errors import HilbenchError, TransportError
 from hilbench.io.base import SensorFrame, Transport
+from hilbench.io.faults import dropping_exchange
 from hilbench.loop.clock import Clock, VirtualClock, wall_seconds
 from hilbench.frames import Telemetry
 from hilbench.plants.base import Plant
+from hilbench.plants.faults import plant_robot
 from hilbench.record.base import BlockBuffer, EventKind, McuRow, PlantRow, Recorder
 from hilbench.record.interrupts import interrupt_reason, noted_signal, run_ending, run_scope, signal_name
 from hilbench.rig.schema import TriggerConfig
 from hilbench.scenario.reference import StepReference
 from hilbench.scenario.status import RunStatus
-from hilbench.sensors.signals import SensorSuite
+from hilbench.sensors.suite import SensorSuite
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.loop.calibration import Calibrator
@@ -71,7 +73,9 @@ class Bench:
         self.progress = progress
         self.trigger = trigger
         self.calibrator = calibrator
-        self.sensors = SensorSuite(config.sensors, config.robot, seed=config.plant.seed)
+        # The wires see the plant's robot (its spread wheel radius) and the [faults] on them.
+        self.sensors = SensorSuite(config.sensors, plant_robot(config), seed=config.plant.seed, faults=config.faults,
+                                   dt_s=config.plant.dt)
         self.reference = StepReference(config.scenario.v_ref)
         self.t_s = 0.0
 
@@ -113,10 +117,8 @@ class Bench:
 
     def _transport_events(self) -> None:
         """Events a transport collected itself (the emulated F446's rule warnings), with their times."""
-        drain = getattr(self.transport, "drain_events", None)
-        if callable(drain):
-            for ev in drain():
-                self._event(ev.t_s, ev.kind, ev.message)
+        for ev in self.transport.drain_events():
+            self._event(ev.t_s, ev.kind, ev.message)
 
     def _details(self) -> tuple[str, ...]:
         """One summary line from the clock and one from the transport, where they offer one."""
@@ -167,6 +169,9 @@ class Bench:
         report_every = max(1, steps // 100)
         # Bound methods in locals: this loop is the lockstep run's hot path.
         wait, exchange, step = clock.wait_until, transport.exchange, plant.step
+        if self.config.faults.link_drop_probability:
+            exchange = dropping_exchange(exchange, self.config.faults.link_drop_probability,
+                                         fault_rng(self.config.plant.seed, FaultStream.LINK_DROP))
         edges_of, volts_of, level_high = encoder.edges, pot.volts, trigger.level_high
         plant_row, mcu_row, armature_volts = plant_buf.append, mcu_buf.append, motor.armature_volts
         t, u, i = 0.0, 0.0, 0
@@ -220,11 +225,10 @@ class Bench:
         that would have completed as aborted, stamped with the time the loop had reached.
         """
         self.clock.stop()
-        finish = getattr(self.transport, "finish_telemetry", None)
-        if callable(finish) and status == RunStatus.COMPLETED:
+        if status == RunStatus.COMPLETED:
             # A board prints a tick's telemetry line after the tick: the lines still on the wire belong to the run.
             try:
-                for tm in finish():
+                for tm in self.transport.finish_telemetry():
                     mcu_buf.append(mcu_row_of(t, tm))
             except HilbenchError as exc:
                 self._event(t, EventKind.FAULT, f"telemetry after the run: {exc}")

@@ -84,7 +84,9 @@ class Calibrator:
         new_config = dataclasses.replace(self.config, **{
             change.section: dataclasses.replace(section, **{change.name: change.value})})
         if change.section == "robot":
-            self.plant.set_robot(new_config.robot)   # type: ignore[attr-defined]
+            from hilbench.plants.faults import plant_robot
+
+            self.plant.set_robot(plant_robot(new_config))   # type: ignore[attr-defined]   # with the faults' spread
             self.config = new_config
             self.event(t_s, EventKind.CALIBRATION, what)
             return state

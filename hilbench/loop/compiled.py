@@ -30,6 +30,7 @@ from hilbench.config.schema import BenchConfig
 from hilbench.errors import ConfigError, FirmwareError
 from hilbench.loop.bench import Bench
 from hilbench.plants.base import PlantError
+from hilbench.plants.faults import DisturbedNativePlant, plant_robot
 from hilbench.record.base import BlockBuffer, EventKind
 from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import RunStatus
@@ -42,6 +43,16 @@ if TYPE_CHECKING:   # pragma: no cover
     from hilbench.rig.schema import RigConfig
 
 BLOCK_SECONDS = 0.25   # simulated time per call into C: a Ctrl-C or a progress line waits at most this
+
+
+# The [faults] keys the compiled core runs (the spread is the plant's robot, the noise the
+# potentiometer's draws, the wire faults and plant forces are in lockstep.c); a run with any other
+# fault active (encoder miscounts, task jitter, link drops: random draws inside the loop) takes
+# the Python loop.
+COMPILED_FAULTS = frozenset({"robot_scale", "robot_offset", "robot_sigma_rel", "pot_noise_volts", "adc_offset_volts",
+                             "adc_gain_error", "dac_offset_volts", "dac_gain_error", "dac_delay_s",
+                             "motor_deadzone_volts", "disturbance_torque_nm", "push_time_s", "push_impulse_nms",
+                             "coulomb_friction_n"})
 
 
 class LoopKind(enum.Enum):
@@ -63,6 +74,9 @@ def compiled_unavailable_reason(config: BenchConfig, controller: str, rig: "RigC
         return f"the controller is {controller!r}; the compiled core runs only the host C firmware (--controller c)"
     if config.plant.kind != "native":
         return f"plant.kind is {config.plant.kind!r}; the compiled core steps only the native plant"
+    python_only = sorted(set(config.faults.active()) - COMPILED_FAULTS)
+    if python_only:
+        return f"faults.{python_only[0]} is injected by the Python loop only (the compiled core has {', '.join(sorted(COMPILED_FAULTS))})"
     return None
 
 
@@ -119,7 +133,13 @@ class _Lockstep(ctypes.Structure):
         ("next_tick", ctypes.c_int64), ("steps", ctypes.c_int64),
         ("mcu_pulls_low", ctypes.c_int32), ("bench_pulls_low", ctypes.c_int32),
         ("timer_armed", ctypes.c_int32), ("pad_", ctypes.c_int32), ("timer_ticks", ctypes.c_int64),
-        ("timer_armed_at_s", ctypes.c_double), ("now_s", ctypes.c_double), ("t_s", ctypes.c_double)]
+        ("timer_armed_at_s", ctypes.c_double), ("now_s", ctypes.c_double), ("t_s", ctypes.c_double)] + [
+        (name, ctypes.c_double) for name in ("adc_gain", "adc_offset_volts", "dac_gain", "dac_offset_volts",
+                                             "deadzone_volts")] + [
+        ("dac_line", ctypes.c_void_p), ("dac_line_len", ctypes.c_int64), ("dac_line_head", ctypes.c_int64),
+        ("wire_faults", ctypes.c_int32), ("dac_line_filled", ctypes.c_int32)] + [
+        (name, ctypes.c_double) for name in ("torque_nm", "push_time_s", "push_impulse_nms", "coulomb_n")] + [
+        ("plant_forces", ctypes.c_int32), ("pad2_", ctypes.c_int32)]
 
 
 class LockstepStatus(enum.IntEnum):
@@ -132,6 +152,7 @@ class LockstepStatus(enum.IntEnum):
 
 
 PLANT_COLUMN_COUNT = 15   # HIL_PLANT_COLUMNS
+WIRE_ADC, WIRE_DRIVE = 1, 2   # HIL_WIRE_ADC, HIL_WIRE_DRIVE
 MCU_FIXED_COLUMNS = 9     # HIL_MCU_COLUMNS less the MPC_NX observer states
 
 
@@ -226,7 +247,7 @@ class LockstepCore:
 
     def _fill(self, bench: Bench, mcu: "EmulatedMcu", state: tuple[float, ...], steps: int,
               dt: float) -> tuple[np.ndarray, np.ndarray]:
-        ls, robot, s = self.ls, bench.config.robot, bench.sensors
+        ls, robot, s = self.ls, plant_robot(bench.config), bench.sensors   # the plant's robot: with its spread
         ls.mc, ls.mp, ls.l, ls.J, ls.dc, ls.dp = robot.mc, robot.mp, robot.l, robot.J_kgm2, robot.dc, robot.dp
         ls.r, ls.K, ls.N, ls.R, ls.L, ls.g = robot.r, robot.K, robot.N, robot.R, robot.L, robot.g
         ls.dt_s = dt
@@ -247,6 +268,23 @@ class LockstepCore:
         armed_at, ticks = mcu.task_timer()
         ls.timer_armed, ls.timer_armed_at_s, ls.timer_ticks = int(armed_at is not None), armed_at or 0.0, ticks
         ls.now_s = mcu.now_s
+        # Wire faults (sensors/faults.py): the very gains and offsets the Python objects hold.
+        from hilbench.sensors.faults import FaultyMotorDrive, MiscalibratedPotentiometer
+
+        ls.adc_gain, ls.adc_offset_volts, ls.dac_gain, ls.dac_offset_volts, ls.deadzone_volts = 1.0, 0.0, 1.0, 0.0, 0.0
+        line = np.zeros(1)
+        if isinstance(pot, MiscalibratedPotentiometer):
+            ls.wire_faults, ls.adc_gain, ls.adc_offset_volts = WIRE_ADC, pot.gain, pot.offset_volts
+        if isinstance(s.motor, FaultyMotorDrive):
+            ls.wire_faults |= WIRE_DRIVE
+            ls.dac_gain, ls.dac_offset_volts, ls.deadzone_volts = s.motor.gain, s.motor.offset_volts, s.motor.deadzone_volts
+            line = np.zeros(s.motor.delay_steps + 1)
+        ls.dac_line, ls.dac_line_len, ls.dac_line_head, ls.dac_line_filled = line.ctypes.data, line.size, 0, 0
+        self._dac_line = line   # C writes it: kept alive here
+        plant = bench.plant
+        if isinstance(plant, DisturbedNativePlant):   # its forces, as its _step gives them
+            ls.plant_forces, ls.torque_nm, ls.coulomb_n = 1, plant.torque_nm, plant.model.coulomb_n
+            ls.push_time_s, ls.push_impulse_nms = plant.push_time_s, plant.push_impulse_nms
         return times, values
 
 

@@ -80,6 +80,10 @@ class Verdict:
             lines.append(f"  not observable on this rig (no board telemetry): {', '.join(self.extra['not_observable'])}")
         if self.extra.get("not_recorded"):   # a replayed recording cut before its MCU stream was written
             lines.append(f"  not in the recording (cut before any MCU row): {', '.join(self.extra['not_recorded'])}")
+        if self.extra.get("faults"):
+            faults = self.extra["faults"]
+            assert isinstance(faults, dict)
+            lines.append("  faults injected: " + ", ".join(f"{k}={v}" for k, v in faults.items()))
         head = "PASS" if self.passed else "FAIL"
         if self.status != RunStatus.COMPLETED:
             head += f" (run {self.status}: {self.reason})"
@@ -185,6 +189,9 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
               "share of ticks without a reply in time (values held)"),
     )
     extra: dict[str, object] = {}
+    faults = config.faults.active()
+    if faults:   # the run's injected faults, by their [faults] keys (README "Fault injection")
+        extra["faults"] = faults
     if not mcu_observable:
         mcu_checks = ("controller_ran", "compute_in_period", "qp_converged")
         checks = tuple(ch for ch in checks if ch.name not in mcu_checks)

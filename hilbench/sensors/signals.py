@@ -12,7 +12,6 @@ import math
 
 import numpy as np
 
-from hilbench.config.schema import RobotConfig, SensorsConfig
 
 
 class Encoder:
@@ -68,14 +67,3 @@ class Trigger:
 
     def level_high(self, mcu_pulls_low: bool) -> bool:
         return not (mcu_pulls_low or self.bench_pulls_low)
-
-
-class SensorSuite:
-    """The sensors and the actuator readback of one bench, built from the config."""
-
-    def __init__(self, sensors: SensorsConfig, robot: RobotConfig, seed: int = 0) -> None:
-        self.encoder = Encoder(sensors.encoder_counts_per_rev, robot.r)
-        self.potentiometer = Potentiometer(sensors.pot_range_deg, sensors.vref_volts, sensors.pot_noise_volts,
-                                           np.random.default_rng(seed))
-        self.motor = MotorDrive(sensors.vref_volts, sensors.motor_volts_min, sensors.motor_volts_max)
-        self.trigger = Trigger()
