@@ -152,25 +152,24 @@ def test_a_change_the_firmware_cannot_take_is_refused_and_the_run_goes_on(config
 
 
 def test_a_design_that_does_not_fit_the_mcu_is_refused(config):
-    """The guard behind the config's horizon bound: a design beyond the F446's memory never loads."""
-    from hilbench.loop.calibration import Calibrator
-    from hilbench.mcu.firmware import PythonFirmware
-    from hilbench.scenario.schedule import Change, Schedule
+    """The oracle takes a new horizon, but not one whose design the F446 could not hold: refused,
+    the old design runs on."""
+    from hilbench.config.schema import MAX_HORIZON
 
-    design = design_from_config(config)
-    firmware = PythonFirmware(config, design)
-    events: list = []
-    change = Change(1.0, ChangeKind.SET, "controller.horizon", 200, "test")
-    calibrator = Calibrator(Schedule((change,)), config, design, make_plant(config), firmware,
-                            lambda t, kind, message: events.append((t, kind, message)))
-    calibrator.apply(1.0, (0.0,) * 5)
-    assert events[0][1] == EventKind.REFUSED and "does not fit the STM32F446" in events[0][2]
-    assert firmware.design is design and calibrator.design is design
+    schedule = parse_schedule(f"at 1 s set controller.horizon = {MAX_HORIZON}")
+    result = run_scenario(config, controller="python", duration_s=2.0, schedule=schedule)
+    refused = _events(result.memory, EventKind.REFUSED)
+    assert len(refused) == 1 and "does not fit the STM32F446" in refused[0].message
+    assert str(result.outcome.status) == "completed"
+    plain = run_scenario(config, controller="python", duration_s=2.0)
+    np.testing.assert_array_equal(result.memory.columns("plant")["theta"], plain.memory.columns("plant")["theta"])
 
 
 def test_a_horizon_outside_the_config_bound_is_bad_input():
-    with pytest.raises(ConfigError, match=r"s.txt:1: controller.horizon: expected an integer in \[1, 128\]"):
-        parse_schedule("at 1 s set controller.horizon = 200", "s.txt")
+    from hilbench.config.schema import MAX_HORIZON
+
+    with pytest.raises(ConfigError, match=rf"s.txt:1: controller.horizon: expected an integer in \[1, {MAX_HORIZON}\]"):
+        parse_schedule(f"at 1 s set controller.horizon = {MAX_HORIZON + 1}", "s.txt")
 
 
 def test_push_and_plant_parameter_changes(config):
