@@ -203,7 +203,7 @@ def check_schedule(schedule: Schedule, config: BenchConfig, target: str, control
             raise ConfigError(f"{change.where}: at {change.t_s:g} s lies after the run's end ({duration:g} s)")
     if schedule.changes_controller and target not in LIVE_CONTROLLER_TARGETS:
         c = next(c for c in schedule.changes if c.section in ("controller", "scenario"))
-        raise ConfigError(f"{c.where}: {c.key}: live controller changes are not supported on --target {target}; "
+        raise ConfigError(f"{c.where}: {c.key}: live controller and v_ref changes are not supported on --target {target}; "
                           "they are on --target emulated (--controller c or python)")
     if schedule.changes_plant and config.plant.kind != "native":
         c = next(c for c in schedule.changes if c.kind is ChangeKind.PUSH or c.section == "robot")
