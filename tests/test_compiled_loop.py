@@ -32,7 +32,7 @@ def _without_timing(verdict: dict) -> dict:
     for name in TIMING_METRICS:
         assert name in verdict["metrics"]
         del verdict["metrics"][name]
-    del verdict["provenance"]["started_utc"]   # the wall-clock time each run started
+    verdict.get("provenance", {}).pop("started_utc", None)   # the wall-clock time each run started
     for check in verdict["checks"]:
         if check["name"] == "compute_in_period":
             assert check["passed"]

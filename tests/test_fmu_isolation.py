@@ -64,6 +64,15 @@ def private_tempdir(tmp_path, monkeypatch):
     return private
 
 
+@pytest.fixture(autouse=True)
+def own_temp_dir(tmp_path_factory, monkeypatch):
+    """This test's temporary folders go to a folder of its own (for this process and its
+    children), so the leftovers checked are this test's, not another run's on the machine."""
+    folder = tmp_path_factory.mktemp("tmpdir")
+    monkeypatch.setattr(tempfile, "tempdir", str(folder))
+    monkeypatch.setenv("TMPDIR", str(folder))
+
+
 def hilbench_temp_dirs() -> set[str]:
     return {n for n in os.listdir(tempfile.gettempdir()) if n.startswith("hilbench-fmu-")}
 

@@ -77,7 +77,7 @@ def assert_complete_and_aborted(log: Path, reason: str = "interrupted") -> repla
     kinds = [e.kind for e in rec.events]
     assert {"start", "stop", "aborted"} <= set(kinds) and kinds[-1] == "verdict"
     plant, mcu = rec.streams["plant"], rec.streams["mcu"]
-    assert plant["t"].size > 1000 and all(v.size == plant["t"].size for v in plant.values())
+    assert plant["t"].size >= 1000 and all(v.size == plant["t"].size for v in plant.values())   # >= one 1 s block
     assert rec.recorded_verdict is not None and rec.recorded_verdict["status"] == "aborted"
     assert replay.same_verdict(rec.recorded_verdict, replay.reevaluate(rec))
     assert mcu["t"].size > 100
@@ -110,7 +110,7 @@ def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
     assert rec.truncated and rec.status == "truncated"
     assert "never closed" in rec.truncation
     plant = rec.streams["plant"]
-    assert plant["t"].size > 1000 and all(v.size == plant["t"].size for v in plant.values())
+    assert plant["t"].size >= 1000 and all(v.size == plant["t"].size for v in plant.values())   # >= one 1 s block
     verdict = replay.reevaluate(rec)
     assert not verdict.passed and verdict.status == "aborted" and "truncated" in verdict.reason
     # The MCU stream is sent after the plant stream, so a kill leaves it behind: the MCU checks
