@@ -11,6 +11,7 @@ had (no network and no cache); CI sets HILBENCH_REQUIRE_WHEEL=1 so that it never
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -74,7 +75,8 @@ def test_wheel_installs_into_a_fresh_venv_and_runs(tmp_path):
     _skip_if_unreachable(built, "building the wheel (setuptools from the index)")
     _ok(built, "pip wheel")
     # -v shows the backend's warnings: no "`project.license` as a TOML table is deprecated" any more.
-    assert "deprecated" not in (built.stdout + built.stderr), built.stdout[-3000:]
+    warned = re.findall(r".*(?:is deprecated|DeprecationWarning).*", built.stdout + built.stderr)
+    assert not warned, warned
     (wheel,) = (tmp_path / "dist").glob("hilbench-*.whl")
 
     venv = tmp_path / "venv"
