@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import functools
 import os
+import subprocess
+import tempfile
 import threading
 import time
 
@@ -93,3 +95,27 @@ def no_leaks():
     assert not extra_threads, f"test leaked threads: {extra_threads}"
     assert not extra_children, f"test leaked child processes: {sorted(extra_children)}"
     assert not extra_fds, f"test leaked descriptors: {extra_fds}"
+
+
+@pytest.fixture
+def own_temp_dir(tmp_path_factory, monkeypatch):
+    """This test's temporary folders go to a folder of its own (for this process and its
+    children), so the leftovers checked are this test's, not another run's on the machine."""
+    folder = tmp_path_factory.mktemp("tmpdir")
+    monkeypatch.setattr(tempfile, "tempdir", str(folder))
+    monkeypatch.setenv("TMPDIR", str(folder))
+
+
+@pytest.fixture
+def readonly_dir(tmp_path):
+    """A folder not even root can write to: a read-only tmpfs (skipped where mounting is not allowed)."""
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(folder)],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.skip(f"cannot mount a read-only tmpfs here ({done.stderr.strip()})")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", str(folder)], check=True)

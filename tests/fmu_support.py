@@ -6,6 +6,8 @@ written into the checkout.
 
 from __future__ import annotations
 
+import os
+import tempfile
 import zipfile
 from pathlib import Path
 from typing import Callable, Sequence
@@ -53,3 +55,8 @@ def failed_checks(checks) -> list[str]:
     def get(c, key):
         return c[key] if isinstance(c, dict) else getattr(c, key)
     return [get(c, "name") for c in checks if not get(c, "passed") and get(c, "name") not in WALL_CLOCK_CHECKS]
+
+
+def hilbench_temp_dirs() -> set[str]:
+    """The bench's FMU temp folders in this test's temporary folder (the `own_temp_dir` fixture)."""
+    return {n for n in os.listdir(tempfile.gettempdir()) if n.startswith("hilbench-fmu-")}

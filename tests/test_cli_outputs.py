@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import os
 import stat
-import subprocess
 import warnings
 from pathlib import Path
 
@@ -18,21 +17,6 @@ from hilbench.config import load_config
 from hilbench.plants.fmu import resolve_fmu_path
 
 REPO = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture
-def readonly_dir(tmp_path):
-    """A folder not even root can write to: a read-only tmpfs (skipped where mounting is not allowed)."""
-    folder = tmp_path / "ro"
-    folder.mkdir()
-    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(folder)],
-                          capture_output=True, text=True)
-    if done.returncode != 0:
-        pytest.skip(f"cannot mount a read-only tmpfs here ({done.stderr.strip()})")
-    try:
-        yield folder
-    finally:
-        subprocess.run(["umount", str(folder)], check=True)
 
 
 def one_error_line(err: str, command: str) -> str:

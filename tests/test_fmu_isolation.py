@@ -15,8 +15,8 @@ import tempfile
 from pathlib import Path
 
 import pytest
+from fmu_support import FMU_CONFIGS, REPO, build, fmu_config, hilbench_temp_dirs
 
-from fmu_support import FMU_CONFIGS, REPO, build, fmu_config
 from hilbench import cli
 from hilbench.fmu.build import build_fmu, reference_source_dir
 from hilbench.plants import make_plant
@@ -64,17 +64,7 @@ def private_tempdir(tmp_path, monkeypatch):
     return private
 
 
-@pytest.fixture(autouse=True)
-def own_temp_dir(tmp_path_factory, monkeypatch):
-    """This test's temporary folders go to a folder of its own (for this process and its
-    children), so the leftovers checked are this test's, not another run's on the machine."""
-    folder = tmp_path_factory.mktemp("tmpdir")
-    monkeypatch.setattr(tempfile, "tempdir", str(folder))
-    monkeypatch.setenv("TMPDIR", str(folder))
-
-
-def hilbench_temp_dirs() -> set[str]:
-    return {n for n in os.listdir(tempfile.gettempdir()) if n.startswith("hilbench-fmu-")}
+pytestmark = pytest.mark.usefixtures("own_temp_dir")
 
 
 @pytest.mark.parametrize("kind", list(HOSTILE))

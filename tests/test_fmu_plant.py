@@ -2,13 +2,19 @@
 
 from __future__ import annotations
 
-import os
 import tempfile
 import zipfile
 
 import pytest
+from fmu_support import (
+    FMU_CONFIGS,
+    REPO,
+    build,
+    edit_fmu,
+    fmu_config,
+    hilbench_temp_dirs,
+)
 
-from fmu_support import FMU_CONFIGS, REPO, build, edit_fmu, fmu_config
 from hilbench import cli
 from hilbench.assemble import run_scenario
 from hilbench.config import load_config
@@ -42,17 +48,7 @@ def private_tempdir(tmp_path, monkeypatch):
     monkeypatch.setattr(tempfile, "tempdir", str(private))
 
 
-@pytest.fixture(autouse=True)
-def own_temp_dir(tmp_path_factory, monkeypatch):
-    """This test's temporary folders go to a folder of its own (for this process and its
-    children), so the leftovers checked are this test's, not another run's on the machine."""
-    folder = tmp_path_factory.mktemp("tmpdir")
-    monkeypatch.setattr(tempfile, "tempdir", str(folder))
-    monkeypatch.setenv("TMPDIR", str(folder))
-
-
-def hilbench_temp_dirs() -> set[str]:
-    return {n for n in os.listdir(tempfile.gettempdir()) if n.startswith("hilbench-fmu-")}
+pytestmark = pytest.mark.usefixtures("own_temp_dir")
 
 
 def steps(plant, n: int, u: float = 3.0) -> tuple[float, ...]:

@@ -209,21 +209,6 @@ def test_unwritable_export_paths(log, tmp_path, capsys):
                  "cannot write the PNG figure")
 
 
-@pytest.fixture
-def readonly_dir(tmp_path):
-    """A folder not even root can write to: a read-only tmpfs (skipped where mounting is not allowed)."""
-    folder = tmp_path / "ro"
-    folder.mkdir()
-    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(folder)],
-                          capture_output=True, text=True)
-    if done.returncode != 0:
-        pytest.skip(f"cannot mount a read-only tmpfs here ({done.stderr.strip()})")
-    try:
-        yield folder
-    finally:
-        subprocess.run(["umount", str(folder)], check=True)
-
-
 @pytest.mark.parametrize("option", ["--json", "--csv", "--mat", "--png"])
 def test_replay_write_failures_are_one_line_and_exit_2(log, readonly_dir, capsys, option):
     """A read-only folder (found before replay reads anything) and a full disk (/dev/full: every

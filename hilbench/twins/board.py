@@ -15,16 +15,58 @@ import threading
 import time
 from collections import deque
 
+from typing import TYPE_CHECKING
+
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design, design_from_config
 from hilbench.mcu import make_firmware
 from hilbench.frames import Telemetry
 from hilbench.mcu.peripherals import PeripheralModel, Registers
 
+if TYPE_CHECKING:   # pragma: no cover
+    import argparse
+
+    from hilbench.rig.schema import RigConfig
+
 
 def sigterm_as_ctrl_c(signum: int, frame: object) -> None:
     """A twin run by hand stops the same way on SIGTERM (a parent, systemd) as on Ctrl-C."""
     raise KeyboardInterrupt
+
+
+def add_board_arguments(parser: "argparse.ArgumentParser") -> None:
+    """The arguments every twin run by hand takes for its emulated board."""
+    parser.add_argument("--config", help="bench TOML (default: the packaged type1_dc.toml)")
+    parser.add_argument("--set", dest="overrides", action="append", default=[])
+    parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
+
+
+def rig_transport_named(parser: "argparse.ArgumentParser", rig: "RigConfig", kind: str, label: str,
+                        name: str | None) -> str:
+    """The rig's transport of `kind` a twin serves: `name`, or the rig's only one (a usage error else)."""
+    names = [n for n, spec in rig.transports.items() if spec.kind == kind]
+    chosen = name or (names[0] if len(names) == 1 else "")
+    if chosen not in names:
+        parser.error(f"--transport: expected one of the rig's {label} transports: {', '.join(names) or 'none'}")
+    return chosen
+
+
+def refuse_virtual_bus(parser: "argparse.ArgumentParser", name: str, interface: str) -> None:
+    """A CAN twin run by hand needs a real channel: python-can's virtual bus stays in its process."""
+    if interface == "virtual":
+        parser.error(f"--rig: transports.{name}: python-can's virtual bus does not leave the process; serve the "
+                     f"node on a real channel (interface = \"socketcan\", channel = \"vcan0\")")
+
+
+def serve_until_stopped(ready_line: str) -> None:
+    """Print the ready line, then serve until Ctrl-C or SIGTERM."""
+    import signal
+
+    print(ready_line, flush=True)
+    try:
+        signal.pause()
+    except KeyboardInterrupt:
+        pass
 
 
 class StandInBoard:

@@ -21,7 +21,8 @@ from dataclasses import dataclass
 
 import can
 
-from hilbench.twins.board import StandInBoard, sigterm_as_ctrl_c
+from hilbench.twins.board import (StandInBoard, add_board_arguments, refuse_virtual_bus, rig_transport_named,
+                                  serve_until_stopped, sigterm_as_ctrl_c)
 from hilbench.io.can_frames import build_layout
 from hilbench.rig.fieldbus import CanOptions, pins_for
 
@@ -107,19 +108,12 @@ def main(argv: list[str] | None = None) -> int:
                                                  "until Ctrl-C.")
     parser.add_argument("--rig", required=True, help="rig TOML whose CAN transport's frames to serve")
     parser.add_argument("--transport", help="the rig's CAN transport (default: its only one)")
-    parser.add_argument("--config", help="bench TOML (default: the packaged type1_dc.toml)")
-    parser.add_argument("--set", dest="overrides", action="append", default=[])
-    parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
+    add_board_arguments(parser)
     args = parser.parse_args(argv)
     rig = load_rig(args.rig)
-    names = [n for n, spec in rig.transports.items() if spec.kind == "can"]
-    name = args.transport or (names[0] if len(names) == 1 else "")
-    if name not in names:
-        parser.error(f"--transport: expected one of the rig's CAN transports: {', '.join(names) or 'none'}")
+    name = rig_transport_named(parser, rig, "can", "CAN", args.transport)
     options = rig.transports[name].options
-    if options.interface == "virtual":
-        parser.error(f"--rig: transports.{name}: python-can's virtual bus does not leave the process; serve the "
-                     f"node on a real channel (interface = \"socketcan\", channel = \"vcan0\")")
+    refuse_virtual_bus(parser, name, options.interface)
     sys.setswitchinterval(2e-4)
     board = StandInBoard(load_config(args.config, args.overrides), args.controller).start()
     signal.signal(signal.SIGTERM, sigterm_as_ctrl_c)
@@ -130,11 +124,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{options.describe()}: cannot open the bus ({exc})", file=sys.stderr)
             return 2
         with node:
-            print(f"READY {name}={options.describe()}", flush=True)
-            try:
-                signal.pause()
-            except KeyboardInterrupt:
-                pass
+            serve_until_stopped(f"READY {name}={options.describe()}")
     finally:
         board.close()
     return 0

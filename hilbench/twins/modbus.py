@@ -28,7 +28,8 @@ from pymodbus.server import ModbusSerialServer, ModbusTcpServer
 from pymodbus.simulator import SimData, SimDevice
 from pymodbus.simulator.simutils import DataType
 
-from hilbench.twins.board import StandInBoard, sigterm_as_ctrl_c
+from hilbench.twins.board import (StandInBoard, add_board_arguments, rig_transport_named, serve_until_stopped,
+                                  sigterm_as_ctrl_c)
 from hilbench.io.modbus import decode, encode
 from hilbench.rig.fieldbus import BIT_KINDS, READ_PINS, WRITE_PINS, ModbusOptions, pins_for
 
@@ -200,29 +201,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rig", required=True, help="rig TOML whose Modbus transport's register map to serve")
     parser.add_argument("--transport", help="the rig's Modbus transport (default: its only one)")
     parser.add_argument("--tcp", metavar="127.0.0.1:PORT", default="127.0.0.1:0", help="where to listen (port 0: any)")
-    parser.add_argument("--config", help="bench TOML (default: the packaged type1_dc.toml)")
-    parser.add_argument("--set", dest="overrides", action="append", default=[])
-    parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
+    add_board_arguments(parser)
     args = parser.parse_args(argv)
     host, _, port = args.tcp.rpartition(":")
     if host != "127.0.0.1" or not port.isdigit():
         parser.error("--tcp: expected 127.0.0.1:PORT (the twin binds 127.0.0.1 only)")
     rig = load_rig(args.rig)
-    names = [n for n, spec in rig.transports.items() if spec.kind == "modbus"]
-    name = args.transport or (names[0] if len(names) == 1 else "")
-    if name not in names:
-        parser.error(f"--transport: expected one of the rig's Modbus transports: {', '.join(names) or 'none'}")
+    name = rig_transport_named(parser, rig, "modbus", "Modbus", args.transport)
     sys.setswitchinterval(2e-4)
     board = StandInBoard(load_config(args.config, args.overrides), args.controller).start()
     signal.signal(signal.SIGTERM, sigterm_as_ctrl_c)
     try:
         with ModbusStandIn(board, rig.transports[name].options, carried_by(rig).get(name),
                            tcp_port=int(port)) as daq:
-            print(f"READY {name}={daq.url}", flush=True)
-            try:
-                signal.pause()
-            except KeyboardInterrupt:
-                pass
+            serve_until_stopped(f"READY {name}={daq.url}")
     finally:
         board.close()
     return 0

@@ -28,7 +28,7 @@ from typing import Any, Mapping
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design
-from hilbench.twins.board import StandInBoard
+from hilbench.twins.board import StandInBoard, add_board_arguments, refuse_virtual_bus
 from hilbench.rig.registry import carried_by
 from hilbench.rig.schema import RigConfig
 
@@ -96,16 +96,13 @@ def main(argv: list[str] | None = None) -> int:
                                      description="A rig's twin: the emulated board behind its transports, until "
                                                  "Ctrl-C.")
     parser.add_argument("--rig", required=True, help="rig TOML (configs/rigs/*.toml)")
-    parser.add_argument("--config", help="bench TOML (default: the packaged type1_dc.toml)")
-    parser.add_argument("--set", dest="overrides", action="append", default=[])
-    parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
+    add_board_arguments(parser)
     args = parser.parse_args(argv)
     sys.setswitchinterval(2e-4)   # the fronts must not wait 5 ms for the task thread's GIL
     rig = load_rig(args.rig)
     for name, spec in rig.transports.items():
-        if spec.kind == "can" and spec.options.interface == "virtual":
-            parser.error(f"--rig: transports.{name}: python-can's virtual bus does not leave the process; "
-                         f"serve the node on a real channel (interface = \"socketcan\", channel = \"vcan0\")")
+        if spec.kind == "can":
+            refuse_virtual_bus(parser, name, spec.options.interface)
     done = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: done.set())
     with RigStandIn(rig, load_config(args.config, args.overrides), args.controller) as stand_in:
