@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterator, Mapping, Sequence, Union
 
 from hilbench.errors import ConfigError, DesignError, HilbenchError, OutputError, RecordingError, RunFault
+from hilbench.scenario.status import RunStatus
 
 if TYPE_CHECKING:   # pragma: no cover
     import numpy as np
@@ -237,7 +238,7 @@ class Result:
     def table(self) -> str:
         """The checks as the CLI prints them: one line per check, PASS/FAIL/SKIP, value and limit."""
         head = "PASS" if self.passed else "FAIL"
-        if str(self.status) != "completed":
+        if self.status != RunStatus.COMPLETED:
             head += f" (run {self.status}: {self.reason})"
         lines = [f"verdict: {head}"]
         for name, c in self.checks.items():
@@ -252,7 +253,7 @@ class Result:
         if self.passed:
             return f"<hilbench.Result PASS, {len(self.checks)} checks>"
         failed = [f"{name} {c.value:.4g} (limit {c.limit:g})" for name, c in self.checks.items() if not c.passed]
-        run = "" if str(self.status) == "completed" else f"run {self.status}: {self.reason}; "
+        run = "" if self.status == RunStatus.COMPLETED else f"run {self.status}: {self.reason}; "
         return f"<hilbench.Result FAIL: {run}{'; '.join(failed) or 'no failed check'}>"
 
     def __str__(self) -> str:

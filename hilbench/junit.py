@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 from xml.etree import ElementTree
 
 from hilbench.errors import OutputError
+from hilbench.scenario.status import RunStatus
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.api import Result
@@ -22,7 +23,7 @@ if TYPE_CHECKING:   # pragma: no cover
 def junit_tree(result: "Result", suite: str) -> ElementTree.ElementTree:
     checks = list(result.checks.items())
     failures = sum(1 for _, c in checks if not c.passed)
-    run_failed = str(result.status) != "completed"
+    run_failed = result.status != RunStatus.COMPLETED
     skipped = sum(1 for _, c in checks if not c.judged)
     wall = result.metrics.get("wall_seconds", 0.0)
     root = ElementTree.Element("testsuites")
