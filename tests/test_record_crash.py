@@ -59,13 +59,14 @@ def finish(proc: subprocess.Popen[str]) -> tuple[int, str, str]:
 REASONS = {signal.SIGINT: "interrupted (Ctrl-C)", signal.SIGTERM: "terminated (SIGTERM)"}
 
 
-def wait_until_grown(log: Path, beyond: int, proc: subprocess.Popen[str]) -> None:
-    """Until the recording holds more than `beyond` bytes (another send reached the file)."""
+def wait_for_plant_rows(log: Path, proc: subprocess.Popen[str], rows: int = 1000) -> None:
+    """Until the recording holds `rows` plant rows. The task stream is sent ahead of the plant's,
+    so a file that grew may hold only a new MCU block; what is in the file stays there."""
     deadline = time.monotonic() + 60
-    while log.stat().st_size <= beyond:
+    while replay.read_recording(log).streams["plant"]["t"].size < rows:
         if proc.poll() is not None or time.monotonic() > deadline:
-            pytest.fail(f"the recording stopped growing at {log.stat().st_size} bytes")
-        time.sleep(0.02)
+            pytest.fail(f"the recording holds fewer than {rows} plant rows ({log.stat().st_size} bytes)")
+        time.sleep(0.2)
 
 
 def assert_complete_and_aborted(log: Path, reason: str = "interrupted") -> replay.Recording:
@@ -103,7 +104,7 @@ def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_p
 
 def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
     proc, log = start_run(tmp_path)
-    wait_until_grown(log, log.stat().st_size, proc)
+    wait_for_plant_rows(log, proc)
     os.kill(proc.pid, signal.SIGKILL)
     finish(proc)
     rec = replay.read_recording(log)
