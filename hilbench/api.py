@@ -366,9 +366,10 @@ def plan_run(config: ConfigLike = None, *, set: Overrides = None, controller: st
         raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
     else:
         chosen = check_target(target_name, controller)
-    elf_checked = preflight_target(target_name, loaded) if rig_config is None else None
+    design = design_from_config(loaded)
+    elf_checked = preflight_target(target_name, loaded, design) if rig_config is None else None
     return RunPlan(config=loaded, overrides=tuple(all_overrides), controller=chosen, target=target_name,
-                   rig=rig_config, duration_s=duration, design=design_from_config(loaded), elf=elf_checked)
+                   rig=rig_config, duration_s=duration, design=design, elf=elf_checked)
 
 
 def result_of(plan: RunPlan, run: "RunResult", recording: Path | None, started_unix_s: float) -> Result:

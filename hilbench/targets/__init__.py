@@ -35,7 +35,7 @@ class Target:
     supplies: Supplies
     controllers: tuple[str, ...]   # the --controller values it runs; the first is its default
     description: str               # what runs where, for the run's first line and --help
-    # "module:function"(config) -> (ELF path, sha256) or None: checks made before anything runs
+    # "module:function"(config, design) -> (ELF path, sha256) or None: checks made before anything runs
     # (a target that runs a prebuilt ELF builds or reads it then; bad input is a ConfigError).
     preflight: str | None = None
 
@@ -78,10 +78,10 @@ def _resolve(spec: str):   # type: ignore[no-untyped-def]
     return getattr(importlib.import_module(module_name), function)
 
 
-def preflight_target(name: str, config: BenchConfig) -> tuple[str, str] | None:
+def preflight_target(name: str, config: BenchConfig, design: "Design") -> tuple[str, str] | None:
     """The target's checks before anything runs: (ELF path, sha256) for a target that runs an ELF."""
     target = target_named(name)
-    return None if target.preflight is None else _resolve(target.preflight)(config)
+    return None if target.preflight is None else _resolve(target.preflight)(config, design)
 
 
 def open_target(name: str, controller: str, config: BenchConfig, design: "Design") -> "Transport":

@@ -66,14 +66,13 @@ def elf_path(config: BenchConfig, design: Design) -> Path:
     return board_elf(config, design)
 
 
-def check_elf(config: BenchConfig) -> tuple[str, str]:
+def check_elf(config: BenchConfig, design: Design) -> tuple[str, str]:
     """Before anything runs: unicorn is there, the ELF is built or given and is an STM32F446's.
     (path, sha256); bad input raises ConfigError (exit 2)."""
     require_unicorn()
-    from hilbench.design import design_from_config
     from hilbench.mcu.f446.elf import load_elf
 
-    image = load_elf(elf_path(config, design_from_config(config)))
+    image = load_elf(elf_path(config, design))
     return str(image.path), image.sha256
 
 
