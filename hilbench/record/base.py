@@ -11,6 +11,7 @@ loop came to it (`rt_overrun`, 0 or 1), and whether the transport's reply missed
 from __future__ import annotations
 
 import csv
+import importlib
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,9 +19,21 @@ from typing import Callable, Mapping, NamedTuple, Sequence
 
 import numpy as np
 
-from hilbench.errors import HilbenchError, OutputError
+from hilbench.errors import HilbenchError, OutputError, RecordingError
 from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import EventKind, RunStatus  # noqa: F401 (EventKind: the record layer's name for it too)
+
+def import_pinned(module: str, package: str, pin: str, purpose: str, install: str):   # type: ignore[no-untyped-def]
+    """Import an optional dependency of a recording or export whose major.minor the bench is
+    pinned to; a clear RecordingError when it is missing or another version."""
+    try:
+        imported = importlib.import_module(module)
+    except ImportError as exc:
+        raise RecordingError(f"{purpose} needs {package} {pin}.x ({install}): {exc}") from exc
+    if not imported.__version__.startswith(pin + "."):
+        raise RecordingError(f"{package} {imported.__version__} is installed; hilbench needs {pin}.x")
+    return imported
+
 
 class PlantRow(NamedTuple):
     """One plant tick of the `plant` stream (the plant rate)."""

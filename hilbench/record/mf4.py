@@ -25,8 +25,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from hilbench.errors import RecordingError
-from hilbench.record.base import Event, EventKind
+from hilbench.record.base import Event, EventKind, import_pinned
 from hilbench.record.channels import PROBLEM_EVENT_KINDS, channel_info, is_change
 from hilbench.outputs import check_writable, replaced_atomically
 from hilbench.record.interrupts import uninterrupted
@@ -44,13 +43,7 @@ STREAM_COMMENTS = {"plant": "plant stream: one row per plant step (sensors, actu
 
 def import_asammdf() -> Any:
     """Import asammdf, with a clear message when it is missing or the wrong version."""
-    try:
-        import asammdf
-    except ImportError as exc:
-        raise RecordingError(f"MF4 export needs asammdf {ASAMMDF_VERSION_PIN}.x (pip install -e '.[mf4]'): {exc}") from exc
-    if not asammdf.__version__.startswith(ASAMMDF_VERSION_PIN + "."):
-        raise RecordingError(f"asammdf {asammdf.__version__} is installed; hilbench needs {ASAMMDF_VERSION_PIN}.x")
-    return asammdf
+    return import_pinned("asammdf", "asammdf", ASAMMDF_VERSION_PIN, "MF4 export", "pip install -e '.[mf4]'")
 
 
 def _event_codes(kind: str) -> tuple[int, int]:

@@ -42,7 +42,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from hilbench.errors import RecordingError
-from hilbench.record.base import STREAMS, Event, EventKind, Recorder, RunInfo
+from hilbench.record.base import STREAMS, Event, EventKind, Recorder, RunInfo, import_pinned
 from hilbench.record.interrupts import uninterrupted
 from hilbench.scenario.status import RunStatus
 
@@ -106,13 +106,7 @@ def import_rerun() -> Any:
     if "rerun" not in sys.modules:
         _USER_RUST_LOG = os.environ.get("RUST_LOG")
         os.environ["RUST_LOG"] = os.environ.get(RERUN_LOG_ENV) or "off"
-    try:
-        import rerun
-    except ImportError as exc:
-        raise RecordingError(f"recording needs rerun-sdk {RERUN_VERSION_PIN}.x (pip install -e .): {exc}") from exc
-    if not rerun.__version__.startswith(RERUN_VERSION_PIN + "."):
-        raise RecordingError(f"rerun-sdk {rerun.__version__} is installed; hilbench needs {RERUN_VERSION_PIN}.x")
-    return rerun
+    return import_pinned("rerun", "rerun-sdk", RERUN_VERSION_PIN, "recording", "pip install -e .")
 
 
 def config_json(info: RunInfo) -> str:
