@@ -59,11 +59,17 @@ def finish(proc: subprocess.Popen[str]) -> tuple[int, str, str]:
 REASONS = {signal.SIGINT: "interrupted (Ctrl-C)", signal.SIGTERM: "terminated (SIGTERM)"}
 
 
-def wait_for_plant_rows(log: Path, proc: subprocess.Popen[str], rows: int = 1000) -> None:
+def wait_for_plant_rows(log: Path, proc: subprocess.Popen[str], tmp_path: Path, rows: int = 1000) -> None:
     """Until the recording holds `rows` plant rows. The task stream is sent ahead of the plant's,
-    so a file that grew may hold only a new MCU block; what is in the file stays there."""
+    so a file that grew may hold only a new MCU block; what is in the file stays there. Each look
+    reads a snapshot of the bytes written so far (a cut file, which replay reads), never the
+    file still being written."""
+    snapshot = tmp_path / "snapshot.rrd"
     deadline = time.monotonic() + 60
-    while replay.read_recording(log).streams["plant"]["t"].size < rows:
+    while True:
+        snapshot.write_bytes(log.read_bytes())
+        if replay.read_recording(snapshot).streams["plant"]["t"].size >= rows:
+            return
         if proc.poll() is not None or time.monotonic() > deadline:
             pytest.fail(f"the recording holds fewer than {rows} plant rows ({log.stat().st_size} bytes)")
         time.sleep(0.2)
@@ -104,7 +110,12 @@ def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_p
 
 def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
     proc, log = start_run(tmp_path)
-    wait_for_plant_rows(log, proc)
+    try:
+        wait_for_plant_rows(log, proc, tmp_path)
+    except BaseException:
+        proc.kill()
+        proc.communicate()
+        raise
     os.kill(proc.pid, signal.SIGKILL)
     finish(proc)
     rec = replay.read_recording(log)
