@@ -186,3 +186,12 @@ def test_bad_figure_paths_exit_2(recording, tmp_path, capsys):
     assert "no file extension to choose the figure's format by" in capsys.readouterr().err and not log.exists()
     assert main(["run", "--no-log", "--png", str(tmp_path / "no" / "f.png")]) == EXIT_USAGE
     assert "cannot write the PNG figure" in capsys.readouterr().err
+
+
+def test_a_redesign_during_the_run_is_named_beside_the_starting_design(measurement):
+    """The title's design is the one the run started with; a weight change says so and points at it."""
+    redesign = Event(0.5, "calibration", "controller.Ru: [[0.01]] -> [[0.05]] (design d7f4 -> 945c)")
+    push = Event(1.2, "calibration", "push 0.05 N s on the pendulum")
+    _, design, _ = title_lines(dataclasses.replace(measurement, events=[*measurement.events, push, redesign]))
+    assert design.startswith("at start: design ") and design.endswith("redesigned during the run: change 2")
+    assert not title_lines(measurement)[1].startswith("at start")

@@ -101,6 +101,11 @@ def title_lines(measurement: Measurement) -> tuple[str, str, str]:
                   f"Ru = {_matrix_text(c.Ru)},  u in [{c.u_min:g}, {c.u_max:g}] V")
     else:
         design = f"design {m.design_hash} (the recorded config could not be rebuilt)"
+    redesigns = [number for number, e in enumerate((e for e in m.events if is_change(e.kind)), start=1)
+                 if "(design " in e.message]
+    if redesigns:
+        # The config is the one the run started with: say so, and point at the numbered changes.
+        design = f"at start: {design}  ·  redesigned during the run: change {', '.join(map(str, redesigns))}"
     if m.target == "rig":
         ran = f"the board's own firmware, real time over {m.transport}"
     else:
