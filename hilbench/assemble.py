@@ -32,6 +32,7 @@ from hilbench.scenario.verdict import Verdict, evaluate
 from hilbench.targets import DEFAULT_TARGET, check_target, open_target
 
 if TYPE_CHECKING:
+    from hilbench.panel import PanelOptions
     from hilbench.rig.schema import RigConfig
 
 DEFAULT_CONTROLLER = "c"   # the C firmware (parity with the Python oracle: tests/test_firmware_parity.py)
@@ -92,18 +93,21 @@ class _Recording:
 
 def check_live_run(config: BenchConfig, schedule: Schedule, pace: float | None, target: str,
                    controller: str | None, rig: "RigConfig | None", loop: LoopKind | None,
-                   duration_s: float | None = None) -> LoopKind | None:
-    """What --schedule and --pace need, checked before anything runs (ConfigError: exit 2); returns
-    the loop to ask for: both run the Python loop (the compiled core runs whole blocks in C)."""
+                   duration_s: float | None = None, panel: bool = False) -> LoopKind | None:
+    """What --schedule, --pace and --panel need, checked before anything runs (ConfigError: exit 2);
+    returns the loop to ask for: they run the Python loop (the compiled core runs whole blocks in C)."""
+    if panel and rig is not None:
+        raise ConfigError("--panel: not on a rig (the board runs its own firmware and the plant is real); "
+                          "the panel drives the lockstep targets")
     check_schedule(schedule, config, target, controller, realtime_rig=rig is not None, duration_s=duration_s)
     if pace is not None and (isinstance(pace, bool) or not isinstance(pace, (int, float))
                              or not 0 < pace < float("inf")):
         raise ConfigError(f"--pace {pace!r}: expected a finite number > 0 (1.0: wall-clock pace, 0.25: slow motion)")
     if pace is not None and rig is not None:
         raise ConfigError("--pace: a rig runs in real time already")
-    if schedule or pace is not None:
+    if schedule or pace is not None or panel:
         if loop is LoopKind.COMPILED:
-            raise ConfigError("--loop compiled: not available with --schedule or --pace (they run the Python "
+            raise ConfigError("--loop compiled: not available with --schedule, --pace or --panel (they run the Python "
                               "loop; leave --loop out)")
         return LoopKind.PYTHON
     return loop
@@ -113,7 +117,7 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
                  recorders: Sequence[Recorder] = (), progress: Progress | None = None,
                  design: Design | None = None, rig: "RigConfig | None" = None,
                  target: str = DEFAULT_TARGET, loop: LoopKind | None = None, schedule: Schedule | None = None,
-                 pace: float | None = None) -> RunResult:
+                 pace: float | None = None, panel: "PanelOptions | None" = None) -> RunResult:
     """Run the scenario in lockstep on `target` (hilbench/targets/) running `controller` (default:
     the target's first, the C firmware), or, given a rig, in real time against the board behind
     the rig's transport (the board runs its own controller then).
@@ -127,6 +131,10 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
     Python loop (the compiled core runs whole blocks in C); asking for --loop compiled with them
     is a ConfigError.
 
+    panel: serve the browser instrument panel (hilbench/panel/) on 127.0.0.1 for this run: the run
+    waits for its start button, takes its changes at plant-tick boundaries, and is paced (1.0
+    unless `pace` says otherwise). Its server and designer threads are closed with the run.
+
     `recorders` see the whole run, then the verdict, and are closed last, whatever ends the run. A
     recorder that fails mid-run (a full disk) does not end the run: it is named in
     `recording_failures`, with an event in the others.
@@ -134,12 +142,23 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
     if rig is None:
         controller = check_target(target, controller)
     schedule = schedule or Schedule(())
-    loop = check_live_run(config, schedule, pace, target, controller, rig, loop, duration_s)
+    loop = check_live_run(config, schedule, pace, target, controller, rig, loop, duration_s, panel=panel is not None)
     loop_kind = choose_loop(loop, config, controller if rig is None else BOARD_CONTROLLER, rig, target)
     design = design or design_from_config(config)
     memory = MemoryRecorder()
+    session = None
+    if panel is not None:
+        from hilbench.panel import PanelSession, open_panel
+        from hilbench.scenario.schedule import LIVE_CONTROLLER_TARGETS
+
+        pace = 1.0 if pace is None else pace   # a person works the panel: wall-clock pace
+        session = PanelSession(panel, config, design, str(controller), target,
+                               live_controller=target in LIVE_CONTROLLER_TARGETS)
+        recorders = [*recorders, session.recorder]
     recording = _Recording([memory, *recorders])
     with run_scope(), ExitStack() as stack:
+        if session is not None:
+            stack.enter_context(open_panel(session))   # first in, last out: the page sees the run's end
         clock: Clock
         if rig is None:
             transport: Transport = stack.enter_context(open_target(target, controller, config, design))
@@ -171,9 +190,12 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
         # A target may drive the trigger itself (--target f446 with f446.start = "trigger").
         trigger = rig.trigger if rig is not None else transport.trigger
         calibrator = None
-        if schedule:
+        if schedule or session is not None:
             firmware = getattr(getattr(transport, "mcu", None), "firmware", None)
-            calibrator = Calibrator(schedule, config, design, plant, firmware, recording.event)
+            if session is not None:
+                calibrator = session.make_calibrator(schedule, config, design, plant, firmware, recording.event)
+            else:
+                calibrator = Calibrator(schedule, config, design, plant, firmware, recording.event)
         if loop_kind is LoopKind.COMPILED:
             bench: Bench = CompiledBench(config, plant, transport, recording.recorders, clock=clock, progress=progress,
                                          trigger=trigger)

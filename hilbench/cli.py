@@ -117,6 +117,15 @@ def build_parser() -> argparse.ArgumentParser:
                      help="timed changes during the run, one a line: `at 12 s set controller.Ru = 0.05`, "
                      "`at 8 s set robot.mp = 0.25`, `at 15 s push 0.2 N s` (README: Live changes). Controller "
                      "changes only on --target emulated; runs the Python loop")
+    run.add_argument("--panel", action="store_true",
+                     help="serve the browser instrument panel on 127.0.0.1 (the URL is printed): start, stop, "
+                     "reset the plant, push the pendulum, v_ref, plant parameters, and Qy, Ru, N redesigned "
+                     "in the background and swapped in at a tick boundary; every change is an event of the "
+                     "recording. The run waits for the panel's start, runs paced (--pace 1.0 unless given) "
+                     "on the Python loop, and embeds the rerun web viewer unless --no-log (README: Live "
+                     "instrument panel)")
+    run.add_argument("--panel-port", type=int, metavar="PORT", default=0,
+                     help="--panel: listen on this port of 127.0.0.1 (default 0: a free one)")
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
@@ -254,8 +263,8 @@ def _recorders(args: argparse.Namespace, config_name: str,
         check_writable(path, "recording", create_parents=True)
     recorder = RerunRecorder(path, overwrite=args.force)   # refuses an existing file before anything runs
     viewer = None
-    if args.view:
-        viewer = Viewer.start()
+    if args.view or args.panel:
+        viewer = Viewer.start("web" if args.panel else None)   # the panel embeds the web viewer
         recorder.viewer = viewer
         where = viewer.web_url if viewer.web_url else f"native viewer ({viewer.url})"
         print(f"viewer: {where}", file=out)
@@ -309,8 +318,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from hilbench.loop.compiled import LoopKind, choose_loop
     from hilbench.scenario.schedule import Schedule, load_schedule
     schedule = load_schedule(args.schedule) if args.schedule else Schedule(())
-    requested = check_live_run(config, schedule, args.pace, target_name, controller, rig,
-                               LoopKind(args.loop) if args.loop else None, plan.duration_s)
+    if args.panel_port and not args.panel:
+        raise ConfigError("--panel-port: only with --panel")
+    if not 0 <= args.panel_port <= 65535:
+        raise ConfigError(f"--panel-port {args.panel_port}: expected a TCP port 0..65535 (0: a free one)")
+    pace = 1.0 if args.panel and args.pace is None else args.pace   # a person works the panel: wall-clock pace
+    requested = check_live_run(config, schedule, pace, target_name, controller, rig,
+                               LoopKind(args.loop) if args.loop else None, plan.duration_s, panel=args.panel)
     loop = choose_loop(requested, config, controller or "board", rig, target_name)   # exit 2 before anything runs
     out = sys.stderr if args.json == "-" else sys.stdout   # `--json -`: stdout carries the JSON only
     progress = _ProgressLine()
@@ -320,7 +334,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if rig is None:
         print(f"hilbench run: {config.name} ({config.source}), controller {controller}, "
               f"{target_named(target_name).description}, lockstep ({loop.value} loop"
-              + (f", paced at {args.pace:g} x wall-clock time" if args.pace is not None else "") + ")", file=out)
+              + (f", paced at {pace:g} x wall-clock time" if pace is not None else "") + ")", file=out)
         if schedule:
             print(f"  schedule: {len(schedule.changes)} changes from {schedule.source}", file=out)
         if plan.elf is not None:
@@ -333,6 +347,15 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(f"  overrides: {' '.join(plan.overrides)}", file=out)
     if recorder is not None:
         print(f"recording: {recorder.path}", file=out, flush=True)
+    panel = None
+    if args.panel:
+        from hilbench.panel import PanelOptions
+
+        def announce(url: str) -> None:
+            print(f"panel: {url} (the run waits for its start button)", file=out, flush=True)
+
+        panel = PanelOptions(port=args.panel_port, announce=announce,
+                             viewer_url=viewer.web_url if viewer is not None else None)
     code = EXIT_FAIL
     try:
         # One run scope over the run and its report: once the loop is over, a Ctrl-C or SIGTERM
@@ -341,11 +364,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
             started = time.time()
             result = run_scenario(config, controller=controller, duration_s=plan.duration_s, progress=progress,
                                   rig=rig, recorders=recorders, target=target_name, design=plan.design, loop=loop,
-                                  schedule=schedule, pace=args.pace)
+                                  schedule=schedule, pace=pace, panel=panel)
             progress.done()
             code = _report_run(args, plan, result, recorder, started, out)
             _report_exports(exports)
-        if viewer is not None:
+        if viewer is not None and args.view:   # the panel's own viewer ends with the run
             _keep_viewer(viewer)
     finally:
         # A web viewer is ours to end; a native window stays open for the user to close.

@@ -48,6 +48,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("twins", ("hilbench.twins",)),
     ("record", ("hilbench.record",)),
     ("loop", ("hilbench.loop",)),
+    ("panel", ("hilbench.panel",)),   # the browser instrument panel of `run --panel`: a calibrator fed over HTTP
     ("assemble", ("hilbench.assemble",)),
     ("api", ("hilbench.api", "hilbench.junit")),   # the public API behind `import hilbench`
     ("sweep", ("hilbench.sweep",)),   # campaigns: many runs of run_scenario on local or Dask workers

@@ -98,6 +98,8 @@ class Bench:
             gc.disable()   # a collection pause inside a tick is an overrun on a real-time rig
             try:
                 state = self.plant.reset(self.config.plant.seed)
+                if self.calibrator is not None:
+                    self.calibrator.before_start()   # the panel's start button
                 answer = self.transport.console("MPC start")
                 self._event(0.0, EventKind.START, f"MPC start -> {answer.strip()}")
                 self._transport_events()
@@ -180,6 +182,8 @@ class Bench:
             t = self.t_s = i * dt   # kept on self: an interrupt's stop event is stamped where it landed
             if calibrator is not None and calibrator.due(t):
                 state = calibrator.apply(t, state)   # before the exchange: the next task tick sees it
+                if calibrator.stop_reason:
+                    return RunStatus.ABORTED, calibrator.stop_reason, t
                 if calibrator.config.scenario.v_ref != self.reference.steps:
                     self.reference = StepReference(calibrator.config.scenario.v_ref)
                     v_ref = self.reference.at

@@ -12,12 +12,12 @@ from __future__ import annotations
 import dataclasses
 from typing import Any, Callable
 
-from hilbench.config.schema import BenchConfig
+from hilbench.config.schema import BenchConfig, ControllerConfig
 from hilbench.design.design import F446_FLASH_BYTES, F446_RAM_BYTES, Design, design_from_config
 from hilbench.errors import HilbenchError
 from hilbench.plants.base import Plant, PlantOutputs
 from hilbench.record.base import EventKind
-from hilbench.scenario.schedule import Change, ChangeKind, Schedule
+from hilbench.scenario.schedule import CONTROLLER_KEYS, Change, ChangeKind, Schedule
 
 EventSink = Callable[[float, str, str], None]
 
@@ -42,6 +42,10 @@ class Calibrator:
         self.firmware = firmware
         self.event = event
         self.next_t_s = self.pending[0].t_s if self.pending else float("inf")
+        self.stop_reason = ""   # set by a change that ends the run (the panel's stop): the bench stops there
+
+    def before_start(self) -> None:
+        """Called before `MPC start`: a schedule starts at once (the panel waits for its start button)."""
 
     def due(self, t_s: float) -> bool:
         return t_s >= self.next_t_s - 1e-9
@@ -78,30 +82,43 @@ class Calibrator:
             return state
         if change.key == "scenario.v_ref":
             return self._set_v_ref(t_s, change, state)
-        section = getattr(self.config, change.section)
-        old = getattr(section, change.name)
-        what = f"{change.key}: {_shown(old)} -> {_shown(change.value)}"
-        new_config = dataclasses.replace(self.config, **{
-            change.section: dataclasses.replace(section, **{change.name: change.value})})
         if change.section == "robot":
             from hilbench.plants.faults import plant_robot
 
+            section = self.config.robot
+            what = f"{change.key}: {_shown(getattr(section, change.name))} -> {_shown(change.value)}"
+            new_config = dataclasses.replace(self.config, robot=dataclasses.replace(section, **{change.name: change.value}))
             self.plant.set_robot(plant_robot(new_config))   # type: ignore[attr-defined]   # with the faults' spread
             self.config = new_config
             self.event(t_s, EventKind.CALIBRATION, what)
             return state
-        design = design_from_config(new_config)   # check_schedule made this design before the run
+        self.set_controller(t_s, dataclasses.replace(self.config.controller, **{change.name: change.value}),
+                            keys=(change.name,))
+        return state
+
+    def set_controller(self, t_s: float, controller: ControllerConfig, design: Design | None = None,
+                       keys: tuple[str, ...] | None = None) -> bool:
+        """A new [controller] section (Qy, Ru, horizon) swapped in now, or refused (the run goes on
+        with the old design); True if the firmware took it. `design`: the new section's design, if
+        it was made already (the panel designs in a background thread), else it is made here;
+        `keys`: the keys the event names (default: those that changed)."""
+        old_section = self.config.controller
+        keys = keys or tuple(k for k in CONTROLLER_KEYS if getattr(old_section, k) != getattr(controller, k))
+        what = "; ".join(f"controller.{k}: {_shown(getattr(old_section, k))} -> {_shown(getattr(controller, k))}"
+                         for k in keys)
+        new_config = dataclasses.replace(self.config, controller=controller)
+        design = design or design_from_config(new_config)   # check_schedule made a schedule's design before the run
         memory = design.firmware_memory()
         if not memory.fits:
             self.event(t_s, EventKind.REFUSED, f"{what} refused: the design does not fit the STM32F446 (flash "
                        f"{memory.flash_bytes / 1024:.0f} KB of {F446_FLASH_BYTES // 1024} KB, RAM "
                        f"{memory.ram_bytes / 1024:.0f} KB of {F446_RAM_BYTES // 1024} KB); the run goes on with the old design")
-            return state
+            return False
         try:
             self.firmware.load_design(design)
         except HilbenchError as exc:
             self.event(t_s, EventKind.REFUSED, f"{what} refused ({exc}); the run goes on with the old design")
-            return state
+            return False
         self.event(t_s, EventKind.CALIBRATION, f"{what} (design {self.design.design_hash} -> {design.design_hash})")
         self.config, self.design = new_config, design
-        return state
+        return True

@@ -1,0 +1,6 @@
+"""Panel layer: the browser instrument panel of `hilbench run --panel` (README: Live instrument panel)."""
+
+from hilbench.panel.session import PanelOptions, PanelSession
+from hilbench.panel.server import open_panel
+
+__all__ = ["PanelOptions", "PanelSession", "open_panel"]
