@@ -325,3 +325,28 @@ def test_panel_bad_usage_exits_2_before_anything_runs(capsys: pytest.CaptureFixt
     assert "--panel-port: only with --panel" in capsys.readouterr().err
     assert main(["run", "--panel", "--panel-port", "70000", "--no-log"]) == 2
     assert "expected a TCP port 0..65535" in capsys.readouterr().err
+
+
+@pytest.mark.skipif((shutil.which("qemu-system-arm") is None or shutil.which("arm-none-eabi-gcc") is None)
+                    and not os.environ.get("HILBENCH_REQUIRE_QEMU"),
+                    reason="needs qemu-system-arm and gcc-arm-none-eabi (Debian packages; .ci/run installs them)")
+def test_panel_on_qemu_refuses_controller_and_reference_changes_but_pushes() -> None:
+    """The ARM build keeps its matrices and its reference table in flash: refused events, the run
+    goes on with the old design; the native plant still takes a push."""
+    def drive(url: str) -> None:
+        _post(url, action="controller", Qy="10", Ru="0.05", N="20")
+        _post(url, action="set", key="scenario.v_ref", value="0.2")
+        _post(url, action="push", impulse_ns="0.02")
+        _post(url, action="start")
+        _wait_for(url, lambda s: len(s["schedule"]) > 0 and s["latest"].get("t", 0) > 0.05, timeout_s=120)
+        _post(url, action="stop")
+
+    result = _PanelRun(drive, target="qemu", duration_s=20.0, pace=4.0).run()
+    refused = sorted(e.message for e in result.memory.events if e.kind == EventKind.REFUSED)
+    assert len(refused) == 2
+    assert refused[0].startswith("controller.Ru: [[0.01]] -> [[0.05]] refused: live controller changes are not "
+                                 "supported on --target qemu")
+    assert refused[1].startswith("scenario.v_ref = 0.2 refused: live v_ref changes are not supported on --target qemu")
+    assert any(e.kind == EventKind.CALIBRATION and e.message.startswith("push 0.02 N s") for e in result.memory.events)
+    assert result.memory.columns("mcu")["t"][-1] > 0.04   # the MPC went on with the design it had
+    assert result.outcome.reason == "stopped from the panel"

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 from contextlib import contextmanager
 from http import HTTPStatus
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -19,11 +20,12 @@ from importlib import resources
 from typing import Iterator
 
 from hilbench.errors import ConfigError
-from hilbench.panel.session import PanelSession
+from hilbench.panel.session import PanelSession, Phase
 
 BIND_HOST = "127.0.0.1"
 MAX_BODY_BYTES = 16 * 1024
 REQUEST_TIMEOUT_S = 5.0   # a client that stalls mid-request cannot hold the run's end
+LINGER_S = 1.0            # a page that is watching gets this long to fetch the run's end and verdict
 STATIC = {"/": ("panel.html", "text/html; charset=utf-8"), "/panel.js": ("panel.js", "text/javascript; charset=utf-8")}
 
 
@@ -148,6 +150,8 @@ def open_panel(session: PanelSession) -> Iterator[PanelHTTPServer]:
             yield server
     finally:
         if thread.is_alive():
+            if session.phase is Phase.ENDED and time.monotonic() - session.last_poll < LINGER_S:
+                session.end_seen.wait(LINGER_S)
             server.shutdown()
             thread.join()
         server.server_close()   # joins the request threads still answering

@@ -17,6 +17,7 @@ import dataclasses
 import enum
 import queue
 import threading
+import time
 from collections import deque
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping
@@ -113,6 +114,8 @@ class PanelSession:
         self._designs: queue.Queue[ControllerConfig | None] = queue.Queue()
         self._designer: threading.Thread | None = None
         self._next_trace_t = 0.0
+        self.last_poll = -1e9                 # time.monotonic() of the page's last state request
+        self.end_seen = threading.Event()     # a page has seen the run's end (its verdict)
 
     # -- the page's side (HTTP threads) -------------------------------------------------------
 
@@ -166,6 +169,9 @@ class PanelSession:
     def state(self) -> dict[str, object]:
         """The readouts the page polls (JSON)."""
         with self.lock:
+            self.last_poll = time.monotonic()
+            if self.phase is Phase.ENDED:
+                self.end_seen.set()
             return {"phase": self.phase.value, "latest": dict(self.latest), "params": dict(self.params),
                     "trace": list(self.trace), "events": list(self.events), "verdict": self.verdict,
                     "schedule": "\n".join(self.schedule_lines), "viewer_url": self.options.viewer_url,
