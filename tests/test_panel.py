@@ -118,6 +118,9 @@ def test_panel_refuses_other_hosts_and_origins_and_binds_loopback_only() -> None
         seen["form"] = _request(url, "POST", "/api/command", None,
                                 headers={"Content-Type": "application/x-www-form-urlencoded", "Content-Length": "0"})[0]
         seen["bad_value"] = _request(url, "POST", "/api/command", {"action": "set", "key": "robot.mp", "value": "-1"})
+        seen["smuggled"] = _request(url, "POST", "/api/command",
+                                    {"action": "set", "key": "scenario.v_ref", "value": "0.3; at 0 s push 5 N s"})
+        seen["bad_action"] = _request(url, "POST", "/api/command", {"action": ["start"]})
         seen["bad_key"] = _request(url, "POST", "/api/command", {"action": "set", "key": "plant.dt", "value": "1"})
         with socket.socket() as other:   # bound to 127.0.0.1 alone: another loopback address finds nothing
             seen["other_address"] = other.connect_ex(("127.0.0.2", port))
@@ -129,10 +132,13 @@ def test_panel_refuses_other_hosts_and_origins_and_binds_loopback_only() -> None
     assert seen["origin_get"] == 403 and seen["origin_post"] == 403
     assert seen["form"] == 415
     assert seen["bad_value"][0] == 400 and "robot.mp" in seen["bad_value"][1]["error"]
+    assert seen["smuggled"][0] == 400 and "value: expected a number" in seen["smuggled"][1]["error"]
+    assert seen["bad_action"][0] == 400 and "unknown action" in seen["bad_action"][1]["error"]
     assert seen["bad_key"][0] == 400 and "scenario.v_ref" in seen["bad_key"][1]["error"]
     assert seen["other_address"] != 0
-    # The refused POST did not stop the run; the own one did.
+    # The refused POSTs changed nothing and did not stop the run; the own stop did.
     assert result.outcome.reason == "stopped from the panel"
+    assert not [e for e in result.memory.events if e.kind in (EventKind.CALIBRATION, EventKind.REFUSED)]
 
 
 def test_refused_design_keeps_the_old_one_and_stop_ends_the_run() -> None:

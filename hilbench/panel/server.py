@@ -128,6 +128,9 @@ class _Handler(BaseHTTPRequestHandler):
         except ConfigError as exc:
             self._send_json(HTTPStatus.BAD_REQUEST, {"error": str(exc)})
             return
+        except Exception as exc:   # a bug: the page says what it was; the run goes on
+            self._send_json(HTTPStatus.INTERNAL_SERVER_ERROR, {"error": f"{type(exc).__name__}: {exc}"})
+            return
         self._send_json(HTTPStatus.OK, {"ok": True, "message": message})
 
 

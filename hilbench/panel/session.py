@@ -50,6 +50,17 @@ class Action(enum.Enum):
     DESIGNED = "designed"     # a controller section, designed in the background (or why it failed)
 
 
+class Request(enum.Enum):
+    """What the page asks for (the JSON body's `action`)."""
+
+    START = "start"
+    STOP = "stop"
+    RESET = "reset"
+    PUSH = "push"             # impulse_ns
+    SET = "set"               # key (scenario.v_ref or robot.KEY), value
+    CONTROLLER = "controller"  # Qy, Ru, N: a redesign
+
+
 class Phase(enum.Enum):
     PREPARING = "preparing"   # the target and the plant are being opened (a start is kept for then)
     WAITING = "waiting for start"
@@ -112,7 +123,6 @@ class PanelSession:
         self.recorder = PanelRecorder(self)
         self.calibrator: PanelCalibrator | None = None
         self._designs: queue.Queue[ControllerConfig | None] = queue.Queue()
-        self._designer: threading.Thread | None = None
         self._next_trace_t = 0.0
         self.last_poll = -1e9                 # time.monotonic() of the page's last state request
         self.end_seen = threading.Event()     # a page has seen the run's end (its verdict)
@@ -122,24 +132,28 @@ class PanelSession:
     def command(self, body: Mapping[str, object]) -> str:
         """One request of the page; returns what the page shows. Bad input is a ConfigError
         (HTTP 400); a change the run cannot take is a `refused` event once the loop comes to it."""
-        action = body.get("action")
-        if action == "start":
+        try:
+            action = Request(body.get("action"))
+        except ValueError:
+            raise ConfigError(f"panel: unknown action {body.get('action')!r} (expected one of "
+                              f"{', '.join(r.value for r in Request)})") from None
+        if action is Request.START:
             if self.started.is_set():
                 return "already started"
             self.started.set()
             return "MPC start"
-        if action == "stop":
+        if action is Request.STOP:
             self.inbox.append(Command(Action.STOP))
             self.started.set()   # a stop before the start ends the run at its first tick
             return "stopping"
-        if action == "reset":
+        if action is Request.RESET:
             self.inbox.append(Command(Action.RESET))
             return "plant reset queued"
-        if action == "push":
+        if action is Request.PUSH:
             change = self._parse(f"push {_text(body, 'impulse_ns')} N s")
             self.inbox.append(Command(Action.CHANGE, change=change))
             return f"push {change.value:g} N s queued"
-        if action == "set":
+        if action is Request.SET:
             key = str(body.get("key", ""))
             if key != "scenario.v_ref" and key not in (f"robot.{k}" for k in PANEL_ROBOT_KEYS):
                 raise ConfigError(f"panel: {key!r}: the panel sets scenario.v_ref and robot."
@@ -147,24 +161,24 @@ class PanelSession:
             change = self._parse(f"set {key} = {_text(body, 'value')}")
             self.inbox.append(Command(Action.CHANGE, change=change))
             return f"{key} = {_shown(change.value)} queued"
-        if action == "controller":
-            changes = [self._parse(f"set controller.{name} = {_text(body, field)}")
-                       for name, field in (("Qy", "Qy"), ("Ru", "Ru"), ("horizon", "N"))]
-            with self.lock:
-                current = self.params_controller
-            section = dataclasses.replace(current, **{c.name: c.value for c in changes})
-            if section == current:
-                return "Qy, Ru and N are the design's already: nothing to change"
-            self._designs.put(section)
-            return "designing the observer and the MPC"
-        raise ConfigError(f"panel: unknown action {action!r} (start, stop, reset, push, set, controller)")
+        changes = [self._parse(f"set controller.{name} = {_text(body, field)}")
+                   for name, field in (("Qy", "Qy"), ("Ru", "Ru"), ("horizon", "N"))]
+        with self.lock:
+            current = self.params_controller
+        section = dataclasses.replace(current, **{c.name: c.value for c in changes})
+        if section == current:
+            return "Qy, Ru and N are the design's already: nothing to change"
+        self._designs.put(section)
+        return "designing the observer and the MPC"
 
     def _parse(self, what: str) -> Change:
         try:
-            (change,) = parse_schedule(f"at 0 s {what}", "panel").changes
+            changes = parse_schedule(f"at 0 s {what}", "panel").changes
         except ConfigError as exc:
             raise ConfigError(str(exc).replace("panel:1: ", "panel: ")) from None
-        return change
+        if len(changes) != 1:   # _text let no `;` through: a bug, said plainly
+            raise ConfigError(f"panel: expected one change, got {what!r}")
+        return changes[0]
 
     def state(self) -> dict[str, object]:
         """The readouts the page polls (JSON)."""
@@ -229,9 +243,11 @@ class PanelSession:
 
 def _text(body: Mapping[str, object], field: str) -> str:
     value = body.get(field)
-    if isinstance(value, bool) or not isinstance(value, (int, float, str)) or str(value).strip() == "":
-        raise ConfigError(f"panel: {field}: expected a number, got {value!r}")
-    return str(value).strip()
+    text = str(value).strip()
+    if (isinstance(value, bool) or not isinstance(value, (int, float, str)) or not text or len(text) > 200
+            or any(ch in text for ch in ";#\n\r")):   # one value: no second change or comment in it
+        raise ConfigError(f"panel: {field}: expected a number (or [[...]] for Qy, Ru), got {value!r}")
+    return text
 
 
 class _Designer:
@@ -274,8 +290,10 @@ class PanelCalibrator(Calibrator):
         self.session.took(self, t_s)
         return state
 
-    def _line(self, t_s: float, what: str) -> None:
-        self.session.schedule_lines.append(f"at {t_s:.9g} s {what}")
+    def _line(self, t_s: float, what: str, comment: bool = False) -> None:
+        line = f"# at {t_s:.9g} s: {what}" if comment else f"at {t_s:.9g} s {what}"
+        with self.session.lock:
+            self.session.schedule_lines.append(line)
 
     def _refuse(self, t_s: float, what: str, why: str) -> None:
         self.event(t_s, EventKind.REFUSED, f"{what} refused: {why}")
@@ -299,7 +317,7 @@ class PanelCalibrator(Calibrator):
             state = self.plant.reset(self.config.plant.seed)
             self.event(t_s, EventKind.CALIBRATION, f"plant reset to its initial conditions (x {state[2]:g} m, "
                        f"theta {state[3]:g} rad, at rest)")
-            self.session.schedule_lines.append(f"# at {t_s:.9g} s: the plant was reset (no schedule line does that)")
+            self._line(t_s, "the plant was reset (no schedule line does that)", comment=True)
             return state
         if command.action is Action.DESIGNED:
             section = command.controller
