@@ -356,3 +356,21 @@ def test_panel_on_qemu_refuses_controller_and_reference_changes_but_pushes() -> 
     assert any(e.kind == EventKind.CALIBRATION and e.message.startswith("push 0.02 N s") for e in result.memory.events)
     assert result.memory.columns("mcu")["t"][-1] > 0.04   # the MPC went on with the design it had
     assert result.outcome.reason == "stopped from the panel"
+
+
+def test_sigterm_while_waiting_for_start_ends_the_run_cleanly(tmp_path: Path) -> None:
+    """The run waits for the panel's start in a timed wait: SIGTERM still ends it (aborted, the
+    outputs written, the panel closed)."""
+    import signal
+
+    process, url, lines = _cli_with_panel(tmp_path, "--no-log", "--json", "verdict.json")
+    try:
+        _wait_for(url, lambda s: s["phase"] == "waiting for start")
+        process.send_signal(signal.SIGTERM)
+    finally:
+        output = _finish(process, lines)
+    assert process.returncode == 1, output
+    verdict = json.loads((tmp_path / "verdict.json").read_text())
+    assert verdict["status"] == "aborted" and "SIGTERM" in verdict["reason"]
+    with pytest.raises(OSError):
+        _request(url)

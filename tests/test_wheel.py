@@ -88,6 +88,7 @@ def test_wheel_installs_into_a_fresh_venv_and_runs(tmp_path):
     install_s = time.monotonic() - started
     before = _site_files(venv)
     assert any(f.startswith("_sources/firmware/") for f in before) and "py.typed" in before
+    assert {"panel/static/panel.html", "panel/static/panel.js"} <= before   # run --panel serves them
 
     work = tmp_path / "work"   # outside the checkout: nothing of it is on the path
     work.mkdir()
