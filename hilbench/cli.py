@@ -57,6 +57,7 @@ RUN_EXAMPLES = """examples:
   hilbench run configs/type1_dc_fmu.toml --set robot.mc=1.2 --json verdict.json
   hilbench run --controller python --junit verdict.xml
   hilbench run --target qemu
+  hilbench run --panel --duration 600          the browser instrument panel on 127.0.0.1 (its URL is printed)
   hilbench run --rig configs/rigs/serial_shim.toml --port shim=/dev/ttyACM0
 """
 

@@ -152,6 +152,9 @@ def test_refused_design_keeps_the_old_one_and_stop_ends_the_run() -> None:
         _wait_for(url, lambda s: any(e["kind"] == "refused" for e in s["events"]))
         _post(url, action="controller", Qy="10", Ru="0.05", N="20")
         _wait_for(url, lambda s: s["params"]["Ru"] == "[[0.05]]")
+        _wait_for(url, lambda s: abs(s["latest"]["x"]) > 0.01)   # the cart has moved off its start
+        _post(url, action="reset")
+        _wait_for(url, lambda s: "plant reset" in s["events"][-1]["message"])
         _post(url, action="stop")
 
     result = _PanelRun(drive, controller="python", duration_s=20.0, pace=2.0).run()
@@ -159,7 +162,13 @@ def test_refused_design_keeps_the_old_one_and_stop_ends_the_run() -> None:
     assert len(refused) == 1 and "controller.horizon: 20 -> 181" in refused[0].message
     assert "does not fit the STM32F446" in refused[0].message
     taken = [e for e in result.memory.events if e.kind == EventKind.CALIBRATION]
-    assert len(taken) == 1 and "controller.Ru: [[0.01]] -> [[0.05]]" in taken[0].message
+    assert len(taken) == 2 and "controller.Ru: [[0.01]] -> [[0.05]]" in taken[0].message
+    assert taken[1].message.startswith("plant reset to its initial conditions")
+    plant = result.memory.columns("plant")
+    k = int(np.searchsorted(plant["t"], taken[1].t_s - 1e-9))   # the row of the reset's tick: the initial state
+    scenario = load_config().scenario
+    assert abs(plant["x"][k - 1]) > 0.01
+    assert (plant["v"][k], plant["omega"][k], plant["x"][k], plant["theta"][k]) == (0.0, 0.0, scenario.x0, scenario.theta0)
     mcu = result.memory.columns("mcu")
     assert mcu["t"][-1] > refused[0].t_s   # the MPC went on after the refusal
     assert result.outcome.status == "aborted" and result.outcome.reason == "stopped from the panel"
