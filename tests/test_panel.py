@@ -264,7 +264,7 @@ def test_panel_in_a_real_browser(tmp_path: Path) -> None:
     for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
                  "--disable-dev-shm-usage", f"--user-data-dir={tmp_path / 'chromium-profile'}",
-                 "--window-size=1500,1100"):
+                 "--window-size=1500,1500"):
         options.add_argument(flag)
     driver = None
     shot = tmp_path / "panel.png"
