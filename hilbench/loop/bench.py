@@ -3,7 +3,8 @@
 One plant tick: sample the sensors from the plant state, exchange one frame with the MCU, read
 the armature voltage back from its DAC, record, step the plant. The MCU runs its own task at
 its own rate behind the transport. The run starts on the PA12 falling edge (the MCU pulls it on
-`MPC start`; the plant restarts from its initial conditions there) and ends after the scenario's
+`MPC start`, which a panel run types only once its start button is pressed; the plant restarts
+from its initial conditions there) and ends after the scenario's
 duration, when the MCU releases PA12, on Ctrl-C, SIGTERM or on a fault; whatever ends it, the MCU
 is told `MPC stop` (DAC to 0 V, trigger released) and the buffers are flushed to the recorders.
 A signal during that stop phase does not cut it short: the run is then marked aborted, at the
