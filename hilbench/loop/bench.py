@@ -3,7 +3,8 @@
 One plant tick: sample the sensors from the plant state, exchange one frame with the MCU, read
 the armature voltage back from its DAC, record, step the plant. The MCU runs its own task at
 its own rate behind the transport. The run starts on the PA12 falling edge (the MCU pulls it on
-`MPC start`; the plant restarts from its initial conditions there) and ends after the scenario's
+`MPC start`, which a panel run types only once its start button is pressed; the plant restarts
+from its initial conditions there) and ends after the scenario's
 duration, when the MCU releases PA12, on Ctrl-C, SIGTERM or on a fault; whatever ends it, the MCU
 is told `MPC stop` (DAC to 0 V, trigger released) and the buffers are flushed to the recorders.
 A signal during that stop phase does not cut it short: the run is then marked aborted, at the
@@ -98,6 +99,8 @@ class Bench:
             gc.disable()   # a collection pause inside a tick is an overrun on a real-time rig
             try:
                 state = self.plant.reset(self.config.plant.seed)
+                if self.calibrator is not None:
+                    self.calibrator.before_start()   # the panel's start button
                 answer = self.transport.console("MPC start")
                 self._event(0.0, EventKind.START, f"MPC start -> {answer.strip()}")
                 self._transport_events()
@@ -180,6 +183,8 @@ class Bench:
             t = self.t_s = i * dt   # kept on self: an interrupt's stop event is stamped where it landed
             if calibrator is not None and calibrator.due(t):
                 state = calibrator.apply(t, state)   # before the exchange: the next task tick sees it
+                if calibrator.stop_reason:
+                    return RunStatus.ABORTED, calibrator.stop_reason, t
                 if calibrator.config.scenario.v_ref != self.reference.steps:
                     self.reference = StepReference(calibrator.config.scenario.v_ref)
                     v_ref = self.reference.at
