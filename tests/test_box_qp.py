@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 from scipy.optimize import lsq_linear
 
 from hilbench.mcu.box_qp import AT_LOWER, AT_UPPER, FREE, BoxQP, shift_status
+from qp_cases import transient_qps
 
 
 def reference_solution(H, g, lo, hi):
@@ -72,3 +73,34 @@ def test_a_wrong_warm_start_is_corrected(design, wrong):
     want = qp.solve(g)
     got = qp.solve(g, np.full(design.N, wrong))
     assert got.converged and np.allclose(got.u, want.u, atol=1e-9)
+
+
+def test_batches_fix_and_free_many_bounds_per_iteration(design):
+    """Cold, 4 of the 20 bounds are clipped and all 20 end active; the shifted warm start of the
+    next tick then holds 15 bounds too many. One change per iteration took 16 and 30 iterations."""
+    qp = BoxQP(design.H, np.full(design.N, -12.0), np.full(design.N, 12.0))
+    status = np.zeros(design.N, dtype=int)
+    for g, active in zip(transient_qps(design), (design.N, 5)):
+        result = qp.solve(g, shift_status(status))
+        status = result.status
+        assert result.converged and np.sum(status != FREE) == active
+        assert result.iterations <= 6
+        want = reference_solution(design.H, g, qp.lo, qp.hi)
+        assert np.allclose(result.u, want, atol=1e-6)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(1, 20), st.integers(0, 2**32 - 1), st.floats(0.5, 60.0))
+def test_any_warm_start_converges_to_the_bounded_least_squares_answer(n, seed, scale):
+    """The batches may over-fix or over-free; the single-change iterations after them still end
+    at the one solution, from any warm start."""
+    rng = np.random.default_rng(seed)
+    M = rng.normal(size=(n, n))
+    H = M @ M.T + 0.1 * np.eye(n)
+    g = rng.normal(scale=scale, size=n)
+    lo, hi = np.full(n, -1.0), np.full(n, 1.0)
+    warm = rng.integers(-1, 2, size=n)
+    result = BoxQP(H, lo, hi, max_iter=10 * n + 10).solve(g, warm)
+    assert result.converged
+    assert np.all(result.u >= lo) and np.all(result.u <= hi)
+    assert np.allclose(result.u, reference_solution(H, g, lo, hi), atol=1e-6)

@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from hilbench.mcu import PythonFirmware, Registers
 from hilbench.mcu.box_qp import BoxQP, shift_status
 from hilbench.mcu.c_firmware import CFirmware
+from qp_cases import transient_qps
 
 
 @pytest.fixture(scope="module")
@@ -69,3 +70,23 @@ def test_box_qp_sequences_agree_with_the_oracle(fw, design, seed, scale):
     # float64 may fix different bounds on the way, and the warm starts then differ too (seen: 3
     # iterations apart on seed 164019, scale 40), while the answer is the same. The same path,
     # iteration for iteration, is checked on the default run's QPs (test_firmware_parity.py).
+
+
+def test_batched_active_set_changes_take_the_oracles_path(fw, design):
+    """The cold start and the decayed warm start of test_box_qp's transient: the C solver makes the
+    same batches as the oracle, iteration for iteration."""
+    G = transient_qps(design)
+    qp = BoxQP(design.H, np.full(design.N, design.u_min), np.full(design.N, design.u_max))
+    status, iters_py, u1_py = np.zeros(design.N, dtype=int), [], []
+    for g in G:
+        r = qp.solve(g, shift_status(status))
+        status = r.status
+        iters_py.append(r.iterations)
+        u1_py.append(r.u[0])
+    G32 = np.ascontiguousarray(G, dtype=np.float32)
+    u1 = np.zeros(len(G), dtype=np.float32)
+    iters = np.zeros(len(G), dtype=np.int32)
+    fw.library.hil_qp_bench(G32.ctypes.data_as(ctypes.c_void_p), len(G), 1, u1.ctypes.data_as(ctypes.c_void_p),
+                            iters.ctypes.data_as(ctypes.c_void_p))
+    assert list(iters) == iters_py
+    np.testing.assert_allclose(u1, u1_py, atol=1e-3)

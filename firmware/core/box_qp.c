@@ -158,10 +158,97 @@ static void update_c(const float *H, int n, int v, float u_v, float *c)
  * margin keeps a solve from switching back and forth near n / 2). */
 #define SWITCH_MARGIN 2
 
+/* The first iterations change the active set in batches, as a primal-dual active-set method
+ * does (box_qp.py's BATCH_FREES, the same): every bound the free variables' minimiser violates is
+ * fixed at once (the free variables go to that minimiser clipped to the box), and, at most
+ * BOX_QP_BATCH_FREES times, every fixed bound with a wrong-signed multiplier is freed at once.
+ * The first single free ends the batches; the one-change-per-iteration method then terminates
+ * from wherever they left u. Only with H^-1 (the primal box QP): a dual's H is singular, and
+ * freeing two dependent rows at once would leave H_FF singular. */
+#define BOX_QP_BATCH_FREES 2
+
+typedef struct {
+    int on;           /* still in the batch phase */
+    int frees_left;   /* batch frees left */
+} batch_state_t;
+
+/* Batch phase, after the free variables' minimiser target[f] (variable free_idx[f]) is known:
+ * move them there, clipped, and fix every bound it violates. Returns 1 if any was fixed. */
+static int batch_fix(const box_qp_t *qp, const int16_t *free_idx, int nf, const float *target, float *restrict u,
+                     int8_t *restrict status)
+{
+    int fixed = 0;
+    for (int f = 0; f < nf; ++f) {
+        const int i = free_idx[f];
+        const float t = target[f];
+        if (t < qp->lo[i]) {
+            status[i] = BOX_QP_AT_LOWER;
+            u[i] = qp->lo[i];
+            fixed = 1;
+        } else if (t > qp->hi[i]) {
+            status[i] = BOX_QP_AT_UPPER;
+            u[i] = qp->hi[i];
+            fixed = 1;
+        } else {
+            u[i] = t;
+        }
+    }
+    return fixed;
+}
+
+/* F = the free variables in index order (free_idx, nf), the factor of H_FF into l and
+ * y = L^-1 (-c_F): at the start and after a batch. Returns 0, or -1 if H_FF is not positive
+ * definite in float32. */
+static int free_side_refactor(const box_qp_t *qp, const int8_t *status, const float *c, int16_t *free_idx, int *nf,
+                              float *l, float *y)
+{
+    const int n = qp->n;
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+        if (status[i] == BOX_QP_FREE) {
+            free_idx[m++] = (int16_t)i;
+        }
+    }
+    *nf = m;
+    if (factor_of(qp->H, n, free_idx, m, l) != 0) {
+        return -1;
+    }
+    for (int f = 0; f < m; ++f) {
+        y[f] = -c[free_idx[f]];
+    }
+    factor_forward(l, n, m, y);
+    return 0;
+}
+
+/* A = the fixed variables in index order (fixed_idx, na), the factor of P_AA into l and
+ * y = L^-1 (u_unc_A - u_A): at the start and after a batch. Returns 0 or -1 as above. */
+static int fixed_side_refactor(const box_qp_t *qp, const float *u_unc, const float *u, const int8_t *status,
+                               int16_t *fixed_idx, int *na, float *l, float *y)
+{
+    const int n = qp->n;
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+        if (status[i] != BOX_QP_FREE) {
+            fixed_idx[m++] = (int16_t)i;
+        }
+    }
+    *na = m;
+    if (factor_of(qp->H_inv, n, fixed_idx, m, l) != 0) {
+        return -1;
+    }
+    for (int a = 0; a < m; ++a) {
+        y[a] = u_unc[fixed_idx[a]] - u[fixed_idx[a]];   /* the fixed u stay at their bounds */
+    }
+    factor_forward(l, n, m, y);
+    return 0;
+}
+
 /* Each side runs iterations *it.. and returns 0 when done (*result filled) or 1 when the other
- * side has become the cheaper one (then *it is the next iteration's number). */
+ * side has become the cheaper one (then *it is the next iteration's number). A batch refactors
+ * in place (c is updated by one row of H per variable that changed). */
 static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, float *restrict u,
-                             int8_t *restrict status, float tol, int *it, box_qp_result_t *result)
+                             int8_t *restrict status, float tol, int *it, batch_state_t *batch,
+                             box_qp_result_t *result)
 {
     const int n = qp->n;
     const float *H = qp->H, *lo = qp->lo, *hi = qp->hi;
@@ -177,30 +264,41 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
         c[i] = g[i];
     }
     for (int i = 0; i < n; ++i) {
-        if (status[i] == BOX_QP_FREE) {
-            free_idx[nf++] = (int16_t)i;
-        } else {
+        if (status[i] != BOX_QP_FREE) {
             update_c(H, n, i, u[i], c);
         }
     }
-    if (factor_of(H, n, free_idx, nf, l) != 0) {
+    if (free_side_refactor(qp, status, c, free_idx, &nf, l, y) != 0) {
         result->iterations = *it;
         result->converged = 0;   /* lost definiteness in float32: keep the feasible u */
         return 0;
     }
-    for (int f = 0; f < nf; ++f) {
-        y[f] = -c[free_idx[f]];
-    }
-    factor_forward(l, n, nf, y);
     for (; *it <= qp->max_iter; ++*it) {
         if (nf > 0) {
             for (int f = 0; f < nf; ++f) {
                 target[f] = y[f];
             }
             factor_back(l, n, nf, target);
+            int do_step = 1;
+            if (batch->on) {
+                if (batch_fix(qp, free_idx, nf, target, u, status)) {
+                    for (int f = 0; f < nf; ++f) {
+                        if (status[free_idx[f]] != BOX_QP_FREE) {
+                            update_c(H, n, free_idx[f], u[free_idx[f]], c);
+                        }
+                    }
+                    if (free_side_refactor(qp, status, c, free_idx, &nf, l, y) != 0) {
+                        result->iterations = *it;
+                        result->converged = 0;
+                        return 0;
+                    }
+                    continue;
+                }
+                do_step = 0;   /* u_F is the minimiser already */
+            }
             float alpha = 1.0f;
             int block = -1, block_f = -1;
-            for (int f = 0; f < nf; ++f) {
+            for (int f = 0; do_step && f < nf; ++f) {
                 const int i = free_idx[f];
                 step[f] = target[f] - u[i];
                 float r;
@@ -217,7 +315,7 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
                     block_f = f;
                 }
             }
-            for (int f = 0; f < nf; ++f) {
+            for (int f = 0; do_step && f < nf; ++f) {
                 u[free_idx[f]] += alpha * step[f];
             }
             if (block >= 0) {
@@ -260,6 +358,31 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
             result->iterations = *it;
             return 0;
         }
+        if (batch->on && batch->frees_left > 0) {
+            --batch->frees_left;
+            for (int i = 0; i < n; ++i) {
+                if (mult[i] < -tol) {   /* only fixed variables have a multiplier */
+                    status[i] = BOX_QP_FREE;
+                    ++nf;
+                }
+            }
+            if (switch_ok && nf >= n - nf + SWITCH_MARGIN) {
+                ++*it;
+                return 1;
+            }
+            for (int i = 0; i < n; ++i) {
+                if (mult[i] < -tol) {
+                    update_c(H, n, i, -u[i], c);
+                }
+            }
+            if (free_side_refactor(qp, status, c, free_idx, &nf, l, y) != 0) {
+                result->iterations = *it;
+                result->converged = 0;
+                return 0;
+            }
+            continue;
+        }
+        batch->on = 0;
         status[worst] = BOX_QP_FREE;
         if (switch_ok && nf + 1 >= n - (nf + 1) + SWITCH_MARGIN) {
             ++*it;
@@ -293,7 +416,7 @@ static int iterate_free_side(const box_qp_t *qp, const float *g, int switch_ok, 
  * (small while few bounds are active, the usual case); the gradient at the fixed bounds is
  * H u + g = -w there, so the multipliers come for free. */
 static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *restrict u, int8_t *restrict status,
-                              float tol, int *it, box_qp_result_t *result)
+                              float tol, int *it, batch_state_t *batch, box_qp_result_t *result)
 {
     const int n = qp->n;
     const float *P = qp->H_inv, *lo = qp->lo, *hi = qp->hi;
@@ -305,20 +428,11 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
     int16_t *fixed_idx = qp->iwork;     /* n: the fixed variables, in the factor's order */
     int16_t *free_idx = fixed_idx + n;  /* n: the free variables, in index order */
     int na = 0;
-    for (int i = 0; i < n; ++i) {
-        if (status[i] != BOX_QP_FREE) {
-            fixed_idx[na++] = (int16_t)i;
-        }
-    }
-    if (factor_of(P, n, fixed_idx, na, l) != 0) {
+    if (fixed_side_refactor(qp, u_unc, u, status, fixed_idx, &na, l, y) != 0) {
         result->iterations = *it;
         result->converged = 0;   /* lost definiteness in float32: keep the feasible u */
         return 0;
     }
-    for (int a = 0; a < na; ++a) {
-        y[a] = u_unc[fixed_idx[a]] - u[fixed_idx[a]];   /* the fixed u stay at their bounds */
-    }
-    factor_forward(l, n, na, y);
     for (; *it <= qp->max_iter; ++*it) {
         int nf = 0;
         for (int i = 0; i < n; ++i) {
@@ -341,6 +455,9 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
                     t -= p_row[fixed_idx[a]] * w[a];
                 }
                 target[f] = t;
+                if (batch->on) {
+                    continue;   /* batch_fix below, no ratio test */
+                }
                 step[f] = t - u[i];
                 float r;
                 if (step[f] < 0.0f && u[i] + step[f] < lo[i]) {
@@ -356,8 +473,27 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
                     block_f = f;
                 }
             }
-            for (int f = 0; f < nf; ++f) {
-                u[free_idx[f]] += alpha * step[f];
+            if (batch->on) {
+                if (batch_fix(qp, free_idx, nf, target, u, status)) {
+                    int na_new = 0;
+                    for (int i = 0; i < n; ++i) {
+                        na_new += status[i] != BOX_QP_FREE;
+                    }
+                    if (na_new >= n - na_new + SWITCH_MARGIN) {
+                        ++*it;
+                        return 1;
+                    }
+                    if (fixed_side_refactor(qp, u_unc, u, status, fixed_idx, &na, l, y) != 0) {
+                        result->iterations = *it;
+                        result->converged = 0;
+                        return 0;
+                    }
+                    continue;
+                }
+            } else {
+                for (int f = 0; f < nf; ++f) {
+                    u[free_idx[f]] += alpha * step[f];
+                }
             }
             if (block >= 0) {
                 status[block] = step[block_f] < 0.0f ? BOX_QP_AT_LOWER : BOX_QP_AT_UPPER;
@@ -399,6 +535,22 @@ static int iterate_fixed_side(const box_qp_t *qp, const float *u_unc, float *res
             result->iterations = *it;
             return 0;
         }
+        if (batch->on && batch->frees_left > 0) {
+            --batch->frees_left;
+            for (int a = 0; a < na; ++a) {
+                const int i = fixed_idx[a];
+                if ((status[i] == BOX_QP_AT_LOWER ? -w[a] : w[a]) < -tol) {
+                    status[i] = BOX_QP_FREE;
+                }
+            }
+            if (fixed_side_refactor(qp, u_unc, u, status, fixed_idx, &na, l, y) != 0) {
+                result->iterations = *it;
+                result->converged = 0;
+                return 0;
+            }
+            continue;
+        }
+        batch->on = 0;
         status[worst] = BOX_QP_FREE;
         factor_delete(l, n, na, worst_a);
         for (int a = worst_a; a + 1 < na; ++a) {
@@ -422,14 +574,15 @@ static box_qp_result_t iterate(const box_qp_t *qp, const float *g, const float *
 {
     const int n = qp->n;
     box_qp_result_t result = {0, 1};
+    batch_state_t batch = {u_unc != NULL, BOX_QP_BATCH_FREES};
     int na = 0, it = 1;
     for (int i = 0; i < n; ++i) {
         na += status[i] != BOX_QP_FREE;
     }
     int fixed_side = u_unc != NULL && na < n - na;
     for (;;) {
-        const int more = fixed_side ? iterate_fixed_side(qp, u_unc, u, status, tol, &it, &result)
-                                    : iterate_free_side(qp, g, u_unc != NULL, u, status, tol, &it, &result);
+        const int more = fixed_side ? iterate_fixed_side(qp, u_unc, u, status, tol, &it, &batch, &result)
+                                    : iterate_free_side(qp, g, u_unc != NULL, u, status, tol, &it, &batch, &result);
         if (!more) {
             return result;
         }

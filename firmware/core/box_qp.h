@@ -13,6 +13,11 @@
  *      if that step leaves the box, stop at the first bound hit and fix it; else free the fixed
  *      bound with the most negative multiplier; else the KKT conditions hold.
  *
+ * With H^-1 (the primal box QP), the first iterations change the active set in batches, as a
+ * primal-dual active-set method does: every bound the free minimiser violates is fixed at once,
+ * and (at most twice) every wrong-signed bound is freed at once; the first single free ends the
+ * batches. A cold start or a decayed warm start then takes ~6 iterations, not one per bound.
+ *
  * Every iterate is inside the box, so hitting the iteration cap still returns a feasible u; a
  * non-finite g (a diverged observer) returns 0 clipped to the box, not converged.
  * No allocation: the caller passes the workspace (BOX_QP_WORK_FLOATS / BOX_QP_WORK_INTS).

@@ -30,7 +30,7 @@ F446_RAM_BYTES = 128 * 1024
 # stack, console and frame buffers), calibrated against `make -C firmware arm` (arm-none-eabi-size)
 # so the estimate is never below the linker's figures and at most ~3 KB above them
 # (tests/test_firmware_build.py checks that for several horizons).
-FIRMWARE_FLASH_OVERHEAD_BYTES = 11 * 1024
+FIRMWARE_FLASH_OVERHEAD_BYTES = 11 * 1024 + 512
 FIRMWARE_RAM_OVERHEAD_BYTES = 11 * 1024
 
 

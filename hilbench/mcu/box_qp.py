@@ -10,6 +10,15 @@ runs too (firmware/core/box_qp.c), so the Python controller is its oracle:
    leaves the box, stop at the first bound it hits and fix it; else, if a fixed bound's
    multiplier has the wrong sign, free the worst one; else the KKT conditions hold.
 
+The first iterations change the active set in batches, as a primal-dual active-set method does:
+every bound the free variables' minimiser violates is fixed at once (the free variables go to
+that minimiser clipped to the box), and, at most BATCH_FREES times, every fixed bound whose
+multiplier has the wrong sign is freed at once. The first time one bound must be freed alone,
+the one-change-per-iteration method of 3. takes over; it terminates from any feasible start, so
+the batches only shorten the path. A cold start (the 4 moves clipped of 17 that end at 12 V) or a
+warm start from a transient that has decayed (16 fixed, 8 right) otherwise takes one iteration
+per bound: 13-14 at N = 20.
+
 Every iterate is inside the box, so capping the iterations still returns a feasible u; a
 non-finite g returns 0 clipped to the box, not converged.
 """
@@ -21,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 FREE, AT_LOWER, AT_UPPER = 0, -1, 1
+BATCH_FREES = 2   # batch frees before one change per iteration (firmware/core/box_qp.c: the same)
 
 
 @dataclass(frozen=True)
@@ -57,12 +67,21 @@ class BoxQP:
         u = np.clip(u, lo, hi)
         u[status == AT_LOWER] = lo[status == AT_LOWER]
         u[status == AT_UPPER] = hi[status == AT_UPPER]
+        batch, batch_frees_left = True, BATCH_FREES
         for iteration in range(1, self.max_iter + 1):
             free = status == FREE
             if free.any():
                 fixed = ~free
                 rhs = -(g[free] + H[np.ix_(free, fixed)] @ u[fixed])
                 target = np.linalg.solve(H[np.ix_(free, free)], rhs)
+                if batch:
+                    idx = np.flatnonzero(free)
+                    below, above = target < lo[idx], target > hi[idx]
+                    u[free] = np.clip(target, lo[idx], hi[idx])   # no ratio test: the minimiser, clipped
+                    if below.any() or above.any():
+                        status[idx[below]], status[idx[above]] = AT_LOWER, AT_UPPER
+                        continue
+                    target = u[free]
                 step = target - u[free]
                 alpha, block = 1.0, -1
                 idx = np.flatnonzero(free)
@@ -86,6 +105,11 @@ class BoxQP:
             worst = int(np.argmin(multiplier))
             if multiplier[worst] >= -self.tol:
                 return QPResult(u, status, iteration, True)
+            if batch and batch_frees_left > 0:
+                batch_frees_left -= 1
+                status[multiplier < -self.tol] = FREE
+                continue
+            batch = False
             status[worst] = FREE
         return QPResult(u, status, self.max_iter, False)
 
