@@ -336,7 +336,7 @@ def port_strings(ports: Mapping[str, str] | Sequence[str] | str | None) -> list[
 def plan_run(config: ConfigLike = None, *, set: Overrides = None, controller: str | None = None,
              target: str | None = None, elf: PathLike | None = None, rig: PathLike | None = None,
              ports: Mapping[str, str] | Sequence[str] | str | None = None,
-             duration: float | None = None) -> RunPlan:
+             duration: float | None = None, console_port: str | None = None) -> RunPlan:
     """Check a run before anything runs; every problem is a ConfigError (exit 2 in the CLI).
 
     `elf` sets `<target>.elf` (a target that runs a prebuilt ELF has that config key)."""
@@ -361,9 +361,11 @@ def plan_run(config: ConfigLike = None, *, set: Overrides = None, controller: st
             raise ConfigError("--rig: the board runs its own firmware in real time; leave out --target and --controller")
         from hilbench.rig import load_rig
 
-        rig_config = load_rig(rig, port=port_strings(ports))
+        rig_config = load_rig(rig, port=port_strings(ports), console_port=console_port)
     elif ports:
         raise ConfigError("--port: only with --rig (the emulated MCU has no port)")
+    elif console_port is not None:
+        raise ConfigError("--console-port: only with --rig (the emulated MCU's console is in the emulator)")
     else:
         chosen = check_target(target_name, controller)
     design = design_from_config(loaded)
@@ -389,7 +391,7 @@ def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | N
         target: str | None = None, elf: PathLike | None = None, rig: PathLike | None = None,
         ports: Mapping[str, str] | Sequence[str] | str | None = None, duration: float | None = None,
         record: bool | PathLike | None = None, schedule: "ScheduleLike" = None,
-        pace: float | None = None) -> Result:
+        pace: float | None = None, console_port: str | None = None) -> Result:
     """Run the scenario and judge it, as `hilbench run` does.
 
     config: a bench TOML path, a config from `load_config`, or None (the packaged default).
@@ -397,7 +399,8 @@ def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | N
     controller: "c" (the C firmware, default) or "python" (its oracle).
     target: where the firmware runs in lockstep ("emulated" default, "qemu", or any registered
     target); elf: a prebuilt ELF for a target that runs one.
-    rig, ports: a real-time rig TOML and its ports (`{"shim": "/dev/ttyACM0"}`) instead of a target.
+    rig, ports: a real-time rig TOML and its ports (`{"shim": "/dev/ttyACM0"}`) instead of a target;
+    console_port: the board's own console port (the rig's [console] port, e.g. "/dev/ttyACM1").
     duration: simulated seconds (default scenario.duration).
     record: None/False no recording, True a new file under runs/ ($HILBENCH_RUNS_DIR), or a path.
     schedule: timed changes during the run (`hilbench run --schedule`): a schedule file's path, a
@@ -411,7 +414,7 @@ def run(config: ConfigLike = None, *, set: Overrides = None, controller: str | N
     from hilbench.scenario.schedule import as_schedule
 
     plan = plan_run(config, set=set, controller=controller, target=target, elf=elf, rig=rig, ports=ports,
-                    duration=duration)
+                    duration=duration, console_port=console_port)
     timed = as_schedule(schedule)
     check_live_run(plan.config, timed, pace, plan.target, plan.controller, plan.rig, None, plan.duration_s)
     recorders: list[Recorder] = []

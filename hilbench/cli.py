@@ -58,6 +58,7 @@ RUN_EXAMPLES = """examples:
   hilbench run --controller python --junit verdict.xml
   hilbench run --target qemu
   hilbench run --rig configs/rigs/serial_shim.toml --port shim=/dev/ttyACM0
+  hilbench run --rig configs/rigs/serial_shim.toml --port /dev/ttyACM0 --console-port /dev/ttyACM1
 """
 
 
@@ -121,6 +122,9 @@ def build_parser() -> argparse.ArgumentParser:
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
                      "socket://HOST:PORT, loop:// (NAME=URL if the rig has several transports; repeat for each)")
+    run.add_argument("--console-port", metavar="URL", help="the board's own console port (its USART2 through the "
+                     "ST-LINK's virtual COM port, e.g. /dev/ttyACM1): the rig's [console] port; its task lines "
+                     "become the mcu stream, and `MPC start` is typed there")
     log = run.add_mutually_exclusive_group()
     log.add_argument("--log", metavar="PATH", help="rerun recording to write (default: runs/<time>-<config>.rrd)")
     log.add_argument("--no-log", action="store_true", help="do not write a rerun recording")
@@ -303,7 +307,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         raise ConfigError("--elf and --strict: only with --target f446")
     overrides = [*args.overrides, *(["f446.strict=true"] if args.strict else [])]
     plan = plan_run(args.config, set=overrides, controller=args.controller, target=args.target, elf=args.elf,
-                    rig=args.rig, ports=args.port, duration=args.duration)
+                    rig=args.rig, ports=args.port, duration=args.duration, console_port=args.console_port)
     config, rig, controller, target_name = plan.config, plan.rig, plan.controller, plan.target
     from hilbench.assemble import check_live_run
     from hilbench.loop.compiled import LoopKind, choose_loop

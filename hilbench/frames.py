@@ -24,6 +24,9 @@ class Telemetry:
     theta_rad: float          # measured pendulum angle
     mu: tuple[float, ...]     # mu_{k+1|k}: the observer's prediction for the next tick
     compute_instructions: int = -1   # instructions the tick took (QEMU -icount builds); -1: not counted
+    # When the tick ran [s of run time], if the transport knows better than the reply it rides on (a
+    # board's console line, stamped with the task tick it reports); None: the reply's plant tick.
+    t_s: float | None = None
 
 
 @dataclass(frozen=True, slots=True)

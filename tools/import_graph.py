@@ -40,7 +40,9 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("sensors", ("hilbench.sensors",)),
     ("scenario", ("hilbench.scenario",)),
     ("protocol", ("hilbench.protocol",)),
-    ("transport interface", ("hilbench.io.base",)),   # below mcu: a target may be a Transport (an F446 emulator)
+    # below mcu: a target may be a Transport (an F446 emulator), and reads a board's console lines as a
+    # rig's console port does (io/console_lines.py: one parser for both)
+    ("transport interface", ("hilbench.io.base", "hilbench.io.console_lines")),
     ("mcu", ("hilbench.mcu",)),
     ("io", ("hilbench.io",)),
     ("rig", ("hilbench.rig",)),

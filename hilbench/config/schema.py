@@ -216,6 +216,12 @@ def _pin_name(name: str) -> bool:
     return len(name) in (3, 4) and name[:2] in ("PA", "PB", "PC") and name[2:].isdigit() and int(name[2:]) < 16
 
 
+# The lab's console line of one task tick ("MPC 12: 18981 cycles, 112 us, qp 0"; " (cap)" when the
+# QP hit its iteration cap): f446.telemetry_pattern's and a rig's console.pattern's default.
+LAB_TELEMETRY_PATTERN = (r"^MPC (?P<tick>\d+): (?P<cycles>\d+) cycles, (?P<us>\d+) us, qp (?P<qp>\d+)"
+                         r"(?P<cap> \(cap\))?")
+
+
 def _regex(text: str) -> bool:
     import re
     try:
@@ -253,8 +259,7 @@ class F446Config:
                                  "the firmware must be ready (and answer the start) within this virtual time")
     task_timeout_s: float = spec(1.0, float, _positive, "a time in s > 0",
                                  "after the trigger, the first telemetry line must come within this virtual time")
-    telemetry_pattern: str = spec(r"^MPC (?P<tick>\d+): (?P<cycles>\d+) cycles, (?P<us>\d+) us, qp (?P<qp>\d+)"
-                                  r"(?P<cap> \(cap\))?", str, _regex, "a Python regular expression",
+    telemetry_pattern: str = spec(LAB_TELEMETRY_PATTERN, str, _regex, "a Python regular expression",
                                   "console line of one task tick; groups tick, cycles (or us), qp, cap (optional)")
     hse_hz: float = spec(8e6, float, _positive, "a frequency in Hz > 0",
                          "HSE input (the Nucleo's ST-LINK MCO: 8 MHz)")

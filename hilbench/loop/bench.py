@@ -251,6 +251,9 @@ class Bench:
 
 def mcu_row_of(t_s: float, tm: Telemetry) -> McuRow:
     """The mcu stream's row of one task tick: the telemetry's fields, the observer's estimate spread
-    over the state columns (a firmware with another state count fails here, not in the recording)."""
+    over the state columns (a firmware with another state count fails here, not in the recording).
+    `t_s` is the plant tick the telemetry came with, unless the telemetry says when its tick ran."""
+    if tm.t_s is not None:
+        t_s = tm.t_s
     return McuRow(t_s, tm.tick, tm.compute_s, tm.qp_iterations, float(tm.qp_converged), tm.u_next_volts,
                   tm.phi_rad, tm.theta_rad, *tm.mu, compute_instructions=tm.compute_instructions)

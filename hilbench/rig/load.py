@@ -12,13 +12,15 @@ from typing import Any, Sequence
 from hilbench.config.load import _parse_section, read_toml
 from hilbench.errors import ConfigError
 from hilbench.rig.registry import TRANSPORT_KINDS
-from hilbench.rig.schema import SIGNALS, RealtimeConfig, RigConfig, SignalsConfig, TransportSpec, TriggerConfig
+from hilbench.rig.schema import (SIGNALS, ConsoleOptions, RealtimeConfig, RigConfig, SignalsConfig, TransportSpec,
+                                 TriggerConfig)
 
-TOP_KEYS = ("name", "transports", "signals", "realtime", "trigger")
+TOP_KEYS = ("name", "transports", "signals", "realtime", "trigger", "console")
 
 
-def load_rig(path: str | Path, port: str | Sequence[str] | None = None) -> RigConfig:
-    """Parse the rig at `path`; `port` (--port, repeatable) sets the port of its one transport, or NAME=URL."""
+def load_rig(path: str | Path, port: str | Sequence[str] | None = None, console_port: str | None = None) -> RigConfig:
+    """Parse the rig at `path`; `port` (--port, repeatable) sets the port of its one transport, or NAME=URL;
+    `console_port` (--console-port) the board's console port ([console] port)."""
     where = str(path)
     try:
         text = Path(path).read_text(encoding="utf-8")
@@ -27,11 +29,11 @@ def load_rig(path: str | Path, port: str | Sequence[str] | None = None) -> RigCo
     except OSError as exc:
         raise ConfigError(f"{where}: cannot read rig file ({exc.strerror})") from exc
     raw = read_toml(text, where)   # too deep nesting or too long integers too: one ConfigError
-    return parse_rig(raw, where, Path(path).stem, port)
+    return parse_rig(raw, where, Path(path).stem, port, console_port)
 
 
 def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig",
-              port: str | Sequence[str] | None = None) -> RigConfig:
+              port: str | Sequence[str] | None = None, console_port: str | None = None) -> RigConfig:
     unknown = sorted(set(raw) - set(TOP_KEYS))
     if unknown:
         raise ConfigError(f"{where}: unknown section or key {unknown[0]!r}; known: {', '.join(TOP_KEYS)}")
@@ -72,7 +74,26 @@ def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig",
                               f"--port /dev/ttyACM0")
     realtime = _parse_section(RealtimeConfig, raw.get("realtime", {}), where, "realtime")
     trigger = _parse_section(TriggerConfig, raw.get("trigger", {}), where, "trigger")
-    return RigConfig(name, where, transports, signals, realtime, trigger)
+    console = _parse_console(raw, where, console_port)
+    if console.enabled and signals.console:
+        raise ConfigError(f"{where}: signals.console = {signals.console!r} and a [console] port: the board's console "
+                          f"is one or the other; leave out signals.console to type commands on the console port")
+    return RigConfig(name, where, transports, signals, realtime, trigger, console)
+
+
+def _parse_console(raw: dict[str, Any], where: str, console_port: str | None) -> ConsoleOptions:
+    """[console] (optional), with --console-port over its port; a [console] with no port at all is an error."""
+    table = raw.get("console")
+    if console_port is not None and not console_port:
+        raise ConfigError("--console-port: expected a pyserial URL or device, e.g. /dev/ttyACM1")
+    if table is None and console_port is None:
+        return ConsoleOptions()
+    console = _parse_section(ConsoleOptions, table if table is not None else {}, where, "console")
+    if console_port is not None:
+        console = dataclasses.replace(console, port=console_port)
+    if not console.port:
+        raise ConfigError(f"{where}: console.port: no port given; set it or pass --console-port /dev/ttyACM1")
+    return console
 
 
 def _parse_transport(name: str, table: Any, where: str) -> TransportSpec:

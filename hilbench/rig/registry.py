@@ -80,7 +80,8 @@ def _open_one(rig: RigConfig, name: str, signals: frozenset[str], config: BenchC
 
 def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
     """The one Transport that carries all of the rig's signals, opened and greeted: the rig's one
-    transport, or a CompositeTransport over the several it splits the signals across."""
+    transport, or a CompositeTransport over the several it splits the signals across; with a
+    [console] port, wrapped in a BoardConsoleTransport that reads the board's task lines."""
     carried = carried_by(rig)
     opened: dict[Transport, frozenset[str]] = {}
     console = None
@@ -95,7 +96,17 @@ def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
             transport.close()
         raise
     if len(opened) == 1:
-        return next(iter(opened))
-    from hilbench.io.composite import CompositeTransport
+        transport = next(iter(opened))
+    else:
+        from hilbench.io.composite import CompositeTransport
 
-    return CompositeTransport(opened, console=console)
+        transport = CompositeTransport(opened, console=console)
+    if not rig.console.enabled:
+        return transport
+    try:
+        from hilbench.io.board_console import BoardConsoleTransport
+
+        return BoardConsoleTransport(transport, rig.console, config, where=f"{rig.source}: console")
+    except BaseException:
+        transport.close()
+        raise

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping
 
-from hilbench.config.schema import _non_negative, _positive, spec
+from hilbench.config.schema import LAB_TELEMETRY_PATTERN, _non_negative, _positive, _regex, spec
 
 SIGNALS = ("encoder", "potentiometer", "dac", "trigger")
 OVERRUN_POLICIES = ("skip", "abort")
@@ -73,6 +73,27 @@ class SerialShimOptions:
 
 
 @dataclass(frozen=True)
+class ConsoleOptions:
+    """[console]: the board's own console port (its USART2 through the ST-LINK's virtual COM port,
+    a serial port of its own beside the shim's). The bench reads the board's task lines from it
+    into the mcu stream (hilbench/io/board_console.py) and types its commands there."""
+
+    port: str = spec("", str, None, "", "pyserial URL or device of the board's console: /dev/ttyACM1, "
+                     "socket://127.0.0.1:PORT, loop://; empty: no console port (`--console-port` sets it)")
+    baudrate: int = spec(115200, int, _positive, "a baud rate > 0", "the board's console speed [baud]")
+    pattern: str = spec(LAB_TELEMETRY_PATTERN, str, _regex, "a Python regular expression",
+                        "console line of one task tick; groups tick, cycles (or us), qp, cap (optional)")
+    cpu_hz: float = spec(168e6, float, _positive, "a frequency in Hz > 0",
+                         "the board's SYSCLK: a line's cycles / cpu_hz is the compute time [Hz]")
+    answer_timeout_s: float = spec(1.0, float, _positive, "a time in s > 0",
+                                   "wait this long for the board's answer to a command typed on the console [s]")
+
+    @property
+    def enabled(self) -> bool:
+        return bool(self.port)
+
+
+@dataclass(frozen=True)
 class TransportSpec:
     name: str
     kind: str
@@ -87,6 +108,7 @@ class RigConfig:
     signals: SignalsConfig
     realtime: RealtimeConfig
     trigger: TriggerConfig
+    console: ConsoleOptions = ConsoleOptions()
 
     def transport_for(self, signal: str) -> TransportSpec:
         return self.transports[getattr(self.signals, signal)]

@@ -15,7 +15,7 @@ import threading
 import time
 from collections import deque
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable
 
 from hilbench.config.schema import BenchConfig
 from hilbench.design.design import Design, design_from_config
@@ -82,6 +82,8 @@ class StandInBoard:
         self.task_period_s = config.controller.T
         self.lock = threading.RLock()        # the firmware runs the console or the task, not both
         self.telemetry: deque[Telemetry] = deque(maxlen=64)
+        # What the firmware prints on its console after each tick goes to these (twins/console.py).
+        self.console_sinks: list[Callable[[str], None]] = []
         self.encoder_count = 0
         self.pot_volts = self.vref_volts / 2
         self.bench_drives = False            # the bench (through any front) pulls PA12 low
@@ -114,6 +116,11 @@ class StandInBoard:
     def dac_volts(self) -> float:
         return self.peripherals.dac_volts(self.regs)
 
+    def printed(self) -> str:
+        """What the firmware printed on its console since the last call (the C firmware's task lines)."""
+        read_serial = getattr(self.firmware, "read_serial", None)
+        return read_serial() if read_serial is not None else ""
+
     def console(self, line: str) -> str:
         with self.lock:
             answer = self.firmware.console(line)
@@ -145,7 +152,11 @@ class StandInBoard:
                 self.task_ticks += 1
                 tm = self.firmware.tick()
                 self._sync_timer()
+                printed = self.printed() if self.console_sinks else ""
             self.telemetry.append(tm)
+            if printed:
+                for sink in self.console_sinks:
+                    sink(printed)
 
     def start(self) -> "StandInBoard":
         if self._task is None:

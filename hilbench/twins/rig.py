@@ -10,7 +10,8 @@ stdin), serving connection after connection:
   python -m hilbench.twins.rig --rig configs/rigs/modbus_tcp_daq.toml [--controller c]
   python -m hilbench.twins.rig --rig my_can_node.toml   # can_node.toml with channel = "vcan0"
 
-prints `READY NAME=PORT ...`: pass each as `hilbench run --rig ... --port NAME=PORT`. A CAN node
+prints `READY NAME=PORT ...`: pass each as `hilbench run --rig ... --port NAME=PORT` (and
+`console=PATH`, for a rig with a `[console]` section, as `--console-port PATH`). A CAN node
 serves on the rig's own interface and channel (a Linux vcan0, a USB adapter); python-can's
 `virtual` interface does not leave the process, so it is refused here.
 """
@@ -43,6 +44,7 @@ class RigStandIn:
         faults = dict(faults or {})
         self.board = StandInBoard(config, controller, design)
         self.fronts: dict[str, Any] = {}
+        self.console: Any = None   # the board's console port twin, when the rig has a [console]
         transports = dict(rig.transports)
         try:
             for name, signals in carried_by(rig).items():
@@ -69,16 +71,25 @@ class RigStandIn:
                 self.fronts[name] = front
                 if port is not None:
                     transports[name] = dataclasses.replace(spec, options=dataclasses.replace(spec.options, port=port))
+            console = rig.console
+            if console.enabled:   # the board's own console port: a pty (twins/console.py)
+                from hilbench.twins.console import ConsoleStandIn
+
+                self.console = ConsoleStandIn(self.board)
+                console = dataclasses.replace(console, port=self.console.path)
             self.board.start()
         except BaseException:
             self.close()
             raise
-        self.rig = dataclasses.replace(rig, transports=transports)
+        self.rig = dataclasses.replace(rig, transports=transports, console=console)
 
     def close(self) -> None:
         for front in self.fronts.values():
             front.close()
         self.fronts.clear()
+        if self.console is not None:
+            self.console.close()
+            self.console = None
         self.board.close()
 
     def __enter__(self) -> "RigStandIn":
@@ -108,6 +119,8 @@ def main(argv: list[str] | None = None) -> int:
     with RigStandIn(rig, load_config(args.config, args.overrides), args.controller) as stand_in:
         ports = " ".join(f"{name}={stand_in.rig.transports[name].options.port}" for name in stand_in.fronts
                          if stand_in.rig.transports[name].kind != "can")
+        if stand_in.console is not None:
+            ports += f" console={stand_in.console.path}"   # pass as --console-port
         print(f"READY {ports}".rstrip(), flush=True)
         try:
             if stat.S_ISFIFO(os.fstat(0).st_mode):   # a parent's pipe: its end is ours too

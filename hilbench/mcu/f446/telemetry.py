@@ -1,62 +1,8 @@
-"""f446: telemetry from the firmware's own console lines (`MPC 12: 18981 cycles, 112 us, qp 0`).
-
-The line format is a regular expression (config `f446.telemetry_pattern`) with named groups:
-`tick`, `cycles` (DWT cycles; compute time = cycles / the target's SYSCLK) or `us`, `qp`
-(iterations) and `cap` (present when the QP hit its iteration cap). What the line does not say
-(the observer state, u1, the measured angles) is NaN in the MCU stream.
-"""
+"""f446: telemetry from the firmware's own console lines; the parser is the one a rig's board
+console uses too (hilbench/io/console_lines.py)."""
 
 from __future__ import annotations
 
-import math
-import re
+from hilbench.io.console_lines import LineBuffer, TelemetryParser
 
-from hilbench.mcu.firmware import Telemetry
-
-
-class TelemetryParser:
-    def __init__(self, pattern: str, mu_size: int) -> None:
-        self.pattern = re.compile(pattern)
-        self.mu_nan = (math.nan,) * mu_size
-
-    def parse(self, line: str, cpu_hz: float) -> Telemetry | None:
-        m = self.pattern.search(line)
-        if m is None:
-            return None
-        groups = m.groupdict()
-        cycles = int(groups["cycles"]) if groups.get("cycles") is not None else -1
-        if cycles >= 0:
-            compute_s = cycles / cpu_hz
-        elif groups.get("us") is not None:
-            compute_s = int(groups["us"]) * 1e-6
-        else:
-            compute_s = math.nan
-        tick = int(groups["tick"]) if groups.get("tick") is not None else -1
-        qp = int(groups["qp"]) if groups.get("qp") is not None else 0
-        return Telemetry(tick=tick, compute_s=compute_s, qp_iterations=qp, qp_converged=groups.get("cap") is None,
-                         u_next_volts=math.nan, phi_rad=math.nan, theta_rad=math.nan, mu=self.mu_nan,
-                         compute_instructions=cycles)
-
-
-class LineBuffer:
-    """Console bytes -> lines (CR, LF or CRLF end a line)."""
-
-    def __init__(self) -> None:
-        self._part = bytearray()
-        self.lines: list[str] = []
-        self.bytes_seen = 0
-
-    def partial(self) -> bool:
-        return bool(self._part)
-
-    def feed(self, byte: int) -> str | None:
-        self.bytes_seen += 1
-        if byte in (10, 13):
-            if not self._part:
-                return None
-            line = self._part.decode("utf-8", "replace")
-            self._part.clear()
-            self.lines.append(line)
-            return line
-        self._part.append(byte)
-        return None
+__all__ = ["LineBuffer", "TelemetryParser"]

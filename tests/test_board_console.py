@@ -1,0 +1,151 @@
+"""A real board's console port behind a rig ([console], --console-port): its task lines become the
+mcu stream, so controller_ran and compute_in_period are judged for a rig's board too."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import pytest
+from transport_rigs import CONTROLLER, REALTIME_RUN, SHIM_RIG
+
+BENCH_OVERRIDES = REALTIME_RUN   # the `config` and `design` fixtures (conftest.py)
+
+from hilbench.assemble import run_scenario  # noqa: E402
+from hilbench.cli import main  # noqa: E402
+from hilbench.config.schema import LAB_TELEMETRY_PATTERN  # noqa: E402
+from hilbench.errors import ConfigError, TransportError  # noqa: E402
+from hilbench.frames import ActuatorFrame, SensorFrame  # noqa: E402
+from hilbench.io.base import Transport  # noqa: E402
+from hilbench.io.console_lines import TelemetryParser  # noqa: E402
+from hilbench.rig import load_rig  # noqa: E402
+from hilbench.rig.load import parse_rig  # noqa: E402
+from hilbench.rig.schema import ConsoleOptions  # noqa: E402
+
+SHIM_TABLE = {"transports": {"shim": {"kind": "serial_shim", "port": "loop://"}}}
+
+
+def test_the_lab_line_is_parsed_with_the_boards_clock():
+    parser = TelemetryParser(LAB_TELEMETRY_PATTERN, 5)
+    tm = parser.parse("MPC 12: 18981 cycles, 112 us, qp 3", 168e6)
+    assert (tm.tick, tm.qp_iterations, tm.qp_converged, tm.compute_instructions) == (12, 3, True, 18981)
+    assert tm.compute_s == pytest.approx(18981 / 168e6)
+    assert math.isnan(tm.u_next_volts) and len(tm.mu) == 5 and tm.t_s is None
+    assert not parser.parse("MPC 13: 30000 cycles, 178 us, qp 50 (cap)", 168e6).qp_converged
+    assert parser.parse("MPC started", 168e6) is None
+    us_only = TelemetryParser(r"^T(?P<tick>\d+) (?P<us>\d+)us", 5).parse("T4 250us", 168e6)
+    assert us_only.compute_s == pytest.approx(250e-6) and us_only.tick == 4
+
+
+def test_console_section_and_console_port():
+    assert not parse_rig(SHIM_TABLE, "rig.toml").console.enabled   # no section: no console port
+    rig = parse_rig({**SHIM_TABLE, "console": {"port": "/dev/ttyACM1"}}, "rig.toml")
+    assert rig.console == ConsoleOptions(port="/dev/ttyACM1", baudrate=115200, pattern=LAB_TELEMETRY_PATTERN,
+                                         cpu_hz=168e6, answer_timeout_s=1.0)
+    rig = parse_rig({**SHIM_TABLE, "console": {"baudrate": 57600}}, "rig.toml", console_port="loop://")
+    assert (rig.console.port, rig.console.baudrate) == ("loop://", 57600)
+    assert parse_rig(SHIM_TABLE, "rig.toml", console_port="/dev/ttyACM1").console.port == "/dev/ttyACM1"
+    with pytest.raises(ConfigError, match=r"rig.toml: console.port: no port given.*--console-port"):
+        parse_rig({**SHIM_TABLE, "console": {"baudrate": 57600}}, "rig.toml")
+    with pytest.raises(ConfigError, match=r"rig.toml: console.baud: unknown key; known keys: port, baudrate"):
+        parse_rig({**SHIM_TABLE, "console": {"port": "x", "baud": 1}}, "rig.toml")
+    with pytest.raises(ConfigError, match=r"rig.toml: console.pattern: expected a Python regular expression"):
+        parse_rig({**SHIM_TABLE, "console": {"port": "x", "pattern": "(unclosed"}}, "rig.toml")
+    with pytest.raises(ConfigError, match=r"signals.console = 'shim' and a \[console\] port"):
+        parse_rig({**SHIM_TABLE, "signals": {"console": "shim"}, "console": {"port": "x"}}, "rig.toml")
+
+
+def test_console_port_without_a_rig_is_a_usage_error(capsys):
+    assert main(["run", "--console-port", "/dev/ttyACM1", "--duration", "1", "--no-log"]) == 2
+    assert "--console-port: only with --rig" in capsys.readouterr().err
+
+
+class Wires(Transport):
+    """The signals' side, always answering: the board pulls PA12 low."""
+
+    name = "wires"
+
+    def _send(self, frame: SensorFrame) -> None:
+        pass
+
+    def _recv(self, timeout_s: float | None) -> ActuatorFrame:
+        return ActuatorFrame(1.65, True)
+
+    def _console(self, line: str) -> str:
+        raise AssertionError("the console port takes the commands")
+
+
+def wait_for(predicate, timeout_s: float = 2.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not predicate():
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.005)
+
+
+def test_task_lines_ride_on_the_ticks_stamped_with_their_task_tick(config):
+    """pyserial's loop:// hands back what is written: the test plays the board on it."""
+    from hilbench.io.board_console import BoardConsoleTransport
+
+    with BoardConsoleTransport(Wires(), ConsoleOptions(port="loop://", answer_timeout_s=0.5), config) as console:
+        console.port.write(b"MPC 7: 100 cycles, 0 us, qp 0\r\n")        # an earlier run's line ...
+        wait_for(lambda: console.task_lines == 1)
+        assert console.console("MPC start") == "MPC start\n"             # ... dropped by the command (echoed)
+        console.port.write(b"MPC 1: 16800 cycles, 100 us, qp 2\r\n")
+        wait_for(lambda: console.task_lines == 2)
+        assert console.exchange(SensorFrame(0.0, 0, 1.65, False)).telemetry is None   # waiting for the trigger
+        tm = console.exchange(SensorFrame(0.013, 0, 1.65, False)).telemetry
+        assert tm.tick == 1 and tm.t_s == pytest.approx(config.controller.T)        # its tick, not its arrival
+        assert tm.compute_s == pytest.approx(1e-4) and tm.qp_iterations == 2
+        assert console.exchange(SensorFrame(0.014, 0, 1.65, False)).telemetry is None
+        console.port.write(b"MPC 2: 1680 cycles, 10 us, qp 0\r\nMPC 3: 1680 cycles, 10 us, qp 0\r\n")
+        wait_for(lambda: console.task_lines == 4)
+        assert console.exchange(SensorFrame(0.02, 0, 1.65, False)).telemetry.tick == 2
+        assert console.finish_telemetry() == []   # the run ended at t = 0.02: tick 3 is after it
+        assert console.dropped_lines == 1 and console.reports_telemetry and console.has_console
+        assert "4 task lines, 1 other, 1 from before a command dropped" in console.summary()
+        with pytest.raises(TransportError, match="loop://: the board did not answer 'MPC stop' .* within 0.5 s"):
+            console.port.timeout = 0.02
+            console.port.write(b"MPC 4: 1 cycles, 0 us, qp 0\r\n")   # not an answer
+            real_write = console.port.write
+            console.port.write = lambda data: len(data)                 # a board that hears nothing
+            try:
+                console.console("MPC stop")
+            finally:
+                console.port.write = real_write
+    assert not console._reader.is_alive()
+
+
+def test_a_console_port_that_cannot_be_opened_names_it_and_closes_the_wires(config, monkeypatch):
+    import hilbench.rig.registry as registry
+
+    wires = Wires()
+    monkeypatch.setattr(registry, "_open_one", lambda *args: wires)
+    rig = parse_rig({**SHIM_TABLE, "console": {"port": "/dev/hilbench-no-such-console"}}, "rig.toml")
+    with pytest.raises(ConfigError, match="/dev/hilbench-no-such-console: cannot open serial port"):
+        registry.open_rig_transport(rig, config)   # a ConfigError: exit 2, found before the run starts
+    assert wires._closed
+
+
+def test_a_rigs_board_is_judged_on_its_console_lines(config, design):
+    """The shim carries the signals but no telemetry and no console; the board's console is a pty
+    (twins/console.py, the ST-LINK's virtual COM port), which prints the C firmware's own lines."""
+    from hilbench.protocol import shim as sp
+    from hilbench.twins.console import ConsoleStandIn
+    from hilbench.twins.shim import ShimStandIn, StandInFaults, StandInThread
+
+    standin = ShimStandIn(config, CONTROLLER, design, faults=StandInFaults(caps=sp.CAP_TRIGGER_DRIVE))
+    with StandInThread.tcp(standin) as shim, ConsoleStandIn(standin.board) as board_console:
+        rig = load_rig(SHIM_RIG, port=shim.url, console_port=board_console.path)
+        result = run_scenario(config, design=design, rig=rig)
+    assert result.outcome.status == "completed", result.outcome.reason
+    assert board_console.lines_typed == ["MPC start", "MPC stop"]   # typed on the board's console port
+    verdict = result.verdict
+    names = {c.name: c for c in verdict.checks}
+    assert "not_observable" not in verdict.extra
+    assert names["controller_ran"].passed and names["compute_in_period"].passed, verdict.report()
+    mcu = result.memory.columns("mcu")
+    T = config.controller.T
+    assert mcu["tick"][0] == 1 and list(mcu["t"]) == pytest.approx(list(mcu["tick"] * T))
+    assert (mcu["compute_instructions"] > 0).all()
+    assert mcu["compute_s"] == pytest.approx(mcu["compute_instructions"] / 168e6)
+    assert f"board console {board_console.path}" in "\n".join(result.outcome.details)
