@@ -149,3 +149,15 @@ def test_a_rigs_board_is_judged_on_its_console_lines(config, design):
     assert (mcu["compute_instructions"] > 0).all()
     assert mcu["compute_s"] == pytest.approx(mcu["compute_instructions"] / 168e6)
     assert f"board console {board_console.path}" in "\n".join(result.outcome.details)
+
+
+def test_the_readmes_console_section_is_the_defaults():
+    """README "The board's console port" shows every key with its default (the port aside)."""
+    import tomllib
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    block = readme[readme.index("[console]                     # optional"):]
+    block = block[:block.index("```")]
+    rig = parse_rig({**SHIM_TABLE, **tomllib.loads(block)}, "README.md")
+    assert rig.console == ConsoleOptions(port="/dev/ttyACM1")
