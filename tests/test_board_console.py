@@ -161,3 +161,24 @@ def test_the_readmes_console_section_is_the_defaults():
     block = block[:block.index("```")]
     rig = parse_rig({**SHIM_TABLE, **tomllib.loads(block)}, "README.md")
     assert rig.console == ConsoleOptions(port="/dev/ttyACM1")
+
+
+def test_the_rig_twin_gives_a_rig_with_a_console_its_console_port(config, design):
+    """twins/rig.py: a rig with a [console] gets the console twin's pty as its port, and the
+    console's task lines win over the shim's own telemetry."""
+    import os
+    import stat
+
+    from hilbench.twins.rig import RigStandIn
+
+    rig = parse_rig({"transports": {"shim": {"kind": "serial_shim", "port": "twin"}},
+                     "console": {"port": "twin"}}, "rig.toml")
+    with RigStandIn(rig, config, CONTROLLER, design) as stand_in:
+        assert stand_in.rig.console.port == stand_in.console.path
+        assert stat.S_ISCHR(os.stat(stand_in.console.path).st_mode)
+        result = run_scenario(config, design=design, rig=stand_in.rig)
+        typed = list(stand_in.console.lines_typed)
+    assert result.outcome.status == "completed", result.outcome.reason
+    assert typed == ["MPC start", "MPC stop"]
+    mcu = result.memory.columns("mcu")
+    assert (mcu["compute_instructions"] > 0).all() and all(math.isnan(u) for u in mcu["u_next_volts"])
