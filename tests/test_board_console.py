@@ -182,3 +182,28 @@ def test_the_rig_twin_gives_a_rig_with_a_console_its_console_port(config, design
     assert typed == ["MPC start", "MPC stop"]
     mcu = result.memory.columns("mcu")
     assert (mcu["compute_instructions"] > 0).all() and all(math.isnan(u) for u in mcu["u_next_volts"])
+
+
+def test_a_console_port_lost_mid_run_ends_it_naming_the_port(config):
+    import os
+    import tty
+
+    from hilbench.io.board_console import BoardConsoleTransport
+
+    master, slave = os.openpty()
+    tty.setraw(slave)
+    path = os.ttyname(slave)
+    try:
+        with BoardConsoleTransport(Wires(), ConsoleOptions(port=path), config) as console:
+            os.write(master, b"MPC 1: 1680 cycles, 10 us, qp 0\r\n")
+            wait_for(lambda: console.task_lines == 1)
+            os.close(master)   # the USB cable pulled: the board's end of the port is gone
+            os.close(slave)
+            master = slave = -1
+            with pytest.raises(TransportError, match=f"{path}: console port lost"):
+                wait_for(lambda: console.exchange(SensorFrame(0.01, 0, 1.65, False)) is None)
+        assert not console._reader.is_alive()
+    finally:
+        for fd in (master, slave):
+            if fd >= 0:
+                os.close(fd)
