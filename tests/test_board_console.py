@@ -56,8 +56,14 @@ def test_console_section_and_console_port():
 
 
 def test_console_port_without_a_rig_is_a_usage_error(capsys):
+    import hilbench
+
     assert main(["run", "--console-port", "/dev/ttyACM1", "--duration", "1", "--no-log"]) == 2
     assert "--console-port: only with --rig" in capsys.readouterr().err
+    with pytest.raises(ConfigError, match="--console-port: only with --rig"):
+        hilbench.run(console_port="/dev/ttyACM1", duration=1)
+    with pytest.raises(ConfigError, match=r"--console-port: expected a pyserial URL or device"):
+        parse_rig(SHIM_TABLE, "rig.toml", console_port="")
 
 
 class Wires(Transport):
