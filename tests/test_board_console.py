@@ -155,6 +155,9 @@ def test_a_rigs_board_is_judged_on_its_console_lines(config, design):
     assert (mcu["compute_instructions"] > 0).all()
     assert mcu["compute_s"] == pytest.approx(mcu["compute_instructions"] / 168e6)
     assert f"board console {board_console.path}" in "\n".join(result.outcome.details)
+    # the board's own counter, not an emulator's instruction count
+    assert "cycles as the board's firmware counts them" in verdict.report()
+    assert "not a cycle count" not in verdict.report()
 
 
 def test_the_readmes_console_section_is_the_defaults():

@@ -38,6 +38,7 @@ class Verdict:
     status: RunStatus = RunStatus.COMPLETED
     reason: str = ""
     extra: dict[str, object] = field(default_factory=dict)
+    board_counts: bool = False   # the MCU stream's counts are a rig board's own, not an emulator's
 
     @property
     def passed(self) -> bool:
@@ -71,7 +72,13 @@ class Verdict:
                          f"{m['rt_overruns']:.0f} real-time overruns (included above), "
                          f"{m.get('missed_ticks', 0.0):.0f} missed ticks, {m.get('missed_replies', 0.0):.0f} "
                          f"missed replies")
-        if "compute_s_max_at_sysclk_1ipc" in m:
+        if "compute_s_max_at_sysclk_1ipc" in m and self.board_counts:
+            # A rig's board prints its own counter (DWT cycles on the chip; an emulated board,
+            # `--port emulated`, counts one cycle per instruction as --target f446 does).
+            lines.append(f"  MPC step: p50 {m['compute_instructions_p50']:.0f}, max {m['compute_instructions_max']:.0f} "
+                         f"cycles as the board's firmware counts them ({1e6 * m['compute_s_max_at_sysclk_1ipc']:.1f} us "
+                         f"at its SYSCLK {m['sysclk_hz'] / 1e6:g} MHz)")
+        elif "compute_s_max_at_sysclk_1ipc" in m:
             lines.append(f"  MPC step: p50 {m['compute_instructions_p50']:.0f}, max {m['compute_instructions_max']:.0f} "
                          f"instructions (an instruction count, not a cycle count; "
                          f"{1e6 * m['compute_s_max_at_sysclk_1ipc']:.1f} us at the target's SYSCLK "
@@ -92,12 +99,13 @@ class Verdict:
 
 def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[str, np.ndarray],
              wall_seconds: float, status: RunStatus = RunStatus.COMPLETED, reason: str = "",
-             mcu_observable: bool = True) -> Verdict:
+             mcu_observable: bool = True, board_counts: bool = False) -> Verdict:
     """Checks with the config's limits on the recorded plant and MCU streams.
 
     mcu_observable=False: the rig cannot see the board's task (a real board behind a shim
     reports no telemetry), so the checks on the MCU stream are left out and named in
-    `extra["not_observable"]` instead of failing on an empty stream.
+    `extra["not_observable"]` instead of failing on an empty stream. board_counts=True: the MCU
+    stream's counts are the board's own (a rig's console telemetry), not an emulator's.
     """
     v_cfg, c = config.verdict, config.controller
     t = plant["t"]
@@ -196,4 +204,4 @@ def evaluate(config: BenchConfig, plant: Mapping[str, np.ndarray], mcu: Mapping[
         mcu_checks = ("controller_ran", "compute_in_period", "qp_converged")
         checks = tuple(ch for ch in checks if ch.name not in mcu_checks)
         extra["not_observable"] = list(mcu_checks)
-    return Verdict(checks=checks, metrics=metrics, status=status, reason=reason, extra=extra)
+    return Verdict(checks=checks, metrics=metrics, status=status, reason=reason, extra=extra, board_counts=board_counts)
