@@ -41,6 +41,13 @@ NO_RAISE = 0xFFFF_FFFF_FFFF_FFFF
 SRAM_BB, PERIPH_BB = 0x2200_0000, 0x4200_0000
 PPB_BASE, PPB_SIZE = 0xE000_0000, 0x10_0000
 WFI, WFE = 0xBF30, 0xBF20
+HEAP_FUNCTIONS = frozenset(("_sbrk", "_sbrk_r", "sbrk", "malloc", "_malloc_r"))
+
+
+def bss_end_ok(image: FirmwareImage) -> bool:
+    return image.bss_end is not None and SRAM_BASE <= image.bss_end < SRAM_BASE + SRAM_SIZE
+
+
 FAULT_ENABLE_BIT = {MEMMANAGE: 16, BUSFAULT: 17, USAGEFAULT: 18}
 
 
@@ -149,12 +156,16 @@ class Board:
         uc.mem_map_ptr(SYSMEM_BASE, SYSMEM_SIZE, UC_PROT_READ, ctypes.addressof(self._sysmem))
         self._mmio_keep: list[object] = []
         self._callback_error: BaseException | None = None
-        self._mmio_map(PERIPH_BASE, PERIPH_SIZE, self._periph_read, self._periph_write)
         self._mmio_map(PERIPH_BB, PERIPH_SIZE * 32, self._pbb_read, self._pbb_write)
         self._mmio_map(SRAM_BB, SRAM_SIZE * 32, self._sbb_read, self._sbb_write)
         self._mmio_map(PPB_BASE, PPB_SIZE, self._ppb_read, self._ppb_write)
         from hilbench.mcu.f446.native import attach
         st = self.hook_state = attach(uc)   # the C block and interrupt hooks (native/f446hooks.c)
+        from hilbench.mcu.f446.native import Wires
+        self.wires = Wires()   # the peripheral fast paths in C (fast timers, a quadrature output)
+        self._mmio_map(PERIPH_BASE, PERIPH_SIZE, self._periph_read, self._periph_write, wired=True)
+        if bss_end_ok(self.image) and not any(name in HEAP_FUNCTIONS for name in self.image.symbols.values()):
+            self.wires.ram_live_end = self.image.bss_end - SRAM_BASE   # no heap: .bss and the stack are all that lives
         st.fp_off = 1
         st.sram_lo, st.sram_hi = SRAM_BASE, SRAM_BASE + SRAM_SIZE
         self._sram_copy = ctypes.create_string_buffer(SRAM_SIZE)   # the busy-wait check's copy of SRAM
@@ -169,7 +180,8 @@ class Board:
         if cycle < st.deadline:
             st.deadline = max(cycle, st.cycles)
 
-    def _mmio_map(self, base: int, size: int, read: Callable[..., int], write: Callable[..., None]) -> None:
+    def _mmio_map(self, base: int, size: int, read: Callable[..., int], write: Callable[..., None],
+                  wired: bool = False) -> None:
         """uc_mmio_map through unicorn's C API with plain ctypes callbacks (the binding's wrappers cost
         two Python calls per access); an exception in a model stops the CPU and is raised after it."""
         from hilbench.mcu.f446.native import MMIO_READ, MMIO_WRITE, unicorn_library
@@ -196,7 +208,12 @@ class Board:
 
         read_fn, write_fn = MMIO_READ(on_read), MMIO_WRITE(on_write)
         self._mmio_keep += [read_fn, write_fn]
-        err = lib.uc_mmio_map(uch, base, size, read_fn, None, write_fn, None)
+        if wired:   # through the C fast paths (native/f446hooks.c hb_map_wired), which call these for the rest
+            from hilbench.mcu.f446.native import library
+            err = library().hb_map_wired(uch, ctypes.byref(self.hook_state), ctypes.byref(self.wires), base, size,
+                                         ctypes.cast(read_fn, ctypes.c_void_p), ctypes.cast(write_fn, ctypes.c_void_p))
+        else:
+            err = lib.uc_mmio_map(uch, base, size, read_fn, None, write_fn, None)
         if err != 0:
             raise FirmwareError(f"unicorn: uc_mmio_map({base:#010x}, {size:#x}) failed (error {err})")
 
@@ -438,6 +455,7 @@ class Board:
             st.stop = StopReason.NONE
             st.last_wfi = 0
             self._pending_fault = None
+            self.wires.gen += 1   # the read cache starts empty: Python may have changed anything
             try:
                 uc.emu_start(self.pc | 1, 0xFFFFFFFE)
                 if self._callback_error is not None:

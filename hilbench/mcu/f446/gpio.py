@@ -3,6 +3,10 @@
 A pin's level follows from its driver: the MCU's output (push-pull drives both ways, open
 drain only low), else the bench side (a line the bench pulls low, or its pull-up), else the
 pin's own pull-up or pull-down. EXTI sees every level change of a pin SYSCFG routes to it.
+
+Two pins of a port may be a quadrature output (`wire_quadrature`, the serial shim's encoder
+lines): their ODR bits then live in the C hook (native/f446hooks.c), which applies the BSRR
+writes to them without calling Python and logs each edge for the chip at the other end.
 """
 
 from __future__ import annotations
@@ -32,7 +36,39 @@ class GPIO(Peripheral):
         self.index = ord(name[4]) - ord("A")
         self.bench_pull_up = 0       # pins the bench side pulls up
         self.bench_low = 0           # pins the bench side drives low
+        self.quad_mask = 0           # the quadrature output's pins (their ODR bits are C's)
         self._levels = self.levels()
+
+    # -- the quadrature output (C fast path) --
+
+    def wire_quadrature(self, pin_a: int, pin_b: int) -> None:
+        """Make pins A and B a quadrature output whose BSRR writes and edges the C hook handles."""
+        wires = self.board.wires
+        self.quad_mask = 1 << pin_a | 1 << pin_b
+        wires.qw_a, wires.qw_b = 1 << pin_a, 1 << pin_b
+        wires.qw_odr = self.value[0x14] & self.quad_mask
+        wires.qw_bsrr = self.base + 0x18 - 0x4000_0000
+        self._quad_mode()
+
+    def _quad_mode(self) -> None:
+        if self.quad_mask:
+            wires = self.board.wires
+            pins = [n for n in range(16) if self.quad_mask >> n & 1]
+            wires.qw_enabled = int(all(self.mode(n) == 1 for n in pins))
+
+    def _quad_odr(self, odr: int) -> None:
+        """A write from Python (ODR, or BSRR through the bit-band alias) that sets the quadrature pins."""
+        if self.quad_mask:
+            from ctypes import byref
+
+            from hilbench.mcu.f446.native import library
+            library().hb_qw_set(byref(self.board.hook_state), odr & self.quad_mask)
+
+    def odr(self) -> int:
+        odr = self.value[0x14]
+        if self.quad_mask:
+            odr = (odr & ~self.quad_mask) | self.board.wires.qw_odr
+        return odr
 
     def mode(self, pin: int) -> int:
         return self.value[0x00] >> 2 * pin & 3
@@ -41,11 +77,11 @@ class GPIO(Peripheral):
         return self.value[0x20 if pin < 8 else 0x24] >> 4 * (pin % 8) & 15
 
     def mcu_drives_low(self, pin: int) -> bool:
-        return self.mode(pin) == 1 and not self.value[0x14] >> pin & 1
+        return self.mode(pin) == 1 and not self.odr() >> pin & 1
 
     def levels(self) -> int:
         v = self.value
-        moder, otyper, odr, pupdr = v[0x00], v[0x04], v[0x14], v[0x0C]
+        moder, otyper, odr, pupdr = v[0x00], v[0x04], self.odr(), v[0x0C]
         out = 0
         for pin in range(16):
             bit = 1 << pin
@@ -86,11 +122,17 @@ class GPIO(Peripheral):
     def write_IDR(self, value: int) -> None:
         pass   # read-only
 
+    def read_ODR(self) -> int:
+        return self.odr()
+
     def write_ODR(self, value: int) -> None:
         self.value[0x14] = value & 0xFFFF
+        self._quad_odr(value)
         self._changed()
 
     def write_BSRR(self, value: int) -> None:
+        if self.quad_mask & (value | value >> 16):
+            self._quad_odr((self.odr() & ~(value >> 16)) | (value & 0xFFFF))
         self.value[0x14] = (self.value[0x14] | (value & 0xFFFF)) & ~(value >> 16) & 0xFFFF
         self._changed()
 
@@ -100,6 +142,7 @@ class GPIO(Peripheral):
     def write_MODER(self, value: int) -> None:
         self.value[0x00] = value
         self.board.gpio_version += 1
+        self._quad_mode()
         self._changed()
 
     def write_AFRL(self, value: int) -> None:

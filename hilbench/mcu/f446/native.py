@@ -56,7 +56,27 @@ class HookState(ctypes.Structure):
                 ("prev_block", ctypes.c_uint32), ("changes", ctypes.c_uint64), ("n_verifying", ctypes.c_int32),
                 ("ff_loops", ctypes.c_uint64), ("ff_cycles", ctypes.c_uint64), ("sram", ctypes.c_void_p),
                 ("sram_copy", ctypes.c_void_p), ("sram_size", ctypes.c_uint32), ("loops", LoopInfo * LOOP_SLOTS),
-                ("cache", BlockInfo * CACHE_SLOTS)]
+                ("cache", BlockInfo * CACHE_SLOTS), ("wires", ctypes.c_void_p)]
+
+
+FT_SLOTS, QW_RING, RC_SLOTS = 2, 8192, 4
+
+
+class Wires(ctypes.Structure):
+    """hb_wires of f446hooks.c: the fast timers and the quadrature output handled in C."""
+
+    _fields_ = [("py_read", ctypes.c_void_p), ("py_write", ctypes.c_void_p), ("raise_ft", ctypes.c_int32 * 8),
+                ("ft_sr", ctypes.c_uint32 * FT_SLOTS), ("ft_irq", ctypes.c_int32 * FT_SLOTS),
+                ("ft_uif", ctypes.c_uint32 * FT_SLOTS), ("ft_uie", ctypes.c_uint32 * FT_SLOTS),
+                ("ft_pad", ctypes.c_uint32), ("ft_updates", ctypes.c_uint64 * FT_SLOTS),
+                ("fast_writes", ctypes.c_uint64), ("qw_bsrr", ctypes.c_uint32), ("qw_a", ctypes.c_uint32),
+                ("qw_b", ctypes.c_uint32), ("qw_odr", ctypes.c_uint32), ("qw_enabled", ctypes.c_int32),
+                ("qw_pad", ctypes.c_int32), ("qw_edges", ctypes.c_int64), ("qw_glitches", ctypes.c_uint64),
+                ("qw_n", ctypes.c_uint64), ("rc_addr", ctypes.c_uint32 * RC_SLOTS),
+                ("rc_value", ctypes.c_uint32 * RC_SLOTS), ("rc_until", ctypes.c_uint64 * RC_SLOTS),
+                ("rc_gen", ctypes.c_uint64 * RC_SLOTS), ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
+                ("ram_live_end", ctypes.c_uint32), ("rc_pad", ctypes.c_uint32), ("qw_at", ctypes.c_uint64 * QW_RING),
+                ("qw_count", ctypes.c_int64 * QW_RING)]
 
 
 def _unicorn_dirs() -> tuple[Path, Path]:
@@ -130,12 +150,18 @@ def library() -> ctypes.CDLL:
                                 ("hb_enter", [vp, vp, i32, u32], u32), ("hb_take", [vp, vp, u32], u32),
                                 ("hb_schedule_raise", [vp, i32, i32, ctypes.c_uint64, ctypes.c_uint64], None),
                                 ("hb_fire_raises", [vp], i32), ("hb_read_pc", [vp], u32),
-                                ("hb_state_size", [], ctypes.c_size_t)):
+                                ("hb_state_size", [], ctypes.c_size_t), ("hb_wires_size", [], ctypes.c_size_t),
+                                ("hb_qw_set", [vp, u32], None),
+                                ("hb_qw_edges_at", [vp, ctypes.c_uint64], ctypes.c_int64),
+                                ("hb_map_wired", [vp, vp, vp, ctypes.c_uint64, ctypes.c_uint64, vp, vp], i32)):
             fn = getattr(lib, name)
             fn.argtypes, fn.restype = args, res
         if lib.hb_state_size() != ctypes.sizeof(HookState):
             raise FirmwareError(f"{SOURCE}: hb_state is {lib.hb_state_size()} bytes, the Python view "
                                 f"{ctypes.sizeof(HookState)}")
+        if lib.hb_wires_size() != ctypes.sizeof(Wires):
+            raise FirmwareError(f"{SOURCE}: hb_wires is {lib.hb_wires_size()} bytes, the Python view "
+                                f"{ctypes.sizeof(Wires)}")
         _lib = lib
     return _lib
 

@@ -5,6 +5,13 @@ sets UIF, loads the preloaded PSC (and ARR if ARPE) and raises the interrupt wit
 modes SMS = 001/010/011 count the plant's quadrature edges (x2 on one channel, x4 on both) with
 direction, CCxP polarity and wrap at ARR (an over/underflow is an update event); the lines
 must reach the timer (pins in AF mode with the timer's AF number). Input filters are accepted.
+
+A counting timer with a steady update period (ARR and PSC equal to their preloads, no UDIS, no
+OPM, a whole number of CPU cycles per period) is handed to the C hook (native/f446hooks.c, "fast
+timers", two at a time): its update events fire there every period without stopping the CPU,
+C keeps SR.UIF and drives the line, and the handler's SR write is done in C. Any other access to
+the timer from the firmware takes it back first, so the registers read as before. This is what
+lets the serial shim's 200 kHz TIM2 interrupt run faster than real time.
 """
 
 from __future__ import annotations
@@ -12,6 +19,8 @@ from __future__ import annotations
 from hilbench.mcu.f446.bus import Peripheral, Reg
 from hilbench.mcu.f446.events import Event
 from hilbench.mcu.f446.rules import RuleId
+
+FAST_RAISE_SLOTS = (3, 4)   # raise slots of the C hook for the fast timers (0-2 USARTs, 7 SysTick)
 
 # Encoder inputs: the timer's CH1/CH2 pins and their AF number.
 ENCODER_ROUTES = {"TIM2": ({"PA0": 1, "PA5": 1, "PA15": 1}, {"PA1": 1, "PB3": 1}),
@@ -45,6 +54,67 @@ class Timer(Peripheral):
         self.enc_base = 0                         # unwrapped count at that rebase
         self.wired_pins: tuple[str, str] | None = None
         self._routed_at, self._routed_ok = -1, False
+        self.fast: int | None = None              # index of the C fast timer slot while handed over
+        self._fast_period = self._fast_updates = 0
+
+    # -- the C fast path --
+
+    def bus_write(self, offset: int, size: int, value: int) -> None:
+        was_fast = self.fast is not None
+        self._leave_fast()
+        super().bus_write(offset, size, value)
+        if self.fast is None and (was_fast or self.update_event is not None) and self.counting_clock():
+            self._schedule()   # hand it (back) to C if it is steady now
+
+    def read_SR(self) -> int:
+        if self.fast is not None:
+            return self.value[0x10] | self.board.wires.ft_uif[self.fast]
+        return self.value[0x10]
+
+    def _enter_fast(self, first_cycle: int) -> bool:
+        """Hand the update events to the C hook if the period is steady; True if it took them."""
+        cr1 = self.value[0x00]
+        if cr1 & 0b1010 or self.value[0x28] != self.psc_active or self.value[0x2C] != self.arr_active:
+            return False
+        tree = self.board.rcc.tree
+        ticks = (self.arr_active + 1) * (self.psc_active + 1) * tree.hclk_hz
+        if ticks % tree.tim_apb1_hz:
+            return False
+        period = ticks // tree.tim_apb1_hz
+        wires = self.board.wires
+        used = {t.fast for t in self.board.timers.values() if t is not self}
+        free = [k for k in range(len(FAST_RAISE_SLOTS)) if k not in used]
+        if not free or period <= 0:
+            return False
+        k = self.fast = free[0]
+        wires.ft_uif[k] = self.value[0x10] & 1
+        self.value[0x10] &= ~1
+        wires.ft_uie[k] = self.value[0x0C] & 1
+        wires.ft_irq[k] = self.irq
+        wires.ft_sr[k] = self.base + 0x10 - 0x4000_0000
+        slot = FAST_RAISE_SLOTS[k]
+        wires.raise_ft[slot] = k
+        self._fast_period, self._fast_updates = period, wires.ft_updates[k]
+        self.board.nvic.schedule_raise(slot, self.irq, first_cycle, period)
+        return True
+
+    def _leave_fast(self) -> None:
+        """Take the timer back from C: the updates due by now fired, UIF back in SR."""
+        k = self.fast
+        if k is None:
+            return
+        board = self.board
+        board.nvic.fire_raises()
+        wires = board.wires
+        slot = FAST_RAISE_SLOTS[k]
+        if wires.ft_updates[k] != self._fast_updates:   # the counter restarted from 0 at the last update
+            self.cnt0, self.c0 = 0, board.hook_state.raise_at[slot] - self._fast_period
+        board.nvic.schedule_raise(slot, -1, 0)
+        wires.raise_ft[slot] = -1
+        wires.ft_sr[k] = 0
+        self.value[0x10] |= wires.ft_uif[k]
+        wires.ft_uif[k] = 0
+        self.fast = None
 
     # -- modes --
 
@@ -75,6 +145,7 @@ class Timer(Peripheral):
 
     def _rebase(self) -> None:
         """Freeze the counter at its current value and restart the arithmetic from now."""
+        self._leave_fast()
         self.cnt0 = self.cnt_now()
         self.c0 = self.board.cycles
         if self.encoder_edges is not None:
@@ -83,6 +154,7 @@ class Timer(Peripheral):
         self._schedule()
 
     def _schedule(self) -> None:
+        self._leave_fast()
         if self.update_event is not None:
             self.update_event.cancel()
             self.update_event = None
@@ -94,6 +166,8 @@ class Timer(Peripheral):
             steps = self.arr_active + 1
         ticks = steps * (self.psc_active + 1)
         cycle = self.c0 + -(-ticks * tree.hclk_hz // tree.tim_apb1_hz)
+        if self._enter_fast(cycle):
+            return
         self.update_event = self.board.events.schedule(cycle, self._overflow)
 
     def _overflow(self) -> None:
@@ -115,7 +189,7 @@ class Timer(Peripheral):
             self._irq()
 
     def _irq(self) -> None:
-        dier, sr = self.value[0x0C], self.value[0x10]
+        dier, sr = self.value[0x0C], self.read_SR()
         self.board.nvic.set_level(self.irq, bool(dier & sr & 0x5F))
 
     def clock_changed(self) -> None:

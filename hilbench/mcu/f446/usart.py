@@ -19,6 +19,7 @@ from typing import Callable
 from hilbench.mcu.f446.bus import Peripheral, Reg
 from hilbench.mcu.f446.rules import RuleId
 
+NO_EXPIRY = 0xFFFF_FFFF_FFFF_FFFF
 PE, FE, NF, ORE, IDLE, RXNE, TC, TXE = (1 << i for i in range(8))
 UE, M, PCE, TXEIE, TCIE, RXNEIE, IDLEIE, TE, RE, PEIE = 1 << 13, 1 << 12, 1 << 10, 1 << 7, 1 << 6, 1 << 5, 1 << 4, \
     1 << 3, 1 << 2, 1 << 8
@@ -156,6 +157,13 @@ class USART(Peripheral):
         if self.catch_up():
             self._irq()
         self.sr_read = True
+        # Until the character in the shift register is out (or for ever if none is), only Python can
+        # change SR: the C hook answers the next reads itself (a TXE polling loop is then skipped).
+        wires = self.board.wires
+        wires.rc_addr[self.slot] = self.base + 0x00 - 0x4000_0000
+        wires.rc_value[self.slot] = self.value[0x00]
+        wires.rc_until[self.slot] = self.shift_end if self.shifting is not None else NO_EXPIRY
+        wires.rc_gen[self.slot] = wires.gen
         return self.value[0x00]
 
     def read_DR(self) -> int:

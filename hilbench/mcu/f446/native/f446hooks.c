@@ -96,7 +96,47 @@ typedef struct {
     uint32_t sram_size;
     loop_info loops[LOOP_SLOTS];
     block_info cache[CACHE_SLOTS];
+    struct hb_wires *wires;       /* the peripheral fast paths (hb_wires below), NULL: none */
 } hb_state;
+
+/* The peripheral fast paths' state (see the comment at wired_read below). */
+#define FT_SLOTS 2
+#define QW_RING 8192u   /* power of two */
+#define RC_SLOTS 4
+
+typedef uint64_t (*py_read_fn)(void *uc, uint64_t offset, unsigned size, void *user);
+typedef void (*py_write_fn)(void *uc, uint64_t offset, unsigned size, uint64_t value, void *user);
+
+typedef struct hb_wires {
+    py_read_fn py_read;
+    py_write_fn py_write;
+    int32_t raise_ft[8];          /* raise slot -> fast timer index, -1: an ordinary line */
+    uint32_t ft_sr[FT_SLOTS];     /* region offset of the timer's SR, 0: slot unused */
+    int32_t ft_irq[FT_SLOTS];
+    uint32_t ft_uif[FT_SLOTS];
+    uint32_t ft_uie[FT_SLOTS];
+    uint32_t ft_pad;
+    uint64_t ft_updates[FT_SLOTS];
+    uint64_t fast_writes;         /* accesses handled here, not in Python */
+    uint32_t qw_bsrr;             /* region offset of the port's BSRR, 0: no quadrature output */
+    uint32_t qw_a, qw_b;          /* the two lines' pin bits */
+    uint32_t qw_odr;              /* their ODR bits */
+    int32_t qw_enabled;           /* both pins are outputs */
+    int32_t qw_pad;
+    int64_t qw_edges;             /* decoded edge count */
+    uint64_t qw_glitches;
+    uint64_t qw_n;                /* edges logged so far */
+    uint32_t rc_addr[RC_SLOTS];   /* read cache: region offset of a register (its word) */
+    uint32_t rc_value[RC_SLOTS];  /* the word it reads */
+    uint64_t rc_until[RC_SLOTS];  /* valid while cycles < this, in the generation rc_gen */
+    uint64_t rc_gen[RC_SLOTS];
+    uint64_t gen;                 /* bumped by Python before each CPU run: the caches start empty */
+    uint64_t cached_reads;
+    uint32_t ram_live_end;        /* busy-wait check: SRAM offset where .bss ends (0: compare all of SRAM) */
+    uint32_t rc_pad;
+    uint64_t qw_at[QW_RING];      /* cycle of each logged edge */
+    int64_t qw_count[QW_RING];    /* edge count after it */
+} hb_wires;
 
 static int prio_of(const hb_state *st, int n)
 {
@@ -184,6 +224,8 @@ void hb_schedule_raise(hb_state *st, int slot, int irq, uint64_t cycle, uint64_t
     raise_recompute(st);
 }
 
+static int timer_raise(hb_state *st, int slot);
+
 /* Raise every line due by now; 1 if any was. */
 int hb_fire_raises(hb_state *st)
 {
@@ -196,7 +238,8 @@ int hb_fire_raises(hb_state *st)
             } else {
                 st->raise_irq[i] = -1;
             }
-            if (irq >= 0) hb_set_level(st, irq, 1);
+            if (irq >= 0 && st->wires && timer_raise(st, i)) { /* a fast timer's update event */ }
+            else if (irq >= 0) hb_set_level(st, irq, 1);
             else hb_pend(st, -irq, 1);
             fired = 1;
         }
@@ -518,8 +561,11 @@ size_t hb_state_size(void) { return sizeof(hb_state); }
  * there, so a rule warning names the instruction that touched the register. */
 static void on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
 {
-    (void)uc; (void)type; (void)address; (void)size; (void)value;
-    ((hb_state *)user)->changes++;   /* a loop that touches a peripheral is not a pure busy wait */
+    (void)uc; (void)size; (void)value;
+    hb_state *st = (hb_state *)user;
+    /* A loop that touches a peripheral is not a pure busy wait; reads of the peripheral region
+     * are counted by wired_read unless the read cache answered them. */
+    if (type != UC_MEM_READ || !st->wires || address < 0x40000000u || address >= 0x40080000u) st->changes++;
 }
 
 static const int loop_reg_ids[LOOP_REGS] = {
@@ -546,6 +592,34 @@ static void read_loop_regs(uc_engine *uc, uint32_t *out)
  * the deadline, or a line the hook raises). Checked only for heads that have repeated at the
  * same period LOOP_WATCH_ITERATIONS times, and after a failed check only that much later again,
  * so compute loops pay one register read per few dozen iterations at most. */
+/* The SRAM the busy-wait check compares: all of it, or (a firmware with no heap, hb_wires.
+ * ram_live_end set) .data/.bss and the stack from SP up: nothing else is live. */
+static void live_ranges(const hb_state *st, uint32_t sp, uint32_t r[4])
+{
+    const uint32_t live = st->wires ? st->wires->ram_live_end : 0u;
+    if (!live || sp < st->sram_lo || sp > st->sram_lo + st->sram_size || sp - st->sram_lo < live) {
+        r[0] = 0; r[1] = st->sram_size; r[2] = r[3] = 0;
+        return;
+    }
+    r[0] = 0; r[1] = live; r[2] = sp - st->sram_lo; r[3] = st->sram_size;
+}
+
+static void sram_keep(hb_state *st, uint32_t sp)
+{
+    uint32_t r[4];
+    live_ranges(st, sp, r);
+    memcpy(st->sram_copy + r[0], st->sram + r[0], r[1] - r[0]);
+    if (r[3] > r[2]) memcpy(st->sram_copy + r[2], st->sram + r[2], r[3] - r[2]);
+}
+
+static int sram_same(const hb_state *st, uint32_t sp)
+{
+    uint32_t r[4];
+    live_ranges(st, sp, r);
+    if (memcmp(st->sram_copy + r[0], st->sram + r[0], r[1] - r[0]) != 0) return 0;
+    return r[3] <= r[2] || memcmp(st->sram_copy + r[2], st->sram + r[2], r[3] - r[2]) == 0;
+}
+
 static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
 {
     loop_info *l = &st->loops[(address >> 1) % LOOP_SLOTS];
@@ -590,11 +664,17 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
         l->verifying = 1;
         st->n_verifying++;
         l->changes_at = st->changes;
-        memcpy(st->sram_copy, st->sram, st->sram_size);
+        sram_keep(st, regs[13]);
         return;
     }
-    if (st->changes == l->changes_at && memcmp(st->sram_copy, st->sram, st->sram_size) == 0) {
+    if (st->changes == l->changes_at && sram_same(st, regs[13])) {
         uint64_t wake = st->deadline < st->raise_next ? st->deadline : st->raise_next;
+        if (st->wires) {
+            const hb_wires *w = st->wires;
+            for (int k = 0; k < RC_SLOTS; ++k) {
+                if (w->rc_gen[k] == w->gen && w->rc_until[k] > now && w->rc_until[k] < wake) wake = w->rc_until[k];
+            }
+        }
         if (wake > now + period) {
             const uint64_t skip = (wake - now - 1u) / period;
             st->cycles += skip * period;
@@ -625,4 +705,138 @@ int hb_attach(uc_engine *uc, hb_state *st)
     }
 
     return (int)err;
+}
+
+/* ---- Peripheral fast paths (hb_wires) ------------------------------------------------------
+ *
+ * The peripheral region's MMIO goes through wired_read / wired_write, which hand every access to
+ * the Python models except the few that a fast interrupt path repeats hundreds of thousands of
+ * times a second (the serial shim's 200 kHz quadrature timer):
+ *
+ * - a fast timer (at most FT_SLOTS): a counting timer with a steady update period whose update
+ *   event the raise slots fire every period without stopping the CPU; C holds its SR.UIF, sets
+ *   it at each update and drives the interrupt line as UIF & UIE, and a write to its SR (rc_w0)
+ *   is handled here. Python (timers.py) hands a timer over and takes it back around every other
+ *   access to it.
+ * - a quadrature output (one per chip): two ODR bits of one GPIO port that C owns; a BSRR write
+ *   that touches them is applied here (set wins over reset, RM0390 7.4.7), the rest of it goes on
+ *   to Python. Each change of the two lines while both are outputs is decoded as a quadrature
+ *   edge (+1 forward 00-01-11-10, -1 back, a jump of both lines counted as a glitch) and logged
+ *   with its cycle, so the chip at the other end of the wire counts it at its own time.
+ * - a read cache (RC_SLOTS words): a register whose value a Python model knows cannot change
+ *   before a cycle unless Python itself runs (a USART's SR while a character shifts out) is
+ *   answered here until then, and does not count as a change for the busy-wait check, so a loop
+ *   polling TXE is skipped to the cycle the flag rises. Any access that reaches Python, and every
+ *   new CPU run, empties the cache.
+ */
+
+
+size_t hb_wires_size(void) { return sizeof(hb_wires); }
+
+static int timer_raise(hb_state *st, int slot)
+{
+    hb_wires *w = st->wires;
+    const int k = w->raise_ft[slot];
+    if (k < 0) return 0;
+    w->ft_uif[k] = 1u;
+    w->ft_updates[k]++;
+    if (w->ft_uie[k]) hb_set_level(st, w->ft_irq[k], 1);
+    return 1;
+}
+
+static int gray_position(uint32_t odr, uint32_t a, uint32_t b)
+{
+    const int la = (odr & a) != 0, lb = (odr & b) != 0;
+    return la ? (lb ? 2 : 1) : (lb ? 3 : 0);
+}
+
+/* The quadrature lines' ODR bits become `odr` at the current cycle. */
+void hb_qw_set(hb_state *st, uint32_t odr)
+{
+    hb_wires *w = st->wires;
+    const uint32_t mask = w->qw_a | w->qw_b;
+    const uint32_t old = w->qw_odr;
+    odr &= mask;
+    w->qw_odr = odr;
+    if (!w->qw_enabled || old == odr) return;
+    const int d = (gray_position(odr, w->qw_a, w->qw_b) - gray_position(old, w->qw_a, w->qw_b)) & 3;
+    if (d == 1) w->qw_edges++;
+    else if (d == 3) w->qw_edges--;
+    else { w->qw_glitches++; return; }
+    const uint32_t i = (uint32_t)(w->qw_n & (QW_RING - 1u));
+    w->qw_at[i] = st->cycles;
+    w->qw_count[i] = w->qw_edges;
+    w->qw_n++;
+}
+
+/* The edge count at `cycle` (the last logged edge at or before it). */
+int64_t hb_qw_edges_at(const hb_wires *w, uint64_t cycle)
+{
+    const uint64_t n = w->qw_n;
+    if (n == 0) return 0;
+    uint64_t lo = n > QW_RING ? n - QW_RING : 0, hi = n;   /* [lo, hi): kept entries */
+    if (w->qw_at[lo & (QW_RING - 1u)] > cycle) {
+        return lo == 0 ? 0 : w->qw_count[lo & (QW_RING - 1u)];   /* older than the ring: its oldest */
+    }
+    while (hi - lo > 1) {
+        const uint64_t mid = lo + (hi - lo) / 2;
+        if (w->qw_at[mid & (QW_RING - 1u)] <= cycle) lo = mid;
+        else hi = mid;
+    }
+    return w->qw_count[lo & (QW_RING - 1u)];
+}
+
+static uint64_t wired_read(uc_engine *uc, uint64_t offset, unsigned size, void *user)
+{
+    hb_state *st = (hb_state *)user;
+    hb_wires *w = st->wires;
+    const uint32_t word = (uint32_t)offset & ~3u;
+    for (int k = 0; k < RC_SLOTS; ++k) {
+        if (w->rc_gen[k] == w->gen && w->rc_addr[k] == word && st->cycles < w->rc_until[k]) {
+            const uint32_t bytes = size >= 4 ? 0xFFFFFFFFu : ((1u << (8u * size)) - 1u);
+            w->cached_reads++;
+            return (w->rc_value[k] >> (8u * (offset & 3u))) & bytes;
+        }
+    }
+    w->gen++;          /* Python may change anything: forget the cache */
+    st->changes++;
+    return w->py_read(uc, offset, size, NULL);
+}
+
+static void wired_write(uc_engine *uc, uint64_t offset, unsigned size, uint64_t value, void *user)
+{
+    hb_state *st = (hb_state *)user;
+    hb_wires *w = st->wires;
+    for (int k = 0; k < FT_SLOTS; ++k) {
+        if (w->ft_sr[k] && offset == w->ft_sr[k]) {
+            w->ft_uif[k] &= (uint32_t)value & 1u;   /* rc_w0; the model sets no other SR flag */
+            hb_set_level(st, w->ft_irq[k], (int)(w->ft_uif[k] & w->ft_uie[k]));
+            w->fast_writes++;
+            return;
+        }
+    }
+    if (w->qw_bsrr && (offset & ~3ull) == w->qw_bsrr) {
+        const uint32_t bytes = size >= 4 ? 0xFFFFFFFFu : ((1u << (8u * size)) - 1u);
+        const uint32_t v = ((uint32_t)value & bytes) << (8u * (offset & 3u));
+        const uint32_t mask = w->qw_a | w->qw_b;
+        const uint32_t set = v & mask, reset = (v >> 16) & mask;
+        if (set | reset) hb_qw_set(st, (w->qw_odr & ~reset) | set);
+        const uint32_t rest = v & ~(mask | mask << 16);
+        w->fast_writes++;
+        if (rest) { w->gen++; w->py_write(uc, w->qw_bsrr, 4, rest, NULL); }
+        return;
+    }
+    w->gen++;
+    w->py_write(uc, offset, size, value, NULL);
+}
+
+/* Map the peripheral region through the fast paths; the Python callbacks take everything else. */
+int hb_map_wired(uc_engine *uc, hb_state *st, hb_wires *w, uint64_t base, uint64_t size, py_read_fn read,
+                 py_write_fn write)
+{
+    w->py_read = read;
+    w->py_write = write;
+    for (int i = 0; i < 8; ++i) w->raise_ft[i] = -1;
+    st->wires = w;
+    return (int)uc_mmio_map(uc, base, (size_t)size, wired_read, st, wired_write, st);
 }
