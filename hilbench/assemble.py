@@ -90,6 +90,14 @@ class _Recording:
         return tuple(r.failure for r in self.recorders if r.failure is not None)
 
 
+def rig_in_software(rig: "RigConfig") -> bool:
+    """The rig's transports all run in this process (`--port emulated`: the emulated wired rig)."""
+    from hilbench.io.serial_shim import EMULATED_SCHEME
+
+    ports = [getattr(spec.options, "port", "") for spec in rig.transports.values()]
+    return all(p == "emulated" or p.startswith(EMULATED_SCHEME) for p in ports)
+
+
 def check_live_run(config: BenchConfig, schedule: Schedule, pace: float | None, target: str,
                    controller: str | None, rig: "RigConfig | None", loop: LoopKind | None,
                    duration_s: float | None = None) -> LoopKind | None:
@@ -99,8 +107,8 @@ def check_live_run(config: BenchConfig, schedule: Schedule, pace: float | None, 
     if pace is not None and (isinstance(pace, bool) or not isinstance(pace, (int, float))
                              or not 0 < pace < float("inf")):
         raise ConfigError(f"--pace {pace!r}: expected a finite number > 0 (1.0: wall-clock pace, 0.25: slow motion)")
-    if pace is not None and rig is not None:
-        raise ConfigError("--pace: a rig runs in real time already")
+    if pace is not None and rig is not None and not rig_in_software(rig):
+        raise ConfigError("--pace: a rig runs in real time already (only an emulated rig, --port emulated, is paced)")
     if schedule or pace is not None:
         if loop is LoopKind.COMPILED:
             raise ConfigError("--loop compiled: not available with --schedule or --pace (they run the Python "
@@ -158,8 +166,15 @@ def run_scenario(config: BenchConfig, controller: str | None = None, duration_s:
 
             transport = stack.enter_context(open_rig_transport(rig, config))
             rt = rig.realtime
-            clock = WallClock(config.plant.dt, spin_s=rt.spin_s, policy=rt.overrun_policy, cpu=rt.cpu,
-                              fifo_priority=rt.fifo_priority or None)
+            if transport.virtual_time is not None:   # the rig in software: lockstep, or paced with --pace
+                from hilbench.loop.clock import DrivenClock
+                from hilbench.loop.realtime import PacedClock
+
+                clock = DrivenClock(transport.virtual_time,
+                                    VirtualClock() if pace is None else PacedClock(config.plant.dt, pace))
+            else:
+                clock = WallClock(config.plant.dt, spin_s=rt.spin_s, policy=rt.overrun_policy, cpu=rt.cpu,
+                                  fifo_priority=rt.fifo_priority or None)
             stack.callback(clock.stop)
             info = run_info(config, design, BOARD_CONTROLLER, transport.name, target=RIG_TARGET, rig=rig.name)
         plant = make_plant(config)

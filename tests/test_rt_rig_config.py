@@ -86,7 +86,7 @@ def test_transport_modules_are_imported_lazily():
             "assert not {'serial', 'hilbench.io.serial_shim', 'pymodbus', 'can', 'cantools'} & set(sys.modules), "
             "sorted(sys.modules)")
     subprocess.run([sys.executable, "-c", code], check=True)
-    assert TRANSPORT_KINDS["serial_shim"].factory == "hilbench.io.serial_shim:open_transport"
+    assert TRANSPORT_KINDS["serial_shim"].factory == "hilbench.io.emulated_shim:open_serial_shim"
 
 
 def test_ports_lists_and_probes(capsys):

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 from hilbench.errors import TransportError
 from hilbench.frames import ActuatorFrame, SensorFrame, Telemetry
@@ -19,7 +19,18 @@ from hilbench.protocol.link import LinkCounters
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.rig.schema import TriggerConfig
 
-__all__ = ["ActuatorFrame", "SensorFrame", "Transport", "TransportEvent"]
+__all__ = ["ActuatorFrame", "SensorFrame", "Transport", "TransportEvent", "VirtualTime"]
+
+
+class VirtualTime(Protocol):
+    """The time of a rig that runs in software (an emulated rig, io/emulated_shim.py): the loop's
+    clock drives it instead of the wall clock (loop/clock.py DrivenClock)."""
+
+    def start(self) -> None:
+        """The loop's t = 0 is now (the trigger)."""
+
+    def advance_to(self, t_s: float) -> None:
+        """Run the emulated world on to the loop's time t_s."""
 
 
 @dataclass(frozen=True)
@@ -42,6 +53,8 @@ class Transport(ABC):
     # drive (None: the rig's, or the MCU's own), and the ELF it runs ({"path", "sha256"}).
     trigger: "TriggerConfig | None" = None
     elf_info: dict[str, str] | None = None
+    # A rig in software (--port emulated) keeps its own virtual time, which the loop's clock drives.
+    virtual_time: VirtualTime | None = None
 
     def __init__(self) -> None:
         self._closed = False

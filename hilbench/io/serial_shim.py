@@ -91,10 +91,11 @@ class SerialStream:
             pass
 
 
-def open_link(url: str, baudrate: int) -> RequestLink:
-    """The port opened as a request link, with the bytes already in the line discarded."""
+def open_link(url: str, baudrate: int, clock: Callable[[], float] = time.perf_counter) -> RequestLink:
+    """The port opened as a request link, with the bytes already in the line discarded; `clock`
+    times its deadlines (an emulated rig's port passes its virtual time)."""
     stream = SerialStream(url, baudrate)
-    link = RequestLink(stream)
+    link = RequestLink(stream, clock)
     stream.drain()
     return link
 
@@ -124,11 +125,11 @@ def hello(link: RequestLink, url: str, timeout_s: float) -> sp.HelloReply:
     """Send hello until a reply comes (every 0.1 s, the board may be booting); check what it says.
 
     A refused reply (another major, a field out of range) gets SAFE sent before the error is raised."""
-    deadline = time.perf_counter() + timeout_s
+    deadline = link.clock() + timeout_s
     seqs: list[int] = []
-    while time.perf_counter() < deadline:
+    while link.clock() < deadline:
         seqs.append(link.request(sp.HELLO, sp.pack_hello(0)[3:]))
-        resend = min(deadline, time.perf_counter() + 0.1)
+        resend = min(deadline, link.clock() + 0.1)
         try:
             reply = link.wait(sp.HELLO, seqs, resend, unpack=sp.unpack_hello_reply)
         except ErrorReply as exc:
@@ -157,9 +158,17 @@ def _safe(link: RequestLink, timeout_s: float) -> bool:
     """SAFE, and True if the shim confirmed it within timeout_s (best effort: a broken link is False)."""
     try:
         seq = link.request(sp.SAFE)
-        return link.wait(sp.SAFE, (seq,), time.perf_counter() + timeout_s) is not None
+        return link.wait(sp.SAFE, (seq,), link.clock() + timeout_s) is not None
     except (LinkBroken, ErrorReply):
         return False
+
+
+EMULATED_SCHEME = "emulated://"
+
+
+def is_emulated_port(port: str) -> bool:
+    """`--port emulated` or an emulated:// URL: the rig in software (io/emulated_shim.py)."""
+    return port == "emulated" or port.startswith(EMULATED_SCHEME)
 
 
 CONSOLE_POLL_S = 0.02   # docs/protocol.md 3.4: poll every 20 ms until the answer holds a newline
@@ -171,14 +180,17 @@ class SerialShimTransport(Transport):
     realtime_link = True
 
     def __init__(self, url: str, sensors: SensorsConfig, baudrate: int = 921600, hello_timeout_s: float = 1.0,
-                 reply_timeout_s: float = 0.005, max_missed_replies: int = 20, console_timeout_s: float = 1.0) -> None:
+                 reply_timeout_s: float = 0.005, max_missed_replies: int = 20, console_timeout_s: float = 1.0,
+                 clock: Callable[[], float] = time.perf_counter) -> None:
+        """clock: seconds for every deadline (hello, reply, console); an emulated rig gives its virtual time."""
         super().__init__()
         self.name = f"serial shim {url}"
         self.url = url
         self.reply_timeout_s = reply_timeout_s
         self.max_missed_replies = max_missed_replies
         self.console_timeout_s = console_timeout_s
-        self.link = open_link(url, baudrate)
+        self.link = open_link(url, baudrate, clock)
+        self._now = clock
         self.counters = self.link.counters
         try:
             self.info = hello(self.link, url, hello_timeout_s)
@@ -224,7 +236,7 @@ class SerialShimTransport(Transport):
             flags = sp.DRIVE_PA12_LOW
         body = sp.pack_tick(0, sp.TickRequest(round(frame.t_s * 1e6), count, code, flags))[3:]
         self._seq = self._io(self.link.request, sp.TICK, body)
-        self._sent_at = time.perf_counter()
+        self._sent_at = self._now()
 
     def _keep_telemetry(self, payload: bytes) -> None:
         """A stale TICK reply: the board's task telemetry in it is genuine, only late; keep it."""
@@ -294,11 +306,11 @@ class SerialShimTransport(Transport):
             return "(this shim has no console link: type the command on the board's own terminal)"
         text = (line.rstrip("\r\n") + "\n").encode("ascii", "replace")[:sp.MAX_CONSOLE_BYTES]
         seqs = [self._io(self.link.request, sp.CONSOLE, text)]
-        started = time.perf_counter()
+        started = self._now()
         deadline = started + self.console_timeout_s
         next_poll = started + CONSOLE_POLL_S
         answer = ""
-        while (now := time.perf_counter()) < deadline:
+        while (now := self._now()) < deadline:
             if now >= next_poll:
                 seqs.append(self._io(self.link.request, sp.CONSOLE, b""))   # what the board printed since
                 next_poll = now + CONSOLE_POLL_S
@@ -338,7 +350,9 @@ class SerialShimTransport(Transport):
 def open_transport(options: "SerialShimOptions", config: BenchConfig, signals: frozenset[str] = frozenset(),
                    where: str = "") -> SerialShimTransport:
     """The registry's factory for kind = "serial_shim" (hilbench/rig/registry.py); the shim always
-    sends every signal (a split rig's CompositeTransport takes from it only what it carries)."""
+    sends every signal (a split rig's CompositeTransport takes from it only what it carries).
+    The registry reaches it through io/emulated_shim.py open_serial_shim, which takes port
+    `emulated` itself."""
     return SerialShimTransport(options.port, config.sensors, baudrate=options.baudrate,
                                hello_timeout_s=options.hello_timeout_s, reply_timeout_s=options.reply_timeout_s,
                                max_missed_replies=options.max_missed_replies,

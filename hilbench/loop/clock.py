@@ -8,6 +8,10 @@ from __future__ import annotations
 
 import time
 from abc import ABC, abstractmethod
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from hilbench.io.base import VirtualTime
 
 
 class Clock(ABC):
@@ -46,3 +50,29 @@ class VirtualClock(Clock):
 
 def wall_seconds() -> float:
     return time.perf_counter()
+
+
+class DrivenClock(Clock):
+    """A rig in software (io/base.py VirtualTime, `--port emulated`): each wait runs the emulated
+    world to the tick's instant, then waits as `inner` does (VirtualClock: lockstep, no waiting;
+    loop/realtime.py PacedClock: paced to the wall clock). The world computes the same either way."""
+
+    def __init__(self, world: "VirtualTime", inner: Clock) -> None:
+        self.world, self.inner = world, inner
+        self.realtime = inner.realtime
+
+    def start(self) -> None:
+        self.world.start()
+        self.inner.start()
+
+    def wait_until(self, t_s: float) -> float:
+        self.world.advance_to(t_s)
+        late = self.inner.wait_until(t_s)
+        self.overran, self.missed = self.inner.overran, self.inner.missed
+        return late
+
+    def stop(self) -> None:
+        self.inner.stop()
+
+    def summary(self) -> str:
+        return self.inner.summary()

@@ -117,8 +117,10 @@ class LinkCounters:
 class FramedLink:
     """Payloads over a ByteStream: `send(payload)`, `receive(deadline)` -> the next good payload."""
 
-    def __init__(self, stream: ByteStream) -> None:
+    def __init__(self, stream: ByteStream, clock: Callable[[], float] = time.perf_counter) -> None:
+        """clock: seconds for the deadlines (perf_counter; an emulated rig's virtual time)."""
         self.stream = stream
+        self.clock = clock
         self.decoder = FrameDecoder()
         self._ready: list[bytes] = []
 
@@ -130,9 +132,9 @@ class FramedLink:
         self._ready.extend(self.decoder.feed(data))
 
     def receive(self, deadline: float) -> bytes | None:
-        """The next good payload before `deadline` (perf_counter seconds), or None. LinkBroken if gone."""
+        """The next good payload before `deadline` (the link's clock), or None. LinkBroken if gone."""
         while not self._ready:
-            remaining = deadline - time.perf_counter()
+            remaining = deadline - self.clock()
             if remaining <= 0:
                 return None
             data = self.stream.read(remaining)
@@ -174,8 +176,8 @@ class RequestLink(FramedLink):
     payload (the shim transport keeps the board's telemetry from late replies).
     """
 
-    def __init__(self, stream: ByteStream) -> None:
-        super().__init__(stream)
+    def __init__(self, stream: ByteStream, clock: Callable[[], float] = time.perf_counter) -> None:
+        super().__init__(stream, clock)
         self.counters = LinkCounters(decoder=self.decoder)
         self._seq = 0
         self._sent_at: dict[int, float] = {}
@@ -190,7 +192,7 @@ class RequestLink(FramedLink):
         self._sent_at = {s: t for s, t in self._sent_at.items() if s != seq}
         if len(self._sent_at) > 64:   # forget requests nobody waits for any more
             self._sent_at.pop(next(iter(self._sent_at)))
-        self._sent_at[seq] = time.perf_counter()
+        self._sent_at[seq] = self.clock()
         self.send(sp.pack_empty(kind, seq) + body)
         return seq
 
@@ -228,7 +230,7 @@ class RequestLink(FramedLink):
                     self.counters.malformed += 1
                     continue
             sent = self._sent_at.pop(r_seq, None)
-            rt = time.perf_counter() - sent if sent is not None else 0.0
+            rt = self.clock() - sent if sent is not None else 0.0
             return Reply(r_seq, payload, rt)
         return None
 

@@ -41,7 +41,7 @@ def register_transport(name: str, kind: TransportKind) -> None:
     TRANSPORT_KINDS[name] = kind
 
 
-register_transport("serial_shim", TransportKind(SerialShimOptions, "hilbench.io.serial_shim:open_transport",
+register_transport("serial_shim", TransportKind(SerialShimOptions, "hilbench.io.emulated_shim:open_serial_shim",
                                                 frozenset(SIGNALS), extra="serial"))
 register_transport("modbus", TransportKind(ModbusOptions, "hilbench.io.modbus:open_transport", frozenset(SIGNALS),
                                            extra="modbus", parse=parse_modbus, check=check_modbus))

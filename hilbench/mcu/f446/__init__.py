@@ -58,6 +58,34 @@ def board_elf(config: BenchConfig, design: Design, build_root: Path | None = Non
     return elf
 
 
+def shim_elf(build_root: Path | None = None) -> Path:
+    """The serial shim's ELF (firmware/shim, `make -C firmware/shim`) in the build cache."""
+    import fcntl
+    import shutil
+    import subprocess
+
+    from hilbench.mcu.c_firmware import FIRMWARE_DIR
+    from hilbench.paths import build_dir
+
+    if shutil.which("arm-none-eabi-gcc") is None:
+        raise FirmwareError("arm-none-eabi-gcc: not found on PATH; install gcc-arm-none-eabi and "
+                            "libnewlib-arm-none-eabi to build the serial shim's firmware")
+    out = build_root or build_dir("shim-f446")
+    out.mkdir(parents=True, exist_ok=True)
+    elf = out / "shim.elf"
+    with open(out / ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            done = subprocess.run(["make", "-s", "-C", str(FIRMWARE_DIR / "shim"), f"BUILD={out}", str(elf)],
+                                  capture_output=True, text=True, timeout=300)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            raise FirmwareError(f"{FIRMWARE_DIR / 'shim'}: building the shim firmware failed ({exc})") from exc
+    if done.returncode != 0 or not elf.is_file():
+        tail = "\n".join((done.stdout + done.stderr).strip().splitlines()[-15:])
+        raise FirmwareError(f"{FIRMWARE_DIR / 'shim'}: `make` of the shim failed (exit {done.returncode}):\n{tail}")
+    return elf
+
+
 def elf_path(config: BenchConfig, design: Design) -> Path:
     """The ELF a run uses: f446.elf (relative to the config file), else the board build of this design."""
     if config.f446.elf:
@@ -91,5 +119,5 @@ def make_f446_transport(controller: str, config: BenchConfig, design: Design):  
     return open_f446(config, design)
 
 
-__all__ = ["BOARD_ELF_NAME", "board_elf", "check_elf", "elf_path", "make_f446_transport", "open_f446",
+__all__ = ["BOARD_ELF_NAME", "board_elf", "shim_elf", "check_elf", "elf_path", "make_f446_transport", "open_f446",
            "require_unicorn"]

@@ -28,6 +28,7 @@ import ctypes
 from collections import deque
 from typing import Callable
 
+from hilbench.errors import FirmwareError
 from hilbench.mcu.f446.board import Board
 from hilbench.mcu.f446.clocks import ClockTree
 from hilbench.mcu.f446.elf import FirmwareImage
@@ -162,6 +163,7 @@ class WiredRig:
         self._tx_free_at = 0                   # shim cycle its USART2 receiver is free again
         self._edges_seen = 0
         self.bench_bytes_lost = 0
+        self.dead: str | None = None           # a chip faulted: the rig does not run on
 
     # -- the bench's serial line (the shim's USART2) --
 
@@ -206,10 +208,16 @@ class WiredRig:
     def run_until(self, t_s: float) -> None:
         """Run both chips to `t_s` seconds of virtual time, in slices, the shim first."""
         shim, board = self.shim, self.board
+        if self.dead is not None:
+            raise FirmwareError(f"the emulated rig is stopped: {self.dead}")
         while self.t_s < t_s:
             step = min(t_s, self.t_s + self.slice_s)
-            shim.run_until(shim.cycles_at(step))
-            board.run_until(board.cycles_at(step))
+            for chip, label in ((shim, "shim"), (board, "board")):
+                try:
+                    chip.run_until(chip.cycles_at(step))
+                except FirmwareError as exc:
+                    self.dead = f"{label} ELF {chip.image.path}: {exc}"
+                    raise FirmwareError(self.dead) from exc
             edges = board.encoder_edges
             if edges != self._edges_seen:   # DIR and the wrap's update event of the board's encoder timer
                 old, self._edges_seen = self._edges_seen, edges

@@ -1,0 +1,170 @@
+"""The whole rig in software (issue 13, item 7): the serial shim's ELF and the board's ELF on two
+emulated STM32F446s, wired pin to pin (hilbench/mcu/f446/wired.py), the bench talking the shim
+protocol to the shim's USART (`--port emulated`, configs/rigs/emulated_wires.toml).
+
+The wires one by one (quadrature edges from the shim's TIM2 interrupt counted by the board's
+TIM3 in encoder mode, DAC -> ADC volts both ways, PA12 open drain both ways), then the rig end to
+end through `hilbench run`, and two lockstep runs giving the same recording.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("unicorn", reason="unicorn (pip install 'hilbench[f446]') runs the ELFs")
+pytestmark = pytest.mark.skipif(shutil.which("arm-none-eabi-gcc") is None,
+                                reason="arm-none-eabi-gcc missing: the shim and board ELFs cannot be built")
+
+from hilbench.assemble import run_scenario  # noqa: E402
+from hilbench.cli import main  # noqa: E402
+from hilbench.config import load_config  # noqa: E402
+from hilbench.design import design_from_config  # noqa: E402
+from hilbench.mcu.f446 import board_elf, shim_elf  # noqa: E402
+from hilbench.mcu.f446.elf import load_elf  # noqa: E402
+from hilbench.mcu.f446.rules import RuleChecker  # noqa: E402
+from hilbench.mcu.f446.wired import WiredRig  # noqa: E402
+from hilbench.protocol import shim as sp  # noqa: E402
+from hilbench.protocol.frame import FrameDecoder, encode_frame  # noqa: E402
+from hilbench.rig.load import load_rig  # noqa: E402
+
+RIG = Path(__file__).resolve().parents[1] / "configs" / "rigs" / "emulated_wires.toml"
+VREF = 3.3
+
+
+@pytest.fixture(scope="module")
+def elfs() -> tuple[Path, Path]:
+    config = load_config(None)
+    return shim_elf(), board_elf(config, design_from_config(config))
+
+
+class Bench:
+    """The bench's end of the shim's serial line, by hand: frames in, replies out."""
+
+    def __init__(self, elfs: tuple[Path, Path]) -> None:
+        self.rig = WiredRig(load_elf(elfs[0]), load_elf(elfs[1]), shim_rules=RuleChecker(),
+                            board_rules=RuleChecker())
+        self.decoder = FrameDecoder()
+        self.seq = 0
+        self.rig.run_until(0.01)                       # both booted
+        assert sp.unpack_hello_reply(self.request(sp.pack_hello)).major == sp.PROTOCOL_MAJOR
+
+    def request(self, pack, *args) -> bytes:   # type: ignore[no-untyped-def]
+        self.seq += 1
+        self.rig.write(encode_frame(pack(self.seq, *args)))
+        got = self.decoder.feed(self.rig.read(4096, 0.01))
+        assert got, "no reply from the emulated shim within 10 ms"
+        return got[-1]
+
+    def tick(self, edges: int, pot_code: int, drive_low: bool = False) -> sp.TickReply:
+        flags = sp.DRIVE_PA12_LOW if drive_low else 0
+        reply = self.request(sp.pack_tick, sp.TickRequest(round(self.rig.t_s * 1e6), edges, pot_code, flags))
+        return sp.unpack_tick_reply(reply)
+
+    def run_for(self, seconds: float) -> None:
+        self.rig.run_until(self.rig.t_s + seconds)
+
+
+def enable_board_encoder(board) -> None:   # type: ignore[no-untyped-def]
+    """TIM3 in encoder mode x4 on PA6/PA7 (AF2), as the board firmware sets it at its task start."""
+    gpio, tim = board.gpio[0], board.timers["TIM3"]
+    rcc = board.rcc
+    rcc.value[rcc.ENABLE_OFFSETS["APB1ENR"]] |= 1 << 1
+    rcc.value[rcc.ENABLE_OFFSETS["AHB1ENR"]] |= 1
+    gpio.bus_write(0x00, 4, gpio.value[0x00] & ~(0xF << 12) | (0b1010 << 12))
+    gpio.bus_write(0x20, 4, gpio.value[0x20] & ~(0xFF << 24) | (0x22 << 24))
+    tim.bus_write(0x08, 4, 3)          # SMS = 011: x4
+    tim.bus_write(0x2C, 4, 0xFFFF)
+    tim.bus_write(0x00, 4, 1)
+
+
+def test_quadrature_edges_from_the_shims_tim2_are_counted_by_the_boards_tim3(elfs):
+    bench = Bench(elfs)
+    board, shim = bench.rig.board, bench.rig.shim
+    enable_board_encoder(board)
+    tim3 = board.timers["TIM3"]
+    start = tim3.cnt_now()
+    for edges in (40, 120, 250, 180, 60):            # forward, then back
+        bench.tick(edges, 2048)
+        bench.run_for(0.002)                         # 200 kHz: 130 edges take 0.65 ms
+        assert (tim3.cnt_now() - start) % 0x10000 == edges, edges
+    assert shim.wires.qw_edges == 60 and shim.wires.qw_glitches == 0
+    assert tim3.value[0x00] >> 4 & 1                 # DIR: counting down after the way back
+    assert shim.nvic.entries[16 + 28] > 1000         # the edges came from the shim's TIM2 interrupt
+    assert bench.tick(60, 2048).encoder_out == 60
+
+
+def test_the_shims_dac_drives_the_boards_pot_pin_and_the_boards_dac_the_shims_adc(elfs):
+    bench = Bench(elfs)
+    board, shim = bench.rig.board, bench.rig.shim
+    bench.tick(0, 1000)
+    bench.run_for(0.001)
+    assert board.analog_volts(0, "PA0", board.cycles) == pytest.approx(1000 / 4095 * VREF, abs=1e-9)
+    bench.tick(0, 3000)
+    bench.run_for(0.001)
+    assert board.analog_volts(0, "PA0", board.cycles) == pytest.approx(3000 / 4095 * VREF, abs=1e-9)
+    # The board's DAC: its firmware's boot value, read back by the shim's ADC in the reply.
+    volts = board.dac_volts()
+    reply = bench.tick(0, 3000)
+    assert reply.dac_code == round(volts / VREF * 4095)
+    board.dac.bus_write(0x08, 4, 3500)               # DHR12R1: the board writes another code
+    bench.run_for(0.001)
+    assert bench.tick(0, 3000).dac_code == 3500
+    assert not shim.rules.warnings and not board.rules.warnings
+
+
+def test_pa12_is_open_drain_both_ways_with_its_pull_up(elfs):
+    bench = Bench(elfs)
+    board = bench.rig.board
+    reply = bench.tick(0, 2048)
+    assert reply.flags & sp.PA12_HIGH and not board.trigger_level_low()     # released: the pull-up
+    bench.tick(0, 2048, drive_low=True)
+    bench.run_for(0.0005)
+    assert board.trigger_level_low()                                       # the shim pulls it low
+    bench.tick(0, 2048, drive_low=False)
+    bench.run_for(0.0005)
+    assert not board.trigger_level_low()
+    gpio = board.gpio[0]                                                    # the board pulls it low
+    gpio.bus_write(0x04, 4, gpio.value[0x04] | 1 << 12)                     # open drain
+    gpio.bus_write(0x14, 4, gpio.value[0x14] & ~(1 << 12))
+    gpio.bus_write(0x00, 4, gpio.value[0x00] & ~(3 << 24) | 1 << 24)
+    bench.run_for(0.0005)
+    assert not bench.tick(0, 2048).flags & sp.PA12_HIGH
+    gpio.bus_write(0x14, 4, gpio.value[0x14] | 1 << 12)                     # released again
+    bench.run_for(0.0005)
+    assert bench.tick(0, 2048).flags & sp.PA12_HIGH
+
+
+def run_wired(duration_s: float):   # type: ignore[no-untyped-def]
+    config = load_config(None)
+    return run_scenario(config, rig=load_rig(RIG), duration_s=duration_s)
+
+
+def test_the_wired_rig_runs_the_scenario_end_to_end(elfs):
+    result = run_wired(3.0)
+    assert result.verdict.passed, result.verdict.report()
+    plant = result.memory.columns("plant")
+    assert np.abs(plant["encoder_count"]).max() > 10            # the cart moved: the shim drove edges
+    dac = plant["dac_volts"]
+    assert dac.std() > 0.01 and np.all((dac >= 0) & (dac <= VREF))   # the board's DAC, read back by the shim
+    assert plant["reply_missed"].sum() == 0
+    assert result.verdict.extra["elf"]["shim_sha256"]
+
+
+def test_two_lockstep_runs_of_the_wired_rig_record_the_same(elfs):
+    first, second = run_wired(1.0), run_wired(1.0)
+    a, b = first.memory.columns("plant"), second.memory.columns("plant")
+    for name in a:
+        assert np.array_equal(a[name], b[name], equal_nan=True), name
+
+
+def test_port_emulated_on_the_serial_shim_rig_and_pace(elfs, capsys):
+    serial_shim = RIG.with_name("serial_shim.toml")
+    code = main(["run", "--rig", str(serial_shim), "--port", "emulated", "--duration", "0.5", "--pace", "1",
+                 "--no-log"])
+    out = capsys.readouterr()
+    assert code == 0, out.out + out.err
+    assert "emulated rig" in out.out + out.err
