@@ -32,7 +32,7 @@ LOOP_SLOTS, LOOP_WORDS = 8, 17 + 33
 
 class LoopInfo(ctypes.Structure):
     _fields_ = [("addr", ctypes.c_uint32), ("verifying", ctypes.c_uint32), ("checked", ctypes.c_uint32),
-                ("pad", ctypes.c_uint32), ("last_visit", ctypes.c_uint64),
+                ("cached_at", ctypes.c_uint32), ("last_visit", ctypes.c_uint64),
                 ("period", ctypes.c_uint64), ("since", ctypes.c_uint64), ("changes_at", ctypes.c_uint64),
                 ("regs", ctypes.c_uint32 * LOOP_WORDS)]
 
@@ -69,6 +69,10 @@ class Wires(ctypes.Structure):
                 ("ft_sr", ctypes.c_uint32 * FT_SLOTS), ("ft_irq", ctypes.c_int32 * FT_SLOTS),
                 ("ft_uif", ctypes.c_uint32 * FT_SLOTS), ("ft_uie", ctypes.c_uint32 * FT_SLOTS),
                 ("ft_pad", ctypes.c_uint32), ("ft_updates", ctypes.c_uint64 * FT_SLOTS),
+                ("ft_cnt", ctypes.c_uint32 * FT_SLOTS), ("ft_cnt0", ctypes.c_uint32 * FT_SLOTS),
+                ("ft_c0", ctypes.c_uint64 * FT_SLOTS), ("ft_num", ctypes.c_uint64 * FT_SLOTS),
+                ("ft_den", ctypes.c_uint64 * FT_SLOTS), ("ft_div", ctypes.c_uint64 * FT_SLOTS),
+                ("ft_mod", ctypes.c_uint64 * FT_SLOTS),
                 ("fast_writes", ctypes.c_uint64), ("qw_bsrr", ctypes.c_uint32), ("qw_a", ctypes.c_uint32),
                 ("qw_b", ctypes.c_uint32), ("qw_odr", ctypes.c_uint32), ("qw_enabled", ctypes.c_int32),
                 ("qw_pad", ctypes.c_int32), ("qw_edges", ctypes.c_int64), ("qw_glitches", ctypes.c_uint64),

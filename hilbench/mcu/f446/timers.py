@@ -92,6 +92,11 @@ class Timer(Peripheral):
         wires.ft_uie[k] = self.value[0x0C] & 1
         wires.ft_irq[k] = self.irq
         wires.ft_sr[k] = self.base + 0x10 - 0x4000_0000
+        # CNT as cnt_now() computes it, from the anchors (they stay put while C has the timer).
+        wires.ft_cnt[k] = self.base + 0x24 - 0x4000_0000
+        wires.ft_cnt0[k], wires.ft_c0[k] = self.cnt0, self.c0
+        wires.ft_num[k], wires.ft_den[k] = tree.tim_apb1_hz, tree.hclk_hz
+        wires.ft_div[k], wires.ft_mod[k] = self.psc_active + 1, self.arr_active + 1
         slot = FAST_RAISE_SLOTS[k]
         wires.raise_ft[slot] = k
         self._fast_period, self._fast_updates = period, wires.ft_updates[k]

@@ -123,11 +123,15 @@ class WiredChip(Board):
 
 
 def _deliver(receiver: WiredChip, usart_name: str, sender: WiredChip) -> Callable[[int], None]:
-    """A character out of `sender` arrives at `receiver`'s USART at the time its stop bit left."""
+    """A character out of `sender` arrives at `receiver`'s USART at the time its stop bit left, or,
+    if the receiver already ran past that (it is ahead by up to a slice), now: one character time
+    after the previous one at the least, so none overruns the other on the way."""
     usart = receiver.usarts[usart_name]
+    last = [-1 << 62]
 
     def on_byte(byte: int) -> None:
-        at = receiver.cycles_at(sender.now_s)
+        at = max(receiver.cycles_at(sender.now_s), receiver.cycles, last[0] + usart.char_cycles())
+        last[0] = at
         if at <= receiver.cycles:
             usart.receive(byte)
         else:

@@ -44,7 +44,7 @@ typedef struct {
     uint32_t addr;          /* loop head (a block reached by a backward jump) | 1 when used */
     uint32_t verifying;
     uint32_t checked;       /* regs hold the registers of the previous visit */
-    uint32_t pad;
+    uint32_t cached_at;     /* hb_wires.cached_reads (low 32 bits) at the last visit */
     uint64_t last_visit;    /* cycle of the last visit */
     uint64_t period;        /* cycles between the last two visits */
     uint64_t since;         /* first visit of this run of equal periods */
@@ -117,6 +117,10 @@ typedef struct hb_wires {
     uint32_t ft_uie[FT_SLOTS];
     uint32_t ft_pad;
     uint64_t ft_updates[FT_SLOTS];
+    uint32_t ft_cnt[FT_SLOTS];    /* region offset of its CNT: read here as the counter runs */
+    uint32_t ft_cnt0[FT_SLOTS];   /* CNT = (cnt0 + ((cycles - c0) * num / den) / div) % mod */
+    uint64_t ft_c0[FT_SLOTS];
+    uint64_t ft_num[FT_SLOTS], ft_den[FT_SLOTS], ft_div[FT_SLOTS], ft_mod[FT_SLOTS];
     uint64_t fast_writes;         /* accesses handled here, not in Python */
     uint32_t qw_bsrr;             /* region offset of the port's BSRR, 0: no quadrature output */
     uint32_t qw_a, qw_b;          /* the two lines' pin bits */
@@ -635,6 +639,11 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
     }
     const uint64_t period = now - l->last_visit;
     l->last_visit = now;
+    /* An iteration that polled a register the read cache answered is a likely busy wait (a TXE
+     * poll, which the shim's 200 kHz interrupt cuts into every few hundred cycles): look at once. */
+    const uint32_t cached = st->wires ? (uint32_t)st->wires->cached_reads : 0u;
+    const int polled = cached != l->cached_at;
+    l->cached_at = cached;
     if (period != l->period || period == 0) {
         l->period = period;
         l->since = now;
@@ -642,7 +651,7 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
         if (l->verifying) { l->verifying = 0; st->n_verifying--; }
         return;
     }
-    if (now - l->since < LOOP_WATCH_CYCLES + LOOP_WATCH_ITERATIONS * period) return;
+    if (!polled && now - l->since < LOOP_WATCH_CYCLES + LOOP_WATCH_ITERATIONS * period) return;
     uint32_t regs[LOOP_REGS + FP_REGS];
     read_loop_regs(uc, regs);
     if (!l->checked) {              /* the first look: the next visit compares with it */
@@ -726,8 +735,10 @@ int hb_attach(uc_engine *uc, hb_state *st)
  * - a read cache (RC_SLOTS words): a register whose value a Python model knows cannot change
  *   before a cycle unless Python itself runs (a USART's SR while a character shifts out) is
  *   answered here until then, and does not count as a change for the busy-wait check, so a loop
- *   polling TXE is skipped to the cycle the flag rises. Any access that reaches Python, and every
- *   new CPU run, empties the cache.
+ *   polling TXE is skipped to the cycle the flag rises. An access to the same peripheral that
+ *   reaches Python, and every new CPU run, forgets the entry.
+ * - a fast timer's CNT is read here too, from the anchors Python hands over (the counter runs
+ *   on from cnt0 at cycle c0): the serial shim reads its microsecond timer after every interrupt.
  */
 
 
@@ -786,20 +797,36 @@ int64_t hb_qw_edges_at(const hb_wires *w, uint64_t cycle)
     return w->qw_count[lo & (QW_RING - 1u)];
 }
 
+/* An access that reaches Python may change its own peripheral (1 KB block) only. */
+static void forget_block(hb_wires *w, uint32_t offset)
+{
+    for (int k = 0; k < RC_SLOTS; ++k) {
+        if ((w->rc_addr[k] >> 10) == (offset >> 10)) w->rc_gen[k] = w->gen - 1u;
+    }
+}
+
 static uint64_t wired_read(uc_engine *uc, uint64_t offset, unsigned size, void *user)
 {
     hb_state *st = (hb_state *)user;
     hb_wires *w = st->wires;
     const uint32_t word = (uint32_t)offset & ~3u;
+    const uint32_t bytes = size >= 4 ? 0xFFFFFFFFu : ((1u << (8u * size)) - 1u);
     for (int k = 0; k < RC_SLOTS; ++k) {
         if (w->rc_gen[k] == w->gen && w->rc_addr[k] == word && st->cycles < w->rc_until[k]) {
-            const uint32_t bytes = size >= 4 ? 0xFFFFFFFFu : ((1u << (8u * size)) - 1u);
             w->cached_reads++;
             return (w->rc_value[k] >> (8u * (offset & 3u))) & bytes;
         }
     }
-    w->gen++;          /* Python may change anything: forget the cache */
-    st->changes++;
+    st->changes++;     /* time-dependent or from Python: not a pure busy wait */
+    for (int k = 0; k < FT_SLOTS; ++k) {
+        if (w->ft_sr[k] && word == w->ft_cnt[k] && st->cycles >= w->ft_c0[k]) {
+            const unsigned __int128 ticks = (unsigned __int128)(st->cycles - w->ft_c0[k]) * w->ft_num[k] / w->ft_den[k];
+            const uint64_t cnt = (uint64_t)((w->ft_cnt0[k] + ticks / w->ft_div[k]) % w->ft_mod[k]);
+            w->fast_writes++;
+            return (cnt >> (8u * (offset & 3u))) & bytes;
+        }
+    }
+    forget_block(w, word);   /* Python may change this peripheral: forget what is cached of it */
     return w->py_read(uc, offset, size, NULL);
 }
 
@@ -823,10 +850,10 @@ static void wired_write(uc_engine *uc, uint64_t offset, unsigned size, uint64_t 
         if (set | reset) hb_qw_set(st, (w->qw_odr & ~reset) | set);
         const uint32_t rest = v & ~(mask | mask << 16);
         w->fast_writes++;
-        if (rest) { w->gen++; w->py_write(uc, w->qw_bsrr, 4, rest, NULL); }
+        if (rest) { forget_block(w, w->qw_bsrr); w->py_write(uc, w->qw_bsrr, 4, rest, NULL); }
         return;
     }
-    w->gen++;
+    forget_block(w, (uint32_t)offset);
     w->py_write(uc, offset, size, value, NULL);
 }
 
