@@ -8,6 +8,15 @@ of the run (what the run cost on a loaded machine), then the firmware's own DWT 
 control step (p50, max; instruction-count time, deterministic) and the rule-check warnings.
 
     .venv/bin/python tools/bench_f446.py [--rounds 3] [--duration 30]
+
+With --wired it measures the whole rig in software instead (`--rig configs/rigs/emulated_wires.toml`,
+the shim's ELF and the board's ELF on two emulated F446s; the issue's aim is >= 1x real time):
+first the shim's ELF alone with its 200 kHz TIM2 quadrature interrupt, once with the update
+interrupt path in Python (timer events, Python MMIO for TIM2_SR and GPIOB_BSRR, as before the C
+fast paths) and once with the C fast paths, side by side; then the wired rig running the
+default scenario for --duration seconds (default 5), with the TIM2 interrupts handled per wall second.
+
+    .venv/bin/python tools/bench_f446.py --wired [--rounds 3] [--duration 5]
 """
 
 from __future__ import annotations
@@ -27,11 +36,93 @@ from hilbench.config import load_config  # noqa: E402
 from hilbench.design import design_from_config  # noqa: E402
 
 
+def shim_alone(elf: Path, seconds: float, fast: bool) -> tuple[float, float, int]:
+    """The shim's ELF alone for `seconds` after its boot: (wall s, CPU s, TIM2 interrupts taken)."""
+    from hilbench.mcu.f446.board import Board
+    from hilbench.mcu.f446.elf import load_elf
+    from hilbench.mcu.f446.rules import RuleChecker
+    from hilbench.mcu.f446.timers import Timer
+
+    enter_fast = Timer._enter_fast
+    if not fast:   # the update interrupt path as before the C fast paths: Python events and MMIO
+        Timer._enter_fast = lambda self, first_cycle: False   # type: ignore[method-assign]
+    try:
+        board = Board(load_elf(elf), rules=RuleChecker())
+        if fast:
+            board.gpio[1].wire_quadrature(6, 7)   # type: ignore[attr-defined]
+        board.run_until(round(0.005 * 168e6))
+        before = board.nvic.entries.get(16 + 28, 0)
+        w0, c0 = time.perf_counter(), time.process_time()
+        board.run_until(board.cycles + round(seconds * 168e6))
+        return time.perf_counter() - w0, time.process_time() - c0, board.nvic.entries.get(16 + 28, 0) - before
+    finally:
+        Timer._enter_fast = enter_fast   # type: ignore[method-assign]
+
+
+def wired(args: argparse.Namespace) -> int:
+    from hilbench.mcu.f446 import shim_elf
+    from hilbench.mcu.f446.wired import WiredRig
+    from hilbench.rig.load import load_rig
+
+    elf = shim_elf()
+    seconds = 0.05
+    rows: dict[bool, list[tuple[float, float, int]]] = {False: [], True: []}
+    for _ in range(args.rounds):
+        for fast in (False, True):
+            rows[fast].append(shim_alone(elf, seconds, fast))
+    print(f"shim ELF alone, {seconds:g} s simulated after boot, {args.rounds} rounds (median):")
+    for fast, label in ((False, "TIM2 path in Python (before)"), (True, "TIM2 path in the C hook (after)")):
+        w = statistics.median(r[0] for r in rows[fast])
+        c = statistics.median(r[1] for r in rows[fast])
+        n = rows[fast][0][2]
+        print(f"  {label:32s} {n / seconds / 1e3:5.0f} k TIM2 interrupts/s simulated; wall {seconds / w:5.2f}x real "
+              f"time ({n / w / 1e3:6.1f} k interrupts per wall s); CPU {seconds / c:5.2f}x real time")
+    config = load_config(None)
+    rig = load_rig(Path(__file__).resolve().parents[1] / "configs" / "rigs" / "emulated_wires.toml")
+    duration = args.duration or 5.0
+    run_scenario(config, rig=rig, duration_s=0.1)   # build both ELFs and the C hook first
+    results = []
+    captured: list[WiredRig] = []
+    init = WiredRig.__init__
+
+    def keep(self: WiredRig, *a: object, **k: object) -> None:
+        init(self, *a, **k)   # type: ignore[arg-type]
+        captured.append(self)
+    WiredRig.__init__ = keep   # type: ignore[method-assign]
+    try:
+        for _ in range(args.rounds):
+            w0, c0 = time.perf_counter(), time.process_time()
+            result = run_scenario(config, rig=rig, duration_s=duration)
+            results.append((time.perf_counter() - w0, time.process_time() - c0, result))
+            assert result.verdict.passed, result.verdict.report()
+    finally:
+        WiredRig.__init__ = init   # type: ignore[method-assign]
+    w = statistics.median(r[0] for r in results)
+    c = statistics.median(r[1] for r in results)
+    rig_run = captured[-1]
+    interrupts = rig_run.shim.nvic.entries.get(16 + 28, 0)
+    print(f"wired rig (shim ELF + board ELF, lockstep), default scenario {duration:g} s simulated, {args.rounds} rounds "
+          f"(median):")
+    print(f"  wall {w:6.2f} s = {duration / w:5.2f}x real time; CPU {c:6.2f} s = {duration / c:5.2f}x real time per CPU "
+          f"second")
+    print(f"  shim TIM2 interrupts {interrupts} ({interrupts / rig_run.t_s / 1e3:.0f} k/s simulated, "
+          f"{interrupts / w / 1e3:.0f} k per wall s), quadrature edges {rig_run.shim.wires.qw_edges}, glitches "
+          f"{rig_run.shim.wires.qw_glitches}")
+    warnings = [e.message for e in results[-1][2].memory.events if e.kind == "warning"]
+    print(f"  rule-check warnings of the two ELFs: {len(warnings)}")
+    for message in warnings:
+        print(f"    {message}")
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--duration", type=float, default=None, help="simulated seconds (default: the scenario's)")
+    parser.add_argument("--wired", action="store_true", help="the wired rig (shim ELF + board ELF) instead")
     args = parser.parse_args()
+    if args.wired:
+        return wired(args)
     config = load_config(None)
     design = design_from_config(config)
     duration = args.duration or config.scenario.duration

@@ -78,7 +78,9 @@ class Wires(ctypes.Structure):
                 ("qw_pad", ctypes.c_int32), ("qw_edges", ctypes.c_int64), ("qw_glitches", ctypes.c_uint64),
                 ("qw_n", ctypes.c_uint64), ("rc_addr", ctypes.c_uint32 * RC_SLOTS),
                 ("rc_value", ctypes.c_uint32 * RC_SLOTS), ("rc_until", ctypes.c_uint64 * RC_SLOTS),
-                ("rc_gen", ctypes.c_uint64 * RC_SLOTS), ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
+                ("rc_gen", ctypes.c_uint64 * RC_SLOTS), ("rc_value2", ctypes.c_uint32 * RC_SLOTS),
+                ("rc_pad2", ctypes.c_uint32 * RC_SLOTS), ("rc_until2", ctypes.c_uint64 * RC_SLOTS),
+                ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
                 ("ram_live_end", ctypes.c_uint32), ("rc_pad", ctypes.c_uint32), ("qw_at", ctypes.c_uint64 * QW_RING),
                 ("qw_count", ctypes.c_int64 * QW_RING)]
 

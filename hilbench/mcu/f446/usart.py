@@ -45,6 +45,7 @@ class USART(Peripheral):
         self.on_tx: Callable[[int], None] | None = None
         self.tx_bytes = 0
         self.rx_lost = 0
+        self._rc: tuple | None = None   # type: ignore[type-arg]   # the C read cache's arrays (native.Wires)
 
     # -- timing --
 
@@ -157,14 +158,28 @@ class USART(Peripheral):
         if self.catch_up():
             self._irq()
         self.sr_read = True
-        # Until the character in the shift register is out (or for ever if none is), only Python can
-        # change SR: the C hook answers the next reads itself (a TXE polling loop is then skipped).
-        wires = self.board.wires
-        wires.rc_addr[self.slot] = self.base + 0x00 - 0x4000_0000
-        wires.rc_value[self.slot] = self.value[0x00]
-        wires.rc_until[self.slot] = self.shift_end if self.shifting is not None else NO_EXPIRY
-        wires.rc_gen[self.slot] = wires.gen
+        self._cache_sr()
         return self.value[0x00]
+
+    def _cache_sr(self) -> None:
+        """Until the character in the shift register is out (or for ever if none is), only Python can
+        change SR: the C hook answers the next reads itself (a TXE polling loop is then skipped).
+        Only once SR was read since the last DR access: a cached read skips `sr_read`."""
+        if not self.sr_read:
+            return
+        wires, slot, sr = self.board.wires, self.slot, self.value[0x00]
+        if self._rc is None:
+            self._rc = (wires.rc_addr, wires.rc_value, wires.rc_until, wires.rc_value2, wires.rc_until2, wires.rc_gen)
+        addr, value, until, value2, until2, gen = self._rc
+        addr[slot] = self.base - 0x4000_0000
+        value[slot] = sr
+        if self.shifting is None:
+            until[slot] = until2[slot] = NO_EXPIRY
+        elif self.holding is not None:   # then the held character moves on: TXE, for one character time
+            until[slot], value2[slot], until2[slot] = self.shift_end, sr | TXE, self.shift_end + self.char_cycles()
+        else:                            # then the last character is out: TC
+            until[slot], value2[slot], until2[slot] = self.shift_end, sr | TC, NO_EXPIRY
+        gen[slot] = wires.gen
 
     def read_DR(self) -> int:
         sr = self.value[0x00] & ~RXNE
@@ -198,6 +213,7 @@ class USART(Peripheral):
             self.holding = byte
             self.value[0x00] &= ~TXE
         self._irq()
+        self._cache_sr()   # the TXE poll for the next character reads it
 
     def write_CR1(self, value: int) -> None:
         self.catch_up()

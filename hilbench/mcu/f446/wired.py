@@ -36,7 +36,7 @@ from hilbench.mcu.f446.gpio import parse_pin
 from hilbench.mcu.f446.native import library
 from hilbench.mcu.f446.rules import RuleChecker
 
-SLICE_S = 50e-6            # the chips take turns this often: the board -> shim wires' latency bound
+SLICE_S = 200e-6           # the chips take turns this often: the board -> shim wires' latency bound
 SHIM_QUAD_PINS = ("PB6", "PB7")
 SHIM_TRIGGER_PIN = "PB8"
 SHIM_BENCH_USART = "USART2"   # the ST-Link virtual COM port: the bench's end

@@ -134,6 +134,9 @@ typedef struct hb_wires {
     uint32_t rc_value[RC_SLOTS];  /* the word it reads */
     uint64_t rc_until[RC_SLOTS];  /* valid while cycles < this, in the generation rc_gen */
     uint64_t rc_gen[RC_SLOTS];
+    uint32_t rc_value2[RC_SLOTS]; /* then this word, while cycles < rc_until2 (the next flag change */
+    uint32_t rc_pad2[RC_SLOTS];   /* Python already knows: TXE when the character in DR moves on) */
+    uint64_t rc_until2[RC_SLOTS];
     uint64_t gen;                 /* bumped by Python before each CPU run: the caches start empty */
     uint64_t cached_reads;
     uint32_t ram_live_end;        /* busy-wait check: SRAM offset where .bss ends (0: compare all of SRAM) */
@@ -681,7 +684,9 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
         if (st->wires) {
             const hb_wires *w = st->wires;
             for (int k = 0; k < RC_SLOTS; ++k) {
-                if (w->rc_gen[k] == w->gen && w->rc_until[k] > now && w->rc_until[k] < wake) wake = w->rc_until[k];
+                if (w->rc_gen[k] != w->gen) continue;
+                const uint64_t change = w->rc_until[k] > now ? w->rc_until[k] : w->rc_until2[k];
+                if (change > now && change < wake) wake = change;
             }
         }
         if (wake > now + period) {
@@ -812,9 +817,15 @@ static uint64_t wired_read(uc_engine *uc, uint64_t offset, unsigned size, void *
     const uint32_t word = (uint32_t)offset & ~3u;
     const uint32_t bytes = size >= 4 ? 0xFFFFFFFFu : ((1u << (8u * size)) - 1u);
     for (int k = 0; k < RC_SLOTS; ++k) {
-        if (w->rc_gen[k] == w->gen && w->rc_addr[k] == word && st->cycles < w->rc_until[k]) {
-            w->cached_reads++;
-            return (w->rc_value[k] >> (8u * (offset & 3u))) & bytes;
+        if (w->rc_gen[k] == w->gen && w->rc_addr[k] == word) {
+            if (st->cycles < w->rc_until[k]) {
+                w->cached_reads++;
+                return (w->rc_value[k] >> (8u * (offset & 3u))) & bytes;
+            }
+            if (st->cycles < w->rc_until2[k]) {
+                w->cached_reads++;
+                return (w->rc_value2[k] >> (8u * (offset & 3u))) & bytes;
+            }
         }
     }
     st->changes++;     /* time-dependent or from Python: not a pure busy wait */
