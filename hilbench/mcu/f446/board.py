@@ -484,6 +484,7 @@ class Board:
             elif stop == StopReason.SLEEP:
                 self.sleeping = True
         for usart in self.usarts.values():
+            usart.rx_catch_up()
             usart.catch_up()
 
     @property

@@ -59,7 +59,7 @@ class HookState(ctypes.Structure):
                 ("cache", BlockInfo * CACHE_SLOTS), ("wires", ctypes.c_void_p)]
 
 
-FT_SLOTS, QW_RING, RC_SLOTS = 2, 8192, 4
+FT_SLOTS, QW_RING, RC_SLOTS, RC_STAGES = 2, 8192, 4, 4
 
 
 class Wires(ctypes.Structure):
@@ -77,10 +77,9 @@ class Wires(ctypes.Structure):
                 ("qw_b", ctypes.c_uint32), ("qw_odr", ctypes.c_uint32), ("qw_enabled", ctypes.c_int32),
                 ("qw_pad", ctypes.c_int32), ("qw_edges", ctypes.c_int64), ("qw_glitches", ctypes.c_uint64),
                 ("qw_n", ctypes.c_uint64), ("rc_addr", ctypes.c_uint32 * RC_SLOTS),
-                ("rc_value", ctypes.c_uint32 * RC_SLOTS), ("rc_until", ctypes.c_uint64 * RC_SLOTS),
-                ("rc_gen", ctypes.c_uint64 * RC_SLOTS), ("rc_value2", ctypes.c_uint32 * RC_SLOTS),
-                ("rc_pad2", ctypes.c_uint32 * RC_SLOTS), ("rc_until2", ctypes.c_uint64 * RC_SLOTS),
-                ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
+                ("rc_seen", ctypes.c_uint32 * RC_SLOTS), ("rc_gen", ctypes.c_uint64 * RC_SLOTS),
+                ("rc_value", (ctypes.c_uint32 * RC_STAGES) * RC_SLOTS),
+                ("rc_until", (ctypes.c_uint64 * RC_STAGES) * RC_SLOTS), ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
                 ("ram_live_end", ctypes.c_uint32), ("rc_pad", ctypes.c_uint32), ("qw_at", ctypes.c_uint64 * QW_RING),
                 ("qw_count", ctypes.c_int64 * QW_RING)]
 

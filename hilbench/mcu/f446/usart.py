@@ -9,17 +9,22 @@ TXEIE & TXE, TCIE & TC, RXNEIE & (RXNE | ORE), IDLEIE & IDLE, PEIE & PE.
 Transmission is computed when looked at (a register access, the end of a plant step): the
 characters whose stop bit has passed are sent then, in order. The one future event that
 matters to the CPU, the interrupt line rising when the character in the shift register is out,
-is handed to the C hook, which raises it at its cycle without stopping the CPU.
+is handed to the C hook, which raises it at its cycle without stopping the CPU. Characters that
+another emulated chip sends (`receive_at`, the wired rig) are taken in the same way, when looked
+at, with the RXNE interrupt raised by the C hook at their stop bit.
 """
 
 from __future__ import annotations
 
+import itertools
+from collections import deque
 from typing import Callable
 
 from hilbench.mcu.f446.bus import Peripheral, Reg
 from hilbench.mcu.f446.rules import RuleId
 
 NO_EXPIRY = 0xFFFF_FFFF_FFFF_FFFF
+RC_STAGES = 4   # native.RC_STAGES
 PE, FE, NF, ORE, IDLE, RXNE, TC, TXE = (1 << i for i in range(8))
 UE, M, PCE, TXEIE, TCIE, RXNEIE, IDLEIE, TE, RE, PEIE = 1 << 13, 1 << 12, 1 << 10, 1 << 7, 1 << 6, 1 << 5, 1 << 4, \
     1 << 3, 1 << 2, 1 << 8
@@ -45,6 +50,7 @@ class USART(Peripheral):
         self.on_tx: Callable[[int], None] | None = None
         self.tx_bytes = 0
         self.rx_lost = 0
+        self.rx_queue: deque[tuple[int, int]] = deque()   # (cycle, byte) on the way in (receive_at)
         self._rc: tuple | None = None   # type: ignore[type-arg]   # the C read cache's arrays (native.Wires)
 
     # -- timing --
@@ -110,8 +116,33 @@ class USART(Peripheral):
 
     # -- RX (the bench side) --
 
+    def receive_at(self, cycle: int, byte: int) -> None:
+        """A character whose stop bit arrives at `cycle` (now or later; after the ones already on
+        the way): taken in when the firmware looks (a register access, the end of a run), and its
+        RXNE interrupt raised by the C hook at its cycle, so the CPU does not stop for it."""
+        self.rx_queue.append((cycle, byte))
+        if len(self.rx_queue) == 1:   # the first on the way: SR changes and the line rises at its cycle
+            wires = self.board.wires
+            wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR did not know of it
+            self._irq()
+
+    def rx_catch_up(self) -> bool:
+        """Take in the characters on the way whose stop bit has passed; True if any was."""
+        queue = self.rx_queue
+        if not queue or queue[0][0] > self.board.hook_state.cycles:
+            return False
+        now = self.board.hook_state.cycles
+        while queue and queue[0][0] <= now:
+            self._arrive(queue.popleft()[1])
+        self._irq()
+        return True
+
     def receive(self, byte: int) -> None:
         """A character's stop bit arrived from the bench."""
+        self._arrive(byte)
+        self._irq()
+
+    def _arrive(self, byte: int) -> None:
         if not self.ready(RE):
             self.rx_lost += 1
             self.board.rules.violate(RuleId.USAGE, f"{self.name}: a character arrived with the receiver off "
@@ -124,7 +155,6 @@ class USART(Peripheral):
         else:
             self.rx_data = byte
             self.value[0x00] = sr | RXNE
-        self._irq()
 
     # -- registers --
 
@@ -150,11 +180,15 @@ class USART(Peripheral):
                     raise_at = self.shift_end + self.char_cycles()
             elif self._line(sr | TC, cr1):
                 raise_at = self.shift_end
+        if not line and self.rx_queue and self._line(sr | RXNE, cr1):
+            arrives = self.rx_queue[0][0]   # the next character on the way from the wire
+            raise_at = arrives if raise_at is None else min(raise_at, arrives)
         if raise_at != self._raise_at:
             self._raise_at = raise_at
             nvic.schedule_raise(self.slot, self.irq if raise_at is not None else -1, raise_at or 0)
 
     def read_SR(self) -> int:
+        self.rx_catch_up()
         if self.catch_up():
             self._irq()
         self.sr_read = True
@@ -162,35 +196,57 @@ class USART(Peripheral):
         return self.value[0x00]
 
     def _cache_sr(self) -> None:
-        """Until the character in the shift register is out (or for ever if none is), only Python can
-        change SR: the C hook answers the next reads itself (a TXE polling loop is then skipped).
-        Only once SR was read since the last DR access: a cached read skips `sr_read`."""
-        if not self.sr_read:
-            return
-        wires, slot, sr = self.board.wires, self.slot, self.value[0x00]
+        """Hand SR's timeline to the C read cache: only Python (an access, an event) changes SR
+        otherwise, and what time changes is known now: TXE when the held character moves on, TC
+        when the last is out, RXNE (then ORE) when the characters on the way arrive. A TXE or RXNE
+        polling loop is then skipped to the change, and an interrupt handler's SR read costs no
+        Python call. A cached read marks SR as read (`rc_seen`), as the ORE/TC clear sequence needs."""
+        wires, slot = self.board.wires, self.slot
         if self._rc is None:
-            self._rc = (wires.rc_addr, wires.rc_value, wires.rc_until, wires.rc_value2, wires.rc_until2, wires.rc_gen)
-        addr, value, until, value2, until2, gen = self._rc
+            self._rc = (wires.rc_addr, wires.rc_value[slot], wires.rc_until[slot], wires.rc_gen)
+        addr, values, untils, gen = self._rc
+        changes: list[tuple[int, int]] = []
+        if self.shifting is not None:
+            if self.holding is not None:
+                changes += [(self.shift_end, TXE), (self.shift_end + self.char_cycles(), TC)]
+            else:
+                changes.append((self.shift_end, TC))
+        if self.rx_queue:   # 0: a character arrives (the ones not listed all come after these)
+            changes += [(cycle, 0) for cycle, _ in itertools.islice(self.rx_queue, RC_STAGES)]
+            changes.sort(key=lambda change: change[0])
+        used = min(len(changes), RC_STAGES - 1)
+        sr = self.value[0x00]
+        for stage in range(used):
+            cycle, flag = changes[stage]
+            values[stage], untils[stage] = sr, cycle
+            sr |= flag if flag else (ORE if sr & RXNE else RXNE)
+        values[used], untils[used] = sr, changes[used][0] if len(changes) > used else NO_EXPIRY
+        for i in range(used + 1, RC_STAGES):
+            untils[i] = 0
         addr[slot] = self.base - 0x4000_0000
-        value[slot] = sr
-        if self.shifting is None:
-            until[slot] = until2[slot] = NO_EXPIRY
-        elif self.holding is not None:   # then the held character moves on: TXE, for one character time
-            until[slot], value2[slot], until2[slot] = self.shift_end, sr | TXE, self.shift_end + self.char_cycles()
-        else:                            # then the last character is out: TC
-            until[slot], value2[slot], until2[slot] = self.shift_end, sr | TC, NO_EXPIRY
         gen[slot] = wires.gen
 
+    def _seen(self) -> bool:
+        """SR was read since the last DR access (by Python, or answered by the C read cache)."""
+        seen = self.board.wires.rc_seen
+        if seen[self.slot]:
+            seen[self.slot] = 0
+            self.sr_read = True
+        return self.sr_read
+
     def read_DR(self) -> int:
+        self.rx_catch_up()
         sr = self.value[0x00] & ~RXNE
-        if self.sr_read:
+        if self._seen():
             sr &= ~(ORE | NF | FE | PE | IDLE)
         self.sr_read = False
         self.value[0x00] = sr
         self._irq()
+        self._cache_sr()
         return self.rx_data
 
     def write_SR(self, value: int) -> None:   # rc_w0 for RXNE and TC, others read-only
+        self.rx_catch_up()
         self.catch_up()
         self.value[0x00] &= value | ~(RXNE | TC)
         self._irq()
@@ -198,7 +254,7 @@ class USART(Peripheral):
     def write_DR(self, value: int) -> None:
         self.catch_up()
         byte = value & 0x1FF if self.value[0x0C] & M else value & 0xFF
-        if self.sr_read:
+        if self._seen():
             self.value[0x00] &= ~TC
         if not self.ready(TE):
             self.board.rules.violate(RuleId.USAGE, f"{self.name}_DR written with the transmitter off (CR1.UE/TE or "
@@ -216,6 +272,7 @@ class USART(Peripheral):
         self._cache_sr()   # the TXE poll for the next character reads it
 
     def write_CR1(self, value: int) -> None:
+        self.rx_catch_up()
         self.catch_up()
         self.value[0x0C] = value & 0xBFFF
         self._irq()

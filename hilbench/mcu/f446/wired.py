@@ -132,10 +132,7 @@ def _deliver(receiver: WiredChip, usart_name: str, sender: WiredChip) -> Callabl
     def on_byte(byte: int) -> None:
         at = max(receiver.cycles_at(sender.now_s), receiver.cycles, last[0] + usart.char_cycles())
         last[0] = at
-        if at <= receiver.cycles:
-            usart.receive(byte)
-        else:
-            receiver.events.schedule(at, lambda: usart.receive(byte))
+        usart.receive_at(at, byte)
     return on_byte
 
 
@@ -187,7 +184,7 @@ class WiredRig:
         at = max(shim.cycles_at(self.t_s), self._tx_free_at)
         for byte in data:
             at += char
-            shim.events.schedule(at, lambda b=byte: usart.receive(b))
+            usart.receive_at(at, byte)
         self._tx_free_at = at
 
     def read(self, max_bytes: int, timeout_s: float) -> bytes:

@@ -103,6 +103,7 @@ typedef struct {
 #define FT_SLOTS 2
 #define QW_RING 8192u   /* power of two */
 #define RC_SLOTS 4
+#define RC_STAGES 4
 
 typedef uint64_t (*py_read_fn)(void *uc, uint64_t offset, unsigned size, void *user);
 typedef void (*py_write_fn)(void *uc, uint64_t offset, unsigned size, uint64_t value, void *user);
@@ -131,12 +132,13 @@ typedef struct hb_wires {
     uint64_t qw_glitches;
     uint64_t qw_n;                /* edges logged so far */
     uint32_t rc_addr[RC_SLOTS];   /* read cache: region offset of a register (its word) */
-    uint32_t rc_value[RC_SLOTS];  /* the word it reads */
-    uint64_t rc_until[RC_SLOTS];  /* valid while cycles < this, in the generation rc_gen */
-    uint64_t rc_gen[RC_SLOTS];
-    uint32_t rc_value2[RC_SLOTS]; /* then this word, while cycles < rc_until2 (the next flag change */
-    uint32_t rc_pad2[RC_SLOTS];   /* Python already knows: TXE when the character in DR moves on) */
-    uint64_t rc_until2[RC_SLOTS];
+    uint32_t rc_seen[RC_SLOTS];   /* set by a cached read (a USART's SR read, for the ORE/TC clear sequence) */
+    uint64_t rc_gen[RC_SLOTS];    /* valid in this generation only */
+    /* Its timeline as Python knows it in advance: the word reads rc_value[k][i] while cycles <
+     * rc_until[k][i], for the first i that holds (a USART's SR: TXE when the held character moves
+     * on, TC when the last is out, RXNE and ORE when characters on the way arrive). */
+    uint32_t rc_value[RC_SLOTS][RC_STAGES];
+    uint64_t rc_until[RC_SLOTS][RC_STAGES];
     uint64_t gen;                 /* bumped by Python before each CPU run: the caches start empty */
     uint64_t cached_reads;
     uint32_t ram_live_end;        /* busy-wait check: SRAM offset where .bss ends (0: compare all of SRAM) */
@@ -685,8 +687,10 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
             const hb_wires *w = st->wires;
             for (int k = 0; k < RC_SLOTS; ++k) {
                 if (w->rc_gen[k] != w->gen) continue;
-                const uint64_t change = w->rc_until[k] > now ? w->rc_until[k] : w->rc_until2[k];
-                if (change > now && change < wake) wake = change;
+                for (int i = 0; i < RC_STAGES; ++i) {
+                    const uint64_t change = w->rc_until[k][i];
+                    if (change > now) { if (change < wake) wake = change; break; }
+                }
             }
         }
         if (wake > now + period) {
@@ -818,13 +822,12 @@ static uint64_t wired_read(uc_engine *uc, uint64_t offset, unsigned size, void *
     const uint32_t bytes = size >= 4 ? 0xFFFFFFFFu : ((1u << (8u * size)) - 1u);
     for (int k = 0; k < RC_SLOTS; ++k) {
         if (w->rc_gen[k] == w->gen && w->rc_addr[k] == word) {
-            if (st->cycles < w->rc_until[k]) {
-                w->cached_reads++;
-                return (w->rc_value[k] >> (8u * (offset & 3u))) & bytes;
-            }
-            if (st->cycles < w->rc_until2[k]) {
-                w->cached_reads++;
-                return (w->rc_value2[k] >> (8u * (offset & 3u))) & bytes;
+            for (int i = 0; i < RC_STAGES; ++i) {
+                if (st->cycles < w->rc_until[k][i]) {
+                    w->cached_reads++;
+                    w->rc_seen[k] = 1u;
+                    return (w->rc_value[k][i] >> (8u * (offset & 3u))) & bytes;
+                }
             }
         }
     }
