@@ -92,10 +92,10 @@ class _Recording:
 
 def rig_in_software(rig: "RigConfig") -> bool:
     """The rig's transports all run in this process (`--port emulated`: the emulated wired rig)."""
-    from hilbench.io.serial_shim import EMULATED_SCHEME
+    from hilbench.rig.schema import is_emulated_port
 
-    ports = [getattr(spec.options, "port", "") for spec in rig.transports.values()]
-    return all(p == "emulated" or p.startswith(EMULATED_SCHEME) for p in ports)
+    return all(spec.kind == "serial_shim" and is_emulated_port(getattr(spec.options, "port", ""))
+               for spec in rig.transports.values())
 
 
 def check_live_run(config: BenchConfig, schedule: Schedule, pace: float | None, target: str,

@@ -168,3 +168,16 @@ def test_port_emulated_on_the_serial_shim_rig_and_pace(elfs, capsys):
     out = capsys.readouterr()
     assert code == 0, out.out + out.err
     assert "emulated rig" in out.out + out.err
+
+
+def test_port_emulated_refuses_a_rig_that_splits_its_signals(capsys):
+    daq = RIG.with_name("modbus_tcp_daq.toml")
+    code = main(["run", "--rig", str(daq), "--port", "shim=emulated", "--port", "daq=127.0.0.1:1", "--duration",
+                 "0.1", "--no-log"])
+    assert code == 2
+    assert "carries every signal" in capsys.readouterr().err
+
+
+def test_pace_on_a_real_rig_is_still_refused(capsys):
+    assert main(["run", "--rig", str(RIG.with_name("serial_shim.toml")), "--pace", "1", "--no-log"]) == 2
+    assert "--pace" in capsys.readouterr().err

@@ -19,7 +19,8 @@ from typing import TYPE_CHECKING
 from hilbench.config.schema import BenchConfig
 from hilbench.errors import FirmwareError, TransportError
 from hilbench.io.base import TransportEvent
-from hilbench.io.serial_shim import SerialShimTransport, is_emulated_port, open_transport
+from hilbench.io.serial_shim import SerialShimTransport, open_transport
+from hilbench.rig.schema import is_emulated_port
 from hilbench.io.serial_urls import LINES, register_handlers
 from hilbench.scenario.status import EventKind
 
@@ -134,6 +135,6 @@ def open_serial_shim(options: "SerialShimOptions", config: BenchConfig, signals:
                      where: str = "") -> SerialShimTransport:
     """The registry's factory for kind = "serial_shim": port `emulated` (or emulated://NAME) is the
     rig in software, any other port a real shim (io/serial_shim.py open_transport)."""
-    if is_emulated_port(options.port):
+    if is_emulated_port(options.port):   # rig/registry.py checked that it carries every signal
         return open_emulated(options, config, where)
     return open_transport(options, config, signals=signals, where=where)

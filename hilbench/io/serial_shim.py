@@ -163,14 +163,6 @@ def _safe(link: RequestLink, timeout_s: float) -> bool:
         return False
 
 
-EMULATED_SCHEME = "emulated://"
-
-
-def is_emulated_port(port: str) -> bool:
-    """`--port emulated` or an emulated:// URL: the rig in software (io/emulated_shim.py)."""
-    return port == "emulated" or port.startswith(EMULATED_SCHEME)
-
-
 CONSOLE_POLL_S = 0.02   # docs/protocol.md 3.4: poll every 20 ms until the answer holds a newline
 
 

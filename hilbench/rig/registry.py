@@ -19,7 +19,7 @@ from hilbench.errors import ConfigError
 from hilbench.io.base import Transport
 from hilbench.rig.fieldbus import (CanOptions, ModbusOptions, check_can, check_modbus, parse_can, parse_modbus,
                                    pins_for)
-from hilbench.rig.schema import SIGNALS, RigConfig, SerialShimOptions
+from hilbench.rig.schema import SIGNALS, RigConfig, SerialShimOptions, is_emulated_port
 
 
 @dataclass(frozen=True)
@@ -41,8 +41,16 @@ def register_transport(name: str, kind: TransportKind) -> None:
     TRANSPORT_KINDS[name] = kind
 
 
+def _check_serial_shim(options: SerialShimOptions, signals: frozenset[str], where: str, at: str) -> None:
+    """Port `emulated` is the whole rig in software (io/emulated_shim.py): it carries every signal."""
+    if is_emulated_port(options.port) and signals != frozenset(SIGNALS):
+        raise ConfigError(f"{where}: {at}.port = {options.port!r} is the whole rig in software (the shim and the "
+                          f"board on two emulated STM32F446s): it carries every signal, not only "
+                          f"{', '.join(sorted(signals))}; give the rig one serial_shim transport")
+
+
 register_transport("serial_shim", TransportKind(SerialShimOptions, "hilbench.io.emulated_shim:open_serial_shim",
-                                                frozenset(SIGNALS), extra="serial"))
+                                                frozenset(SIGNALS), extra="serial", check=_check_serial_shim))
 register_transport("modbus", TransportKind(ModbusOptions, "hilbench.io.modbus:open_transport", frozenset(SIGNALS),
                                            extra="modbus", parse=parse_modbus, check=check_modbus))
 def _check_can_frames(options: CanOptions, signals: frozenset[str], where: str, at: str) -> None:

@@ -57,11 +57,20 @@ class SignalsConfig:
                         "transport with one, trigger's first")
 
 
+EMULATED_SCHEME = "emulated://"
+
+
+def is_emulated_port(port: str) -> bool:
+    """`--port emulated` or an emulated:// URL: the serial-shim rig in software (io/emulated_shim.py)."""
+    return port == "emulated" or port.startswith(EMULATED_SCHEME)
+
+
 @dataclass(frozen=True)
 class SerialShimOptions:
     """[transports.NAME] with kind = "serial_shim" (docs/protocol.md)."""
 
-    port: str = spec("", str, None, "", "pyserial URL or device: /dev/ttyACM0, socket://127.0.0.1:PORT, loop://")
+    port: str = spec("", str, None, "", "pyserial URL or device: /dev/ttyACM0, socket://127.0.0.1:PORT, loop://; "
+                     "emulated: the shim's and the board's ELFs on two emulated STM32F446s")
     baudrate: int = spec(921600, int, _positive, "a baud rate > 0", "serial line speed [baud]")
     hello_timeout_s: float = spec(1.0, float, _positive, "a time in s > 0", "wait this long for the hello [s]")
     reply_timeout_s: float = spec(0.005, float, _positive, "a time in s > 0",
