@@ -67,6 +67,7 @@ class ExceptionModel:
         self._uc = board.uc._uch
         self._st = ctypes.byref(self.st)
         self.st.fpccr = 0xC000_0000
+        self._levels = self.st.levels   # one view of the array (the hot path reads it per line change)
         self.lib.hb_refresh(self._st)
 
     # -- state --
@@ -150,7 +151,7 @@ class ExceptionModel:
     def set_level(self, irq: int, level: bool) -> None:
         """A peripheral's interrupt line: high pends it (unless it is active: it re-pends on return)."""
         bit = 1 << (irq & 31)
-        if bool(self.st.levels[irq >> 5] & bit) != level:
+        if bool(self._levels[irq >> 5] & bit) != level:
             self.lib.hb_set_level(self._st, irq, int(level))
 
     def schedule_raise(self, slot: int, irq: int, cycle: int, period: int = 0) -> None:

@@ -51,6 +51,8 @@ class USART(Peripheral):
         self.tx_bytes = 0
         self.rx_lost = 0
         self.rx_queue: deque[tuple[int, int]] = deque()   # (cycle, byte) on the way in (receive_at)
+        self._rc_used = RC_STAGES - 1
+        self._rc_seen = None
         self._rc: tuple | None = None   # type: ignore[type-arg]   # the C read cache's arrays (native.Wires)
 
     # -- timing --
@@ -204,31 +206,39 @@ class USART(Peripheral):
         wires, slot = self.board.wires, self.slot
         if self._rc is None:
             self._rc = (wires.rc_addr, wires.rc_value[slot], wires.rc_until[slot], wires.rc_gen)
-        addr, values, untils, gen = self._rc
-        changes: list[tuple[int, int]] = []
-        if self.shifting is not None:
-            if self.holding is not None:
-                changes += [(self.shift_end, TXE), (self.shift_end + self.char_cycles(), TC)]
-            else:
-                changes.append((self.shift_end, TC))
-        if self.rx_queue:   # 0: a character arrives (the ones not listed all come after these)
-            changes += [(cycle, 0) for cycle, _ in itertools.islice(self.rx_queue, RC_STAGES)]
-            changes.sort(key=lambda change: change[0])
-        used = min(len(changes), RC_STAGES - 1)
+            self._rc[0][slot] = self.base - 0x4000_0000
+        _, values, untils, gen = self._rc
         sr = self.value[0x00]
-        for stage in range(used):
-            cycle, flag = changes[stage]
-            values[stage], untils[stage] = sr, cycle
-            sr |= flag if flag else (ORE if sr & RXNE else RXNE)
-        values[used], untils[used] = sr, changes[used][0] if len(changes) > used else NO_EXPIRY
-        for i in range(used + 1, RC_STAGES):
+        queue = self.rx_queue
+        if self.shifting is None and not queue:   # the common case: nothing on the way
+            values[0], untils[0] = sr, NO_EXPIRY
+            used = 0
+        else:
+            changes: list[tuple[int, int]] = []
+            if self.shifting is not None:
+                if self.holding is not None:
+                    changes += [(self.shift_end, TXE), (self.shift_end + self.char_cycles(), TC)]
+                else:
+                    changes.append((self.shift_end, TC))
+            if queue:   # 0: a character arrives (the ones not listed all come after these)
+                changes += [(cycle, 0) for cycle, _ in itertools.islice(queue, RC_STAGES)]
+                changes.sort(key=lambda change: change[0])
+            used = min(len(changes), RC_STAGES - 1)
+            for stage in range(used):
+                cycle, flag = changes[stage]
+                values[stage], untils[stage] = sr, cycle
+                sr |= flag if flag else (ORE if sr & RXNE else RXNE)
+            values[used], untils[used] = sr, changes[used][0] if len(changes) > used else NO_EXPIRY
+        for i in range(used + 1, self._rc_used + 1):
             untils[i] = 0
-        addr[slot] = self.base - 0x4000_0000
+        self._rc_used = used
         gen[slot] = wires.gen
 
     def _seen(self) -> bool:
         """SR was read since the last DR access (by Python, or answered by the C read cache)."""
-        seen = self.board.wires.rc_seen
+        if self._rc_seen is None:
+            self._rc_seen = self.board.wires.rc_seen
+        seen = self._rc_seen
         if seen[self.slot]:
             seen[self.slot] = 0
             self.sr_read = True
