@@ -34,7 +34,7 @@ class LoopInfo(ctypes.Structure):
     _fields_ = [("addr", ctypes.c_uint32), ("verifying", ctypes.c_uint32), ("checked", ctypes.c_uint32),
                 ("cached_at", ctypes.c_uint32), ("last_visit", ctypes.c_uint64),
                 ("period", ctypes.c_uint64), ("since", ctypes.c_uint64), ("changes_at", ctypes.c_uint64),
-                ("regs", ctypes.c_uint32 * LOOP_WORDS)]
+                ("fp_at_visit", ctypes.c_uint64), ("regs", ctypes.c_uint32 * LOOP_WORDS)]
 
 
 class HookState(ctypes.Structure):
@@ -80,7 +80,7 @@ class Wires(ctypes.Structure):
                 ("rc_seen", ctypes.c_uint32 * RC_SLOTS), ("rc_gen", ctypes.c_uint64 * RC_SLOTS),
                 ("rc_value", (ctypes.c_uint32 * RC_STAGES) * RC_SLOTS),
                 ("rc_until", (ctypes.c_uint64 * RC_STAGES) * RC_SLOTS), ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
-                ("ram_live_end", ctypes.c_uint32), ("rc_pad", ctypes.c_uint32), ("qw_at", ctypes.c_uint64 * QW_RING),
+                ("ram_live_end", ctypes.c_uint32), ("rc_pad", ctypes.c_uint32), ("fp_blocks", ctypes.c_uint64), ("qw_at", ctypes.c_uint64 * QW_RING),
                 ("qw_count", ctypes.c_int64 * QW_RING)]
 
 

@@ -49,6 +49,7 @@ typedef struct {
     uint64_t period;        /* cycles between the last two visits */
     uint64_t since;         /* first visit of this run of equal periods */
     uint64_t changes_at;    /* st->changes when the verified iteration began */
+    uint64_t fp_at_visit;   /* hb_wires.fp_blocks at the last visit */
     uint32_t regs[LOOP_REGS + FP_REGS];
 } loop_info;
 
@@ -143,6 +144,7 @@ typedef struct hb_wires {
     uint64_t cached_reads;
     uint32_t ram_live_end;        /* busy-wait check: SRAM offset where .bss ends (0: compare all of SRAM) */
     uint32_t rc_pad;
+    uint64_t fp_blocks;           /* blocks run that hold an FP instruction (the busy-wait check's FP shortcut) */
     uint64_t qw_at[QW_RING];      /* cycle of each logged edge */
     int64_t qw_count[QW_RING];    /* edge count after it */
 } hb_wires;
@@ -327,7 +329,10 @@ uint32_t hb_enter(uc_engine *uc, hb_state *st, int n, uint32_t return_addr)
             st->fpccr |= 1u;   /* LSPACT, as lazy stacking would leave it */
         }
     }
-    uc_mem_write(uc, frame_sp, frame, 4u * words);
+    /* The frame lies in SRAM (checked above): write the host memory unicorn maps there directly
+     * (no code runs from the stack, so no translated block can go stale). */
+    if (st->sram) memcpy((uint8_t *)st->sram + (frame_sp - st->sram_lo), frame, 4u * words);
+    else uc_mem_write(uc, frame_sp, frame, 4u * words);
     uint32_t exc_return = fpca ? 0xFFFFFFE1u : 0xFFFFFFF1u;
     if (thread) exc_return |= 8u | (on_psp ? 4u : 0u);
     uc_reg_write(uc, UC_ARM_REG_SP, &frame_sp);
@@ -381,7 +386,11 @@ static void exception_return(uc_engine *uc, hb_state *st, uint32_t exc_return)
     uc_reg_read(uc, use_psp ? UC_ARM_REG_PSP : UC_ARM_REG_MSP, &sp);
     const uint32_t words = fp ? 26u : 8u;
     uint32_t frame[26];
-    uc_mem_read(uc, sp, frame, 4u * words);
+    if (st->sram && sp >= st->sram_lo && sp + 4u * words <= st->sram_lo + st->sram_size) {
+        memcpy(frame, st->sram + (sp - st->sram_lo), 4u * words);
+    } else {
+        uc_mem_read(uc, sp, frame, 4u * words);
+    }
     const uint32_t new_sp = sp + 4u * words + ((frame[7] >> 9 & 1u) ? 4u : 0u);
     void *ptrs[6];
     for (int i = 0; i < 6; ++i) ptrs[i] = &frame[i];
@@ -548,6 +557,7 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
         find_busy_wait(uc, st, (uint32_t)address);
     }
     st->prev_block = (uint32_t)address;
+    if (b->fp_at >= 0 && st->wires) st->wires->fp_blocks++;
     st->cycles += b->count;
     st->blocks++;
     st->last_wfi = b->wfi;
@@ -581,6 +591,13 @@ static const int loop_reg_ids[LOOP_REGS] = {
     UC_ARM_REG_R0, UC_ARM_REG_R1, UC_ARM_REG_R2, UC_ARM_REG_R3, UC_ARM_REG_R4, UC_ARM_REG_R5, UC_ARM_REG_R6,
     UC_ARM_REG_R7, UC_ARM_REG_R8, UC_ARM_REG_R9, UC_ARM_REG_R10, UC_ARM_REG_R11, UC_ARM_REG_R12, UC_ARM_REG_SP,
     UC_ARM_REG_LR, UC_ARM_REG_APSR, UC_ARM_REG_CONTROL};
+
+static void read_core_regs(uc_engine *uc, uint32_t *out)
+{
+    void *ptrs[LOOP_REGS];
+    for (int i = 0; i < LOOP_REGS; ++i) { ptrs[i] = &out[i]; }
+    uc_reg_read_batch(uc, (int *)loop_reg_ids, ptrs, LOOP_REGS);
+}
 
 static void read_loop_regs(uc_engine *uc, uint32_t *out)
 {
@@ -658,7 +675,17 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
     }
     if (!polled && now - l->since < LOOP_WATCH_CYCLES + LOOP_WATCH_ITERATIONS * period) return;
     uint32_t regs[LOOP_REGS + FP_REGS];
-    read_loop_regs(uc, regs);
+    /* No FP instruction ran since the last visit: the FP registers are as they were (an exception
+     * in between restores them, and changes the period anyway); read the core ones only. */
+    const uint64_t fp_now = st->wires ? st->wires->fp_blocks : 0u;
+    const int fp_same = st->wires && l->checked && fp_now == l->fp_at_visit;
+    l->fp_at_visit = fp_now;
+    if (fp_same) {
+        read_core_regs(uc, regs);
+        memcpy(regs + LOOP_REGS, l->regs + LOOP_REGS, FP_REGS * sizeof(uint32_t));
+    } else {
+        read_loop_regs(uc, regs);
+    }
     if (!l->checked) {              /* the first look: the next visit compares with it */
         memcpy(l->regs, regs, sizeof regs);
         l->checked = 1;
