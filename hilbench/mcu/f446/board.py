@@ -484,8 +484,10 @@ class Board:
             elif stop == StopReason.SLEEP:
                 self.sleeping = True
         for usart in self.usarts.values():
-            usart.rx_catch_up()
-            usart.catch_up()
+            if usart.rx_queue:
+                usart.rx_catch_up()
+            if usart.shifting is not None:
+                usart.catch_up()
 
     @property
     def hclk_hz(self) -> int:
