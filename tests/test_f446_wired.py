@@ -181,3 +181,61 @@ def test_port_emulated_refuses_a_rig_that_splits_its_signals(capsys):
 def test_pace_on_a_real_rig_is_still_refused(capsys):
     assert main(["run", "--rig", str(RIG.with_name("serial_shim.toml")), "--pace", "1", "--no-log"]) == 2
     assert "--pace" in capsys.readouterr().err
+
+
+def shim_run(elf: Path, fast: bool, seconds: float = 0.004):   # type: ignore[no-untyped-def]
+    """The shim's ELF alone, with its timers handed to the C hook or kept in Python."""
+    from hilbench.mcu.f446.board import Board
+    from hilbench.mcu.f446.timers import Timer
+
+    enter_fast = Timer._enter_fast
+    if not fast:
+        Timer._enter_fast = lambda self, first_cycle: False   # type: ignore[method-assign]
+    try:
+        board = Board(load_elf(elf), rules=RuleChecker())
+        if fast:
+            board.gpio[1].wire_quadrature(6, 7)
+        board.run_until(round(seconds * 168e6))
+        return board
+    finally:
+        Timer._enter_fast = enter_fast   # type: ignore[method-assign]
+
+
+def test_the_c_fast_paths_give_what_the_python_models_give(elfs):
+    """TIM2's 200 kHz update interrupt and TIM5's microsecond counter in C, the quadrature pins'
+    BSRR writes in C: the same interrupts, counters and pin levels as the Python models."""
+    slow, fast = shim_run(elfs[0], fast=False), shim_run(elfs[0], fast=True)
+    assert fast.timers["TIM2"].fast is not None and slow.timers["TIM2"].fast is None
+    assert fast.wires.fast_writes > 1000                       # the handler's SR and BSRR writes took the C path
+    tim2 = 16 + 28
+    assert abs(fast.nvic.entries[tim2] - slow.nvic.entries[tim2]) <= 1    # 200 kHz for 4 ms: ~800 either way
+    assert 790 <= fast.nvic.entries[tim2] <= 810
+    for name in ("TIM2", "TIM5"):
+        assert abs(fast.timers[name].cnt_now() - slow.timers[name].cnt_now()) <= 1, name
+    assert fast.gpio[1].levels() == slow.gpio[1].levels()
+    assert fast.gpio[1].odr() & 0xC0 == slow.gpio[1].value[0x14] & 0xC0
+    assert not fast.rules.warnings and not slow.rules.warnings
+
+
+def test_a_cached_usart_sr_sees_every_character_on_the_way(elfs):
+    """SR's timeline in the C read cache: a character queued after it was cached forgets it (else
+    a polling firmware would read RXNE without the overrun of the second character)."""
+    from hilbench.mcu.f446.board import Board
+    from hilbench.mcu.f446.usart import ORE, RXNE
+
+    board = Board(load_elf(elfs[0]), rules=RuleChecker())
+    board.run_until(round(0.003 * 168e6))               # the shim has set up USART1 (115200, RXNEIE)
+    usart = board.usarts["USART1"]
+    usart.bus_write(0x0C, 4, usart.value[0x0C] & ~(1 << 5))   # no interrupt: nobody reads DR
+    sr_addr, read, wires = usart.base - 0x4000_0000, board._periph_read, board.wires
+    now = board.cycles
+    usart.receive_at(now + 1000, 0x41)
+    board.cycles = now + 500
+    assert not read(None, sr_addr, 4, None) & (RXNE | ORE)   # the first is still on the way
+    assert wires.rc_gen[usart.slot] == wires.gen         # cached: RXNE from its stop bit on, as far as it knew
+    usart.receive_at(now + 3000, 0x42)
+    assert wires.rc_gen[usart.slot] != wires.gen         # forgotten: the second character changes SR
+    board.cycles = now + 3500
+    assert read(None, sr_addr, 4, None) & ORE            # the second one overran the first
+    stages = [(wires.rc_until[usart.slot][i], wires.rc_value[usart.slot][i]) for i in range(4)]
+    assert any(until > now + 3500 and value & ORE for until, value in stages)

@@ -123,9 +123,9 @@ class USART(Peripheral):
         the way): taken in when the firmware looks (a register access, the end of a run), and its
         RXNE interrupt raised by the C hook at its cycle, so the CPU does not stop for it."""
         self.rx_queue.append((cycle, byte))
-        if len(self.rx_queue) == 1:   # the first on the way: SR changes and the line rises at its cycle
-            wires = self.board.wires
-            wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR did not know of it
+        wires = self.board.wires
+        wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR's timeline did not know of it
+        if len(self.rx_queue) == 1:   # the first on the way: the line rises at its cycle
             self._irq()
 
     def rx_catch_up(self) -> bool:
