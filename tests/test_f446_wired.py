@@ -239,3 +239,48 @@ def test_a_cached_usart_sr_sees_every_character_on_the_way(elfs):
     assert read(None, sr_addr, 4, None) & ORE            # the second one overran the first
     stages = [(wires.rc_until[usart.slot][i], wires.rc_value[usart.slot][i]) for i in range(4)]
     assert any(until > now + 3500 and value & ORE for until, value in stages)
+
+
+def test_a_board_fault_ends_the_wired_run_with_one_message_and_the_recording_closed(tmp_path):
+    """The board's ELF takes a HardFault mid-run: the run ends as a fault naming the board's ELF and
+    the decoded CFSR, PA12 released, the recording closed with status fault."""
+    import dataclasses
+
+    from f446_programs import PUTC, USART2_SETUP, build_elf
+
+    from hilbench.record import MemoryRecorder
+
+    code = "reset:\n" + USART2_SETUP + """
+  movs r0, #'h'
+  bl putc
+  movs r0, #10
+  bl putc
+  ldr r1, =0x40023830      @ RCC_AHB1ENR: GPIOA
+  ldr r2, [r1]
+  orr r2, r2, #1
+  str r2, [r1]
+  ldr r1, =0x40020000
+  ldr r2, [r1]
+  orr r2, r2, #(1 << 24)   @ PA12 output
+  str r2, [r1]
+  ldr r2, =(1 << 28)
+  str r2, [r1, #0x18]      @ BSRR: PA12 low, the trigger
+  ldr r3, =2000000
+1:
+  subs r3, r3, #1
+  bne 1b
+  .type boom, %function
+boom:
+  udf #0
+""" + PUTC
+    elf = build_elf(tmp_path, code)
+    config = load_config(None)
+    config = dataclasses.replace(config, f446=dataclasses.replace(config.f446, elf=str(elf)))
+    rec = MemoryRecorder()
+    result = run_scenario(config, rig=load_rig(RIG), duration_s=2.0, recorders=[rec])
+    reason = result.outcome.reason
+    assert result.outcome.status == "fault" and rec.status == "fault" and not result.verdict.passed
+    assert f"board ELF {elf.resolve()}" in reason or f"board ELF {elf}" in reason, reason
+    assert "HardFault" in reason and "UNDEFINSTR" in reason and "(boom)" in reason
+    assert rec.columns("plant")["t"].size > 0                 # it ran until the fault
+    assert sum(e.kind == "fault" for e in rec.events) == 1

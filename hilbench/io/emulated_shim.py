@@ -76,6 +76,11 @@ class EmulatedShimTransport(SerialShimTransport):
         except FirmwareError:
             return False
 
+    def _console(self, line: str) -> str:
+        if self.rig.dead is not None:   # the fault is the run's one message; the stop phase says no more
+            return "(the emulated rig stopped at a firmware fault: nothing to type to)\n"
+        return super()._console(line)
+
     def drain_events(self) -> list[TransportEvent]:
         events, self._events[:] = list(self._events), []
         return events
