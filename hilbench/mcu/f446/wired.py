@@ -163,6 +163,7 @@ class WiredRig:
         self.frames_out = 0                    # frame delimiters among them
         self._tx_free_at = 0                   # shim cycle its USART2 receiver is free again
         self._edges_seen = 0
+        self._edges_logged = 0                 # quadrature edges the shim had logged at the last look
         self.bench_bytes_lost = 0
         self.dead: str | None = None           # a chip faulted: the rig does not run on
 
@@ -219,8 +220,11 @@ class WiredRig:
                 except FirmwareError as exc:
                     self.dead = f"{label} ELF {chip.image.path}: {exc}"
                     raise FirmwareError(self.dead) from exc
-            edges = board.encoder_edges
-            if edges != self._edges_seen:   # DIR and the wrap's update event of the board's encoder timer
-                old, self._edges_seen = self._edges_seen, edges
-                board.encoder_timer.encoder_moved(old)
+            logged = shim.wires.qw_n
+            if logged != self._edges_logged:   # DIR and the wrap's update event of the board's encoder timer
+                self._edges_logged = logged
+                edges = board.encoder_edges
+                if edges != self._edges_seen:
+                    old, self._edges_seen = self._edges_seen, edges
+                    board.encoder_timer.encoder_moved(old)
             self.t_s = step
