@@ -112,7 +112,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--pace", type=float, metavar="X", default=None,
                      help="run the lockstep bench at X times wall-clock pace (1.0: real time, so a person can "
                      "watch and interact; 0.25: slow motion) instead of as fast as possible (the default); "
-                     "runs the Python loop")
+                     "runs the Python loop. Also for the emulated rig (--port emulated); another rig exits 2")
     run.add_argument("--schedule", metavar="FILE", default=None,
                      help="timed changes during the run, one a line: `at 12 s set controller.Ru = 0.05`, "
                      "`at 8 s set robot.mp = 0.25`, `at 15 s push 0.2 N s` (README: Live changes). Controller "
@@ -120,7 +120,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
-                     "socket://HOST:PORT, loop:// (NAME=URL if the rig has several transports; repeat for each)")
+                     "socket://HOST:PORT, loop://, or emulated (the shim's and the board's ELFs on two emulated "
+                     "STM32F446s wired pin to pin, in lockstep or with --pace) (NAME=URL if the rig has several "
+                     "transports; repeat for each)")
     log = run.add_mutually_exclusive_group()
     log.add_argument("--log", metavar="PATH", help="rerun recording to write (default: runs/<time>-<config>.rrd)")
     log.add_argument("--no-log", action="store_true", help="do not write a rerun recording")
