@@ -114,7 +114,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--pace", type=float, metavar="X", default=None,
                      help="run the lockstep bench at X times wall-clock pace (1.0: real time, so a person can "
                      "watch and interact; 0.25: slow motion) instead of as fast as possible (the default); "
-                     "runs the Python loop")
+                     "runs the Python loop. Also for the emulated rig (--port emulated); another rig exits 2")
     run.add_argument("--schedule", metavar="FILE", default=None,
                      help="timed changes during the run, one a line: `at 12 s set controller.Ru = 0.05`, "
                      "`at 8 s set robot.mp = 0.25`, `at 15 s push 0.2 N s` (README: Live changes). Controller "
@@ -131,7 +131,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--rig", metavar="TOML", help="run in real time against a board on this rig "
                      "(configs/rigs/*.toml) instead of the emulated MCU in lockstep")
     run.add_argument("--port", metavar="URL", action="append", help="the rig transport's port: /dev/ttyACM0, "
-                     "socket://HOST:PORT, loop:// (NAME=URL if the rig has several transports; repeat for each)")
+                     "socket://HOST:PORT, loop://, or emulated (the shim's and the board's ELFs on two emulated "
+                     "STM32F446s wired pin to pin, in lockstep or with --pace) (NAME=URL if the rig has several "
+                     "transports; repeat for each)")
     run.add_argument("--console-port", metavar="URL", help="the board's own console port (its USART2 through the "
                      "ST-LINK's virtual COM port, e.g. /dev/ttyACM1): the rig's [console] port; its task lines "
                      "become the mcu stream, and `MPC start` is typed there")
@@ -345,7 +347,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
         if plan.elf is not None:
             print(f"  ELF {plan.elf[0]} (sha256 {plan.elf[1]})", file=out)
     else:
-        print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), real time at "
+        from hilbench.assemble import rig_in_software
+
+        pace = "real time" if not rig_in_software(rig) else (
+            "emulated rig in lockstep" if args.pace is None else f"emulated rig paced at {args.pace:g} x wall-clock time")
+        print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), {pace} at "
               f"{1 / config.plant.dt:g} Hz", file=out)
     print(f"  {DesignSummary.of(plan.design).header()}", file=out)
     if plan.overrides:
