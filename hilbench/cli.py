@@ -349,9 +349,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     else:
         from hilbench.assemble import rig_in_software
 
-        pace = "real time" if not rig_in_software(rig) else (
+        timing = "real time" if not rig_in_software(rig) else (
             "emulated rig in lockstep" if args.pace is None else f"emulated rig paced at {args.pace:g} x wall-clock time")
-        print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), {pace} at "
+        print(f"hilbench run: {config.name} ({config.source}), rig {rig.name} ({rig.source}), {timing} at "
               f"{1 / config.plant.dt:g} Hz", file=out)
     print(f"  {DesignSummary.of(plan.design).header()}", file=out)
     if plan.overrides:
