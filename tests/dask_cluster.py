@@ -12,11 +12,16 @@ import sys
 
 
 def main() -> int:
+    import logging
+
     from distributed import Client, LocalCluster
 
     workers = int(sys.argv[1]) if len(sys.argv) > 1 else 2
+    # No dashboard; the scheduler's HTTP routes (health, metrics) on 127.0.0.1 and a free port,
+    # not its default 8787 (taken by any other cluster on the machine: a warning).
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None, silence_logs=40) as cluster, Client(cluster) as client:
+                      dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         print(cluster.scheduler_address, flush=True)
         print(" ".join(str(pid) for pid in client.run(lambda: __import__("os").getpid()).values()), flush=True)
         sys.stdin.read()   # until the test closes our stdin

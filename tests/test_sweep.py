@@ -303,9 +303,15 @@ def test_an_unreachable_scheduler_is_a_config_error_naming_it():
         list(engine.run(context, campaign.jobs()[:2]))
 
 
-def test_dask_batches_are_small_beside_the_workers():
-    from hilbench.sweep.engines import MAX_BATCH, DaskEngine
+def test_dask_batches_hold_about_half_a_second_of_runs_and_shrink_towards_the_end():
+    from hilbench.sweep.engines import MAX_BATCH, TASK_TARGET_S, BatchSizer
 
-    assert DaskEngine.batch_size(8, 2) == 1
-    assert DaskEngine.batch_size(200, 2) == 3
-    assert DaskEngine.batch_size(100000, 2) == MAX_BATCH
+    sizer = BatchSizer()
+    assert sizer.size(1000, 2) == 1   # the run time is not known yet: one run a task
+    sizer.observe([{"run_wall_seconds": 0.015}] * 10 + [{"run_wall_seconds": 3.0}, {"outcome": "error"}])
+    assert sizer.size(1000, 2) == int(TASK_TARGET_S / 0.015)   # a first run's design does not count: the median
+    assert sizer.size(40, 2) == 10 and sizer.size(3, 2) == 1 and sizer.size(0, 2) == 0   # guided: the tail shrinks
+    sizer.observe([{"run_wall_seconds": 0.0001}] * 40)
+    assert sizer.size(100000, 2) == MAX_BATCH
+    sizer.observe([{"run_wall_seconds": 0.4}] * 40)   # the Python loop: a task per run
+    assert sizer.size(1000, 2) == 1

@@ -5,21 +5,28 @@
   process start-up per run. A worker that dies (a crash, a kill) turns the job it held into an
   error row naming its exit; a new worker takes its place.
 - `dask`: a Dask distributed scheduler (`--scheduler tcp://HOST:PORT`); each task runs a batch
-  of up to 8 jobs (about 32 tasks per worker thread), the campaign's context scattered to
-  the workers once. Dask reschedules the tasks of a worker that dies; a task that keeps killing
+  of jobs sized from the runs' measured wall time (`BatchSizer`: about TASK_TARGET_S of runs a
+  task, smaller towards the end so the workers finish together), two tasks per worker thread in
+  flight, the campaign's context scattered to the workers once. A run of the compiled core takes
+  ~15 ms, so one task per run would spend as much of the machine on the scheduler and the client
+  as on the runs. Dask reschedules the tasks of a worker that dies; a task that keeps killing
   workers comes back as KilledWorker, which becomes the error row of each run of its batch.
 """
 
 from __future__ import annotations
 
+import collections
 import enum
 import json
+import math
 import os
 import selectors
 import signal
 import socket
+import statistics
 import subprocess
 import sys
+import time
 from pathlib import Path
 from typing import Any, Iterator, Sequence
 
@@ -27,8 +34,13 @@ from hilbench.errors import ConfigError
 from hilbench.sweep.campaign import Job
 from hilbench.sweep.worker import Row, RunContext, error_row, run_jobs
 
-WORKER_STOP_S = 5.0   # a worker asked to stop (stdin closed) is killed after this
-MAX_BATCH = 8         # runs per Dask task at most
+WORKER_STOP_S = 5.0         # a worker asked to stop (stdin closed) is killed after this
+TASK_TARGET_S = 0.5         # a Dask task's runs take about this long: the scheduler's and client's
+                            # few milliseconds per task are ~1 % of it, a lost task costs little
+MAX_BATCH = 64              # runs per Dask task at most
+TASKS_PER_THREAD = 2        # Dask tasks in flight per worker thread: one running, one queued
+RUN_TIME_WINDOW = 32        # the batch size follows the median wall time of this many latest runs
+THREADS_REFRESH_S = 2.0     # how often the engine asks the scheduler how many worker threads it has
 
 
 class EngineKind(enum.Enum):
@@ -166,6 +178,33 @@ class LocalEngine:
             selector.close()
 
 
+class BatchSizer:
+    """Runs per Dask task. A campaign's run time is not known before it runs (~15 ms on the compiled
+    core, ~0.4 s on the Python loop, seconds for a first run that designs the controller), so the
+    first tasks hold one run each; then a task holds about TASK_TARGET_S of runs at the median wall
+    time of the latest RUN_TIME_WINDOW runs (capped at MAX_BATCH), and never more than the
+    remaining runs over the tasks in flight (guided self-scheduling: the batches shrink towards
+    the end, so no worker is left with a long last task while the others wait)."""
+
+    def __init__(self) -> None:
+        self.run_seconds: collections.deque[float] = collections.deque(maxlen=RUN_TIME_WINDOW)
+
+    def observe(self, rows: Sequence[Row]) -> None:
+        for row in rows:
+            seconds = row.get("run_wall_seconds")
+            if isinstance(seconds, (int, float)) and seconds > 0:
+                self.run_seconds.append(float(seconds))
+
+    def size(self, remaining: int, threads: int) -> int:
+        if remaining <= 0:
+            return 0
+        if not self.run_seconds:
+            return 1
+        per_task = max(1, min(MAX_BATCH, int(TASK_TARGET_S / statistics.median(self.run_seconds))))
+        guided = math.ceil(remaining / (TASKS_PER_THREAD * max(threads, 1)))
+        return min(per_task, guided, remaining)
+
+
 class DaskEngine:
     """A Dask distributed scheduler at `scheduler` (tcp://HOST:PORT); the workers need hilbench."""
 
@@ -179,14 +218,6 @@ class DaskEngine:
 
     def describe(self) -> str:
         return f"dask engine, scheduler {self.scheduler}"
-
-    @staticmethod
-    def batch_size(jobs: int, threads: int) -> int:
-        """Runs per Dask task: enough that the scheduler's cost per task (a millisecond or two of
-        its CPU, on a machine whose cores run the workers) is small beside the runs' ~20 ms each,
-        few enough that every worker gets about 32 tasks (a short tail at the end) and the
-        progress bar moves."""
-        return max(1, min(MAX_BATCH, jobs // (32 * max(threads, 1))))
 
     def run(self, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
         from distributed import Client, as_completed
@@ -215,26 +246,44 @@ class DaskEngine:
             raise ConfigError(f"--scheduler {self.scheduler}: cannot reach the Dask scheduler ({exc})") from exc
 
     def _run(self, client: Any, as_completed: Any, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
-        """Submit the batches, yield their rows as they finish; release every future at the end."""
+        """Keep TASKS_PER_THREAD batches per worker thread in flight, sized by a BatchSizer; yield
+        the rows of each batch as it finishes; release every future at the end."""
         import uuid
 
         token = uuid.uuid4().hex[:8]
-        batch = self.batch_size(len(jobs), sum(client.nthreads().values()))
         context_future = client.scatter(context, broadcast=True)   # sent to each worker once
-        futures = {}
-        for start in range(0, len(jobs), batch):
-            chunk = list(jobs[start:start + batch])
+        pending = collections.deque(jobs)
+        sizer = BatchSizer()
+        threads = max(1, sum(client.nthreads().values()))
+        threads_at = time.monotonic()
+        futures: dict[Any, list[Job]] = {}
+        tasks = 0
+
+        def submit() -> Any:
+            nonlocal tasks
+            chunk = [pending.popleft() for _ in range(sizer.size(len(pending), threads))]
             future = client.submit(run_jobs, context_future, [(j.run_id, j.values) for j in chunk], pure=False,
-                                   key=f"hilbench-runs-{token}-{chunk[0].run_id}")
+                                   key=f"hilbench-runs-{token}-{tasks}")
+            tasks += 1
             futures[future] = chunk
+            return future
+
+        completed = as_completed([submit() for _ in range(min(len(pending), TASKS_PER_THREAD * threads))],
+                                 loop=client.loop)
         try:
-            for future in as_completed(futures, loop=client.loop):
-                chunk = futures[future]
+            for future in completed:
+                chunk = futures.pop(future)
                 try:
                     rows = future.result()
                 except Exception as exc:   # KilledWorker: a run of the batch took workers down with it
                     rows = [error_row(j.run_id, j.values, f"{type(exc).__name__}: {exc}") for j in chunk]
                 future.release()
+                sizer.observe(rows)
+                if pending and time.monotonic() - threads_at >= THREADS_REFRESH_S:   # workers come and go
+                    threads = max(1, sum(client.nthreads().values()))
+                    threads_at = time.monotonic()
+                while pending and len(futures) < TASKS_PER_THREAD * threads:
+                    completed.add(submit())
                 yield from rows
         finally:
             for future in futures:
