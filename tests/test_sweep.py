@@ -80,6 +80,15 @@ def test_campaign_jobs_are_the_grid_times_samples_with_seeded_draws():
     ("[grid]\n'robot.mc' = []", "expected a non-empty list"),
     ("samples = 0", "samples: expected an integer >= 1"),
     ("[grid]\n'robot.mc' = [1.0]\n[plot]\nx = 'robot.mp'", "plot.x: 'robot.mp' is not a swept key"),
+    ("schedule = ['at 1 s push {J} N s']", "{J}: not a swept key; sweep \"schedule.J\""),
+    ("schedule = ['at 1 s push 0.1 N s']\n[grid]\n'schedule.J' = [0.1]", "schedule.J: the schedule has no {J}"),
+    ("[grid]\n'schedule.J' = [0.1]", "schedule.J: a schedule.* key fills a schedule's {NAME}, but the campaign has no"),
+    ("loop = 'compiled'\nschedule = ['at 1 s push 0.1 N s']", "loop: \"compiled\" cannot apply a schedule"),
+    ("schedule = ['at {t} s push 0.1 N s']\n[grid]\n'schedule.t' = [1.0, 99.0]",
+     "at 99 s lies after the run's end (30 s) (with schedule.t = 99.0)"),
+    ("schedule = ['at 1 s sett robot.mp = 0.2']", "schedule:1: expected `at T s set section.key = value`"),
+    ("schedule = 'nope.txt'", "schedule: no readable schedule file"),
+    ("schedule = 3", "schedule: expected a schedule file's path or a list of lines"),
 ])
 def test_a_bad_campaign_exits_2_naming_the_file_and_key(tmp_path, capsys, body, words):
     path = _campaign(tmp_path, body)
@@ -165,6 +174,55 @@ def _kill_one_child_when_busy(parent: int, pids: list[int], delay_s: float) -> t
     return thread
 
 
+PUSHES = """
+name = "pushes"
+seed = 4
+seed_runs = false
+set = ["scenario.duration=3", "scenario.theta0=0.0"]
+schedule = {schedule}
+[grid]
+"schedule.push_Ns" = [0.0, 0.1]
+"""
+
+
+def _assert_the_push_shows(rows: list[dict]) -> None:
+    assert [r["schedule"] for r in rows] == ["at 1 s push 0.0 N s", "at 1 s push 0.1 N s"]
+    assert [r["schedule.push_Ns"] for r in rows] == [0.0, 0.1]
+    assert all(r["outcome"] == "pass" for r in rows)
+    still, pushed = (r["metric.theta_max_abs_rad"] for r in rows)
+    assert still < 0.01 and pushed > 10 * still   # the push at 1 s swings the pendulum
+
+
+def test_a_campaign_schedule_fills_its_placeholders_run_by_run_and_each_row_names_it(tmp_path, capsys):
+    (tmp_path / "schedules").mkdir()
+    (tmp_path / "schedules" / "push.txt").write_text("# a push of each size\nat 1 s push {push_Ns} N s\n")
+    path, out = _campaign(tmp_path, PUSHES.format(schedule='"schedules/push.txt"')), tmp_path / "out"
+    assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 0
+    capsys.readouterr()
+    rows = _rows(out)
+    _assert_the_push_shows(rows)
+    summary = (out / "summary.csv").read_text().splitlines()
+    assert summary[0].startswith("run_id,schedule.push_Ns,schedule,outcome")
+    assert json.loads((out / "campaign.json").read_text())["schedule"] == str(tmp_path / "schedules" / "push.txt")
+    # The schedule is part of the campaign: another schedule is another campaign's folder.
+    (tmp_path / "schedules" / "push.txt").write_text("at 2 s push {push_Ns} N s\n")
+    assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 2
+    assert "holds the rows of another campaign" in capsys.readouterr().err
+
+
+def test_a_campaign_schedule_with_a_weight_change_redesigns_in_each_run(tmp_path, capsys):
+    body = PUSHES.format(schedule='["at 1 s set controller.Ru = {Ru}", "at 1.5 s push 0.1 N s"]').replace(
+        '"schedule.push_Ns" = [0.0, 0.1]', '"schedule.Ru" = [0.01, 1.0]')
+    path, out = _campaign(tmp_path, body), tmp_path / "out"
+    assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 0
+    capsys.readouterr()
+    rows = _rows(out)
+    assert [r["schedule"] for r in rows] == ["at 1 s set controller.Ru = 0.01; at 1.5 s push 0.1 N s",
+                                            "at 1 s set controller.Ru = 1.0; at 1.5 s push 0.1 N s"]
+    light, heavy = (r["metric.u_max_abs_volts"] for r in rows)
+    assert heavy < light   # a heavier input weight: a gentler answer to the same push
+
+
 def test_local_killed_worker_is_a_row_with_its_error_and_a_rerun_resumes(tmp_path, capsys):
     path, out = _campaign(tmp_path, SLOW), tmp_path / "out"
     killed: list[int] = []
@@ -238,6 +296,19 @@ def test_dask_sweep_gives_the_local_engines_rows(tmp_path, capsys, dask_cluster)
     strip = lambda r: {k: v for k, v in r.items() if k not in TIMING}  # noqa: E731
     assert [strip(r) for r in dask] == [strip(r) for r in local]
     assert {r["worker"].rpartition(":")[2] for r in dask} != {str(os.getpid())}
+
+
+def test_dask_campaign_with_a_schedule_gives_the_local_engines_rows(tmp_path, capsys, dask_cluster):
+    address, _, _ = dask_cluster
+    path = _campaign(tmp_path, PUSHES.format(schedule='["at 1 s push {push_Ns} N s"]'))
+    assert cli.main(["sweep", str(path), "--out", str(tmp_path / "local"), "--no-progress"]) == 0
+    assert cli.main(["sweep", str(path), "--out", str(tmp_path / "dask"), "--engine", "dask", "--scheduler", address,
+                     "--no-progress"]) == 0
+    capsys.readouterr()
+    local, dask = _rows(tmp_path / "local"), _rows(tmp_path / "dask")
+    _assert_the_push_shows(dask)
+    strip = lambda r: {k: v for k, v in r.items() if k not in TIMING}  # noqa: E731
+    assert [strip(r) for r in dask] == [strip(r) for r in local]
 
 
 def test_dask_killed_worker_loses_no_row(tmp_path, capsys, dask_cluster):

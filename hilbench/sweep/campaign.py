@@ -21,6 +21,13 @@
 
 Keys are the `--set` names (`section.key`, faults included). Every error names the campaign
 file and the key.
+
+A campaign may give every run a schedule of timed changes (`hilbench run --schedule`,
+scenario/schedule.py): `schedule = "pushes.txt"` (a schedule file, relative to the campaign
+file) or `schedule = ["at 10 s push {push_Ns} N s"]` (its lines, inline). A `{NAME}` in the
+schedule is filled, run by run, with the value of the swept key `schedule.NAME` ([grid] or
+[random]); every placeholder must be swept and every swept `schedule.*` key used. Each run's row
+records the schedule it ran (column `schedule`).
 """
 
 from __future__ import annotations
@@ -31,6 +38,7 @@ import hashlib
 import itertools
 import json
 import math
+import re
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -42,8 +50,11 @@ from hilbench.config.load import apply_override, default_config_path, parse_conf
 from hilbench.errors import ConfigError
 from hilbench.loop.compiled import LoopKind
 
-CAMPAIGN_KEYS = ("name", "config", "set", "seed", "samples", "loop", "seed_runs", "grid", "random", "plot")
+CAMPAIGN_KEYS = ("name", "config", "set", "seed", "samples", "loop", "seed_runs", "schedule", "grid", "random",
+                 "plot")
 PASS_METRIC = "pass"   # [plot] metric: the verdict itself (1 pass, 0 fail or error)
+SCHEDULE_PREFIX = "schedule."   # a swept key `schedule.NAME` fills `{NAME}` in the campaign's schedule
+_PLACEHOLDER = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
 
 
 class Distribution(enum.Enum):
@@ -99,6 +110,8 @@ class Campaign:
     plot_x: str | None
     plot_y: str | None
     plot_metric: str
+    schedule_text: str = ""          # the schedule of every run, its {NAME} placeholders unfilled; "" none
+    schedule_source: str = ""        # where it came from (a file, or "CAMPAIGN: schedule"), for messages
 
     @property
     def swept_keys(self) -> tuple[str, ...]:
@@ -118,10 +131,12 @@ class Campaign:
     def identity(self) -> str:
         """A hash of everything that decides the jobs and their results: a re-run may reuse the
         rows of an output folder only if it holds the same campaign."""
-        text = json.dumps([self.config_text, self.fixed, self.seed, self.samples, self.loop and self.loop.value,
+        held: list[Any] = [self.config_text, self.fixed, self.seed, self.samples, self.loop and self.loop.value,
                            [[k, list(v)] for k, v in self.grid],
-                           [[r.key, r.distribution.value, list(r.parameters)] for r in self.random], self.seed_runs],
-                          default=str)
+                           [[r.key, r.distribution.value, list(r.parameters)] for r in self.random], self.seed_runs]
+        if self.schedule_text:   # (a campaign without one keeps the identity it had before schedules)
+            held.append(self.schedule_text)
+        text = json.dumps(held, default=str)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
     def jobs(self) -> list[Job]:
@@ -140,6 +155,26 @@ class Campaign:
                 jobs.append(Job(run_id, tuple(values)))
                 run_id += 1
         return jobs
+
+
+def fill_schedule(template: str, values: Any) -> str:
+    """A run's schedule: `template` with each `{NAME}` replaced by the value of the swept key
+    `schedule.NAME` among `values` ((key, value) pairs): a number as Python writes it, a string
+    as its text (a matrix "[[20.0]]"). Every NAME must have a value (load_campaign checks it)."""
+    filled = {key[len(SCHEDULE_PREFIX):]: value for key, value in values if key.startswith(SCHEDULE_PREFIX)}
+
+    def text(match: re.Match[str]) -> str:
+        value = filled[match[1]]
+        return value if isinstance(value, str) else toml_value(value)
+
+    return _PLACEHOLDER.sub(text, template)
+
+
+def schedule_line(text: str) -> str:
+    """A schedule's text on one line, as a row records it: its changes without comments or blank
+    lines, separated by `; ` (parse_schedule reads it back as the same changes)."""
+    parts = (" ".join(part.split()) for line in text.splitlines() for part in line.split("#", 1)[0].split(";"))
+    return "; ".join(part for part in parts if part)
 
 
 def toml_value(value: Any) -> str:
@@ -199,6 +234,10 @@ def load_campaign(path: str | Path) -> Campaign:
     except ValueError:
         raise ConfigError(f"{where}: loop: expected \"python\" or \"compiled\", got {loop_name!r}") from None
     seed_runs = get("seed_runs", bool, True)
+    schedule_text, schedule_source = _schedule(where, path, raw.get("schedule"))
+    if schedule_text and loop is LoopKind.COMPILED:
+        raise ConfigError(f"{where}: loop: \"compiled\" cannot apply a schedule (timed changes run the Python loop); "
+                          "leave loop out")
     grid = tuple((key, _grid_values(where, key, value)) for key, value in get("grid", dict, {}).items())
     random = tuple(_random_key(where, key, value) for key, value in get("random", dict, {}).items())
     keys = [k for k, _ in grid] + [r.key for r in random]
@@ -216,9 +255,26 @@ def load_campaign(path: str | Path) -> Campaign:
     campaign = Campaign(name=name, source=where, config_text=config_text, config_source=str(config_path),
                         fixed=tuple(fixed), seed=seed, samples=samples, loop=loop, grid=grid, random=random,
                         seed_runs=seed_runs, plot_x=plot_x, plot_y=plot_y,
-                        plot_metric=str(plot.get("metric", PASS_METRIC)))
+                        plot_metric=str(plot.get("metric", PASS_METRIC)), schedule_text=schedule_text,
+                        schedule_source=schedule_source)
     _check_keys(campaign)
     return campaign
+
+
+def _schedule(where: str, path: Path, value: Any) -> tuple[str, str]:
+    """The campaign's `schedule`: (its text, where it came from); ("", "") without one."""
+    if value is None:
+        return "", ""
+    if isinstance(value, str):
+        schedule_path = Path(value) if Path(value).is_absolute() else path.parent / value
+        try:
+            return schedule_path.read_text(encoding="utf-8"), str(schedule_path)
+        except (OSError, UnicodeDecodeError):
+            raise ConfigError(f"{where}: schedule: no readable schedule file {str(schedule_path)!r}") from None
+    if isinstance(value, list) and value and all(isinstance(line, str) for line in value):
+        return "\n".join(value) + "\n", f"{where}: schedule"
+    raise ConfigError(f"{where}: schedule: expected a schedule file's path or a list of lines "
+                      "(\"at T s set section.key = value\", \"at T s push J N s\")")
 
 
 def _grid_values(where: str, key: str, value: Any) -> tuple[Any, ...]:
@@ -270,7 +326,7 @@ def _check_keys(campaign: Campaign) -> None:
     base = copy.deepcopy(raw)
     for item in campaign.fixed:
         apply_override(base, item, where)
-    parse_config(base, where)
+    base_config = parse_config(base, where)
     trials: list[tuple[str, Any]] = [(k, v) for k, values in campaign.grid for v in values]
     for r in campaign.random:
         if r.distribution is Distribution.CHOICE:
@@ -279,7 +335,45 @@ def _check_keys(campaign: Campaign) -> None:
             trials.append((r.key, float(r.parameters[0])))
         else:
             trials += [(r.key, r.parameters[0]), (r.key, r.parameters[1] - (r.distribution is Distribution.INTEGERS))]
+    schedule_trials = [(k, v) for k, v in trials if k.startswith(SCHEDULE_PREFIX)]
     for key, value in trials:
+        if key.startswith(SCHEDULE_PREFIX):
+            continue
         trial = copy.deepcopy(base)
         apply_override(trial, f"{key}={toml_value(value)}", where)
         parse_config(trial, f"{where}, {key} = {value!r}")
+    _check_schedule(campaign, base_config, schedule_trials)
+
+
+def _check_schedule(campaign: Campaign, base_config: Any, trials: list[tuple[str, Any]]) -> None:
+    """The schedule's placeholders against the swept `schedule.*` keys, and each swept value,
+    filled in with the other keys' first values, a schedule this bench can run (exit 2 before any
+    run, naming the schedule's line)."""
+    from hilbench.scenario.schedule import check_schedule, parse_schedule
+    from hilbench.targets import DEFAULT_TARGET
+
+    where = campaign.source
+    swept = [k for k in campaign.swept_keys if k.startswith(SCHEDULE_PREFIX)]
+    if not campaign.schedule_text:
+        if swept:
+            raise ConfigError(f"{where}: {swept[0]}: a schedule.* key fills a schedule's {{NAME}}, but the campaign "
+                              "has no schedule")
+        return
+    names = set(_PLACEHOLDER.findall(campaign.schedule_text))
+    for name in sorted(names):
+        if SCHEDULE_PREFIX + name not in swept:
+            raise ConfigError(f"{campaign.schedule_source}: {{{name}}}: not a swept key; sweep "
+                              f"\"{SCHEDULE_PREFIX}{name}\" in [grid] or [random]")
+    for key in swept:
+        if key[len(SCHEDULE_PREFIX):] not in names:
+            raise ConfigError(f"{where}: {key}: the schedule has no {{{key[len(SCHEDULE_PREFIX):]}}} to fill")
+    first: dict[str, Any] = {}
+    for key, value in trials:
+        first.setdefault(key, value)
+    for key, value in trials or [("", None)]:
+        values = {**first, **({key: value} if key else {})}
+        try:
+            schedule = parse_schedule(fill_schedule(campaign.schedule_text, values.items()), campaign.schedule_source)
+            check_schedule(schedule, base_config, DEFAULT_TARGET, None, realtime_rig=False)
+        except ConfigError as exc:
+            raise ConfigError(f"{exc}" + (f" (with {key} = {value!r})" if key else "")) from None

@@ -32,7 +32,7 @@ from typing import Any, Iterator, Sequence
 
 from hilbench.errors import ConfigError
 from hilbench.sweep.campaign import Job
-from hilbench.sweep.worker import Row, RunContext, error_row, run_jobs
+from hilbench.sweep.worker import Row, RunContext, error_row, run_jobs, run_schedule_text
 
 WORKER_STOP_S = 5.0         # a worker asked to stop (stdin closed) is killed after this
 TASK_TARGET_S = 0.5         # a Dask task's runs take about this long: the scheduler's and client's
@@ -164,7 +164,8 @@ class LocalEngine:
                         busy -= 1
                         yield error_row(lost.run_id, lost.values,
                                         f"WorkerCrashed: the worker process died ({why}) while running this run"
-                                        + (f"; its log ends: {tail}" if tail else ""))
+                                        + (f"; its log ends: {tail}" if tail else ""),
+                                        run_schedule_text(context, lost.values))
                     if pending:
                         self.restarts += 1
                         replacement = _LocalWorker(worker.slot, context, log_dir)
@@ -276,7 +277,8 @@ class DaskEngine:
                 try:
                     rows = future.result()
                 except Exception as exc:   # KilledWorker: a run of the batch took workers down with it
-                    rows = [error_row(j.run_id, j.values, f"{type(exc).__name__}: {exc}") for j in chunk]
+                    rows = [error_row(j.run_id, j.values, f"{type(exc).__name__}: {exc}",
+                                      run_schedule_text(context, j.values)) for j in chunk]
                 future.release()
                 sizer.observe(rows)
                 if pending and time.monotonic() - threads_at >= THREADS_REFRESH_S:   # workers come and go

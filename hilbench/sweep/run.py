@@ -43,7 +43,8 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, engine: Engine, progre
     done = store.done_ids()
     todo = [job for job in jobs if job.run_id not in done]
     context = RunContext(campaign.config_text, campaign.config_source, campaign.fixed,
-                         campaign.loop.value if campaign.loop else None)
+                         campaign.loop.value if campaign.loop else None, campaign.schedule_text,
+                         campaign.schedule_source)
     bar = ProgressBar(len(jobs), len(jobs) - len(todo), stream=stream, enabled=progress)
     started = time.monotonic()
     last_flush = started

@@ -5,8 +5,9 @@ The output folder holds:
                   bench config, fixed overrides, seed and sample count
   runs.parquet    one row per run: run_id, the swept keys, outcome (pass, fail or error), status,
                   reason, error, metric.NAME, check.NAME, faults, design_hash, worker,
-                  run_wall_seconds, verdict_json
-  summary.csv     run_id, the swept keys, outcome, status, the main metrics, error
+                  run_wall_seconds, verdict_json, and with a campaign schedule the run's
+                  schedule (its changes on one line, placeholders filled)
+  summary.csv     run_id, the swept keys, (schedule,) outcome, status, the main metrics, error
   workers/        the local engine's worker logs
 runs.parquet is rewritten whole (to a temporary file, then renamed) every few seconds and at the
 end, so a campaign cut short keeps every row it had finished. A re-run skips the runs whose row
@@ -67,6 +68,9 @@ class ResultStore:
         identity = {"campaign": campaign.name, "file": campaign.source, "identity": campaign.identity(),
                     "runs": campaign.size, "swept": list(campaign.swept_keys), "config": campaign.config_source,
                     "set": list(campaign.fixed), "seed": campaign.seed, "samples": campaign.samples}
+        if campaign.schedule_text:
+            identity["schedule"] = campaign.schedule_source
+            identity["schedule_text"] = campaign.schedule_text
         if identity_path.exists():
             try:
                 held = json.loads(identity_path.read_text(encoding="utf-8"))
@@ -114,8 +118,8 @@ class ResultStore:
         self._write_summary(ordered)
 
     def _write_summary(self, ordered: Iterable[Row]) -> None:
-        header = ["run_id", *self.campaign.swept_keys, "outcome", "status",
-                  *(f"metric.{m}" for m in SUMMARY_METRICS), "error"]
+        header = ["run_id", *self.campaign.swept_keys, *(["schedule"] if self.campaign.schedule_text else []),
+                  "outcome", "status", *(f"metric.{m}" for m in SUMMARY_METRICS), "error"]
         tmp = self.summary_path.with_suffix(".csv.tmp")
         with open(tmp, "w", newline="", encoding="utf-8") as f:
             writer = csv.writer(f)

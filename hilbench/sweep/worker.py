@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from hilbench.loop.compiled import LoopKind
-from hilbench.sweep.campaign import toml_value
+from hilbench.sweep.campaign import SCHEDULE_PREFIX, fill_schedule, schedule_line, toml_value
 
 Row = dict[str, Any]
 DESIGN_CACHE_SIZE = 64
@@ -37,15 +37,19 @@ class RunContext:
     config_source: str
     fixed: tuple[str, ...]
     loop: str | None   # LoopKind value, or None: as `hilbench run` picks
+    schedule_text: str = ""     # every run's schedule, {NAME} filled from its schedule.NAME values; "" none
+    schedule_source: str = ""   # for the schedule's messages
 
     def to_json(self) -> str:
         return json.dumps({"config_text": self.config_text, "config_source": self.config_source,
-                           "fixed": list(self.fixed), "loop": self.loop})
+                           "fixed": list(self.fixed), "loop": self.loop, "schedule_text": self.schedule_text,
+                           "schedule_source": self.schedule_source})
 
     @classmethod
     def from_json(cls, text: str) -> "RunContext":
         d = json.loads(text)
-        return cls(d["config_text"], d["config_source"], tuple(d["fixed"]), d["loop"])
+        return cls(d["config_text"], d["config_source"], tuple(d["fixed"]), d["loop"], d["schedule_text"],
+                   d["schedule_source"])
 
 
 _bases: dict[RunContext, dict[str, Any]] = {}
@@ -85,33 +89,51 @@ def worker_name() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def error_row(run_id: int, values: Any, error: str) -> Row:
-    return {"run_id": run_id, **dict(values), "outcome": "error", "status": "", "reason": "", "error": error,
-            "worker": worker_name()}
+def error_row(run_id: int, values: Any, error: str, schedule: str | None = None) -> Row:
+    row: Row = {"run_id": run_id, **dict(values), "outcome": "error", "status": "", "reason": "", "error": error,
+                "worker": worker_name()}
+    if schedule is not None:
+        row["schedule"] = schedule
+    return row
+
+
+def run_schedule_text(context: RunContext, values: Any) -> str | None:
+    """The schedule a run of these values runs, on one line (its row's `schedule`); None without one."""
+    if not context.schedule_text:
+        return None
+    return schedule_line(fill_schedule(context.schedule_text, values))
 
 
 def run_job(context: RunContext, run_id: int, values: list[tuple[str, Any]] | tuple[tuple[str, Any], ...]) -> Row:
     """Run one job and return its row: the swept values, outcome (pass, fail or error), the run's
-    status and reason, every metric (metric.NAME), every check (check.NAME), the faults and the
-    verdict JSON."""
+    status and reason, every metric (metric.NAME), every check (check.NAME), the faults, the
+    schedule it ran (if the campaign has one) and the verdict JSON."""
     from hilbench.assemble import run_scenario
     from hilbench.config.load import apply_override, parse_config
+    from hilbench.scenario.schedule import Schedule, parse_schedule
 
     started = time.perf_counter()
+    schedule_text: str | None = None
     try:
         raw = copy.deepcopy(_base(context))
-        for item in (f"{key}={toml_value(value)}" for key, value in values):
+        for item in (f"{key}={toml_value(value)}" for key, value in values if not key.startswith(SCHEDULE_PREFIX)):
             apply_override(raw, item, context.config_source)
         config = parse_config(raw, context.config_source)
-        result = run_scenario(config, design=_design(config),
+        schedule = Schedule(())
+        if context.schedule_text:
+            schedule_text = run_schedule_text(context, values)
+            schedule = parse_schedule(fill_schedule(context.schedule_text, values), context.schedule_source)
+        result = run_scenario(config, design=_design(config), schedule=schedule,
                               loop=LoopKind(context.loop) if context.loop else None)
         verdict = result.verdict.to_dict()
     except Exception as exc:   # the run's own error: its row says why, the campaign goes on
-        row = error_row(run_id, values, f"{type(exc).__name__}: {exc}")
+        row = error_row(run_id, values, f"{type(exc).__name__}: {exc}", schedule_text)
         row["run_wall_seconds"] = time.perf_counter() - started
         return row
     row: Row = {"run_id": run_id, **dict(values), "outcome": verdict["verdict"], "status": verdict["status"],
                 "reason": verdict["reason"], "error": ""}
+    if schedule_text is not None:
+        row["schedule"] = schedule_text
     for name, value in verdict["metrics"].items():   # type: ignore[union-attr]
         row[f"metric.{name}"] = float(value)
     for check in verdict["checks"]:   # type: ignore[union-attr]
