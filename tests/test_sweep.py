@@ -210,6 +210,27 @@ def test_a_campaign_schedule_fills_its_placeholders_run_by_run_and_each_row_name
     assert "holds the rows of another campaign" in capsys.readouterr().err
 
 
+def test_the_example_schedule_campaign_sweeps_a_push_and_a_weight_through_its_schedule():
+    from hilbench.sweep.campaign import fill_schedule, schedule_line
+
+    campaign = load_campaign(EXAMPLE.parent / "push_ru.toml")
+    assert campaign.size == 12 and campaign.swept_keys == ("schedule.push_Ns", "schedule.Ru")
+    assert campaign.schedule_source == str(EXAMPLE.parent / "push_ru.txt")
+    job = campaign.jobs()[-1]
+    assert schedule_line(fill_schedule(campaign.schedule_text, job.values)) == \
+        "at 5 s set controller.Ru = 0.2; at 10 s push 0.3 N s"
+
+
+def test_a_string_value_fills_a_placeholder_as_its_text(tmp_path):
+    from hilbench.sweep.campaign import fill_schedule
+
+    body = PUSHES.format(schedule='["at 1 s set controller.Qy = {Qy}"]').replace(
+        '"schedule.push_Ns" = [0.0, 0.1]', '"schedule.Qy" = ["[[10.0]]", "[[20.0]]"]')
+    campaign = load_campaign(_campaign(tmp_path, body))
+    assert [fill_schedule(campaign.schedule_text, j.values) for j in campaign.jobs()] == \
+        ["at 1 s set controller.Qy = [[10.0]]\n", "at 1 s set controller.Qy = [[20.0]]\n"]
+
+
 def test_a_campaign_schedule_with_a_weight_change_redesigns_in_each_run(tmp_path, capsys):
     body = PUSHES.format(schedule='["at 1 s set controller.Ru = {Ru}", "at 1.5 s push 0.1 N s"]').replace(
         '"schedule.push_Ns" = [0.0, 0.1]', '"schedule.Ru" = [0.01, 1.0]')
