@@ -364,6 +364,40 @@ def test_dask_killed_worker_loses_no_row(tmp_path, capsys, dask_cluster):
     assert _rows(out) == rows
 
 
+CULPRIT_RUN = 5
+
+
+def _run_jobs_killing_the_worker_in_the_culprit(context, jobs):
+    """engines.run_jobs, but the worker process dies in run CULPRIT_RUN (sent to the workers by value)."""
+    if any(run_id == CULPRIT_RUN for run_id, _ in jobs):
+        os._exit(3)
+    return sweep_worker.run_jobs(context, jobs)
+
+
+def test_dask_a_run_that_keeps_killing_workers_is_one_error_row_not_its_batchs(tmp_path, capsys, dask_cluster,
+                                                                             monkeypatch):
+    import cloudpickle
+
+    from hilbench.sweep import engines
+
+    address, _, _ = dask_cluster
+    monkeypatch.setattr(engines, "run_jobs", _run_jobs_killing_the_worker_in_the_culprit)
+    monkeypatch.setattr(engines.BatchSizer, "size", lambda self, remaining, threads: min(4, remaining))
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    try:
+        path, out = _campaign(tmp_path, SMALL), tmp_path / "out"
+        code = cli.main(["sweep", str(path), "--out", str(out), "--engine", "dask", "--scheduler", address,
+                         "--no-progress"])
+    finally:
+        cloudpickle.unregister_pickle_by_value(sys.modules[__name__])
+    capsys.readouterr()
+    rows = _rows(out)
+    assert code == 1 and [r["run_id"] for r in rows] == list(range(8))
+    errors = [r for r in rows if r["outcome"] == "error"]
+    # Runs 4-7 were one task: it came back KilledWorker, and each of its runs went again alone.
+    assert [r["run_id"] for r in errors] == [CULPRIT_RUN] and "KilledWorker" in errors[0]["error"]
+
+
 def test_dask_without_a_reachable_scheduler_exits_2(tmp_path, capsys):
     path = _campaign(tmp_path, SMALL)
     assert cli.main(["sweep", str(path), "--engine", "dask", "--no-progress", "--out", str(tmp_path / "o")]) == 2

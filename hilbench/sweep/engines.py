@@ -1,16 +1,20 @@
 """Sweep layer: the engines that run a campaign's jobs and hand back one row per job.
 
-- `local`: long-lived worker processes on this machine (one per core by default), each fed one
-  job at a time over a pipe. A run costs a few milliseconds on the compiled core, so there is no
-  process start-up per run. A worker that dies (a crash, a kill) turns the job it held into an
-  error row naming its exit; a new worker takes its place.
+- `local`: long-lived worker processes on this machine (one per core by default), fed jobs over
+  a pipe, LOCAL_JOBS_PER_WORKER at a time: a run costs ~15 ms on the compiled core, so there is
+  no process start-up per run, and a worker has its next job while this process takes its row
+  (and now and then rewrites the Parquet file). A worker that dies (a crash, a kill) turns the
+  job it was running into an error row naming its exit; the jobs queued behind it go back to the
+  others, and a new worker takes its place.
 - `dask`: a Dask distributed scheduler (`--scheduler tcp://HOST:PORT`); each task runs a batch
   of jobs sized from the runs' measured wall time (`BatchSizer`: about TASK_TARGET_S of runs a
   task, smaller towards the end so the workers finish together), two tasks per worker thread in
-  flight, the campaign's context scattered to the workers once. A run of the compiled core takes
+  flight, the campaign's context (its config text, a few KB) in each task: scattered data is lost
+  with the workers that hold it, a task's arguments are not. A run of the compiled core takes
   ~15 ms, so one task per run would spend as much of the machine on the scheduler and the client
-  as on the runs. Dask reschedules the tasks of a worker that dies; a task that keeps killing
-  workers comes back as KilledWorker, which becomes the error row of each run of its batch.
+  as on the runs. Dask reschedules the tasks of a worker that dies; a batch that keeps killing
+  workers comes back as KilledWorker, and its runs go again one task each: the run that keeps
+  killing workers becomes an error row (KilledWorker), the others' rows stand.
 """
 
 from __future__ import annotations
@@ -35,6 +39,7 @@ from hilbench.sweep.campaign import Job
 from hilbench.sweep.worker import Row, RunContext, error_row, run_jobs, run_schedule_text
 
 WORKER_STOP_S = 5.0         # a worker asked to stop (stdin closed) is killed after this
+LOCAL_JOBS_PER_WORKER = 2   # jobs sent to a local worker ahead of its rows: the one it runs, the next
 TASK_TARGET_S = 0.5         # a Dask task's runs take about this long: the scheduler's and client's
                             # few milliseconds per task are ~1 % of it, a lost task costs little
 MAX_BATCH = 64              # runs per Dask task at most
@@ -76,17 +81,20 @@ class _LocalWorker:
         os.close(write_fd)
         self.fd = read_fd
         self.buffer = b""
-        self.job: Job | None = None
+        self.jobs: collections.deque[Job] = collections.deque()   # sent, no row yet: the first is running
         assert self.proc.stdin is not None
         self.proc.stdin.write(context.to_json().encode() + b"\n")
         self.proc.stdin.flush()
 
     def send(self, job: Job) -> None:
-        self.job = job
+        self.jobs.append(job)
         assert self.proc.stdin is not None
-        self.proc.stdin.write(json.dumps({"run_id": job.run_id, "values": [list(v) for v in job.values]}).encode()
-                              + b"\n")
-        self.proc.stdin.flush()
+        try:
+            self.proc.stdin.write(json.dumps({"run_id": job.run_id, "values": [list(v) for v in job.values]}).encode()
+                                  + b"\n")
+            self.proc.stdin.flush()
+        except BrokenPipeError:   # it died: the end of its row pipe follows, and hands its jobs on
+            pass
 
     def log_tail(self, lines: int = 3) -> str:
         try:
@@ -125,18 +133,24 @@ class LocalEngine:
     def run(self, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
         log_dir = self.log_dir or Path.cwd()
         log_dir.mkdir(parents=True, exist_ok=True)
-        pending = list(reversed(jobs))
+        pending = collections.deque(jobs)
         selector = selectors.DefaultSelector()
         workers: list[_LocalWorker] = []
+
+        def feed(worker: _LocalWorker) -> None:
+            while pending and len(worker.jobs) < LOCAL_JOBS_PER_WORKER:
+                worker.send(pending.popleft())
+
+        def start(slot: int) -> None:
+            worker = _LocalWorker(slot, context, log_dir)
+            workers.append(worker)
+            selector.register(worker.fd, selectors.EVENT_READ, worker)
+            feed(worker)
+
         try:
             for slot in range(min(self.workers, len(jobs))):
-                worker = _LocalWorker(slot, context, log_dir)
-                workers.append(worker)
-                selector.register(worker.fd, selectors.EVENT_READ, worker)
-                if pending:
-                    worker.send(pending.pop())
-            busy = sum(1 for w in workers if w.job is not None)
-            while busy:
+                start(slot)
+            while any(w.jobs for w in workers):
                 for key, _ in selector.select(timeout=1.0):
                     worker = key.data
                     chunk = os.read(worker.fd, 1 << 16)
@@ -144,35 +158,29 @@ class LocalEngine:
                         worker.buffer += chunk
                         while b"\n" in worker.buffer:
                             line, _, worker.buffer = worker.buffer.partition(b"\n")
-                            worker.job = None
-                            busy -= 1
+                            worker.jobs.popleft()   # its rows come in the order of its jobs
+                            feed(worker)            # before the row is handed on: the worker keeps busy
                             yield json.loads(line)
-                            if pending:
-                                worker.send(pending.pop())
-                                busy += 1
                         continue
-                    # EOF: the worker died. Its job becomes an error row; a new worker takes its slot.
+                    # EOF: the worker died in the first of its jobs, which becomes an error row; the
+                    # jobs queued behind it go back to the front of the queue; a new worker takes its slot.
                     selector.unregister(worker.fd)
                     worker.proc.wait()
-                    lost = worker.job
-                    worker.job = None
+                    lost = worker.jobs.popleft() if worker.jobs else None
+                    pending.extendleft(reversed(worker.jobs))
+                    worker.jobs.clear()
                     why = describe_exit(worker.proc.returncode)
                     tail = worker.log_tail()
                     worker.stop()
                     workers.remove(worker)
                     if lost is not None:
-                        busy -= 1
                         yield error_row(lost.run_id, lost.values,
                                         f"WorkerCrashed: the worker process died ({why}) while running this run"
                                         + (f"; its log ends: {tail}" if tail else ""),
                                         run_schedule_text(context, lost.values))
                     if pending:
                         self.restarts += 1
-                        replacement = _LocalWorker(worker.slot, context, log_dir)
-                        workers.append(replacement)
-                        selector.register(replacement.fd, selectors.EVENT_READ, replacement)
-                        replacement.send(pending.pop())
-                        busy += 1
+                        start(worker.slot)
         finally:
             for worker in workers:
                 worker.stop()
@@ -221,7 +229,7 @@ class DaskEngine:
         return f"dask engine, scheduler {self.scheduler}"
 
     def run(self, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
-        from distributed import Client, as_completed
+        from distributed import Client, KilledWorker, as_completed
 
         self._probe()
         try:
@@ -229,7 +237,7 @@ class DaskEngine:
         except (OSError, TimeoutError) as exc:
             raise ConfigError(f"--scheduler {self.scheduler}: cannot reach the Dask scheduler ({exc})") from exc
         with client:
-            yield from self._run(client, as_completed, context, jobs)
+            yield from self._run(client, as_completed, KilledWorker, context, jobs)
 
     def _probe(self) -> None:
         """A tcp:// scheduler must accept a connection before a Client is made: a Client that
@@ -246,13 +254,13 @@ class DaskEngine:
         except OSError as exc:
             raise ConfigError(f"--scheduler {self.scheduler}: cannot reach the Dask scheduler ({exc})") from exc
 
-    def _run(self, client: Any, as_completed: Any, context: RunContext, jobs: Sequence[Job]) -> Iterator[Row]:
+    def _run(self, client: Any, as_completed: Any, killed_worker: type[Exception], context: RunContext,
+             jobs: Sequence[Job]) -> Iterator[Row]:
         """Keep TASKS_PER_THREAD batches per worker thread in flight, sized by a BatchSizer; yield
         the rows of each batch as it finishes; release every future at the end."""
         import uuid
 
         token = uuid.uuid4().hex[:8]
-        context_future = client.scatter(context, broadcast=True)   # sent to each worker once
         pending = collections.deque(jobs)
         sizer = BatchSizer()
         threads = max(1, sum(client.nthreads().values()))
@@ -260,10 +268,11 @@ class DaskEngine:
         futures: dict[Any, list[Job]] = {}
         tasks = 0
 
-        def submit() -> Any:
+        def submit(chunk: list[Job] | None = None) -> Any:
             nonlocal tasks
-            chunk = [pending.popleft() for _ in range(sizer.size(len(pending), threads))]
-            future = client.submit(run_jobs, context_future, [(j.run_id, j.values) for j in chunk], pure=False,
+            if chunk is None:
+                chunk = [pending.popleft() for _ in range(sizer.size(len(pending), threads))]
+            future = client.submit(run_jobs, context, [(j.run_id, j.values) for j in chunk], pure=False,
                                    key=f"hilbench-runs-{token}-{tasks}")
             tasks += 1
             futures[future] = chunk
@@ -277,6 +286,13 @@ class DaskEngine:
                 try:
                     rows = future.result()
                 except Exception as exc:   # KilledWorker: a run of the batch took workers down with it
+                    future.release()
+                    if isinstance(exc, killed_worker) and len(chunk) > 1:
+                        # One run of the batch is the culprit: each run again in a task of its own,
+                        # so only the culprit's task comes back KilledWorker (the others' rows stand).
+                        for job in chunk:
+                            completed.add(submit([job]))
+                        continue
                     rows = [error_row(j.run_id, j.values, f"{type(exc).__name__}: {exc}",
                                       run_schedule_text(context, j.values)) for j in chunk]
                 future.release()
