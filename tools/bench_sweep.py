@@ -10,9 +10,9 @@ workers (worker processes of one thread, on 127.0.0.1, no dashboard), both clust
 each in a process of its own (the scheduler is not in the client's process, as with `hilbench
 sweep --engine dask --scheduler ...`), alternated for ROUNDS rounds (default 5). It prints each
 round's wall time and CPU time (the workers', the scheduler's and nannies', the client's), then
-the medians: the wall-time ratio (target >= 1.8x) and the CPU-time ratio, 2 workers against 1.
-A CPU ratio near 1.0 means the engine scales: the second worker adds no work, so on two free
-cores the wall time halves. The machine is shared: the load average is printed beside the
+the medians: the wall-time ratio (target >= 1.8x) and the CPU-time ratio, 2 workers against 1,
+and the share of the CPU time spent outside the workers. A CPU ratio near 1.0 means the engine
+scales: the second worker adds no work, so on two free cores the wall time halves. The machine is shared: the load average is printed beside the
 figures, and a loaded machine gives a lower wall ratio at the same CPU ratio.
 
     .venv/bin/python tools/bench_sweep.py [--runs 1000] [--dask-runs 400] [--rounds 5] [--no-dask] [--no-local]
@@ -149,6 +149,7 @@ def dask_part(folder: Path, runs: int, rounds: int) -> None:
     campaign_path = _campaign(folder, runs, "dask")
     walls: dict[int, list[float]] = {1: [], 2: []}
     cpus: dict[int, list[float]] = {1: [], 2: []}
+    outside: dict[int, list[float]] = {1: [], 2: []}   # the CPU share of the scheduler, nannies and client
     clusters: dict[int, _Cluster] = {}
     try:
         for n in (1, 2):
@@ -168,6 +169,7 @@ def dask_part(folder: Path, runs: int, rounds: int) -> None:
                 workers_cpu, others_cpu, client_cpu = workers1 - workers0, others1 - others0, client1 - client0
                 walls[n].append(wall)
                 cpus[n].append(workers_cpu + others_cpu + client_cpu)
+                outside[n].append((others_cpu + client_cpu) / cpus[n][-1])
                 print(f"  round {r + 1}: dask, {n} worker{'s' if n > 1 else ' '}: {result.ran} runs in {wall:.2f} s "
                       f"({result.ran / wall:.1f} runs/s); CPU: workers {workers_cpu:.2f} s "
                       f"({workers_cpu / result.ran * 1e3:.1f} ms a run), scheduler and nannies {others_cpu:.2f} s, "
@@ -178,12 +180,14 @@ def dask_part(folder: Path, runs: int, rounds: int) -> None:
     one, two = statistics.median(walls[1]), statistics.median(walls[2])
     cpu_one, cpu_two = statistics.median(cpus[1]), statistics.median(cpus[2])
     ratio = one / two
-    pairs = ", ".join(f"{a / b:.2f}" for a, b in zip(walls[1], walls[2]))
+    per_round = [a / b for a, b in zip(walls[1], walls[2])]
     print(f"dask LocalCluster, 2 workers against 1: wall {ratio:.2f}x (medians {one:.2f} s and {two:.2f} s over "
-          f"{rounds} rounds of {runs} runs; per round {pairs}); target >= 1.8x: {'met' if ratio >= 1.8 else 'NOT met'}")
-    print(f"  CPU time, 2 workers over 1: {cpu_two / cpu_one:.2f} (medians {cpu_two:.2f} s and {cpu_one:.2f} s, "
-          f"everything: workers, scheduler, nannies, client); the wall ratio on two free cores would be about "
-          f"{2 * cpu_one / cpu_two:.2f}x; {_load()}")
+          f"{rounds} rounds of {runs} runs; per round {', '.join(f'{r:.2f}' for r in per_round)}, their median "
+          f"{statistics.median(per_round):.2f}x); target >= 1.8x: {'met' if ratio >= 1.8 else 'NOT met'}")
+    print(f"  CPU time, 2 workers over 1: {cpu_two / cpu_one:.2f} (medians {cpu_two:.2f} s and {cpu_one:.2f} s: "
+          f"workers, scheduler, nannies and client; 1.00: the second worker adds no work, the runs scale); "
+          f"outside the workers: {statistics.median(outside[1]) * 100:.1f} % with 1 worker, "
+          f"{statistics.median(outside[2]) * 100:.1f} % with 2; {_load()}")
 
 
 def main() -> None:
