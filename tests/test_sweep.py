@@ -198,7 +198,7 @@ def test_a_campaign_schedule_fills_its_placeholders_run_by_run_and_each_row_name
     (tmp_path / "schedules" / "push.txt").write_text("# a push of each size\nat 1 s push {push_Ns} N s\n")
     path, out = _campaign(tmp_path, PUSHES.format(schedule='"schedules/push.txt"')), tmp_path / "out"
     assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 0
-    capsys.readouterr()
+    assert f"schedule {tmp_path / 'schedules' / 'push.txt'}, local engine" in capsys.readouterr().out
     rows = _rows(out)
     _assert_the_push_shows(rows)
     summary = (out / "summary.csv").read_text().splitlines()

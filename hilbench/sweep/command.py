@@ -47,8 +47,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         engine = LocalEngine(args.workers, log_dir=out / "workers")
     if args.png and (campaign.plot_x is None or campaign.plot_y is None):
         raise ConfigError(f"--png: {campaign.source} sweeps fewer than two keys; name [plot] x and y")
+    schedule = f", schedule {campaign.schedule_source}" if campaign.schedule_text else ""
     print(f"hilbench sweep: {campaign.name} ({campaign.source}), {campaign.size} runs over "
-          f"{', '.join(campaign.swept_keys) or 'no keys'}, {engine.describe()}, into {out}")
+          f"{', '.join(campaign.swept_keys) or 'no keys'}{schedule}, {engine.describe()}, into {out}")
     result = run_campaign(campaign, out, engine, progress=not args.no_progress)
     print(f"{result.ran} runs in {result.wall_seconds:.1f} s ({result.ran / result.wall_seconds:.1f} runs/s)"
           if result.wall_seconds > 0 and result.ran else f"{result.ran} runs", end="")
