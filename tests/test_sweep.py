@@ -429,6 +429,17 @@ def test_an_unreachable_scheduler_is_a_config_error_naming_it():
         list(engine.run(context, campaign.jobs()[:2]))
 
 
+def test_runs_parquet_is_rewritten_every_2_s_or_20_times_its_last_rewrite_apart():
+    from hilbench.sweep.run import FlushPacer
+
+    pacer = FlushPacer(100.0)
+    assert not pacer.due(101.9) and pacer.due(102.0)
+    pacer.flushed(102.0, 102.01)   # 1000 rows: every 2 s
+    assert not pacer.due(103.9) and pacer.due(104.01)
+    pacer.flushed(104.01, 105.01)   # a rewrite of 1 s (50 000 rows): the next 20 s after it
+    assert not pacer.due(124.9) and pacer.due(125.01)
+
+
 def test_dask_batches_hold_about_half_a_second_of_runs_and_shrink_towards_the_end():
     from hilbench.sweep.engines import MAX_BATCH, TASK_TARGET_S, BatchSizer
 

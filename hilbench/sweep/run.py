@@ -12,7 +12,24 @@ from hilbench.sweep.report import ProgressBar
 from hilbench.sweep.store import ResultStore
 from hilbench.sweep.worker import Row, RunContext
 
-FLUSH_EVERY_S = 2.0   # runs.parquet is rewritten at most this often while the campaign runs
+FLUSH_EVERY_S = 2.0      # runs.parquet is rewritten at most this often while the campaign runs,
+FLUSH_COST_FACTOR = 20   # and at least this many times its last rewrite's duration apart
+
+
+class FlushPacer:
+    """When to rewrite runs.parquet while the campaign runs. Each rewrite writes every row (0.02 s
+    for 1000 rows, ~1 s for 50 000), so the pause after one is FLUSH_COST_FACTOR times its
+    duration, never under FLUSH_EVERY_S: the campaign's process spends at most ~5 % of a core
+    on it, whatever the campaign's size (the engine's workers share the machine's cores)."""
+
+    def __init__(self, now_s: float) -> None:
+        self.next_s = now_s + FLUSH_EVERY_S
+
+    def due(self, now_s: float) -> bool:
+        return now_s >= self.next_s
+
+    def flushed(self, started_s: float, ended_s: float) -> None:
+        self.next_s = ended_s + max(FLUSH_EVERY_S, FLUSH_COST_FACTOR * (ended_s - started_s))
 
 
 class Engine(Protocol):
@@ -47,7 +64,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, engine: Engine, progre
                          campaign.schedule_source)
     bar = ProgressBar(len(jobs), len(jobs) - len(todo), stream=stream, enabled=progress)
     started = time.monotonic()
-    last_flush = started
+    pacer = FlushPacer(started)
     ran = 0
     try:
         if todo:
@@ -56,9 +73,9 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, engine: Engine, progre
                 bar.add(row)
                 ran += 1
                 now = time.monotonic()
-                if now - last_flush >= FLUSH_EVERY_S:
+                if pacer.due(now):
                     store.flush()
-                    last_flush = now
+                    pacer.flushed(now, time.monotonic())
     finally:
         store.flush()
         bar.close()
