@@ -1,6 +1,7 @@
 """Sweep layer: `hilbench sweep CAMPAIGN.toml`, a grid and/or Monte Carlo campaign of runs.
 
-campaign.py reads the campaign file into jobs (one per run: the `--set` overrides it applies);
+campaign.py reads the campaign file into jobs (one per run: the `--set` overrides it applies,
+and the values that fill its schedule's placeholders);
 worker.py runs one job in a worker process (designs cached by hash, the base config parsed once);
 engines.py hands the jobs to worker processes: `local` (this machine's cores, long-lived worker
 processes of its own) or `dask` (a Dask distributed scheduler); store.py keeps every row in one
