@@ -195,7 +195,8 @@ def _assert_the_push_shows(rows: list[dict]) -> None:
 
 def test_a_campaign_schedule_fills_its_placeholders_run_by_run_and_each_row_names_it(tmp_path, capsys):
     (tmp_path / "schedules").mkdir()
-    (tmp_path / "schedules" / "push.txt").write_text("# a push of each size\nat 1 s push {push_Ns} N s\n")
+    (tmp_path / "schedules" / "push.txt").write_text("# a push of each size, {push_Ns}; not {swept}\n"
+                                                     "at 1 s push {push_Ns} N s  # {push_Ns} N s\n")
     path, out = _campaign(tmp_path, PUSHES.format(schedule='"schedules/push.txt"')), tmp_path / "out"
     assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 0
     assert f"schedule {tmp_path / 'schedules' / 'push.txt'}, local engine" in capsys.readouterr().out

@@ -160,10 +160,13 @@ class Campaign:
 def fill_schedule(template: str, values: Any) -> str:
     """A run's schedule: `template` with each `{NAME}` replaced by the value of the swept key
     `schedule.NAME` among `values` ((key, value) pairs): a number as Python writes it, a string
-    as its text (a matrix "[[20.0]]"). Every NAME must have a value (load_campaign checks it)."""
+    as its text (a matrix "[[20.0]]"). Every NAME outside comments has a value (load_campaign
+    checks it)."""
     filled = {key[len(SCHEDULE_PREFIX):]: value for key, value in values if key.startswith(SCHEDULE_PREFIX)}
 
     def text(match: re.Match[str]) -> str:
+        if match[1] not in filled:   # only in a comment (load_campaign checks the changes' placeholders)
+            return match[0]
         value = filled[match[1]]
         return value if isinstance(value, str) else toml_value(value)
 
@@ -359,7 +362,7 @@ def _check_schedule(campaign: Campaign, base_config: Any, trials: list[tuple[str
             raise ConfigError(f"{where}: {swept[0]}: a schedule.* key fills a schedule's {{NAME}}, but the campaign "
                               "has no schedule")
         return
-    names = set(_PLACEHOLDER.findall(campaign.schedule_text))
+    names = set(_PLACEHOLDER.findall(schedule_line(campaign.schedule_text)))   # comments left out
     for name in sorted(names):
         if SCHEDULE_PREFIX + name not in swept:
             raise ConfigError(f"{campaign.schedule_source}: {{{name}}}: not a swept key; sweep "
