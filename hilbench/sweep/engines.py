@@ -283,19 +283,21 @@ class DaskEngine:
         try:
             for future in completed:
                 chunk = futures.pop(future)
+                failure: Exception | None = None
                 try:
                     rows = future.result()
                 except Exception as exc:   # KilledWorker: a run of the batch took workers down with it
-                    future.release()
-                    if isinstance(exc, killed_worker) and len(chunk) > 1:
+                    failure = exc
+                future.release()
+                if failure is not None:
+                    if isinstance(failure, killed_worker) and len(chunk) > 1:
                         # One run of the batch is the culprit: each run again in a task of its own,
                         # so only the culprit's task comes back KilledWorker (the others' rows stand).
                         for job in chunk:
                             completed.add(submit([job]))
                         continue
-                    rows = [error_row(j.run_id, j.values, f"{type(exc).__name__}: {exc}",
+                    rows = [error_row(j.run_id, j.values, f"{type(failure).__name__}: {failure}",
                                       run_schedule_text(context, j.values)) for j in chunk]
-                future.release()
                 sizer.observe(rows)
                 if pending and time.monotonic() - threads_at >= THREADS_REFRESH_S:   # workers come and go
                     threads = max(1, sum(client.nthreads().values()))
