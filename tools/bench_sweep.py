@@ -11,8 +11,10 @@ each in a process of its own (the scheduler is not in the client's process, as w
 sweep --engine dask --scheduler ...`), alternated for ROUNDS rounds (default 5). It prints each
 round's wall time and CPU time (the workers', the scheduler's and nannies', the client's), then
 the medians: the wall-time ratio (target >= 1.8x) and the CPU-time ratio, 2 workers against 1,
-and the share of the CPU time spent outside the workers. A CPU ratio near 1.0 means the engine
-scales: the second worker adds no work, so on two free cores the wall time halves. The machine is shared: the load average is printed beside the
+the share of the CPU time spent outside the workers, and how many cores each campaign got (CPU
+time over wall time). A CPU ratio near 1.0 means the engine scales: the second worker adds no
+work, so on two free cores the wall time halves; two workers that got about one core between
+them were squeezed by the machine's other jobs. The machine is shared: the load average is printed beside the
 figures, and a loaded machine gives a lower wall ratio at the same CPU ratio.
 
     .venv/bin/python tools/bench_sweep.py [--runs 1000] [--dask-runs 400] [--rounds 5] [--no-dask] [--no-local]
@@ -188,6 +190,11 @@ def dask_part(folder: Path, runs: int, rounds: int) -> None:
           f"workers, scheduler, nannies and client; 1.00: the second worker adds no work, the runs scale); "
           f"outside the workers: {statistics.median(outside[1]) * 100:.1f} % with 1 worker, "
           f"{statistics.median(outside[2]) * 100:.1f} % with 2; {_load()}")
+    # CPU seconds per wall second: how many cores the campaign got. Two workers that get about one
+    # core between them were squeezed by the machine's other jobs, not held back by the engine.
+    cores = {n: statistics.median(c / w for c, w in zip(cpus[n], walls[n])) for n in (1, 2)}
+    print(f"  cores the campaign got (CPU time over wall time, medians): {cores[1]:.2f} with 1 worker, "
+          f"{cores[2]:.2f} with 2, of {os.cpu_count()}")
 
 
 def main() -> None:
