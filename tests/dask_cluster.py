@@ -1,7 +1,7 @@
 """Test helper: a Dask LocalCluster of worker processes on 127.0.0.1, in a process of its own.
 
 `python tests/dask_cluster.py N` prints the scheduler's address, then each worker's pid on one
-line, and keeps the cluster until its stdin closes; then it closes the cluster (its workers end
+line, and keeps the cluster until its stdin closes (a task is KilledWorker after two worker deaths); then it closes the cluster (its workers end
 with it) and exits. The cluster's threads and processes are never the test process's own, so
 the leak checks of conftest.py see only what the sweep itself leaves behind.
 """
@@ -14,7 +14,12 @@ import sys
 def main() -> int:
     import logging
 
+    import dask
     from distributed import Client, LocalCluster
+
+    # A task whose workers die twice is KilledWorker (Dask's default: four times): the tests'
+    # run that kills its worker takes fewer worker restarts to find.
+    dask.config.set({"distributed.scheduler.allowed-failures": 1})
 
     workers = int(sys.argv[1]) if len(sys.argv) > 1 else 2
     # No dashboard; the scheduler's HTTP routes (health, metrics) on 127.0.0.1 and a free port,

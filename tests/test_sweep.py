@@ -395,7 +395,8 @@ def test_dask_a_run_that_keeps_killing_workers_is_one_error_row_not_its_batchs(t
     rows = _rows(out)
     assert code == 1 and [r["run_id"] for r in rows] == list(range(8))
     errors = [r for r in rows if r["outcome"] == "error"]
-    # Runs 4-7 were one task: it came back KilledWorker, and each of its runs went again alone.
+    # Runs 4-7 were one task: it came back KilledWorker, and each of its runs went again alone; a
+    # run queued behind run 5 on its worker is blamed for the deaths too, and passes its trial.
     assert [r["run_id"] for r in errors] == [CULPRIT_RUN] and "KilledWorker" in errors[0]["error"]
 
 

@@ -12,9 +12,11 @@
   flight, the campaign's context (its config text, a few KB) in each task: scattered data is lost
   with the workers that hold it, a task's arguments are not. A run of the compiled core takes
   ~15 ms, so one task per run would spend as much of the machine on the scheduler and the client
-  as on the runs. Dask reschedules the tasks of a worker that dies; a batch that keeps killing
-  workers comes back as KilledWorker, and its runs go again one task each: the run that keeps
-  killing workers becomes an error row (KilledWorker), the others' rows stand.
+  as on the runs. Dask reschedules the tasks of a worker that dies, and after `allowed-failures`
+  deaths a task comes back as KilledWorker; Dask blames every task the worker held, so a batch's
+  runs go again one task each, a run that comes back KilledWorker alone is tried once more (one
+  such trial at a time), and only a run that fails its trial too becomes an error row
+  (KilledWorker): the others' rows stand.
 """
 
 from __future__ import annotations
@@ -266,6 +268,8 @@ class DaskEngine:
         threads = max(1, sum(client.nthreads().values()))
         threads_at = time.monotonic()
         futures: dict[Any, list[Job]] = {}
+        trials: collections.deque[Job] = collections.deque()   # runs whose own task came back KilledWorker
+        on_trial: Any = None   # the future of the one run on trial
         tasks = 0
 
         def submit(chunk: list[Job] | None = None) -> Any:
@@ -289,15 +293,26 @@ class DaskEngine:
                 except Exception as exc:   # KilledWorker: a run of the batch took workers down with it
                     failure = exc
                 future.release()
-                if failure is not None:
-                    if isinstance(failure, killed_worker) and len(chunk) > 1:
-                        # One run of the batch is the culprit: each run again in a task of its own,
-                        # so only the culprit's task comes back KilledWorker (the others' rows stand).
+                tried = future is on_trial
+                if tried:
+                    on_trial = None
+                if failure is not None and isinstance(failure, killed_worker) and not tried:
+                    # Dask blames a dead worker's death on every task it held, queued ones too. A
+                    # batch: each of its runs again in a task of its own. A run alone: it goes on
+                    # trial, alone among the trials; only a run on trial that comes back
+                    # KilledWorker again is the culprit's error row.
+                    if len(chunk) > 1:
                         for job in chunk:
                             completed.add(submit([job]))
-                        continue
+                    else:
+                        trials.extend(chunk)
+                    rows = []
+                elif failure is not None:
                     rows = [error_row(j.run_id, j.values, f"{type(failure).__name__}: {failure}",
                                       run_schedule_text(context, j.values)) for j in chunk]
+                if on_trial is None and trials:
+                    on_trial = submit([trials.popleft()])
+                    completed.add(on_trial)
                 sizer.observe(rows)
                 if pending and time.monotonic() - threads_at >= THREADS_REFRESH_S:   # workers come and go
                     threads = max(1, sum(client.nthreads().values()))
