@@ -80,6 +80,15 @@ def test_campaign_jobs_are_the_grid_times_samples_with_seeded_draws():
     ("[grid]\n'robot.mc' = []", "expected a non-empty list"),
     ("samples = 0", "samples: expected an integer >= 1"),
     ("[grid]\n'robot.mc' = [1.0]\n[plot]\nx = 'robot.mp'", "plot.x: 'robot.mp' is not a swept key"),
+    ("schedule = ['at 1 s push {J} N s']", "{J}: not a swept key; sweep \"schedule.J\""),
+    ("schedule = ['at 1 s push 0.1 N s']\n[grid]\n'schedule.J' = [0.1]", "schedule.J: the schedule has no {J}"),
+    ("[grid]\n'schedule.J' = [0.1]", "schedule.J: a schedule.* key fills a schedule's {NAME}, but the campaign has no"),
+    ("loop = 'compiled'\nschedule = ['at 1 s push 0.1 N s']", "loop: \"compiled\" cannot apply a schedule"),
+    ("schedule = ['at {t} s push 0.1 N s']\n[grid]\n'schedule.t' = [1.0, 99.0]",
+     "at 99 s lies after the run's end (30 s) (with schedule.t = 99.0)"),
+    ("schedule = ['at 1 s sett robot.mp = 0.2']", "schedule:1: expected `at T s set section.key = value`"),
+    ("schedule = 'nope.txt'", "schedule: no readable schedule file"),
+    ("schedule = 3", "schedule: expected a schedule file's path or a list of lines"),
 ])
 def test_a_bad_campaign_exits_2_naming_the_file_and_key(tmp_path, capsys, body, words):
     path = _campaign(tmp_path, body)
@@ -165,6 +174,77 @@ def _kill_one_child_when_busy(parent: int, pids: list[int], delay_s: float) -> t
     return thread
 
 
+PUSHES = """
+name = "pushes"
+seed = 4
+seed_runs = false
+set = ["scenario.duration=3", "scenario.theta0=0.0"]
+schedule = {schedule}
+[grid]
+"schedule.push_Ns" = [0.0, 0.1]
+"""
+
+
+def _assert_the_push_shows(rows: list[dict]) -> None:
+    assert [r["schedule"] for r in rows] == ["at 1 s push 0.0 N s", "at 1 s push 0.1 N s"]
+    assert [r["schedule.push_Ns"] for r in rows] == [0.0, 0.1]
+    assert all(r["outcome"] == "pass" for r in rows)
+    still, pushed = (r["metric.theta_max_abs_rad"] for r in rows)
+    assert still < 0.01 and pushed > 10 * still   # the push at 1 s swings the pendulum
+
+
+def test_a_campaign_schedule_fills_its_placeholders_run_by_run_and_each_row_names_it(tmp_path, capsys):
+    (tmp_path / "schedules").mkdir()
+    (tmp_path / "schedules" / "push.txt").write_text("# a push of each size, {push_Ns}; not {swept}\n"
+                                                     "at 1 s push {push_Ns} N s  # {push_Ns} N s\n")
+    path, out = _campaign(tmp_path, PUSHES.format(schedule='"schedules/push.txt"')), tmp_path / "out"
+    assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 0
+    assert f"schedule {tmp_path / 'schedules' / 'push.txt'}, local engine" in capsys.readouterr().out
+    rows = _rows(out)
+    _assert_the_push_shows(rows)
+    summary = (out / "summary.csv").read_text().splitlines()
+    assert summary[0].startswith("run_id,schedule.push_Ns,schedule,outcome")
+    assert json.loads((out / "campaign.json").read_text())["schedule"] == str(tmp_path / "schedules" / "push.txt")
+    # The schedule is part of the campaign: another schedule is another campaign's folder.
+    (tmp_path / "schedules" / "push.txt").write_text("at 2 s push {push_Ns} N s\n")
+    assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 2
+    assert "holds the rows of another campaign" in capsys.readouterr().err
+
+
+def test_the_example_schedule_campaign_sweeps_a_push_and_a_weight_through_its_schedule():
+    from hilbench.sweep.campaign import fill_schedule, schedule_line
+
+    campaign = load_campaign(EXAMPLE.parent / "push_ru.toml")
+    assert campaign.size == 12 and campaign.swept_keys == ("schedule.push_Ns", "schedule.Ru")
+    assert campaign.schedule_source == str(EXAMPLE.parent / "push_ru.txt")
+    job = campaign.jobs()[-1]
+    assert schedule_line(fill_schedule(campaign.schedule_text, job.values)) == \
+        "at 5 s set controller.Ru = 0.2; at 10 s push 0.3 N s"
+
+
+def test_a_string_value_fills_a_placeholder_as_its_text(tmp_path):
+    from hilbench.sweep.campaign import fill_schedule
+
+    body = PUSHES.format(schedule='["at 1 s set controller.Qy = {Qy}"]').replace(
+        '"schedule.push_Ns" = [0.0, 0.1]', '"schedule.Qy" = ["[[10.0]]", "[[20.0]]"]')
+    campaign = load_campaign(_campaign(tmp_path, body))
+    assert [fill_schedule(campaign.schedule_text, j.values) for j in campaign.jobs()] == \
+        ["at 1 s set controller.Qy = [[10.0]]\n", "at 1 s set controller.Qy = [[20.0]]\n"]
+
+
+def test_a_campaign_schedule_with_a_weight_change_redesigns_in_each_run(tmp_path, capsys):
+    body = PUSHES.format(schedule='["at 1 s set controller.Ru = {Ru}", "at 1.5 s push 0.1 N s"]').replace(
+        '"schedule.push_Ns" = [0.0, 0.1]', '"schedule.Ru" = [0.01, 1.0]')
+    path, out = _campaign(tmp_path, body), tmp_path / "out"
+    assert cli.main(["sweep", str(path), "--out", str(out), "--no-progress"]) == 0
+    capsys.readouterr()
+    rows = _rows(out)
+    assert [r["schedule"] for r in rows] == ["at 1 s set controller.Ru = 0.01; at 1.5 s push 0.1 N s",
+                                            "at 1 s set controller.Ru = 1.0; at 1.5 s push 0.1 N s"]
+    light, heavy = (r["metric.u_max_abs_volts"] for r in rows)
+    assert heavy < light   # a heavier input weight: a gentler answer to the same push
+
+
 def test_local_killed_worker_is_a_row_with_its_error_and_a_rerun_resumes(tmp_path, capsys):
     path, out = _campaign(tmp_path, SLOW), tmp_path / "out"
     killed: list[int] = []
@@ -240,6 +320,19 @@ def test_dask_sweep_gives_the_local_engines_rows(tmp_path, capsys, dask_cluster)
     assert {r["worker"].rpartition(":")[2] for r in dask} != {str(os.getpid())}
 
 
+def test_dask_campaign_with_a_schedule_gives_the_local_engines_rows(tmp_path, capsys, dask_cluster):
+    address, _, _ = dask_cluster
+    path = _campaign(tmp_path, PUSHES.format(schedule='["at 1 s push {push_Ns} N s"]'))
+    assert cli.main(["sweep", str(path), "--out", str(tmp_path / "local"), "--no-progress"]) == 0
+    assert cli.main(["sweep", str(path), "--out", str(tmp_path / "dask"), "--engine", "dask", "--scheduler", address,
+                     "--no-progress"]) == 0
+    capsys.readouterr()
+    local, dask = _rows(tmp_path / "local"), _rows(tmp_path / "dask")
+    _assert_the_push_shows(dask)
+    strip = lambda r: {k: v for k, v in r.items() if k not in TIMING}  # noqa: E731
+    assert [strip(r) for r in dask] == [strip(r) for r in local]
+
+
 def test_dask_killed_worker_loses_no_row(tmp_path, capsys, dask_cluster):
     address, worker_pids, _ = dask_cluster
     path, out = _campaign(tmp_path, SLOW), tmp_path / "out"
@@ -270,6 +363,41 @@ def test_dask_killed_worker_loses_no_row(tmp_path, capsys, dask_cluster):
                      "--no-progress"]) == 0
     assert "0 runs, 8 done before" in capsys.readouterr().out
     assert _rows(out) == rows
+
+
+CULPRIT_RUN = 5
+
+
+def _run_jobs_killing_the_worker_in_the_culprit(context, jobs):
+    """engines.run_jobs, but the worker process dies in run CULPRIT_RUN (sent to the workers by value)."""
+    if any(run_id == CULPRIT_RUN for run_id, _ in jobs):
+        os._exit(3)
+    return sweep_worker.run_jobs(context, jobs)
+
+
+def test_dask_a_run_that_keeps_killing_workers_is_one_error_row_not_its_batchs(tmp_path, capsys, dask_cluster,
+                                                                             monkeypatch):
+    import cloudpickle
+
+    from hilbench.sweep import engines
+
+    address, _, _ = dask_cluster
+    monkeypatch.setattr(engines, "run_jobs", _run_jobs_killing_the_worker_in_the_culprit)
+    monkeypatch.setattr(engines.BatchSizer, "size", lambda self, remaining, threads: min(4, remaining))
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    try:
+        path, out = _campaign(tmp_path, SMALL), tmp_path / "out"
+        code = cli.main(["sweep", str(path), "--out", str(out), "--engine", "dask", "--scheduler", address,
+                         "--no-progress"])
+    finally:
+        cloudpickle.unregister_pickle_by_value(sys.modules[__name__])
+    capsys.readouterr()
+    rows = _rows(out)
+    assert code == 1 and [r["run_id"] for r in rows] == list(range(8))
+    errors = [r for r in rows if r["outcome"] == "error"]
+    # Runs 4-7 were one task: it came back KilledWorker, and each of its runs went again alone; a
+    # run queued behind run 5 on its worker is blamed for the deaths too, and passes its trial.
+    assert [r["run_id"] for r in errors] == [CULPRIT_RUN] and "KilledWorker" in errors[0]["error"]
 
 
 def test_dask_without_a_reachable_scheduler_exits_2(tmp_path, capsys):
@@ -303,9 +431,26 @@ def test_an_unreachable_scheduler_is_a_config_error_naming_it():
         list(engine.run(context, campaign.jobs()[:2]))
 
 
-def test_dask_batches_are_small_beside_the_workers():
-    from hilbench.sweep.engines import MAX_BATCH, DaskEngine
+def test_runs_parquet_is_rewritten_every_2_s_or_20_times_its_last_rewrite_apart():
+    from hilbench.sweep.run import FlushPacer
 
-    assert DaskEngine.batch_size(8, 2) == 1
-    assert DaskEngine.batch_size(200, 2) == 3
-    assert DaskEngine.batch_size(100000, 2) == MAX_BATCH
+    pacer = FlushPacer(100.0)
+    assert not pacer.due(101.9) and pacer.due(102.0)
+    pacer.flushed(102.0, 102.01)   # 1000 rows: every 2 s
+    assert not pacer.due(103.9) and pacer.due(104.01)
+    pacer.flushed(104.01, 105.01)   # a rewrite of 1 s (50 000 rows): the next 20 s after it
+    assert not pacer.due(124.9) and pacer.due(125.01)
+
+
+def test_dask_batches_hold_about_half_a_second_of_runs_and_shrink_towards_the_end():
+    from hilbench.sweep.engines import MAX_BATCH, TASK_TARGET_S, BatchSizer
+
+    sizer = BatchSizer()
+    assert sizer.size(1000, 2) == 1   # the run time is not known yet: one run a task
+    sizer.observe([{"run_wall_seconds": 0.015}] * 10 + [{"run_wall_seconds": 3.0}, {"outcome": "error"}])
+    assert sizer.size(1000, 2) == int(TASK_TARGET_S / 0.015)   # a first run's design does not count: the median
+    assert sizer.size(40, 2) == 10 and sizer.size(3, 2) == 1 and sizer.size(0, 2) == 0   # guided: the tail shrinks
+    sizer.observe([{"run_wall_seconds": 0.0001}] * 40)
+    assert sizer.size(100000, 2) == MAX_BATCH
+    sizer.observe([{"run_wall_seconds": 0.4}] * 40)   # the Python loop: a task per run
+    assert sizer.size(1000, 2) == 1
