@@ -284,3 +284,60 @@ boom:
     assert "HardFault" in reason and "UNDEFINSTR" in reason and "(boom)" in reason
     assert rec.columns("plant")["t"].size > 0                 # it ran until the fault
     assert sum(e.kind == "fault" for e in rec.events) == 1
+
+
+def bench_session(elfs: tuple[Path, Path], fast_usarts: bool):   # type: ignore[no-untyped-def]
+    """Ticks to the shim by hand, with the USARTs' character paths in the C hook or in Python:
+    (the raw replies, the rig)."""
+    from hilbench.mcu.f446.board import Board
+
+    keep = Board.fast_usarts
+    Board.fast_usarts = fast_usarts
+    try:
+        bench = Bench(elfs)
+        replies = []
+        for i in range(40):
+            bench.seq += 1
+            bench.rig.write(encode_frame(sp.pack_tick(bench.seq, sp.TickRequest(round(bench.rig.t_s * 1e6), 3 * i,
+                                                                                  100 * i, 0))))
+            replies.append(bench.rig.read(4096, 0.01))
+            bench.run_for(0.0007)
+        return replies, bench.rig
+    finally:
+        Board.fast_usarts = keep
+
+
+def test_the_c_usart_path_gives_what_the_python_model_gives(elfs):
+    """The USARTs' SR/DR paths in the C hook (the shim's 921600-baud bench line and its console
+    line to the board): the same reply bytes at the same virtual times, the same interrupts and
+    cycles on both chips as the Python model (usart.py) alone."""
+    slow_replies, slow = bench_session(elfs, fast_usarts=False)
+    fast_replies, fast = bench_session(elfs, fast_usarts=True)
+    assert fast_replies == slow_replies and all(fast_replies)
+    assert fast.shim.usarts["USART2"].handed and not slow.shim.usarts["USART2"].handed
+    assert fast.shim.wires.fast_writes > slow.shim.wires.fast_writes + 1000   # the characters took the C path
+    for name in ("shim", "board"):
+        a, b = getattr(slow, name), getattr(fast, name)
+        assert a.cycles == b.cycles, name
+        assert a.nvic.entries == b.nvic.entries, name
+        for usart in a.usarts:
+            ua, ub = a.usarts[usart], b.usarts[usart]
+            ub.take_back()
+            assert (ua.value[0x00], ua.tx_bytes, ua.rx_lost, ua.rx_data, list(ua.rx_queue)) == \
+                (ub.value[0x00], ub.tx_bytes, ub.rx_lost, ub.rx_data, list(ub.rx_queue)), (name, usart)
+    assert not fast.shim.rules.warnings and not fast.board.rules.warnings
+
+
+def test_a_wired_run_with_the_c_usart_path_records_what_the_python_model_records(elfs):
+    from hilbench.mcu.f446.board import Board
+
+    keep = Board.fast_usarts
+    Board.fast_usarts = False
+    try:
+        slow = run_wired(0.5)
+    finally:
+        Board.fast_usarts = keep
+    fast = run_wired(0.5)
+    a, b = slow.memory.columns("plant"), fast.memory.columns("plant")
+    for name in a:
+        assert np.array_equal(a[name], b[name], equal_nan=True), name

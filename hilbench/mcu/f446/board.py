@@ -84,6 +84,8 @@ def thumb_block(code: bytes) -> tuple[int, int, bool]:
 class Board:
     """An STM32F446 with the lab's wiring, running one firmware image."""
 
+    fast_usarts = True   # the USARTs' character paths in the C hook (usart.py hand_over); False: all in Python
+
     def __init__(self, image: FirmwareImage, *, hse_hz: float = 8e6, vref_volts: float = 3.3,
                  rules: RuleChecker | None = None, encoder_timer: str = "TIM3",
                  encoder_pins: tuple[str, str] = ("PA6", "PA7"), pot_pin: str = "PA0", dac_pin: str = "PA4",
@@ -130,6 +132,7 @@ class Board:
                        for slot, (name, base, irq, apb, bit) in enumerate((
                            ("USART1", 0x4001_1000, 37, 2, 4), ("USART2", 0x4000_4400, 38, 1, 17),
                            ("USART6", 0x4001_1400, 71, 2, 5)))}
+        self._usart_list = list(self.usarts.values())
         self.console = self.usarts[console_usart]
         self.console.on_tx = self._console_tx
         self.encoder_timer: Timer = self.timers[encoder_timer]   # type: ignore[assignment]
@@ -469,6 +472,9 @@ class Board:
                     self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=self.pc_value())
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
             self.pc = lib.hb_read_pc(uch) & ~1
+            for usart in self._usart_list:
+                if usart.handed:
+                    usart.drain_tx()   # the characters the C hook sent, to their listeners
             stop = st.stop
             if stop == StopReason.DEADLINE or stop == StopReason.NONE:
                 if st.last_wfi:
@@ -484,10 +490,7 @@ class Board:
             elif stop == StopReason.SLEEP:
                 self.sleeping = True
         for usart in self.usarts.values():
-            if usart.rx_queue:
-                usart.rx_catch_up()
-            if usart.shifting is not None:
-                usart.catch_up()
+            usart.settle()
 
     @property
     def hclk_hz(self) -> int:

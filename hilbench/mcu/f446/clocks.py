@@ -70,6 +70,13 @@ class RCC(Peripheral):
                                      "RM0390 says to write it only with the PLL off")
         self.value[0x04] = value & 0x7F43_7FFF
 
+    def bus_write(self, offset: int, size: int, value: int) -> None:
+        # A USART's character path in the C hook assumes its clock and character time: the model
+        # takes it back first (it is handed over again at the USART's next access).
+        for usart in getattr(self.board, "usarts", {}).values():
+            usart.take_back()
+        super().bus_write(offset, size, value)
+
     def write_CFGR(self, value: int) -> None:
         sw = value & 3
         ready = {0: True, 1: bool(self.value[0] >> 17 & 1), 2: bool(self.value[0] >> 25 & 1),

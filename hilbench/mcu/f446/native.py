@@ -60,6 +60,21 @@ class HookState(ctypes.Structure):
 
 
 FT_SLOTS, QW_RING, RC_SLOTS, RC_STAGES = 2, 8192, 4, 4
+US_SLOTS, US_RING = 3, 1024
+
+
+class Usart(ctypes.Structure):
+    """hb_usart of f446hooks.c: a USART's SR/DR path while the Python model has handed it over."""
+
+    _fields_ = [("handed", ctypes.c_uint32), ("base", ctypes.c_uint32), ("irq", ctypes.c_int32),
+                ("sr", ctypes.c_uint32), ("cr1", ctypes.c_uint32), ("rx_data", ctypes.c_uint32),
+                ("sr_read", ctypes.c_uint32), ("data_mask", ctypes.c_uint32), ("shifting", ctypes.c_int32),
+                ("holding", ctypes.c_int32), ("has_raise", ctypes.c_uint32), ("pad", ctypes.c_uint32),
+                ("shift_end", ctypes.c_uint64), ("char_cycles", ctypes.c_uint64), ("raise_at", ctypes.c_uint64),
+                ("tx_bytes", ctypes.c_uint64), ("rx_lost", ctypes.c_uint64), ("rx_head", ctypes.c_uint64),
+                ("rx_tail", ctypes.c_uint64), ("tx_head", ctypes.c_uint64), ("tx_tail", ctypes.c_uint64),
+                ("rx_at", ctypes.c_uint64 * US_RING), ("tx_at", ctypes.c_uint64 * US_RING),
+                ("rx_byte", ctypes.c_uint32 * US_RING), ("tx_byte", ctypes.c_uint32 * US_RING)]
 
 
 class Wires(ctypes.Structure):
@@ -81,7 +96,7 @@ class Wires(ctypes.Structure):
                 ("rc_value", (ctypes.c_uint32 * RC_STAGES) * RC_SLOTS),
                 ("rc_until", (ctypes.c_uint64 * RC_STAGES) * RC_SLOTS), ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
                 ("ram_live_end", ctypes.c_uint32), ("rc_pad", ctypes.c_uint32), ("fp_blocks", ctypes.c_uint64), ("qw_at", ctypes.c_uint64 * QW_RING),
-                ("qw_count", ctypes.c_int64 * QW_RING)]
+                ("qw_count", ctypes.c_int64 * QW_RING), ("us", Usart * US_SLOTS)]
 
 
 def _unicorn_dirs() -> tuple[Path, Path]:
@@ -158,7 +173,11 @@ def library() -> ctypes.CDLL:
                                 ("hb_state_size", [], ctypes.c_size_t), ("hb_wires_size", [], ctypes.c_size_t),
                                 ("hb_qw_set", [vp, u32], None),
                                 ("hb_qw_edges_at", [vp, ctypes.c_uint64], ctypes.c_int64),
-                                ("hb_map_wired", [vp, vp, vp, ctypes.c_uint64, ctypes.c_uint64, vp, vp], i32)):
+                                ("hb_map_wired", [vp, vp, vp, ctypes.c_uint64, ctypes.c_uint64, vp, vp], i32),
+                                ("hb_usart_irq", [vp, i32], None), ("hb_usart_settle", [vp, i32], None),
+                                ("hb_usart_receive", [vp, i32, ctypes.c_uint64, ctypes.c_uint64, ctypes.c_char_p, i32],
+                                 i32),
+                                ("hb_usart_tx_take", [vp, i32, vp, vp, i32], i32)):
             fn = getattr(lib, name)
             fn.argtypes, fn.restype = args, res
         if lib.hb_state_size() != ctypes.sizeof(HookState):

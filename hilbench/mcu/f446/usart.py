@@ -12,15 +12,24 @@ matters to the CPU, the interrupt line rising when the character in the shift re
 is handed to the C hook, which raises it at its cycle without stopping the CPU. Characters that
 another emulated chip sends (`receive_at`, the wired rig) are taken in the same way, when looked
 at, with the RXNE interrupt raised by the C hook at their stop bit.
+
+While its configuration is steady (clocked; UE, TE and RE set; BRR set) the model hands its
+character path over to the C hook (native/f446hooks.c hb_usart: SR, DR and CR1 reads, SR and
+DR word writes, the characters on the way in and the ones sent, the same state and rules as
+here), so a character costs no Python call: `hand_over` after a Python access, `take_back`
+before every other one (and an RCC write, a clock change). The characters sent are handed to
+`on_tx` after the CPU run with the virtual time of their stop bit (`drain_tx`), as here.
 """
 
 from __future__ import annotations
 
+import ctypes
 import itertools
 from collections import deque
 from typing import Callable
 
 from hilbench.mcu.f446.bus import Peripheral, Reg
+from hilbench.mcu.f446.native import library
 from hilbench.mcu.f446.rules import RuleId
 
 NO_EXPIRY = 0xFFFF_FFFF_FFFF_FFFF
@@ -28,6 +37,25 @@ RC_STAGES = 4   # native.RC_STAGES
 PE, FE, NF, ORE, IDLE, RXNE, TC, TXE = (1 << i for i in range(8))
 UE, M, PCE, TXEIE, TCIE, RXNEIE, IDLEIE, TE, RE, PEIE = 1 << 13, 1 << 12, 1 << 10, 1 << 7, 1 << 6, 1 << 5, 1 << 4, \
     1 << 3, 1 << 2, 1 << 8
+
+
+class _Registers(dict):   # type: ignore[type-arg]
+    """A USART's register values: SR (offset 0) is the C hook's while it has the character path,
+    so looking at it or changing any register takes the path back first."""
+
+    def __init__(self, usart: "USART", values: dict[int, int]) -> None:
+        super().__init__(values)
+        self.usart = usart
+
+    def __getitem__(self, offset: int) -> int:
+        if offset == 0 and self.usart.handed:
+            self.usart.take_back()
+        return dict.__getitem__(self, offset)
+
+    def __setitem__(self, offset: int, value: int) -> None:
+        if self.usart.handed:
+            self.usart.take_back()
+        dict.__setitem__(self, offset, value)
 
 
 class USART(Peripheral):
@@ -54,6 +82,12 @@ class USART(Peripheral):
         self._rc_used = RC_STAGES - 1
         self._rc_seen = None
         self._rc: tuple | None = None   # type: ignore[type-arg]   # the C read cache's arrays (native.Wires)
+        self.handed = False                       # the C hook owns the state (hand_over / take_back)
+        self.value = _Registers(self, self.value)
+        self._us = board.wires.us[slot]
+        self._lib = library()
+        self._tx_at = (ctypes.c_uint64 * 256)()
+        self._tx_byte = (ctypes.c_uint8 * 256)()
 
     # -- timing --
 
@@ -94,6 +128,8 @@ class USART(Peripheral):
 
     def catch_up(self) -> bool:
         """Send the characters whose stop bit has passed by now; True if any was."""
+        if self.handed:
+            self.take_back()
         if self.shifting is None or self.shift_end > self.board.hook_state.cycles:
             return False
         st = self.board.hook_state
@@ -122,6 +158,24 @@ class USART(Peripheral):
         """A character whose stop bit arrives at `cycle` (now or later; after the ones already on
         the way): taken in when the firmware looks (a register access, the end of a run), and its
         RXNE interrupt raised by the C hook at its cycle, so the CPU does not stop for it."""
+        if self.handed and byte <= 0xFF:
+            self.receive_block(cycle, 0, bytes((byte,)))
+            return
+        self.take_back()
+        self._receive_one(cycle, byte)
+
+    def receive_block(self, first_cycle: int, step_cycles: int, data: bytes) -> None:
+        """Characters on the way: character i's stop bit at first_cycle + i * step_cycles (as
+        `receive_at` for each, in one call to the C hook when it has the character path)."""
+        if self.handed:
+            if self._lib.hb_usart_receive(self.board.nvic._st, self.slot, first_cycle, step_cycles, data,
+                                          len(data)) >= 0:
+                return
+            self.take_back()   # the C queue is full: on in Python
+        for i, byte in enumerate(data):
+            self._receive_one(first_cycle + i * step_cycles, byte)
+
+    def _receive_one(self, cycle: int, byte: int) -> None:
         self.rx_queue.append((cycle, byte))
         wires = self.board.wires
         wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR's timeline did not know of it
@@ -130,6 +184,8 @@ class USART(Peripheral):
 
     def rx_catch_up(self) -> bool:
         """Take in the characters on the way whose stop bit has passed; True if any was."""
+        if self.handed:
+            self.take_back()
         queue = self.rx_queue
         if not queue or queue[0][0] > self.board.hook_state.cycles:
             return False
@@ -141,6 +197,7 @@ class USART(Peripheral):
 
     def receive(self, byte: int) -> None:
         """A character's stop bit arrived from the bench."""
+        self.take_back()
         self._arrive(byte)
         self._irq()
 
@@ -157,6 +214,97 @@ class USART(Peripheral):
         else:
             self.rx_data = byte
             self.value[0x00] = sr | RXNE
+
+    # -- the C hook's character path --
+
+    def hand_over(self) -> None:
+        """Give the character path to the C hook if the configuration is steady."""
+        board = self.board
+        if self.handed or not board.fast_usarts or not self.clocked() or not (self.ready(RE) and self.ready(TE)):
+            return
+        char = self.char_cycles()
+        if char <= 0:
+            return
+        self._seen()   # a cached SR read marks SR read
+        u = self._us
+        u.base, u.irq = self.base - 0x4000_0000, self.irq
+        u.sr, u.cr1, u.rx_data, u.sr_read = self.value[0x00], self.value[0x0C], self.rx_data, int(self.sr_read)
+        u.data_mask = 0x1FF if self.value[0x0C] & M else 0xFF
+        u.shifting = -1 if self.shifting is None else self.shifting
+        u.holding = -1 if self.holding is None else self.holding
+        u.shift_end, u.char_cycles = self.shift_end, char
+        u.has_raise, u.raise_at = int(self._raise_at is not None), self._raise_at or 0
+        u.tx_bytes, u.rx_lost = self.tx_bytes, self.rx_lost
+        u.rx_head = u.rx_tail = u.tx_head = u.tx_tail = 0
+        queue = self.rx_queue
+        if len(queue) > len(u.rx_at) - 64:
+            return
+        for i, (cycle, byte) in enumerate(queue):
+            u.rx_at[i], u.rx_byte[i] = cycle, byte
+        u.rx_head = len(queue)
+        queue.clear()
+        u.handed = 1
+        self.handed = True
+
+    def take_back(self) -> None:
+        """The C hook's state back into the model (the characters it sent handed on first)."""
+        if not self.handed:
+            return
+        self.drain_tx()
+        u = self._us
+        u.handed = 0
+        self.handed = False
+        self.value[0x00], self.rx_data, self.sr_read = u.sr, u.rx_data, bool(u.sr_read)
+        self.shifting = None if u.shifting < 0 else u.shifting
+        self.holding = None if u.holding < 0 else u.holding
+        self.shift_end = u.shift_end
+        self._raise_at = u.raise_at if u.has_raise else None
+        self.tx_bytes, self.rx_lost = u.tx_bytes, u.rx_lost
+        ring = len(u.rx_at)
+        self.rx_queue.extend((u.rx_at[i % ring], u.rx_byte[i % ring]) for i in range(u.rx_tail, u.rx_head))
+
+    def drain_tx(self) -> None:
+        """Hand the characters the C hook sent to `on_tx`, each at the virtual time its stop bit ended."""
+        u = self._us
+        if u.tx_head == u.tx_tail:
+            return
+        st = self.board.hook_state
+        now = st.cycles
+        on_tx = self.on_tx
+        try:
+            while True:
+                n = self._lib.hb_usart_tx_take(self.board.nvic._st, self.slot, self._tx_at, self._tx_byte, 256)
+                if n <= 0:
+                    break
+                if on_tx is not None:
+                    at, data = self._tx_at, self._tx_byte
+                    for i in range(n):
+                        st.cycles = at[i]
+                        on_tx(data[i])
+        finally:
+            st.cycles = now
+
+    def settle(self) -> None:
+        """The end of a CPU run: the characters that arrived and the ones sent by now."""
+        if self.handed:
+            self._lib.hb_usart_settle(self.board.nvic._st, self.slot)
+            self.drain_tx()
+            return
+        if self.rx_queue:
+            self.rx_catch_up()
+        if self.shifting is not None:
+            self.catch_up()
+
+    def bus_read(self, offset: int, size: int) -> int:
+        self.take_back()
+        value = super().bus_read(offset, size)
+        self.hand_over()
+        return value
+
+    def bus_write(self, offset: int, size: int, value: int) -> None:
+        self.take_back()
+        super().bus_write(offset, size, value)
+        self.hand_over()
 
     # -- registers --
 

@@ -183,10 +183,8 @@ class WiredRig:
             self.bench_bytes_lost += len(data)
             return
         at = max(shim.cycles_at(self.t_s), self._tx_free_at)
-        for byte in data:
-            at += char
-            usart.receive_at(at, byte)
-        self._tx_free_at = at
+        usart.receive_block(at + char, char, bytes(data))
+        self._tx_free_at = at + char * len(data)
 
     def read(self, max_bytes: int, timeout_s: float) -> bytes:
         """What the shim sent, running the world on until a whole frame is out or `timeout_s` passed."""

@@ -106,6 +106,28 @@ typedef struct {
 #define RC_SLOTS 4
 #define RC_STAGES 4
 
+#define US_SLOTS 3
+#define US_RING 1024u   /* power of two */
+
+/* A USART's SR/DR path, handed over by the Python model (usart.py) while its configuration is
+ * steady (clocked, UE, TE and RE set, BRR set): the same state as the model's fields. */
+typedef struct {
+    uint32_t handed;              /* 1: C owns the state below; Python takes it back around every other access */
+    uint32_t base;                /* region offset of SR */
+    int32_t irq;
+    uint32_t sr, cr1, rx_data, sr_read, data_mask;
+    int32_t shifting, holding;    /* -1: none */
+    uint32_t has_raise, pad;
+    uint64_t shift_end, char_cycles, raise_at;
+    uint64_t tx_bytes, rx_lost;
+    uint64_t rx_head, rx_tail;    /* characters on the way in: Python appends at head */
+    uint64_t tx_head, tx_tail;    /* characters sent (stop bit time, byte): C appends, Python takes */
+    uint64_t rx_at[US_RING];
+    uint64_t tx_at[US_RING];
+    uint32_t rx_byte[US_RING];
+    uint32_t tx_byte[US_RING];
+} hb_usart;
+
 typedef uint64_t (*py_read_fn)(void *uc, uint64_t offset, unsigned size, void *user);
 typedef void (*py_write_fn)(void *uc, uint64_t offset, unsigned size, uint64_t value, void *user);
 
@@ -147,6 +169,7 @@ typedef struct hb_wires {
     uint64_t fp_blocks;           /* blocks run that hold an FP instruction (the busy-wait check's FP shortcut) */
     uint64_t qw_at[QW_RING];      /* cycle of each logged edge */
     int64_t qw_count[QW_RING];    /* edge count after it */
+    hb_usart us[US_SLOTS];        /* the USARTs' character paths (see usart_read below) */
 } hb_wires;
 
 static int prio_of(const hb_state *st, int n)
@@ -719,6 +742,15 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
                     if (change > now) { if (change < wake) wake = change; break; }
                 }
             }
+            for (int k = 0; k < US_SLOTS; ++k) {   /* a handed-over USART's SR changes then */
+                const hb_usart *u = &w->us[k];
+                if (!u->handed) continue;
+                if (u->shifting >= 0 && u->shift_end > now && u->shift_end < wake) wake = u->shift_end;
+                if (u->rx_head != u->rx_tail) {
+                    const uint64_t at = u->rx_at[u->rx_tail & (US_RING - 1u)];
+                    if (at > now && at < wake) wake = at;
+                }
+            }
         }
         if (wake > now + period) {
             const uint64_t skip = (wake - now - 1u) / period;
@@ -833,6 +865,210 @@ int64_t hb_qw_edges_at(const hb_wires *w, uint64_t cycle)
     return w->qw_count[lo & (QW_RING - 1u)];
 }
 
+
+/* ---- USART character paths (hb_usart) ------------------------------------------------------
+ *
+ * The same model as usart.py (see its docstring), for SR, DR and CR1 reads and SR and DR word
+ * writes, while Python has handed the USART over (its configuration steady: every other access,
+ * an RCC write and a clock change take it back first). Characters on the way in come from Python
+ * with their stop bit's cycle (hb_usart_receive); characters sent are logged with the cycle their
+ * stop bit ended, and Python hands them on after the CPU run (hb_usart_tx_take). A DR write over
+ * a character still waiting in DR (a rule warning) and sub-word writes go on to Python. */
+enum { US_PE = 1, US_FE = 2, US_NF = 4, US_ORE = 8, US_IDLE = 16, US_RXNE = 32, US_TC = 64, US_TXE = 128 };
+
+static int us_line(uint32_t sr, uint32_t cr1)
+{
+    return ((cr1 & (1u << 7)) && (sr & US_TXE)) || ((cr1 & (1u << 6)) && (sr & US_TC)) ||
+           ((cr1 & (1u << 5)) && (sr & (US_RXNE | US_ORE))) || ((cr1 & (1u << 4)) && (sr & US_IDLE)) ||
+           ((cr1 & (1u << 8)) && (sr & US_PE));
+}
+
+void hb_usart_irq(hb_state *st, int slot)
+{
+    hb_usart *u = &st->wires->us[slot];
+    const uint32_t sr = u->sr, cr1 = u->cr1;
+    const int line = us_line(sr, cr1);
+    hb_set_level(st, u->irq, line);
+    int has = 0;
+    uint64_t at = 0;
+    if (!line && u->shifting >= 0) {
+        /* When the shift register empties: TXE if a character waits in DR, TC once that one is out
+         * too; TC at once if none waits. */
+        if (u->holding >= 0) {
+            const uint32_t after = sr | US_TXE;
+            if (us_line(after, cr1)) { has = 1; at = u->shift_end; }
+            else if (us_line(after | US_TC, cr1)) { has = 1; at = u->shift_end + u->char_cycles; }
+        } else if (us_line(sr | US_TC, cr1)) {
+            has = 1; at = u->shift_end;
+        }
+    }
+    if (!line && u->rx_head != u->rx_tail && us_line(sr | US_RXNE, cr1)) {
+        const uint64_t arrives = u->rx_at[u->rx_tail & (US_RING - 1u)];
+        if (!has || arrives < at) at = arrives;
+        has = 1;
+    }
+    if ((uint32_t)has != u->has_raise || (has && at != u->raise_at)) {
+        u->has_raise = (uint32_t)has;
+        u->raise_at = at;
+        hb_schedule_raise(st, slot, has ? u->irq : -1, at, 0);
+    }
+}
+
+static void us_shift(hb_usart *u, int byte, uint64_t start)
+{
+    u->shifting = byte;
+    u->shift_end = start + u->char_cycles;
+    u->sr &= ~(uint32_t)US_TC;
+}
+
+/* Send the characters whose stop bit has passed by now; 1 if any was. */
+static int us_catch_up(hb_state *st, hb_usart *u)
+{
+    if (u->shifting < 0 || u->shift_end > st->cycles) return 0;
+    while (u->shifting >= 0 && u->shift_end <= st->cycles) {
+        const uint32_t i = (uint32_t)(u->tx_head & (US_RING - 1u));
+        u->tx_at[i] = u->shift_end;
+        u->tx_byte[i] = (uint32_t)u->shifting;
+        u->tx_head++;
+        u->shifting = -1;
+        u->tx_bytes++;
+        if (u->holding >= 0) {
+            const int next = u->holding;
+            u->holding = -1;
+            u->sr |= US_TXE;
+            us_shift(u, next, u->shift_end);
+        } else {
+            u->sr |= US_TC;
+        }
+    }
+    /* The log nearly full: end the CPU run soon, so Python hands them on. */
+    if (u->tx_head - u->tx_tail > US_RING - 64u && st->deadline > st->cycles) st->deadline = st->cycles;
+    return 1;
+}
+
+/* Take in the characters on the way whose stop bit has passed; 1 if any was. */
+static int us_rx_catch_up(hb_state *st, int slot)
+{
+    hb_usart *u = &st->wires->us[slot];
+    if (u->rx_head == u->rx_tail || u->rx_at[u->rx_tail & (US_RING - 1u)] > st->cycles) return 0;
+    while (u->rx_head != u->rx_tail && u->rx_at[u->rx_tail & (US_RING - 1u)] <= st->cycles) {
+        const uint32_t byte = u->rx_byte[u->rx_tail & (US_RING - 1u)];
+        u->rx_tail++;
+        if (u->sr & US_RXNE) {
+            u->sr |= US_ORE;   /* the new character is lost */
+            u->rx_lost++;
+        } else {
+            u->rx_data = byte;
+            u->sr |= US_RXNE;
+        }
+    }
+    hb_usart_irq(st, slot);
+    return 1;
+}
+
+/* The end of a CPU run: what has happened by now (no interrupt update, as usart.py). */
+void hb_usart_settle(hb_state *st, int slot)
+{
+    us_rx_catch_up(st, slot);
+    us_catch_up(st, &st->wires->us[slot]);
+}
+
+/* `n` characters on the way in, character i's stop bit at at0 + i * step; -1 (none taken) if
+ * the queue has no room for all of them. */
+int hb_usart_receive(hb_state *st, int slot, uint64_t at0, uint64_t step, const uint8_t *data, int n)
+{
+    hb_wires *w = st->wires;
+    hb_usart *u = &w->us[slot];
+    if (n <= 0) return 0;
+    if (u->rx_head - u->rx_tail + (uint64_t)n > US_RING) return -1;
+    const int first = u->rx_head == u->rx_tail;
+    for (int i = 0; i < n; ++i) {
+        const uint32_t k = (uint32_t)(u->rx_head & (US_RING - 1u));
+        u->rx_at[k] = at0 + (uint64_t)i * step;
+        u->rx_byte[k] = data[i];
+        u->rx_head++;
+    }
+    w->rc_gen[slot] = w->gen - 1u;   /* a cached SR timeline (from before the hand-over) did not know of them */
+    if (first) hb_usart_irq(st, slot);
+    return n;
+}
+
+/* Characters sent since the last call: up to `max` (stop bit cycle, byte), oldest first. */
+int hb_usart_tx_take(hb_state *st, int slot, uint64_t *at, uint8_t *bytes, int max)
+{
+    hb_usart *u = &st->wires->us[slot];
+    int n = 0;
+    while (u->tx_tail != u->tx_head && n < max) {
+        const uint32_t k = (uint32_t)(u->tx_tail & (US_RING - 1u));
+        at[n] = u->tx_at[k];
+        bytes[n] = (uint8_t)u->tx_byte[k];
+        u->tx_tail++;
+        n++;
+    }
+    return n;
+}
+
+/* The handed-over USART whose SR, DR or CR1 word this is, or -1. */
+static int us_slot(const hb_wires *w, uint32_t word)
+{
+    for (int k = 0; k < US_SLOTS; ++k) {
+        const hb_usart *u = &w->us[k];
+        if (u->handed && (word == u->base || word == u->base + 4u || word == u->base + 0xCu)) return k;
+    }
+    return -1;
+}
+
+static uint32_t usart_read(hb_state *st, int slot, uint32_t reg)
+{
+    hb_usart *u = &st->wires->us[slot];
+    if (reg == 0xCu) return u->cr1;
+    if (reg == 0u) {
+        int changed = us_rx_catch_up(st, slot);
+        if (us_catch_up(st, u)) { hb_usart_irq(st, slot); changed = 1; }
+        if (!u->sr_read) changed = 1;
+        u->sr_read = 1;
+        /* A read that changed nothing is part of a pure busy wait (a TXE poll): count it as
+         * the read cache counts its answers. */
+        if (changed) st->changes++;
+        st->wires->cached_reads++;
+        return u->sr;
+    }
+    us_rx_catch_up(st, slot);
+    uint32_t sr = u->sr & ~(uint32_t)US_RXNE;
+    if (u->sr_read) sr &= ~(uint32_t)(US_ORE | US_NF | US_FE | US_PE | US_IDLE);
+    u->sr_read = 0;
+    u->sr = sr;
+    hb_usart_irq(st, slot);
+    st->changes++;
+    return u->rx_data;
+}
+
+/* 1 if handled here, 0: Python takes it (and the USART back). */
+static int usart_write(hb_state *st, int slot, uint32_t reg, unsigned size, uint32_t value)
+{
+    hb_usart *u = &st->wires->us[slot];
+    if (size != 4 || reg == 0xCu) return 0;
+    if (reg == 0u) {   /* rc_w0 for RXNE and TC, the others read-only */
+        us_rx_catch_up(st, slot);
+        us_catch_up(st, u);
+        u->sr &= value | ~(uint32_t)(US_RXNE | US_TC);
+        hb_usart_irq(st, slot);
+        return 1;
+    }
+    us_catch_up(st, u);
+    if (u->shifting >= 0 && u->holding >= 0) return 0;   /* overwrites the waiting one: Python warns */
+    const int byte = (int)(value & u->data_mask);
+    if (u->sr_read) u->sr &= ~(uint32_t)US_TC;
+    if (u->shifting < 0) {
+        us_shift(u, byte, st->cycles);
+    } else {
+        u->holding = byte;
+        u->sr &= ~(uint32_t)US_TXE;
+    }
+    hb_usart_irq(st, slot);
+    return 1;
+}
+
 /* An access that reaches Python may change its own peripheral (1 KB block) only. */
 static void forget_block(hb_wires *w, uint32_t offset)
 {
@@ -847,6 +1083,11 @@ static uint64_t wired_read(uc_engine *uc, uint64_t offset, unsigned size, void *
     hb_wires *w = st->wires;
     const uint32_t word = (uint32_t)offset & ~3u;
     const uint32_t bytes = size >= 4 ? 0xFFFFFFFFu : ((1u << (8u * size)) - 1u);
+    const int us = us_slot(w, word);
+    if (us >= 0) {
+        w->fast_writes++;
+        return (usart_read(st, us, word - w->us[us].base) >> (8u * (offset & 3u))) & bytes;
+    }
     for (int k = 0; k < RC_SLOTS; ++k) {
         if (w->rc_gen[k] == w->gen && w->rc_addr[k] == word) {
             for (int i = 0; i < RC_STAGES; ++i) {
@@ -875,6 +1116,11 @@ static void wired_write(uc_engine *uc, uint64_t offset, unsigned size, uint64_t 
 {
     hb_state *st = (hb_state *)user;
     hb_wires *w = st->wires;
+    const int us = us_slot(w, (uint32_t)offset & ~3u);
+    if (us >= 0 && !(offset & 3u) && usart_write(st, us, (uint32_t)offset - w->us[us].base, size, (uint32_t)value)) {
+        w->fast_writes++;
+        return;
+    }
     for (int k = 0; k < FT_SLOTS; ++k) {
         if (w->ft_sr[k] && offset == w->ft_sr[k]) {
             w->ft_uif[k] &= (uint32_t)value & 1u;   /* rc_w0; the model sets no other SR flag */
