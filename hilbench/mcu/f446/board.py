@@ -429,7 +429,7 @@ class Board:
 
     def run_until(self, target: int) -> None:
         """Run the firmware until the virtual clock reaches `target` cycles."""
-        uc, nvic, events, st = self.uc, self.nvic, self.events, self.hook_state
+        uc, nvic, events, st, wires = self.uc, self.nvic, self.events, self.hook_state, self.wires
         lib, uch = nvic.lib, uc._uch
         while st.cycles < target:
             events.fire_due(st.cycles)
@@ -458,7 +458,7 @@ class Board:
             st.stop = StopReason.NONE
             st.last_wfi = 0
             self._pending_fault = None
-            self.wires.gen += 1   # the read cache starts empty: Python may have changed anything
+            wires.gen += 1   # the read cache starts empty: Python may have changed anything
             try:
                 uc.emu_start(self.pc | 1, 0xFFFFFFFE)
                 if self._callback_error is not None:
@@ -472,9 +472,9 @@ class Board:
                     self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=self.pc_value())
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
             self.pc = lib.hb_read_pc(uch) & ~1
-            for usart in self._usart_list:
-                if usart.handed:
-                    usart.drain_tx()   # the characters the C hook sent, to their listeners
+            if wires.us_tx_pending:   # the characters the C hook's USARTs sent, to their listeners
+                for usart in self._usart_list:
+                    usart.drain_tx()
             stop = st.stop
             if stop == StopReason.DEADLINE or stop == StopReason.NONE:
                 if st.last_wfi:
@@ -489,8 +489,12 @@ class Board:
                            "enabled)", pc=st.fault_pc)
             elif stop == StopReason.SLEEP:
                 self.sleeping = True
-        for usart in self.usarts.values():
-            usart.settle()
+        pending = lib.hb_usarts_settle(nvic._st)   # the handed-over USARTs; the others in Python
+        for usart in self._usart_list:
+            if not usart.handed:
+                usart.settle()
+            elif pending >> usart.slot & 1:
+                usart.drain_tx()
 
     @property
     def hclk_hz(self) -> int:

@@ -96,7 +96,8 @@ class Wires(ctypes.Structure):
                 ("rc_value", (ctypes.c_uint32 * RC_STAGES) * RC_SLOTS),
                 ("rc_until", (ctypes.c_uint64 * RC_STAGES) * RC_SLOTS), ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
                 ("ram_live_end", ctypes.c_uint32), ("rc_pad", ctypes.c_uint32), ("fp_blocks", ctypes.c_uint64), ("qw_at", ctypes.c_uint64 * QW_RING),
-                ("qw_count", ctypes.c_int64 * QW_RING), ("us", Usart * US_SLOTS)]
+                ("qw_count", ctypes.c_int64 * QW_RING), ("us_tx_pending", ctypes.c_uint64),
+                ("us", Usart * US_SLOTS)]
 
 
 def _unicorn_dirs() -> tuple[Path, Path]:
@@ -177,7 +178,8 @@ def library() -> ctypes.CDLL:
                                 ("hb_usart_irq", [vp, i32], None), ("hb_usart_settle", [vp, i32], None),
                                 ("hb_usart_receive", [vp, i32, ctypes.c_uint64, ctypes.c_uint64, ctypes.c_char_p, i32],
                                  i32),
-                                ("hb_usart_tx_take", [vp, i32, vp, vp, i32], i32)):
+                                ("hb_usart_tx_take", [vp, i32, vp, vp, i32], i32),
+                                ("hb_usarts_settle", [vp], ctypes.c_uint64)):
             fn = getattr(lib, name)
             fn.argtypes, fn.restype = args, res
         if lib.hb_state_size() != ctypes.sizeof(HookState):

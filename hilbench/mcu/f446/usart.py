@@ -76,6 +76,9 @@ class USART(Peripheral):
         self.rx_data = 0
         self.sr_read = False                      # SR read since the last DR read (the ORE clear sequence)
         self.on_tx: Callable[[int], None] | None = None
+        # Instead of on_tx for the characters the C hook sent: a listener that needs no times gets
+        # them as one block (the same effect as on_tx for each, in order).
+        self.on_tx_block: Callable[[bytes], None] | None = None
         self.tx_bytes = 0
         self.rx_lost = 0
         self.rx_queue: deque[tuple[int, int]] = deque()   # (cycle, byte) on the way in (receive_at)
@@ -276,7 +279,9 @@ class USART(Peripheral):
                 n = self._lib.hb_usart_tx_take(self.board.nvic._st, self.slot, self._tx_at, self._tx_byte, 256)
                 if n <= 0:
                     break
-                if on_tx is not None:
+                if self.on_tx_block is not None:
+                    self.on_tx_block(ctypes.string_at(self._tx_byte, n))
+                elif on_tx is not None:
                     at, data = self._tx_at, self._tx_byte
                     for i in range(n):
                         st.cycles = at[i]

@@ -158,6 +158,7 @@ class WiredRig:
         shim.usarts[SHIM_BOARD_USART].on_tx = _deliver(board, console_usart, shim)
         board.on_console = _deliver(shim, SHIM_BOARD_USART, board)
         shim.on_console = self._to_bench
+        shim.usarts[SHIM_BENCH_USART].on_tx_block = self._to_bench_block
         self.t_s = 0.0
         self.rx: deque[int] = deque()          # bytes the shim sent the bench, not yet read
         self.frames_out = 0                    # frame delimiters among them
@@ -173,6 +174,10 @@ class WiredRig:
         self.rx.append(byte)
         if byte == 0:
             self.frames_out += 1
+
+    def _to_bench_block(self, data: bytes) -> None:
+        self.rx.extend(data)
+        self.frames_out += data.count(0)
 
     def write(self, data: bytes) -> None:
         """The bench sends `data` now: one character per character time into the shim's USART2."""

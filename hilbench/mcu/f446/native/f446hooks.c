@@ -169,6 +169,7 @@ typedef struct hb_wires {
     uint64_t fp_blocks;           /* blocks run that hold an FP instruction (the busy-wait check's FP shortcut) */
     uint64_t qw_at[QW_RING];      /* cycle of each logged edge */
     int64_t qw_count[QW_RING];    /* edge count after it */
+    uint64_t us_tx_pending;       /* bit k: USART slot k has sent characters Python has not taken */
     hb_usart us[US_SLOTS];        /* the USARTs' character paths (see usart_read below) */
 } hb_wires;
 
@@ -925,6 +926,7 @@ static void us_shift(hb_usart *u, int byte, uint64_t start)
 static int us_catch_up(hb_state *st, hb_usart *u)
 {
     if (u->shifting < 0 || u->shift_end > st->cycles) return 0;
+    st->wires->us_tx_pending |= 1u << (u - st->wires->us);
     while (u->shifting >= 0 && u->shift_end <= st->cycles) {
         const uint32_t i = (uint32_t)(u->tx_head & (US_RING - 1u));
         u->tx_at[i] = u->shift_end;
@@ -973,6 +975,15 @@ void hb_usart_settle(hb_state *st, int slot)
     us_catch_up(st, &st->wires->us[slot]);
 }
 
+/* hb_usart_settle for every handed-over USART: the slots with sent characters to take (a bit each). */
+uint64_t hb_usarts_settle(hb_state *st)
+{
+    for (int k = 0; k < US_SLOTS; ++k) {
+        if (st->wires->us[k].handed) hb_usart_settle(st, k);
+    }
+    return st->wires->us_tx_pending;
+}
+
 /* `n` characters on the way in, character i's stop bit at at0 + i * step; -1 (none taken) if
  * the queue has no room for all of them. */
 int hb_usart_receive(hb_state *st, int slot, uint64_t at0, uint64_t step, const uint8_t *data, int n)
@@ -1005,6 +1016,7 @@ int hb_usart_tx_take(hb_state *st, int slot, uint64_t *at, uint8_t *bytes, int m
         u->tx_tail++;
         n++;
     }
+    if (u->tx_tail == u->tx_head) st->wires->us_tx_pending &= ~(1ull << slot);
     return n;
 }
 
