@@ -341,3 +341,43 @@ def test_a_wired_run_with_the_c_usart_path_records_what_the_python_model_records
     a, b = slow.memory.columns("plant"), fast.memory.columns("plant")
     for name in a:
         assert np.array_equal(a[name], b[name], equal_nan=True), name
+
+
+def test_more_characters_in_one_cpu_run_than_the_c_log_holds_reach_the_listener_in_order_and_time(tmp_path):
+    """3000 characters polled out of USART2 in one run_until (the C hook's log holds 1024): the
+    listener gets each one at its stop bit's cycle, as with the Python model alone."""
+    from f446_programs import PUTC, USART2_SETUP, build_elf
+
+    from hilbench.mcu.f446.board import Board
+
+    code = "reset:\n" + USART2_SETUP + """
+  movs r4, #0
+2:
+  movs r0, #26
+  udiv r3, r4, r0
+  mls r0, r3, r0, r4
+  adds r0, r0, #65
+  bl putc
+  adds r4, r4, #1
+  ldr r3, =3000
+  cmp r4, r3
+  bne 2b
+3:
+  b 3b
+""" + PUTC
+    elf = build_elf(tmp_path, code)
+    seen: dict[bool, list[tuple[int, int]]] = {}
+    keep = Board.fast_usarts
+    try:
+        for fast in (False, True):
+            Board.fast_usarts = fast
+            board = Board(load_elf(elf), rules=RuleChecker())
+            got: list[tuple[int, int]] = []
+            board.on_console = lambda byte, b=board, got=got: got.append((b.cycles, byte))   # type: ignore[misc]
+            board.run_until(3000 * 1400 + 100_000)
+            assert board.console.handed == fast
+            seen[fast] = got
+    finally:
+        Board.fast_usarts = keep
+    assert len(seen[True]) == 3000 and seen[True] == seen[False]
+    assert bytes(b for _, b in seen[True][:3]) == b"ABC"

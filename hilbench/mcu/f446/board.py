@@ -472,7 +472,7 @@ class Board:
                     self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=self.pc_value())
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
             self.pc = lib.hb_read_pc(uch) & ~1
-            if wires.us_tx_pending:   # the characters the C hook's USARTs sent, to their listeners
+            if wires.us_tx_full:   # a USART's log of sent characters is nearly full: to their listeners now
                 for usart in self._usart_list:
                     usart.drain_tx()
             stop = st.stop

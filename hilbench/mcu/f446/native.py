@@ -97,6 +97,7 @@ class Wires(ctypes.Structure):
                 ("rc_until", (ctypes.c_uint64 * RC_STAGES) * RC_SLOTS), ("gen", ctypes.c_uint64), ("cached_reads", ctypes.c_uint64),
                 ("ram_live_end", ctypes.c_uint32), ("rc_pad", ctypes.c_uint32), ("fp_blocks", ctypes.c_uint64), ("qw_at", ctypes.c_uint64 * QW_RING),
                 ("qw_count", ctypes.c_int64 * QW_RING), ("us_tx_pending", ctypes.c_uint64),
+                ("us_tx_full", ctypes.c_uint64),
                 ("us", Usart * US_SLOTS)]
 
 

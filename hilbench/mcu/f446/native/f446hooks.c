@@ -170,6 +170,7 @@ typedef struct hb_wires {
     uint64_t qw_at[QW_RING];      /* cycle of each logged edge */
     int64_t qw_count[QW_RING];    /* edge count after it */
     uint64_t us_tx_pending;       /* bit k: USART slot k has sent characters Python has not taken */
+    uint64_t us_tx_full;          /* bit k: and its log is nearly full (Python takes them after this CPU run) */
     hb_usart us[US_SLOTS];        /* the USARTs' character paths (see usart_read below) */
 } hb_wires;
 
@@ -944,7 +945,10 @@ static int us_catch_up(hb_state *st, hb_usart *u)
         }
     }
     /* The log nearly full: end the CPU run soon, so Python hands them on. */
-    if (u->tx_head - u->tx_tail > US_RING - 64u && st->deadline > st->cycles) st->deadline = st->cycles;
+    if (u->tx_head - u->tx_tail > US_RING - 64u) {
+        st->wires->us_tx_full |= 1u << (u - st->wires->us);
+        if (st->deadline > st->cycles) st->deadline = st->cycles;
+    }
     return 1;
 }
 
@@ -1017,6 +1021,7 @@ int hb_usart_tx_take(hb_state *st, int slot, uint64_t *at, uint8_t *bytes, int m
         n++;
     }
     if (u->tx_tail == u->tx_head) st->wires->us_tx_pending &= ~(1ull << slot);
+    st->wires->us_tx_full &= ~(1ull << slot);
     return n;
 }
 
