@@ -14,7 +14,9 @@ the shim's ELF and the board's ELF on two emulated F446s; the issue's aim is >= 
 first the shim's ELF alone with its 200 kHz TIM2 quadrature interrupt, once with the update
 interrupt path in Python (timer events, Python MMIO for TIM2_SR and GPIOB_BSRR, as before the C
 fast paths) and once with the C fast paths, side by side; then the wired rig running the
-default scenario for --duration seconds (default 5), with the TIM2 interrupts handled per wall second.
+default scenario for --duration seconds (default 5), taking turns with the USARTs' character
+paths in Python (`Board.fast_usarts = False`, as before they moved into the C hook) and in the C
+hook, with the TIM2 interrupts handled per wall second.
 
     .venv/bin/python tools/bench_f446.py --wired [--rounds 3] [--duration 5]
 """
@@ -26,6 +28,7 @@ import statistics
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -61,6 +64,7 @@ def shim_alone(elf: Path, seconds: float, fast: bool) -> tuple[float, float, int
 
 def wired(args: argparse.Namespace) -> int:
     from hilbench.mcu.f446 import shim_elf
+    from hilbench.mcu.f446.board import Board
     from hilbench.mcu.f446.wired import WiredRig
     from hilbench.rig.load import load_rig
 
@@ -81,9 +85,10 @@ def wired(args: argparse.Namespace) -> int:
     rig = load_rig(Path(__file__).resolve().parents[1] / "configs" / "rigs" / "emulated_wires.toml")
     duration = args.duration or 5.0
     run_scenario(config, rig=rig, duration_s=0.1)   # build both ELFs and the C hook first
-    results = []
+    runs: dict[bool, list[tuple[float, float, Any]]] = {False: [], True: []}
     captured: list[WiredRig] = []
     init = WiredRig.__init__
+    fast_usarts = Board.fast_usarts
 
     def keep(self: WiredRig, *a: object, **k: object) -> None:
         init(self, *a, **k)   # type: ignore[arg-type]
@@ -91,20 +96,26 @@ def wired(args: argparse.Namespace) -> int:
     WiredRig.__init__ = keep   # type: ignore[method-assign]
     try:
         for _ in range(args.rounds):
-            w0, c0 = time.perf_counter(), time.process_time()
-            result = run_scenario(config, rig=rig, duration_s=duration)
-            results.append((time.perf_counter() - w0, time.process_time() - c0, result))
-            assert result.verdict.passed, result.verdict.report()
+            for fast in (False, True):   # taking turns, so machine noise hits both alike
+                Board.fast_usarts = fast
+                w0, c0 = time.perf_counter(), time.process_time()
+                result = run_scenario(config, rig=rig, duration_s=duration)
+                runs[fast].append((time.perf_counter() - w0, time.process_time() - c0, result))
+                assert result.verdict.passed, result.verdict.report()
     finally:
         WiredRig.__init__ = init   # type: ignore[method-assign]
-    w = statistics.median(r[0] for r in results)
-    c = statistics.median(r[1] for r in results)
-    rig_run = captured[-1]
-    interrupts = rig_run.shim.nvic.entries.get(16 + 28, 0)
+        Board.fast_usarts = fast_usarts
     print(f"wired rig (shim ELF + board ELF, lockstep), default scenario {duration:g} s simulated, {args.rounds} rounds "
           f"(median):")
-    print(f"  wall {w:6.2f} s = {duration / w:5.2f}x real time; CPU {c:6.2f} s = {duration / c:5.2f}x real time per CPU "
-          f"second")
+    for fast, label in ((False, "USART paths in Python (before)"), (True, "USART paths in the C hook (after)")):
+        w = statistics.median(r[0] for r in runs[fast])
+        c = statistics.median(r[1] for r in runs[fast])
+        print(f"  {label:34s} wall {w:6.2f} s = {duration / w:5.2f}x real time; CPU {c:6.2f} s = {duration / c:5.2f}x "
+              f"real time per CPU second")
+    results = runs[True]
+    w = statistics.median(r[0] for r in results)
+    rig_run = captured[-1]
+    interrupts = rig_run.shim.nvic.entries.get(16 + 28, 0)
     print(f"  shim TIM2 interrupts {interrupts} ({interrupts / rig_run.t_s / 1e3:.0f} k/s simulated, "
           f"{interrupts / w / 1e3:.0f} k per wall s), quadrature edges {rig_run.shim.wires.qw_edges}, glitches "
           f"{rig_run.shim.wires.qw_glitches}")
