@@ -381,3 +381,43 @@ def test_more_characters_in_one_cpu_run_than_the_c_log_holds_reach_the_listener_
         Board.fast_usarts = keep
     assert len(seen[True]) == 3000 and seen[True] == seen[False]
     assert bytes(b for _, b in seen[True][:3]) == b"ABC"
+
+
+def test_a_dr_write_over_a_waiting_character_is_the_same_rule_warning_with_the_c_usart_path(tmp_path):
+    """Three DR writes back to back (the shift register busy, DR full): the C hook hands the third
+    to the Python model, which names the instruction, as without the C path; the characters out
+    are the same."""
+    from f446_programs import USART2_SETUP, build_elf
+
+    from hilbench.mcu.f446.board import Board
+
+    code = "reset:\n" + USART2_SETUP + """
+  movs r0, #'a'
+  str r0, [r1, #4]
+  movs r0, #'b'
+  str r0, [r1, #4]
+  movs r0, #'c'
+  .type third, %function
+third:
+  str r0, [r1, #4]
+3:
+  b 3b
+"""
+    elf = build_elf(tmp_path, code)
+    outcome = {}
+    keep = Board.fast_usarts
+    try:
+        for fast in (False, True):
+            Board.fast_usarts = fast
+            board = Board(load_elf(elf), rules=RuleChecker())
+            got: list[tuple[int, int]] = []
+            board.on_console = lambda byte, b=board, got=got: got.append((b.cycles, byte))   # type: ignore[misc]
+            board.run_until(100_000)
+            assert board.console.handed == fast and (board.wires.fast_writes >= 2) == fast
+            outcome[fast] = (got, list(board.rules.warnings))
+    finally:
+        Board.fast_usarts = keep
+    assert outcome[True] == outcome[False]
+    got, warnings = outcome[True]
+    assert bytes(b for _, b in got) == b"ac"
+    assert len(warnings) == 1 and "TXE = 0" in str(warnings[0]) and "(third)" in str(warnings[0])
