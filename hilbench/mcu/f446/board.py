@@ -173,6 +173,7 @@ class Board:
         st.sram_lo, st.sram_hi = SRAM_BASE, SRAM_BASE + SRAM_SIZE
         self._sram_copy = ctypes.create_string_buffer(SRAM_SIZE)   # the busy-wait check's copy of SRAM
         st.sram, st.sram_copy, st.sram_size = ctypes.addressof(self._sram), ctypes.addressof(self._sram_copy), SRAM_SIZE
+        st.flash, st.flash_size = flash_ptr, FLASH_SIZE   # the exception entry's vector reads
         bss_end = self.image.bss_end
         st.msp_floor = bss_end if bss_end is not None and SRAM_BASE <= bss_end < SRAM_BASE + SRAM_SIZE else SRAM_BASE
         uc.hook_add(UC_HOOK_MEM_INVALID, self._on_invalid)

@@ -98,6 +98,9 @@ typedef struct {
     loop_info loops[LOOP_SLOTS];
     block_info cache[CACHE_SLOTS];
     struct hb_wires *wires;       /* the peripheral fast paths (hb_wires below), NULL: none */
+    const uint8_t *flash;         /* the flash's host memory (mem_map_ptr at 0x08000000 and the boot alias at 0) */
+    uint32_t flash_size;
+    uint32_t flash_pad;
 } hb_state;
 
 /* The peripheral fast paths' state (see the comment at wired_read below). */
@@ -373,7 +376,18 @@ uint32_t hb_enter(uc_engine *uc, hb_state *st, int n, uint32_t return_addr)
     st->cycles += ENTRY_CYCLES;
     hb_refresh(st);
     uint32_t vector = 0;
-    uc_mem_read(uc, st->vtor + 4u * (uint32_t)n, &vector, 4);
+    const uint32_t at = st->vtor + 4u * (uint32_t)n;
+    /* The vector table in flash or SRAM: read the host memory unicorn maps there (an API read
+     * costs an address-space lookup at every exception entry). */
+    if (st->flash && (at & 0xF8000000u) == 0x08000000u && at - 0x08000000u + 4u <= st->flash_size) {
+        memcpy(&vector, st->flash + (at - 0x08000000u), 4);
+    } else if (st->flash && at + 4u <= st->flash_size) {
+        memcpy(&vector, st->flash + at, 4);
+    } else if (st->sram && at >= st->sram_lo && at + 4u <= st->sram_lo + st->sram_size) {
+        memcpy(&vector, st->sram + (at - st->sram_lo), 4);
+    } else {
+        uc_mem_read(uc, at, &vector, 4);
+    }
     return vector & ~1u;
 }
 
