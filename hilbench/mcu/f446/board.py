@@ -84,6 +84,8 @@ def thumb_block(code: bytes) -> tuple[int, int, bool]:
 class Board:
     """An STM32F446 with the lab's wiring, running one firmware image."""
 
+    fast_usarts = True   # the USARTs' character paths in the C hook (usart.py hand_over); False: all in Python
+
     def __init__(self, image: FirmwareImage, *, hse_hz: float = 8e6, vref_volts: float = 3.3,
                  rules: RuleChecker | None = None, encoder_timer: str = "TIM3",
                  encoder_pins: tuple[str, str] = ("PA6", "PA7"), pot_pin: str = "PA0", dac_pin: str = "PA4",
@@ -130,6 +132,7 @@ class Board:
                        for slot, (name, base, irq, apb, bit) in enumerate((
                            ("USART1", 0x4001_1000, 37, 2, 4), ("USART2", 0x4000_4400, 38, 1, 17),
                            ("USART6", 0x4001_1400, 71, 2, 5)))}
+        self._usart_list = list(self.usarts.values())
         self.console = self.usarts[console_usart]
         self.console.on_tx = self._console_tx
         self.encoder_timer: Timer = self.timers[encoder_timer]   # type: ignore[assignment]
@@ -170,6 +173,7 @@ class Board:
         st.sram_lo, st.sram_hi = SRAM_BASE, SRAM_BASE + SRAM_SIZE
         self._sram_copy = ctypes.create_string_buffer(SRAM_SIZE)   # the busy-wait check's copy of SRAM
         st.sram, st.sram_copy, st.sram_size = ctypes.addressof(self._sram), ctypes.addressof(self._sram_copy), SRAM_SIZE
+        st.flash, st.flash_size = flash_ptr, FLASH_SIZE   # the exception entry's vector reads
         bss_end = self.image.bss_end
         st.msp_floor = bss_end if bss_end is not None and SRAM_BASE <= bss_end < SRAM_BASE + SRAM_SIZE else SRAM_BASE
         uc.hook_add(UC_HOOK_MEM_INVALID, self._on_invalid)
@@ -426,7 +430,7 @@ class Board:
 
     def run_until(self, target: int) -> None:
         """Run the firmware until the virtual clock reaches `target` cycles."""
-        uc, nvic, events, st = self.uc, self.nvic, self.events, self.hook_state
+        uc, nvic, events, st, wires = self.uc, self.nvic, self.events, self.hook_state, self.wires
         lib, uch = nvic.lib, uc._uch
         while st.cycles < target:
             events.fire_due(st.cycles)
@@ -455,7 +459,7 @@ class Board:
             st.stop = StopReason.NONE
             st.last_wfi = 0
             self._pending_fault = None
-            self.wires.gen += 1   # the read cache starts empty: Python may have changed anything
+            wires.gen += 1   # the read cache starts empty: Python may have changed anything
             try:
                 uc.emu_start(self.pc | 1, 0xFFFFFFFE)
                 if self._callback_error is not None:
@@ -469,6 +473,9 @@ class Board:
                     self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=self.pc_value())
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
             self.pc = lib.hb_read_pc(uch) & ~1
+            if wires.us_tx_full:   # a USART's log of sent characters is nearly full: to their listeners now
+                for usart in self._usart_list:
+                    usart.drain_tx()
             stop = st.stop
             if stop == StopReason.DEADLINE or stop == StopReason.NONE:
                 if st.last_wfi:
@@ -483,11 +490,12 @@ class Board:
                            "enabled)", pc=st.fault_pc)
             elif stop == StopReason.SLEEP:
                 self.sleeping = True
-        for usart in self.usarts.values():
-            if usart.rx_queue:
-                usart.rx_catch_up()
-            if usart.shifting is not None:
-                usart.catch_up()
+        pending = lib.hb_usarts_settle(nvic._st)   # the handed-over USARTs; the others in Python
+        for usart in self._usart_list:
+            if not usart.handed:
+                usart.settle()
+            elif pending >> usart.slot & 1:
+                usart.drain_tx()
 
     @property
     def hclk_hz(self) -> int:

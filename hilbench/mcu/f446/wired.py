@@ -158,6 +158,7 @@ class WiredRig:
         shim.usarts[SHIM_BOARD_USART].on_tx = _deliver(board, console_usart, shim)
         board.on_console = _deliver(shim, SHIM_BOARD_USART, board)
         shim.on_console = self._to_bench
+        shim.usarts[SHIM_BENCH_USART].on_tx_block = self._to_bench_block
         self.t_s = 0.0
         self.rx: deque[int] = deque()          # bytes the shim sent the bench, not yet read
         self.frames_out = 0                    # frame delimiters among them
@@ -174,6 +175,10 @@ class WiredRig:
         if byte == 0:
             self.frames_out += 1
 
+    def _to_bench_block(self, data: bytes) -> None:
+        self.rx.extend(data)
+        self.frames_out += data.count(0)
+
     def write(self, data: bytes) -> None:
         """The bench sends `data` now: one character per character time into the shim's USART2."""
         shim = self.shim
@@ -183,10 +188,8 @@ class WiredRig:
             self.bench_bytes_lost += len(data)
             return
         at = max(shim.cycles_at(self.t_s), self._tx_free_at)
-        for byte in data:
-            at += char
-            usart.receive_at(at, byte)
-        self._tx_free_at = at
+        usart.receive_block(at + char, char, bytes(data))
+        self._tx_free_at = at + char * len(data)
 
     def read(self, max_bytes: int, timeout_s: float) -> bytes:
         """What the shim sent, running the world on until a whole frame is out or `timeout_s` passed."""
