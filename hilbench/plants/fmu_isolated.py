@@ -98,7 +98,7 @@ class IsolatedFmuPlant(Plant):
         unzip_dir = None if self.path.is_dir() else str(Path(self._tmp) / "fmu")
         payload = pickle.dumps((config, unzip_dir))
         try:
-            self._send(LENGTH.pack(len(payload)) + payload, "starting")
+            self._send(LENGTH.pack(len(payload)) + payload, "loading the FMU")   # one phase: it may die before it reads
             kind = self._receive(1, STARTUP_TIMEOUT_S, "loading the FMU")
             if kind == ERROR:
                 raise self._error("loading the FMU", as_config=True)
