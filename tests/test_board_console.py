@@ -93,32 +93,32 @@ def test_task_lines_ride_on_the_ticks_stamped_with_their_task_tick(config):
     from hilbench.io.board_console import BoardConsoleTransport
 
     with BoardConsoleTransport(Wires(), ConsoleOptions(port="loop://", answer_timeout_s=0.5), config) as console:
-        console.port.write(b"MPC 7: 100 cycles, 0 us, qp 0\r\n")        # an earlier run's line ...
+        console.source.port.write(b"MPC 7: 100 cycles, 0 us, qp 0\r\n")        # an earlier run's line ...
         wait_for(lambda: console.task_lines == 1)
         assert console.console("MPC start") == "MPC start\n"             # ... dropped by the command (echoed)
-        console.port.write(b"MPC 1: 16800 cycles, 100 us, qp 2\r\n")
+        console.source.port.write(b"MPC 1: 16800 cycles, 100 us, qp 2\r\n")
         wait_for(lambda: console.task_lines == 2)
         assert console.exchange(SensorFrame(0.0, 0, 1.65, False)).telemetry is None   # waiting for the trigger
         tm = console.exchange(SensorFrame(0.013, 0, 1.65, False)).telemetry
         assert tm.tick == 1 and tm.t_s == pytest.approx(config.controller.T)        # its tick, not its arrival
         assert tm.compute_s == pytest.approx(1e-4) and tm.qp_iterations == 2
         assert console.exchange(SensorFrame(0.014, 0, 1.65, False)).telemetry is None
-        console.port.write(b"MPC 2: 1680 cycles, 10 us, qp 0\r\nMPC 3: 1680 cycles, 10 us, qp 0\r\n")
+        console.source.port.write(b"MPC 2: 1680 cycles, 10 us, qp 0\r\nMPC 3: 1680 cycles, 10 us, qp 0\r\n")
         wait_for(lambda: console.task_lines == 4)
         assert console.exchange(SensorFrame(0.02, 0, 1.65, False)).telemetry.tick == 2
         assert console.finish_telemetry() == []   # the run ended at t = 0.02: tick 3 is after it
         assert console.dropped_lines == 1 and console.reports_telemetry and console.has_console
         assert "4 task lines, 1 other, 1 from before a command dropped" in console.summary()
         with pytest.raises(TransportError, match="loop://: the board did not answer 'MPC stop' .* within 0.5 s"):
-            console.port.timeout = 0.02
-            console.port.write(b"MPC 4: 1 cycles, 0 us, qp 0\r\n")   # not an answer
-            real_write = console.port.write
-            console.port.write = lambda data: len(data)                 # a board that hears nothing
+            console.source.port.timeout = 0.02
+            console.source.port.write(b"MPC 4: 1 cycles, 0 us, qp 0\r\n")   # not an answer
+            real_write = console.source.port.write
+            console.source.port.write = lambda data: len(data)                 # a board that hears nothing
             try:
                 console.console("MPC stop")
             finally:
-                console.port.write = real_write
-    assert not console._reader.is_alive()
+                console.source.port.write = real_write
+    assert not console.source._reader.is_alive()
 
 
 def test_a_console_port_that_cannot_be_opened_names_it_and_closes_the_wires(config, monkeypatch):
@@ -211,8 +211,88 @@ def test_a_console_port_lost_mid_run_ends_it_naming_the_port(config):
             master = slave = -1
             with pytest.raises(TransportError, match=f"{path}: console port lost"):
                 wait_for(lambda: console.exchange(SensorFrame(0.01, 0, 1.65, False)) is None)
-        assert not console._reader.is_alive()
+        assert not console.source._reader.is_alive()
     finally:
         for fd in (master, slave):
             if fd >= 0:
                 os.close(fd)
+
+
+# -- the board's console through the shim's own relay ([console] via = "shim") --
+
+
+def test_console_via_a_shims_relay():
+    rig = parse_rig({**SHIM_TABLE, "console": {"via": "shim", "cpu_hz": 180e6}}, "rig.toml")
+    assert rig.console.enabled and rig.console.relayed and rig.console.port == ""
+    assert rig.signals.console == "shim"   # the relay's transport types the commands too
+    assert parse_rig({**SHIM_TABLE, "signals": {"console": "shim"}, "console": {"via": "shim"}},
+                     "rig.toml").console.via == "shim"
+    with pytest.raises(ConfigError, match=r"rig.toml: console.via: no \[transports.daq\]"):
+        parse_rig({**SHIM_TABLE, "console": {"via": "daq"}}, "rig.toml")
+    with pytest.raises(ConfigError, match=r"console.via = 'shim' and a console port \(console.port\)"):
+        parse_rig({**SHIM_TABLE, "console": {"via": "shim", "port": "/dev/ttyACM1"}}, "rig.toml")
+    with pytest.raises(ConfigError, match=r"console.via = 'shim' and a console port \(--console-port\)"):
+        parse_rig({**SHIM_TABLE, "console": {"via": "shim"}}, "rig.toml", console_port="/dev/ttyACM1")
+    with pytest.raises(ConfigError, match=r"rig.toml: console.baudrate: the console port's speed"):
+        parse_rig({**SHIM_TABLE, "console": {"via": "shim", "baudrate": 115200}}, "rig.toml")
+    two = {"transports": {"shim": {"kind": "serial_shim", "port": "loop://"},
+                          "daq": {"kind": "serial_shim", "port": "loop://"}},
+           "signals": {"encoder": "shim", "potentiometer": "shim", "dac": "shim", "trigger": "shim",
+                       "console": "daq"}}
+    with pytest.raises(ConfigError, match=r"signals.console = 'daq' and console.via = 'shim'"):
+        parse_rig({**two, "console": {"via": "shim"}}, "rig.toml")
+
+
+def test_a_shim_without_a_console_link_cannot_relay_the_console(config, design):
+    from hilbench.protocol import shim as sp
+    from hilbench.rig.registry import open_rig_transport
+    from hilbench.twins.shim import ShimStandIn, StandInFaults, StandInThread
+
+    standin = ShimStandIn(config, CONTROLLER, design, faults=StandInFaults(caps=sp.CAP_TRIGGER_DRIVE))
+    with StandInThread.tcp(standin) as shim:
+        rig = parse_rig({"transports": {"shim": {"kind": "serial_shim", "port": shim.url}},
+                         "console": {"via": "shim"}}, "rig.toml")
+        with pytest.raises(ConfigError, match=r"rig.toml: console.via = 'shim': the shim at .* has no console link"):
+            open_rig_transport(rig, config)
+
+
+def test_a_rigs_board_is_judged_on_its_console_lines_relayed_by_the_shim(config, design):
+    """The shim carries the signals and relays the board's console (its UART hears what the board
+    prints: the C firmware's own task lines) but, like the real shim, has no TELEMETRY."""
+    from hilbench.protocol import shim as sp
+    from hilbench.twins.shim import ShimStandIn, StandInFaults, StandInThread
+
+    standin = ShimStandIn(config, CONTROLLER, design, relay_prints=True,
+                          faults=StandInFaults(caps=sp.CAP_CONSOLE | sp.CAP_TRIGGER_DRIVE))
+    with StandInThread.tcp(standin) as shim:
+        rig = parse_rig({"transports": {"shim": {"kind": "serial_shim", "port": shim.url}},
+                         "console": {"via": "shim"}}, "rig.toml")
+        result = run_scenario(config, design=design, rig=rig)
+    assert result.outcome.status == "completed", result.outcome.reason
+    verdict = result.verdict
+    names = {c.name: c for c in verdict.checks}
+    assert "not_observable" not in verdict.extra, verdict.report()
+    assert names["controller_ran"].passed and names["compute_in_period"].passed, verdict.report()
+    mcu = result.memory.columns("mcu")
+    T = config.controller.T
+    assert mcu["tick"][0] == 1 and list(mcu["t"]) == pytest.approx(list(mcu["tick"] * T))
+    assert len(mcu["tick"]) >= 0.9 * config.scenario.duration / T   # the relay loses none on the way
+    assert (mcu["compute_instructions"] > 0).all()
+    assert mcu["compute_s"] == pytest.approx(mcu["compute_instructions"] / 168e6)
+    details = "\n".join(result.outcome.details)
+    assert "board console the console relay of transports.shim" in details
+    assert "cycles as the board's firmware counts them" in verdict.report()
+
+
+def test_the_rig_twin_relays_the_console_for_a_rig_with_console_via(config, design):
+    from hilbench.twins.rig import RigStandIn
+
+    rig = parse_rig({"transports": {"shim": {"kind": "serial_shim", "port": "twin"}},
+                     "console": {"via": "shim"}}, "rig.toml")
+    with RigStandIn(rig, config, CONTROLLER, design) as stand_in:
+        assert stand_in.console is None and stand_in.rig.console.via == "shim"
+        result = run_scenario(config, design=design, rig=stand_in.rig)
+    assert result.outcome.status == "completed", result.outcome.reason
+    mcu = result.memory.columns("mcu")
+    # the console's lines win over the twin's own TELEMETRY: u1 is not in them
+    assert (mcu["compute_instructions"] > 0).all() and all(math.isnan(u) for u in mcu["u_next_volts"])

@@ -164,6 +164,7 @@ def _safe(link: RequestLink, timeout_s: float) -> bool:
 
 
 CONSOLE_POLL_S = 0.02   # docs/protocol.md 3.4: poll every 20 ms until the answer holds a newline
+RELAY_OUTSTANDING = 16  # console relay polls whose replies are still expected (older ones: lost)
 
 
 class SerialShimTransport(Transport):
@@ -204,6 +205,9 @@ class SerialShimTransport(Transport):
         self._run_start = (0, 0)           # (stale, corrupt) when the current streak of missed replies began
         self._telemetry: list[sp.TelemetryBlock] = []
         self.shim_errors = 0
+        self._relay_seqs: list[int] = []   # console polls sent without waiting (relay_poll), oldest first
+        self._relayed = bytearray()        # what their replies brought: the board's console output
+        self._relay_refused: ErrorReply | None = None
 
     @property
     def ticks(self) -> int:
@@ -230,14 +234,25 @@ class SerialShimTransport(Transport):
         self._seq = self._io(self.link.request, sp.TICK, body)
         self._sent_at = self._now()
 
-    def _keep_telemetry(self, payload: bytes) -> None:
-        """A stale TICK reply: the board's task telemetry in it is genuine, only late; keep it."""
+    def _keep_telemetry(self, payload: bytes) -> bool:
+        """A frame that answers nothing being waited for. A stale TICK reply: the board's task telemetry
+        in it is genuine, only late; keep it (still stale). A reply to a console relay poll: taken."""
         try:
-            kind, _ = sp.head(payload)
+            kind, seq = sp.head(payload)
             if kind == sp.TICK | sp.REPLY and (tm := sp.unpack_tick_reply(payload).telemetry) is not None:
                 self._telemetry.append(tm)
+            elif seq in self._relay_seqs and kind in (sp.CONSOLE | sp.REPLY, sp.ERROR):
+                self._relay_seqs.remove(seq)
+                if kind == sp.ERROR:
+                    body = payload[3:]
+                    self._relay_refused = ErrorReply(body[0], body[1], payload)
+                else:
+                    sp.unpack_console_reply(payload)
+                    self._relayed += payload[3:]
+                return True
         except sp.ProtocolError:
             pass
+        return False
 
     def _recv(self, timeout_s: float | None) -> ActuatorFrame:
         deadline = self._sent_at + (self.reply_timeout_s if timeout_s is None else timeout_s)
@@ -320,6 +335,48 @@ class SerialShimTransport(Transport):
                     return answer
         raise TransportError(f"{self.url}: the board did not answer {line.strip()!r} on its console within "
                              f"{self.console_timeout_s:g} s")
+
+    # -- the console relay: the board's console output as a stream (io/board_console.py) ------------
+
+    def relay_poll(self, text: bytes = b"") -> None:
+        """Send one CONSOLE request (`text` typed on the board's console; empty: a poll) without waiting:
+        its reply is taken whenever it comes, also while a TICK reply is being waited for, and its
+        bytes are `relay_take()`'s. A poll whose reply never comes is forgotten after RELAY_OUTSTANDING."""
+        for start in range(0, max(len(text), 1), sp.MAX_CONSOLE_BYTES):
+            self._relay_seqs.append(self._io(self.link.request, sp.CONSOLE, text[start:start + sp.MAX_CONSOLE_BYTES]))
+        del self._relay_seqs[:-RELAY_OUTSTANDING]
+
+    def relay_wait(self, timeout_s: float) -> None:
+        """Let up to `timeout_s` of the link's clock pass reading the link (when no TICK reply is
+        waited for: while the bench waits for a console answer), until a relay poll's reply came."""
+        deadline = self._now() + timeout_s
+        try:
+            got = self._io(self.link.wait, sp.CONSOLE, tuple(self._relay_seqs), deadline,
+                           sp.unpack_console_reply, self._keep_telemetry)
+        except ErrorReply as exc:
+            self._relay_refused = exc
+            self._relay_seqs.clear()
+            return
+        if got is not None:
+            self._relay_seqs.remove(got.seq)
+            self._relayed += got.payload[3:]
+
+    def relay_take(self) -> bytes:
+        """The board's console bytes the relay brought since the last call; a refused poll is a fault."""
+        if self._relay_refused is not None:
+            exc, self._relay_refused = self._relay_refused, None
+            if exc.code == sp.E_UNKNOWN_TYPE:
+                raise TransportError(f"{self.url}: the shim has no console link (it refused a CONSOLE request): "
+                                     f"its console relay cannot carry the board's console")
+            raise self._refused(exc)
+        out = bytes(self._relayed)
+        self._relayed.clear()
+        return out
+
+    @property
+    def clock(self) -> Callable[[], float]:
+        """The seconds this transport's deadlines count in (an emulated rig's virtual time)."""
+        return self._now
 
     def safe(self, timeout_s: float = 0.1) -> bool:
         """Ask the shim for its safe outputs (PA12 released, quadrature stopped); True if it confirmed."""

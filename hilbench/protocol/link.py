@@ -173,7 +173,8 @@ class RequestLink(FramedLink):
 
     `unpack` (per wait) validates a reply's payload; a ProtocolError there counts the frame as
     corrupt (a TICK reply of 19 bytes is damage, not lateness). `on_stale` sees every stale
-    payload (the shim transport keeps the board's telemetry from late replies).
+    payload and may claim it (the shim transport keeps the board's telemetry from late replies and
+    takes the replies to its console polls, which it sends without waiting).
     """
 
     def __init__(self, stream: ByteStream, clock: Callable[[], float] = time.perf_counter) -> None:
@@ -198,12 +199,13 @@ class RequestLink(FramedLink):
 
     def wait(self, kind: int, seqs: Collection[int], deadline: float,
              unpack: Callable[[bytes], object] | None = None,
-             on_stale: Callable[[bytes], None] | None = None, extended_errors: bool = False) -> Reply | None:
+             on_stale: Callable[[bytes], bool | None] | None = None, extended_errors: bool = False) -> Reply | None:
         """The reply of type `kind | REPLY` to any of `seqs` before `deadline`, or None.
 
         An ERROR reply whose seq is one of `seqs` raises ErrorReply. extended_errors: the QEMU
         subset's ERROR FAULT (seq 0, a longer body) raises too, whatever its seq. Frames for other seqs or types
-        are stale; payloads that fail `unpack` (or are shorter than the header) are corrupt.
+        are stale, unless `on_stale(payload)` returns True (a reply the caller expected elsewhere);
+        payloads that fail `unpack` (or are shorter than the header) are corrupt.
         """
         while (payload := self.receive(deadline)) is not None:
             try:
@@ -219,9 +221,9 @@ class RequestLink(FramedLink):
                 if r_seq in seqs or extended_errors:
                     raise ErrorReply(body[0], body[1], payload)
             if r_kind != kind | sp.REPLY or r_seq not in seqs:
+                if on_stale is not None and on_stale(payload):
+                    continue   # the caller's own: a reply to a request it sent without waiting (a console poll)
                 self.counters.stale += 1
-                if on_stale is not None:
-                    on_stale(payload)
                 continue
             if unpack is not None:
                 try:
@@ -236,7 +238,7 @@ class RequestLink(FramedLink):
 
     def exchange(self, kind: int, body: bytes, timeout_s: float,
                  unpack: Callable[[bytes], object] | None = None,
-                 on_stale: Callable[[bytes], None] | None = None) -> Reply | None:
+                 on_stale: Callable[[bytes], bool | None] | None = None) -> Reply | None:
         """One request and its reply within `timeout_s`, counted: a missed reply is counted as missed,
         a valid one adds its round trip. None if it missed."""
         seq = self.request(kind, body)

@@ -75,20 +75,48 @@ def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig",
     realtime = _parse_section(RealtimeConfig, raw.get("realtime", {}), where, "realtime")
     trigger = _parse_section(TriggerConfig, raw.get("trigger", {}), where, "trigger")
     console = _parse_console(raw, where, console_port)
-    if console.enabled and signals.console:
+    if console.relayed:
+        _check_relay(console, transports, signals, where)
+        signals = dataclasses.replace(signals, console=console.via)   # the relay's transport is opened, console-only or not
+    elif console.enabled and signals.console:
         raise ConfigError(f"{where}: signals.console = {signals.console!r} and a [console] port: the board's console "
                           f"is one or the other; leave out signals.console to type commands on the console port")
     return RigConfig(name, where, transports, signals, realtime, trigger, console)
 
 
+def _check_relay(console: ConsoleOptions, transports: dict[str, TransportSpec], signals: SignalsConfig,
+                 where: str) -> None:
+    """[console] via = NAME: a serial_shim transport's console relay carries the board's console."""
+    if console.via not in transports:
+        raise ConfigError(f"{where}: console.via: no [transports.{console.via}]; expected a serial_shim transport "
+                          f"whose console relay carries the board's console, one of: "
+                          f"{', '.join(n for n, t in transports.items() if t.kind == 'serial_shim') or 'none'}")
+    if transports[console.via].kind != "serial_shim":
+        raise ConfigError(f"{where}: console.via = {console.via!r} is a {transports[console.via].kind} transport; "
+                          f"only a serial_shim relays the board's console (its CONSOLE frames)")
+    if signals.console and signals.console != console.via:
+        raise ConfigError(f"{where}: signals.console = {signals.console!r} and console.via = {console.via!r}: the "
+                          f"board's console is one or the other; leave out signals.console")
+
+
 def _parse_console(raw: dict[str, Any], where: str, console_port: str | None) -> ConsoleOptions:
-    """[console] (optional), with --console-port over its port; a [console] with no port at all is an error."""
+    """[console] (optional), with --console-port over its port; a [console] with neither a port nor
+    `via` is an error, and so is one with both."""
     table = raw.get("console")
     if console_port is not None and not console_port:
         raise ConfigError("--console-port: expected a pyserial URL or device, e.g. /dev/ttyACM1")
     if table is None and console_port is None:
         return ConsoleOptions()
     console = _parse_section(ConsoleOptions, table if table is not None else {}, where, "console")
+    if console.via:
+        if console.port or console_port is not None:
+            raise ConfigError(f"{where}: console.via = {console.via!r} and a console port "
+                              f"({'--console-port' if console_port is not None else 'console.port'}): the board's "
+                              f"console reaches the bench one way; give one of them")
+        if "baudrate" in (table or {}):
+            raise ConfigError(f"{where}: console.baudrate: the console port's speed; with console.via the shim's "
+                              f"UART to the board sets it (firmware/shim/): leave it out")
+        return console
     if console_port is not None:
         console = dataclasses.replace(console, port=console_port)
     if not console.port:

@@ -89,7 +89,8 @@ def _open_one(rig: RigConfig, name: str, signals: frozenset[str], config: BenchC
 def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
     """The one Transport that carries all of the rig's signals, opened and greeted: the rig's one
     transport, or a CompositeTransport over the several it splits the signals across; with a
-    [console] port, wrapped in a BoardConsoleTransport that reads the board's task lines."""
+    [console] (a port, or `via` a shim's console relay), wrapped in a BoardConsoleTransport that
+    reads the board's task lines."""
     carried = carried_by(rig)
     opened: dict[Transport, frozenset[str]] = {}
     console = None
@@ -112,9 +113,25 @@ def open_rig_transport(rig: RigConfig, config: BenchConfig) -> Transport:
     if not rig.console.enabled:
         return transport
     try:
-        from hilbench.io.board_console import BoardConsoleTransport
+        from hilbench.io.board_console import BoardConsoleTransport, RelayLines
 
-        return BoardConsoleTransport(transport, rig.console, config, where=f"{rig.source}: console")
+        source = None
+        if rig.console.relayed:   # parse_rig made signals.console the relay's transport
+            source = RelayLines(_relay_of(console, rig), rig.console.via)
+        return BoardConsoleTransport(transport, rig.console, config, where=f"{rig.source}: console", source=source)
     except BaseException:
         transport.close()
         raise
+
+
+def _relay_of(transport: Transport | None, rig: RigConfig) -> Any:
+    """The serial shim whose console relay `[console] via` names, checked to have one (its hello's
+    CONSOLE capability): a shim without it is found before the run starts (exit 2)."""
+    from hilbench.io.serial_shim import SerialShimTransport
+
+    if not isinstance(transport, SerialShimTransport):   # parse_rig checked the kind: a registry mix-up
+        raise ConfigError(f"{rig.source}: console.via = {rig.console.via!r}: not a serial shim transport")
+    if not transport.has_console:
+        raise ConfigError(f"{rig.source}: console.via = {rig.console.via!r}: the shim at {transport.url} has no "
+                          f"console link (no CONSOLE capability in its hello): it cannot relay the board's console")
+    return transport

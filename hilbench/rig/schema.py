@@ -83,9 +83,10 @@ class SerialShimOptions:
 
 @dataclass(frozen=True)
 class ConsoleOptions:
-    """[console]: the board's own console port (its USART2 through the ST-LINK's virtual COM port,
-    a serial port of its own beside the shim's). The bench reads the board's task lines from it
-    into the mcu stream (hilbench/io/board_console.py) and types its commands there."""
+    """[console]: the board's console (its USART2): its own port (the ST-LINK's virtual COM port, a
+    serial port of its own beside the shim's), or the shim's console relay (`via`, the shim's UART
+    wired to it, docs/protocol.md 3.4). The bench reads the board's task lines from it into the
+    mcu stream (hilbench/io/board_console.py) and types its commands there."""
 
     port: str = spec("", str, None, "", "pyserial URL or device of the board's console: /dev/ttyACM1, "
                      "socket://127.0.0.1:PORT, loop://; empty: no console port (`--console-port` sets it)")
@@ -96,10 +97,17 @@ class ConsoleOptions:
                          "the board's SYSCLK: a line's cycles / cpu_hz is the compute time [Hz]")
     answer_timeout_s: float = spec(1.0, float, _positive, "a time in s > 0",
                                    "wait this long for the board's answer to a command typed on the console [s]")
+    via: str = spec("", str, None, "", "instead of a port: the serial_shim transport whose console relay (its "
+                    "CONSOLE frames) carries the board's console, e.g. \"shim\"")
 
     @property
     def enabled(self) -> bool:
-        return bool(self.port)
+        return bool(self.port or self.via)
+
+    @property
+    def relayed(self) -> bool:
+        """The board's console reaches the bench through a shim's console relay, not a port of its own."""
+        return bool(self.via)
 
 
 @dataclass(frozen=True)

@@ -54,7 +54,8 @@ class RigStandIn:
                     from hilbench.twins.shim import ShimStandIn, StandInThread
 
                     front = StandInThread.tcp(ShimStandIn(config, controller, design, board=self.board,
-                                                          wired=signals, **kw))
+                                                          wired=signals, relay_prints=rig.console.via == name,
+                                                          **kw))
                     port = front.url
                 elif spec.kind == "modbus":
                     from hilbench.twins.modbus import ModbusStandIn
@@ -72,7 +73,7 @@ class RigStandIn:
                 if port is not None:
                     transports[name] = dataclasses.replace(spec, options=dataclasses.replace(spec.options, port=port))
             console = rig.console
-            if console.enabled:   # the board's own console port: a pty (twins/console.py)
+            if console.enabled and not console.relayed:   # the board's own console port: a pty (twins/console.py)
                 from hilbench.twins.console import ConsoleStandIn
 
                 self.console = ConsoleStandIn(self.board)

@@ -43,6 +43,7 @@ SHIM_DAC_BITS = SHIM_ADC_BITS = 12
 MAX_EDGE_RATE_HZ = 100_000
 WATCHDOG_S = 0.1            # docs/protocol.md 6: no TICK for 100 ms after one: outputs safe
 RX_BUFFER_BYTES = 1024      # bytes the twin takes in at once; more is an overflow (ERR_RX_OVERFLOW)
+RELAY_BUFFER_BYTES = 255    # console bytes waiting for a CONSOLE poll (firmware/shim/stm32 CON_RING - 1)
 
 
 @dataclass(frozen=True)
@@ -126,7 +127,11 @@ class ShimStandIn:
 
     def __init__(self, config: BenchConfig, controller: str, design: Design | None = None,
                  faults: StandInFaults = StandInFaults(), board: StandInBoard | None = None,
-                 wired: frozenset[str] = frozenset(("encoder", "potentiometer", "dac", "trigger"))) -> None:
+                 wired: frozenset[str] = frozenset(("encoder", "potentiometer", "dac", "trigger")),
+                 relay_prints: bool = False) -> None:
+        """relay_prints: what the board's firmware prints after its ticks (the C firmware's task lines)
+        goes into the CONSOLE replies too, as on a real shim whose UART hears everything the board
+        sends (at most RELAY_BUFFER_BYTES waiting, the C shim's ring; more is lost)."""
         self.owns_board = board is None
         self.wired = wired                    # the rig signals this shim is wired to (it drives only those)
         self.board = board or StandInBoard(config, controller, design)
@@ -137,6 +142,10 @@ class ShimStandIn:
         self.decoder = FrameDecoder()
         self._console_out = b""
         self._console_in = b""
+        self._console_lock = threading.Lock()   # the board's task thread prints into _console_out too
+        self.relay_prints = relay_prints
+        if relay_prints:
+            self.board.console_sinks.append(self._relay_print)
         self.requests: dict[int, int] = {}   # request type -> how many came (after the framing)
         self._hello_done = False
         self._last_seq: int | None = None
@@ -302,16 +311,27 @@ class ShimStandIn:
             out.append(reply)
         return out
 
+    def _relay_print(self, text: str) -> None:
+        if not self.faults.console_mute:
+            self._relay_out(text.encode("ascii", "replace"))
+
+    def _relay_out(self, data: bytes) -> None:
+        with self._console_lock:
+            room = RELAY_BUFFER_BYTES - len(self._console_out) if self.relay_prints else len(data)
+            self._console_out += data[:max(room, 0)]
+
     def _console(self, seq: int, text: bytes) -> bytes:
         self._console_in += text
         while b"\n" in self._console_in:
             line, _, self._console_in = self._console_in.partition(b"\n")
             answer = self.board.console(line.decode("ascii", "replace"))
             if not self.faults.console_mute:
-                self._console_out += answer.encode("ascii", "replace")
+                self._relay_out(answer.encode("ascii", "replace"))
         if self.faults.console_delay_us:
             time.sleep(self.faults.console_delay_us * 1e-6)
-        out, self._console_out = self._console_out[:sp.MAX_CONSOLE_BYTES], self._console_out[sp.MAX_CONSOLE_BYTES:]
+        with self._console_lock:
+            out = self._console_out[:sp.MAX_CONSOLE_BYTES]
+            self._console_out = self._console_out[sp.MAX_CONSOLE_BYTES:]
         return sp.pack_console(seq, out, reply=True)
 
     # -- serving a link ----------------------------------------------------------------------------
@@ -323,6 +343,8 @@ class ShimStandIn:
 
     def close(self) -> None:
         """Power the MCU off (if this front owns the board; a shared board is closed by whoever wired it)."""
+        if self._relay_print in self.board.console_sinks:
+            self.board.console_sinks.remove(self._relay_print)
         if self.owns_board:
             self.board.close()
 
