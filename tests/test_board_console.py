@@ -296,3 +296,34 @@ def test_the_rig_twin_relays_the_console_for_a_rig_with_console_via(config, desi
     mcu = result.memory.columns("mcu")
     # the console's lines win over the twin's own TELEMETRY: u1 is not in them
     assert (mcu["compute_instructions"] > 0).all() and all(math.isnan(u) for u in mcu["u_next_volts"])
+
+
+def test_the_emulated_wired_rig_is_judged_on_the_board_elfs_relayed_lines():
+    """configs/rigs/emulated_wires.toml ([console] via = "shim"): the board ELF's own `MPC n: ...
+    cycles` lines cross its USART2 to the emulated shim's USART1 and come back in CONSOLE replies;
+    two lockstep runs give the same mcu stream (the polls follow the rig's virtual clock)."""
+    import shutil
+    from pathlib import Path
+
+    import numpy as np
+
+    pytest.importorskip("unicorn", reason="unicorn (pip install 'hilbench[f446]') runs the ELFs")
+    if shutil.which("arm-none-eabi-gcc") is None:
+        pytest.skip("arm-none-eabi-gcc missing: the shim and board ELFs cannot be built")
+    from hilbench.config import load_config
+
+    rig_file = Path(__file__).resolve().parents[1] / "configs" / "rigs" / "emulated_wires.toml"
+    config = load_config(None)
+    runs = [run_scenario(config, rig=load_rig(rig_file), duration_s=1.0) for _ in range(2)]
+    verdict = runs[0].verdict
+    names = {c.name: c for c in verdict.checks}
+    assert "not_observable" not in verdict.extra, verdict.report()
+    assert names["controller_ran"].passed and names["compute_in_period"].passed, verdict.report()
+    assert names["qp_converged"].passed, verdict.report()
+    assert "cycles as the board's firmware counts them" in verdict.report()
+    mcu, again = runs[0].memory.columns("mcu"), runs[1].memory.columns("mcu")
+    T = config.controller.T
+    assert list(mcu["tick"]) == list(range(1, len(mcu["tick"]) + 1)) and len(mcu["tick"]) >= 0.9 / T
+    assert (mcu["compute_instructions"] > 0).all()
+    for name in mcu:
+        assert np.array_equal(mcu[name], again[name], equal_nan=True), name
