@@ -136,7 +136,8 @@ def build_parser() -> argparse.ArgumentParser:
                      "transports; repeat for each)")
     run.add_argument("--console-port", metavar="URL", help="the board's own console port (its USART2 through the "
                      "ST-LINK's virtual COM port, e.g. /dev/ttyACM1): the rig's [console] port; its task lines "
-                     "become the mcu stream, and `MPC start` is typed there")
+                     "become the mcu stream, and `MPC start` is typed there (a console relayed by the shim: "
+                     "[console] via = \"shim\" in the rig, README)")
     log = run.add_mutually_exclusive_group()
     log.add_argument("--log", metavar="PATH", help="rerun recording to write (default: runs/<time>-<config>.rrd)")
     log.add_argument("--no-log", action="store_true", help="do not write a rerun recording")

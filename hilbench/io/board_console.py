@@ -29,7 +29,7 @@ from collections import deque
 from typing import TYPE_CHECKING, Callable, Protocol
 
 from hilbench.config.schema import BenchConfig
-from hilbench.errors import TransportError
+from hilbench.errors import FirmwareError, TransportError
 from hilbench.frames import ActuatorFrame, SensorFrame, Telemetry
 from hilbench.io.base import Transport, TransportEvent
 from hilbench.io.console_lines import LineBuffer, TelemetryParser
@@ -52,7 +52,8 @@ Feed = Callable[[bytes], None]
 class ConsoleLines(Protocol):
     """Where the board's console characters come from and where commands are typed."""
 
-    label: str   # for messages and the summary: the port, or the shim's relay
+    label: str             # for messages and the summary: the port, or the shim's relay
+    rides_on_inner: bool   # its characters travel on the wrapped transport's own link (a shim's relay)
 
     def clock(self) -> float:
         """Seconds on the source's own clock (an emulated rig's link: its virtual time)."""
@@ -75,6 +76,8 @@ class ConsoleLines(Protocol):
 
 class PortLines:
     """The board's console port (the ST-LINK's virtual COM port), read by a thread of its own."""
+
+    rides_on_inner = False
 
     def __init__(self, options: ConsoleOptions, where: str) -> None:
         self.label = options.port
@@ -124,6 +127,8 @@ class PortLines:
 class RelayLines:
     """The board's console through the shim's CONSOLE relay (docs/protocol.md 3.4), polled every
     CONSOLE_POLL_S of the shim link's clock from the thread that drives the link (the loop's)."""
+
+    rides_on_inner = True
 
     def __init__(self, shim: "SerialShimTransport", transport_name: str) -> None:
         self.shim = shim
@@ -285,6 +290,16 @@ class BoardConsoleTransport(Transport):
 
     def _console(self, line: str) -> str:
         """Type `line` on the board's console; its answer is the next line that is not a task line."""
+        try:
+            return self._type(line)
+        except FirmwareError:
+            if not self.source.rides_on_inner:
+                raise
+            # The emulated chip behind the relay stopped at a fault (the run's one message already):
+            # the relay's own transport says what its console can still do.
+            return self.inner.console(line)
+
+    def _type(self, line: str) -> str:
         with self._lock:
             self._answers.clear()
             # Task lines from before a command are an earlier run's (MPC start numbers the ticks anew).
