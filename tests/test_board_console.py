@@ -321,9 +321,36 @@ def test_the_emulated_wired_rig_is_judged_on_the_board_elfs_relayed_lines():
     assert names["controller_ran"].passed and names["compute_in_period"].passed, verdict.report()
     assert names["qp_converged"].passed, verdict.report()
     assert "cycles as the board's firmware counts them" in verdict.report()
+    assert ", 0 stale," in "\n".join(runs[0].outcome.details)   # the polls' replies are taken, not stale
     mcu, again = runs[0].memory.columns("mcu"), runs[1].memory.columns("mcu")
     T = config.controller.T
     assert list(mcu["tick"]) == list(range(1, len(mcu["tick"]) + 1)) and len(mcu["tick"]) >= 0.9 / T
     assert (mcu["compute_instructions"] > 0).all()
     for name in mcu:
         assert np.array_equal(mcu[name], again[name], equal_nan=True), name
+
+
+def test_the_shim_twin_relays_the_boards_prints_up_to_the_c_shims_ring(config, design):
+    """ShimStandIn(relay_prints=True) keeps what the board printed for the next CONSOLE polls, at most
+    255 bytes as the STM32 shim's ring (the rest is lost), 200 per reply; without it, answers only."""
+    from hilbench.protocol import shim as sp
+    from hilbench.twins.shim import ShimStandIn
+
+    standin = ShimStandIn(config, CONTROLLER, design, relay_prints=True)
+    try:
+        assert standin._relay_print in standin.board.console_sinks
+        standin._relay_print("MPC 1: 1749 cycles, 10 us, qp 0\n" * 10)   # 320 bytes
+        reply = standin._console(1, b"")
+        assert sp.head(reply) == (sp.CONSOLE | sp.REPLY, 1)
+        first = reply[3:]
+        second = standin._console(2, b"")[3:]
+        assert len(first) == 200 and len(second) == 55 and standin._console(3, b"")[3:] == b""
+        assert (first + second).startswith(b"MPC 1: 1749 cycles")
+    finally:
+        standin.close()
+    assert standin._relay_print not in standin.board.console_sinks
+    plain = ShimStandIn(config, CONTROLLER, design)
+    try:
+        assert plain._relay_print not in plain.board.console_sinks
+    finally:
+        plain.close()

@@ -77,7 +77,8 @@ def parse_rig(raw: dict[str, Any], where: str, default_name: str = "rig",
     console = _parse_console(raw, where, console_port)
     if console.relayed:
         _check_relay(console, transports, signals, where)
-        signals = dataclasses.replace(signals, console=console.via)   # the relay's transport is opened, console-only or not
+        # The relay's transport types the commands, and is opened even if it carries no signal.
+        signals = dataclasses.replace(signals, console=console.via)
     elif console.enabled and signals.console:
         raise ConfigError(f"{where}: signals.console = {signals.console!r} and a [console] port: the board's console "
                           f"is one or the other; leave out signals.console to type commands on the console port")

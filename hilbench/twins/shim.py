@@ -18,6 +18,9 @@ Run it in a thread (`StandInThread`) or by hand, until Ctrl-C, serving connectio
   python -m hilbench.twins.shim --pty                  # prints READY /dev/pts/N (the bench's end)
   python -m hilbench.twins.shim --tcp 127.0.0.1:PORT   # prints LISTENING socket://127.0.0.1:PORT
   python -m hilbench.twins.shim --device PATH          # one end of a socat pty pair
+
+`--relay-prints` relays what the board's firmware prints (the C firmware's task lines) in the
+CONSOLE replies, for a rig with `[console] via = "shim"`.
 """
 
 from __future__ import annotations
@@ -461,6 +464,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
     parser.add_argument("--fault", action="append", default=[], metavar="KEY=VALUE",
                         help="misbehave on purpose: " + ", ".join(StandInFaults.__dataclass_fields__))
+    parser.add_argument("--relay-prints", action="store_true",
+                        help="relay the board's task lines in CONSOLE replies, as a real shim wired to its console "
+                             "(for a rig with [console] via = \"shim\")")
     args = parser.parse_args(argv)
     if args.tcp:
         host, _, port = args.tcp.rpartition(":")
@@ -478,14 +484,15 @@ def main(argv: list[str] | None = None) -> int:
             try:
                 while True:   # each connection gets a freshly powered board, like a shim's reset
                     conn, _ = server.accept()
-                    standin = ShimStandIn(config, args.controller, faults=faults).start()
+                    standin = ShimStandIn(config, args.controller, faults=faults,
+                                          relay_prints=args.relay_prints).start()
                     try:
                         standin.serve(_socket_link(conn), stop)
                     finally:
                         standin.close()
             finally:
                 server.close()
-        standin = ShimStandIn(config, args.controller, faults=faults).start()
+        standin = ShimStandIn(config, args.controller, faults=faults, relay_prints=args.relay_prints).start()
         held = -1
         try:
             if args.pty:
