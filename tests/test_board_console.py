@@ -281,6 +281,9 @@ def test_a_rigs_board_is_judged_on_its_console_lines_relayed_by_the_shim(config,
     assert mcu["compute_s"] == pytest.approx(mcu["compute_instructions"] / 168e6)
     details = "\n".join(result.outcome.details)
     assert "board console the console relay of transports.shim" in details
+    # the board's answers reach the command logic through the same relay, task lines skipped
+    messages = [e.message for e in result.memory.events]
+    assert "MPC start -> MPC started" in messages and "MPC stop -> MPC stopped" in messages, messages
     assert "cycles as the board's firmware counts them" in verdict.report()
 
 
@@ -322,6 +325,8 @@ def test_the_emulated_wired_rig_is_judged_on_the_board_elfs_relayed_lines():
     assert names["qp_converged"].passed, verdict.report()
     assert "cycles as the board's firmware counts them" in verdict.report()
     assert ", 0 stale," in "\n".join(runs[0].outcome.details)   # the polls' replies are taken, not stale
+    messages = [e.message for e in runs[0].memory.events]
+    assert "MPC start -> MPC started" in messages and "MPC stop -> MPC stopped" in messages, messages
     mcu, again = runs[0].memory.columns("mcu"), runs[1].memory.columns("mcu")
     T = config.controller.T
     assert list(mcu["tick"]) == list(range(1, len(mcu["tick"]) + 1)) and len(mcu["tick"]) >= 0.9 / T

@@ -61,7 +61,10 @@ class ConsoleLines(Protocol):
 
     def start(self, feed: Feed, lost: Callable[[str], None]) -> None: ...
 
-    def write(self, data: bytes) -> None: ...
+    def write(self, data: bytes, before: Feed) -> None:
+        """Type `data` on the board's console; characters the source knows were printed before the
+        board heard it go to `before` (dropped lines), the rest to `feed` as they come."""
+        ...
 
     def wait(self, lock: threading.Condition, timeout_s: float) -> None:
         """Let characters come for up to `timeout_s` (called with `lock` held; `feed` takes it too)."""
@@ -104,7 +107,7 @@ class PortLines:
             if data:
                 feed(data)
 
-    def write(self, data: bytes) -> None:
+    def write(self, data: bytes, before: Feed) -> None:
         try:
             self.port.write(data)
             self.port.flush()
@@ -149,8 +152,18 @@ class RelayLines:
         if data:
             self._feed(data)
 
-    def write(self, data: bytes) -> None:
-        self._poll(data)
+    def write(self, data: bytes, before: Feed) -> None:
+        """Type `data`; the reply to its own request carries what the board printed before it heard
+        it (the shim answers as soon as it has written the bytes to the board): that goes to `before`."""
+        self._take()
+        self._next_poll = self.clock() + CONSOLE_POLL_S
+        sent = self.shim.relay_poll(data)
+        deadline = self.clock() + CONSOLE_POLL_S
+        while self.shim.relay_pending(sent) and (left := deadline - self.clock()) > 0:
+            self.shim.relay_wait(left)
+        data = self.shim.relay_take()
+        if data:
+            before(data)
 
     def wait(self, lock: threading.Condition, timeout_s: float) -> None:
         step = min(timeout_s, self._next_poll - self.clock())
@@ -197,6 +210,7 @@ class BoardConsoleTransport(Transport):
         self.task_lines = 0
         self.other_lines = 0
         self.dropped_lines = 0
+        self._begun_before_command = False   # the unfinished line was begun before the last command
         self.source.start(self._feed, self._on_lost)
 
     # -- the source's characters --
@@ -209,10 +223,25 @@ class BoardConsoleTransport(Transport):
     def _feed(self, data: bytes) -> None:
         t_frame, at = self._anchor
         arrived_s = max(t_frame + (self.source.clock() - at), 0.0)
-        for byte in data:
-            line = self._lines.feed(byte)
-            if line is not None:
+        with self._lock:   # the line buffer and its flag are the command's business too
+            for byte in data:
+                line = self._lines.feed(byte)
+                if line is None:
+                    continue
+                if self._begun_before_command:   # its start came before the command: not its answer
+                    self._begun_before_command = False
+                    self.dropped_lines += 1
+                    continue
                 self._take(line.strip(), arrived_s)
+
+    def _feed_before_command(self, data: bytes) -> None:
+        """Characters printed before the board heard a command: their lines are dropped, and so is the
+        line they leave unfinished."""
+        with self._lock:
+            for byte in data:
+                if self._lines.feed(byte) is not None:
+                    self.dropped_lines += 1
+            self._begun_before_command = self._lines.partial()
 
     def _take(self, line: str, arrived_s: float) -> None:
         tm = self.parser.parse(line, self.options.cpu_hz)
@@ -305,7 +334,8 @@ class BoardConsoleTransport(Transport):
             # Task lines from before a command are an earlier run's (MPC start numbers the ticks anew).
             self.dropped_lines += len(self._telemetry)
             self._telemetry.clear()
-            self.source.write((line.rstrip("\r\n") + "\n").encode("ascii", "replace"))
+            self._begun_before_command = self._lines.partial()
+            self.source.write((line.rstrip("\r\n") + "\n").encode("ascii", "replace"), self._feed_before_command)
             deadline = self.source.clock() + self.options.answer_timeout_s
             while not self._answers:
                 if self._lost is not None:

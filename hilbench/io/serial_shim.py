@@ -338,13 +338,20 @@ class SerialShimTransport(Transport):
 
     # -- the console relay: the board's console output as a stream (io/board_console.py) ------------
 
-    def relay_poll(self, text: bytes = b"") -> None:
+    def relay_poll(self, text: bytes = b"") -> list[int]:
         """Send one CONSOLE request (`text` typed on the board's console; empty: a poll) without waiting:
         its reply is taken whenever it comes, also while a TICK reply is being waited for, and its
-        bytes are `relay_take()`'s. A poll whose reply never comes is forgotten after RELAY_OUTSTANDING."""
-        for start in range(0, max(len(text), 1), sp.MAX_CONSOLE_BYTES):
-            self._relay_seqs.append(self._io(self.link.request, sp.CONSOLE, text[start:start + sp.MAX_CONSOLE_BYTES]))
+        bytes are `relay_take()`'s. A poll whose reply never comes is forgotten after RELAY_OUTSTANDING.
+        Returns the requests' seqs (`relay_pending`)."""
+        sent = [self._io(self.link.request, sp.CONSOLE, text[start:start + sp.MAX_CONSOLE_BYTES])
+                for start in range(0, max(len(text), 1), sp.MAX_CONSOLE_BYTES)]
+        self._relay_seqs.extend(sent)
         del self._relay_seqs[:-RELAY_OUTSTANDING]
+        return sent
+
+    def relay_pending(self, seqs: list[int]) -> bool:
+        """Some of these relay requests still wait for their reply."""
+        return any(seq in self._relay_seqs for seq in seqs)
 
     def relay_wait(self, timeout_s: float) -> None:
         """Let up to `timeout_s` of the link's clock pass reading the link (when no TICK reply is

@@ -324,18 +324,32 @@ class ShimStandIn:
             self._console_out += data[:max(room, 0)]
 
     def _console(self, seq: int, text: bytes) -> bytes:
+        if self.relay_prints:
+            # The C shim's order (firmware/shim/src/shim_app.c on_console): the body goes to the
+            # board's UART, the reply is what the ring held by then; the board's answer comes later.
+            out = self._take_out()
+            self._type_on_board(text)
+        else:
+            self._type_on_board(text)
+            out = self._take_out()
+        if self.faults.console_delay_us:
+            time.sleep(self.faults.console_delay_us * 1e-6)
+        return sp.pack_console(seq, out, reply=True)
+
+    def _take_out(self) -> bytes:
+        """What the next CONSOLE reply carries: at most MAX_CONSOLE_BYTES of what is waiting."""
+        with self._console_lock:
+            out = self._console_out[:sp.MAX_CONSOLE_BYTES]
+            self._console_out = self._console_out[sp.MAX_CONSOLE_BYTES:]
+        return out
+
+    def _type_on_board(self, text: bytes) -> None:
         self._console_in += text
         while b"\n" in self._console_in:
             line, _, self._console_in = self._console_in.partition(b"\n")
             answer = self.board.console(line.decode("ascii", "replace"))
             if not self.faults.console_mute:
                 self._relay_out(answer.encode("ascii", "replace"))
-        if self.faults.console_delay_us:
-            time.sleep(self.faults.console_delay_us * 1e-6)
-        with self._console_lock:
-            out = self._console_out[:sp.MAX_CONSOLE_BYTES]
-            self._console_out = self._console_out[sp.MAX_CONSOLE_BYTES:]
-        return sp.pack_console(seq, out, reply=True)
 
     # -- serving a link ----------------------------------------------------------------------------
     def start(self) -> "ShimStandIn":
