@@ -277,7 +277,13 @@ boom:
     config = load_config(None)
     config = dataclasses.replace(config, f446=dataclasses.replace(config.f446, elf=str(elf)))
     rec = MemoryRecorder()
-    result = run_scenario(config, rig=load_rig(RIG), duration_s=2.0, recorders=[rec])
+    # This ELF answers no command: on the shim's plain console link its boot line `h` is taken as
+    # the answer to `MPC start`; the rig file's [console] via = "shim" rightly drops it (printed
+    # before the command), so the run would end waiting for the answer, not at the fault mid-run.
+    from hilbench.rig.schema import ConsoleOptions
+
+    rig = dataclasses.replace(load_rig(RIG), console=ConsoleOptions())
+    result = run_scenario(config, rig=rig, duration_s=2.0, recorders=[rec])
     reason = result.outcome.reason
     assert result.outcome.status == "fault" and rec.status == "fault" and not result.verdict.passed
     assert f"board ELF {elf.resolve()}" in reason or f"board ELF {elf}" in reason, reason
