@@ -18,6 +18,9 @@ Run it in a thread (`StandInThread`) or by hand, until Ctrl-C, serving connectio
   python -m hilbench.twins.shim --pty                  # prints READY /dev/pts/N (the bench's end)
   python -m hilbench.twins.shim --tcp 127.0.0.1:PORT   # prints LISTENING socket://127.0.0.1:PORT
   python -m hilbench.twins.shim --device PATH          # one end of a socat pty pair
+
+`--relay-prints` relays what the board's firmware prints (the C firmware's task lines) in the
+CONSOLE replies, for a rig with `[console] via = "shim"`.
 """
 
 from __future__ import annotations
@@ -43,6 +46,7 @@ SHIM_DAC_BITS = SHIM_ADC_BITS = 12
 MAX_EDGE_RATE_HZ = 100_000
 WATCHDOG_S = 0.1            # docs/protocol.md 6: no TICK for 100 ms after one: outputs safe
 RX_BUFFER_BYTES = 1024      # bytes the twin takes in at once; more is an overflow (ERR_RX_OVERFLOW)
+RELAY_BUFFER_BYTES = 255    # console bytes waiting for a CONSOLE poll (firmware/shim/stm32 CON_RING - 1)
 
 
 @dataclass(frozen=True)
@@ -126,7 +130,11 @@ class ShimStandIn:
 
     def __init__(self, config: BenchConfig, controller: str, design: Design | None = None,
                  faults: StandInFaults = StandInFaults(), board: StandInBoard | None = None,
-                 wired: frozenset[str] = frozenset(("encoder", "potentiometer", "dac", "trigger"))) -> None:
+                 wired: frozenset[str] = frozenset(("encoder", "potentiometer", "dac", "trigger")),
+                 relay_prints: bool = False) -> None:
+        """relay_prints: what the board's firmware prints after its ticks (the C firmware's task lines)
+        goes into the CONSOLE replies too, as on a real shim whose UART hears everything the board
+        sends (at most RELAY_BUFFER_BYTES waiting, the C shim's ring; more is lost)."""
         self.owns_board = board is None
         self.wired = wired                    # the rig signals this shim is wired to (it drives only those)
         self.board = board or StandInBoard(config, controller, design)
@@ -137,6 +145,10 @@ class ShimStandIn:
         self.decoder = FrameDecoder()
         self._console_out = b""
         self._console_in = b""
+        self._console_lock = threading.Lock()   # the board's task thread prints into _console_out too
+        self.relay_prints = relay_prints
+        if relay_prints:
+            self.board.console_sinks.append(self._relay_print)
         self.requests: dict[int, int] = {}   # request type -> how many came (after the framing)
         self._hello_done = False
         self._last_seq: int | None = None
@@ -302,17 +314,42 @@ class ShimStandIn:
             out.append(reply)
         return out
 
+    def _relay_print(self, text: str) -> None:
+        if not self.faults.console_mute:
+            self._relay_out(text.encode("ascii", "replace"))
+
+    def _relay_out(self, data: bytes) -> None:
+        with self._console_lock:
+            room = RELAY_BUFFER_BYTES - len(self._console_out) if self.relay_prints else len(data)
+            self._console_out += data[:max(room, 0)]
+
     def _console(self, seq: int, text: bytes) -> bytes:
+        if self.relay_prints:
+            # The C shim's order (firmware/shim/src/shim_app.c on_console): the body goes to the
+            # board's UART, the reply is what the ring held by then; the board's answer comes later.
+            out = self._take_out()
+            self._type_on_board(text)
+        else:
+            self._type_on_board(text)
+            out = self._take_out()
+        if self.faults.console_delay_us:
+            time.sleep(self.faults.console_delay_us * 1e-6)
+        return sp.pack_console(seq, out, reply=True)
+
+    def _take_out(self) -> bytes:
+        """What the next CONSOLE reply carries: at most MAX_CONSOLE_BYTES of what is waiting."""
+        with self._console_lock:
+            out = self._console_out[:sp.MAX_CONSOLE_BYTES]
+            self._console_out = self._console_out[sp.MAX_CONSOLE_BYTES:]
+        return out
+
+    def _type_on_board(self, text: bytes) -> None:
         self._console_in += text
         while b"\n" in self._console_in:
             line, _, self._console_in = self._console_in.partition(b"\n")
             answer = self.board.console(line.decode("ascii", "replace"))
             if not self.faults.console_mute:
-                self._console_out += answer.encode("ascii", "replace")
-        if self.faults.console_delay_us:
-            time.sleep(self.faults.console_delay_us * 1e-6)
-        out, self._console_out = self._console_out[:sp.MAX_CONSOLE_BYTES], self._console_out[sp.MAX_CONSOLE_BYTES:]
-        return sp.pack_console(seq, out, reply=True)
+                self._relay_out(answer.encode("ascii", "replace"))
 
     # -- serving a link ----------------------------------------------------------------------------
     def start(self) -> "ShimStandIn":
@@ -323,6 +360,8 @@ class ShimStandIn:
 
     def close(self) -> None:
         """Power the MCU off (if this front owns the board; a shared board is closed by whoever wired it)."""
+        if self._relay_print in self.board.console_sinks:
+            self.board.console_sinks.remove(self._relay_print)
         if self.owns_board:
             self.board.close()
 
@@ -439,6 +478,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--controller", default="c", help="firmware the emulated MCU runs (c or python)")
     parser.add_argument("--fault", action="append", default=[], metavar="KEY=VALUE",
                         help="misbehave on purpose: " + ", ".join(StandInFaults.__dataclass_fields__))
+    parser.add_argument("--relay-prints", action="store_true",
+                        help="relay the board's task lines in CONSOLE replies, as a real shim wired to its console "
+                             "(for a rig with [console] via = \"shim\")")
     args = parser.parse_args(argv)
     if args.tcp:
         host, _, port = args.tcp.rpartition(":")
@@ -456,14 +498,15 @@ def main(argv: list[str] | None = None) -> int:
             try:
                 while True:   # each connection gets a freshly powered board, like a shim's reset
                     conn, _ = server.accept()
-                    standin = ShimStandIn(config, args.controller, faults=faults).start()
+                    standin = ShimStandIn(config, args.controller, faults=faults,
+                                          relay_prints=args.relay_prints).start()
                     try:
                         standin.serve(_socket_link(conn), stop)
                     finally:
                         standin.close()
             finally:
                 server.close()
-        standin = ShimStandIn(config, args.controller, faults=faults).start()
+        standin = ShimStandIn(config, args.controller, faults=faults, relay_prints=args.relay_prints).start()
         held = -1
         try:
             if args.pty:
