@@ -56,6 +56,19 @@ USART2_SETUP = """
   str r2, [r1, #12]
 """
 
+PULL_PA12 = """
+  ldr r1, =0x40023830      @ RCC_AHB1ENR: GPIOA
+  ldr r2, [r1]
+  orr r2, r2, #1
+  str r2, [r1]
+  ldr r1, =0x40020000
+  ldr r2, [r1]
+  orr r2, r2, #(1 << 24)   @ PA12 output
+  str r2, [r1]
+  ldr r2, =(1 << 28)
+  str r2, [r1, #0x18]      @ BSRR: PA12 low, the trigger
+"""   # after a USART2_SETUP (uses r1, r2): the firmware pulls the trigger
+
 PUTC = """
 .thumb_func
 putc:

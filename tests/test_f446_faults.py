@@ -14,7 +14,7 @@ import pytest
 
 pytest.importorskip("unicorn")
 
-from f446_programs import PUTC, USART2_SETUP, build_elf, needs_arm_gcc   # noqa: E402
+from f446_programs import PULL_PA12, PUTC, USART2_SETUP, build_elf, needs_arm_gcc   # noqa: E402
 
 from hilbench.assemble import run_scenario   # noqa: E402
 from hilbench.cli import main   # noqa: E402
@@ -31,17 +31,7 @@ SAY_HI_AND_PULL_PA12 = USART2_SETUP + """
   bl putc
   movs r0, #10
   bl putc
-  ldr r1, =0x40023830      @ RCC_AHB1ENR: GPIOA
-  ldr r2, [r1]
-  orr r2, r2, #1
-  str r2, [r1]
-  ldr r1, =0x40020000
-  ldr r2, [r1]
-  orr r2, r2, #(1 << 24)   @ PA12 output
-  str r2, [r1]
-  ldr r2, =(1 << 28)
-  str r2, [r1, #0x18]      @ BSRR: PA12 low, the trigger
-"""
+""" + PULL_PA12
 
 
 def with_elf(config, elf: Path, **f446):

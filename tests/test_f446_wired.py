@@ -246,7 +246,7 @@ def test_a_board_fault_ends_the_wired_run_with_one_message_and_the_recording_clo
     the decoded CFSR, PA12 released, the recording closed with status fault."""
     import dataclasses
 
-    from f446_programs import PUTC, USART2_SETUP, build_elf
+    from f446_programs import PULL_PA12, PUTC, USART2_SETUP, build_elf
 
     from hilbench.record import MemoryRecorder
 
@@ -255,16 +255,7 @@ def test_a_board_fault_ends_the_wired_run_with_one_message_and_the_recording_clo
   bl putc
   movs r0, #10
   bl putc
-  ldr r1, =0x40023830      @ RCC_AHB1ENR: GPIOA
-  ldr r2, [r1]
-  orr r2, r2, #1
-  str r2, [r1]
-  ldr r1, =0x40020000
-  ldr r2, [r1]
-  orr r2, r2, #(1 << 24)   @ PA12 output
-  str r2, [r1]
-  ldr r2, =(1 << 28)
-  str r2, [r1, #0x18]      @ BSRR: PA12 low, the trigger
+""" + PULL_PA12 + """
   ldr r3, =2000000
 1:
   subs r3, r3, #1
@@ -349,12 +340,32 @@ def test_a_wired_run_with_the_c_usart_path_records_what_the_python_model_records
         assert np.array_equal(a[name], b[name], equal_nan=True), name
 
 
+def console_with_each_usart_path(elf: Path, cycles: int):   # type: ignore[no-untyped-def]
+    """Runs the ELF for `cycles` with the USARTs' character paths in Python, then in the C hook:
+    {fast: ([(cycle, byte) out of USART2], the board)}."""
+    from hilbench.mcu.f446.board import Board
+
+    runs = {}
+    keep = Board.fast_usarts
+    try:
+        for fast in (False, True):
+            Board.fast_usarts = fast
+            board = Board(load_elf(elf), rules=RuleChecker())
+            got: list[tuple[int, int]] = []
+            board.on_console = lambda byte, b=board, got=got: got.append((b.cycles, byte))   # type: ignore[misc]
+            board.run_until(cycles)
+            assert board.console.handed == fast
+            runs[fast] = (got, board)
+    finally:
+        Board.fast_usarts = keep
+    return runs
+
+
 def test_more_characters_in_one_cpu_run_than_the_c_log_holds_reach_the_listener_in_order_and_time(tmp_path):
     """3000 characters polled out of USART2 in one run_until (the C hook's log holds 1024): the
     listener gets each one at its stop bit's cycle, as with the Python model alone."""
     from f446_programs import PUTC, USART2_SETUP, build_elf
 
-    from hilbench.mcu.f446.board import Board
 
     code = "reset:\n" + USART2_SETUP + """
   movs r4, #0
@@ -371,20 +382,8 @@ def test_more_characters_in_one_cpu_run_than_the_c_log_holds_reach_the_listener_
 3:
   b 3b
 """ + PUTC
-    elf = build_elf(tmp_path, code)
-    seen: dict[bool, list[tuple[int, int]]] = {}
-    keep = Board.fast_usarts
-    try:
-        for fast in (False, True):
-            Board.fast_usarts = fast
-            board = Board(load_elf(elf), rules=RuleChecker())
-            got: list[tuple[int, int]] = []
-            board.on_console = lambda byte, b=board, got=got: got.append((b.cycles, byte))   # type: ignore[misc]
-            board.run_until(3000 * 1400 + 100_000)
-            assert board.console.handed == fast
-            seen[fast] = got
-    finally:
-        Board.fast_usarts = keep
+    seen = {fast: got for fast, (got, board) in console_with_each_usart_path(build_elf(tmp_path, code),
+                                                                               3000 * 1400 + 100_000).items()}
     assert len(seen[True]) == 3000 and seen[True] == seen[False]
     assert bytes(b for _, b in seen[True][:3]) == b"ABC"
 
@@ -395,7 +394,6 @@ def test_a_dr_write_over_a_waiting_character_is_the_same_rule_warning_with_the_c
     are the same."""
     from f446_programs import USART2_SETUP, build_elf
 
-    from hilbench.mcu.f446.board import Board
 
     code = "reset:\n" + USART2_SETUP + """
   movs r0, #'a'
@@ -409,20 +407,10 @@ third:
 3:
   b 3b
 """
-    elf = build_elf(tmp_path, code)
     outcome = {}
-    keep = Board.fast_usarts
-    try:
-        for fast in (False, True):
-            Board.fast_usarts = fast
-            board = Board(load_elf(elf), rules=RuleChecker())
-            got: list[tuple[int, int]] = []
-            board.on_console = lambda byte, b=board, got=got: got.append((b.cycles, byte))   # type: ignore[misc]
-            board.run_until(100_000)
-            assert board.console.handed == fast and (board.wires.fast_writes >= 2) == fast
-            outcome[fast] = (got, list(board.rules.warnings))
-    finally:
-        Board.fast_usarts = keep
+    for fast, (got, board) in console_with_each_usart_path(build_elf(tmp_path, code), 100_000).items():
+        assert (board.wires.fast_writes >= 2) == fast
+        outcome[fast] = (got, list(board.rules.warnings))
     assert outcome[True] == outcome[False]
     got, warnings = outcome[True]
     assert bytes(b for _, b in got) == b"ac"

@@ -41,6 +41,29 @@ def test_console_lines_answer_and_act_like_the_oracle(fw, config, design, lines)
         assert c_regs == py_regs, repr(line)
 
 
+def oracle_sequence(design, G: np.ndarray) -> tuple[list[int], list[float]]:
+    """The oracle's warm-started sequence of box QPs with gradients G: (iterations, u1) per QP."""
+    qp = BoxQP(design.H, np.full(design.N, design.u_min), np.full(design.N, design.u_max))
+    status, iters, u1 = np.zeros(design.N, dtype=int), [], []
+    for g in G:
+        r = qp.solve(g, shift_status(status))
+        status = r.status
+        assert r.converged
+        iters.append(r.iterations)
+        u1.append(r.u[0])
+    return iters, u1
+
+
+def c_sequence(fw: CFirmware, G: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The C solver's same sequence (float32 gradients, warm-started as the task does): (u1, iterations)."""
+    G32 = np.ascontiguousarray(G, dtype=np.float32)
+    u1 = np.zeros(len(G), dtype=np.float32)
+    iters = np.zeros(len(G), dtype=np.int32)
+    fw.library.hil_qp_bench(G32.ctypes.data_as(ctypes.c_void_p), len(G), 1, u1.ctypes.data_as(ctypes.c_void_p),
+                            iters.ctypes.data_as(ctypes.c_void_p))
+    return u1, iters
+
+
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(seed=st.integers(0, 2**32 - 1), scale=st.sampled_from([5.0, 15.0, 40.0, 200.0]))
 def test_box_qp_sequences_agree_with_the_oracle(fw, design, seed, scale):
@@ -50,19 +73,8 @@ def test_box_qp_sequences_agree_with_the_oracle(fw, design, seed, scale):
     base = rng.uniform(-scale, scale, N)
     targets = [base + rng.normal(0.0, scale / 4, N) for _ in range(8)]
     G = np.array([-design.H @ t for t in targets])
-    qp = BoxQP(design.H, np.full(N, design.u_min), np.full(N, design.u_max))
-    status = np.zeros(N, dtype=int)
-    u1_py = []
-    for g in G:
-        r = qp.solve(g, shift_status(status))
-        status = r.status
-        assert r.converged
-        u1_py.append(r.u[0])
-    G32 = np.ascontiguousarray(G, dtype=np.float32)
-    u1 = np.zeros(len(G), dtype=np.float32)
-    iters = np.zeros(len(G), dtype=np.int32)
-    fw.library.hil_qp_bench(G32.ctypes.data_as(ctypes.c_void_p), len(G), 1, u1.ctypes.data_as(ctypes.c_void_p),
-                            iters.ctypes.data_as(ctypes.c_void_p))
+    _, u1_py = oracle_sequence(design, G)
+    u1, iters = c_sequence(fw, G)
     assert np.all(iters >= 0), "the C solver hit its iteration cap"
     assert np.all(np.abs(u1) <= design.u_max)
     np.testing.assert_allclose(u1, u1_py, atol=1e-3 * max(1.0, scale / 12))
@@ -76,17 +88,7 @@ def test_batched_active_set_changes_take_the_oracles_path(fw, design):
     """The cold start and the decayed warm start of test_box_qp's transient: the C solver makes the
     same batches as the oracle, iteration for iteration."""
     G = transient_qps(design)
-    qp = BoxQP(design.H, np.full(design.N, design.u_min), np.full(design.N, design.u_max))
-    status, iters_py, u1_py = np.zeros(design.N, dtype=int), [], []
-    for g in G:
-        r = qp.solve(g, shift_status(status))
-        status = r.status
-        iters_py.append(r.iterations)
-        u1_py.append(r.u[0])
-    G32 = np.ascontiguousarray(G, dtype=np.float32)
-    u1 = np.zeros(len(G), dtype=np.float32)
-    iters = np.zeros(len(G), dtype=np.int32)
-    fw.library.hil_qp_bench(G32.ctypes.data_as(ctypes.c_void_p), len(G), 1, u1.ctypes.data_as(ctypes.c_void_p),
-                            iters.ctypes.data_as(ctypes.c_void_p))
+    iters_py, u1_py = oracle_sequence(design, G)
+    u1, iters = c_sequence(fw, G)
     assert list(iters) == iters_py
     np.testing.assert_allclose(u1, u1_py, atol=1e-3)
