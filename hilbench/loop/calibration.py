@@ -22,7 +22,8 @@ from hilbench.scenario.schedule import CONTROLLER_KEYS, Change, ChangeKind, Sche
 EventSink = Callable[[float, str, str], None]
 
 
-def _shown(value: Any) -> str:
+def shown_value(value: Any) -> str:
+    """A changed value as events show it: a number with %g, a matrix as nested lists."""
     if isinstance(value, tuple) and value and isinstance(value[0], tuple):
         return "[" + ", ".join("[" + ", ".join(f"{v:g}" for v in row) + "]" for row in value) + "]"
     return f"{value:g}" if isinstance(value, float) else str(value)
@@ -86,7 +87,7 @@ class Calibrator:
             from hilbench.plants.faults import plant_robot
 
             section = self.config.robot
-            what = f"{change.key}: {_shown(getattr(section, change.name))} -> {_shown(change.value)}"
+            what = f"{change.key}: {shown_value(getattr(section, change.name))} -> {shown_value(change.value)}"
             new_config = dataclasses.replace(self.config, robot=dataclasses.replace(section, **{change.name: change.value}))
             self.plant.set_robot(plant_robot(new_config))   # type: ignore[attr-defined]   # with the faults' spread
             self.config = new_config
@@ -104,7 +105,7 @@ class Calibrator:
         `keys`: the keys the event names (default: those that changed)."""
         old_section = self.config.controller
         keys = keys or tuple(k for k in CONTROLLER_KEYS if getattr(old_section, k) != getattr(controller, k))
-        what = "; ".join(f"controller.{k}: {_shown(getattr(old_section, k))} -> {_shown(getattr(controller, k))}"
+        what = "; ".join(f"controller.{k}: {shown_value(getattr(old_section, k))} -> {shown_value(getattr(controller, k))}"
                          for k in keys)
         new_config = dataclasses.replace(self.config, controller=controller)
         design = design or design_from_config(new_config)   # check_schedule made a schedule's design before the run

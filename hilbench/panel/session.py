@@ -27,7 +27,7 @@ import numpy as np
 from hilbench.config.schema import BenchConfig, ControllerConfig
 from hilbench.design.design import Design, design_from_config
 from hilbench.errors import ConfigError, DesignError
-from hilbench.loop.calibration import Calibrator, EventSink, _shown
+from hilbench.loop.calibration import Calibrator, EventSink, shown_value
 from hilbench.plants.base import Plant, PlantOutputs
 from hilbench.record.base import Event, EventKind, Recorder, RunInfo, verdict_summary
 from hilbench.scenario.reference import StepReference
@@ -160,7 +160,7 @@ class PanelSession:
                                   f"{{{','.join(PANEL_ROBOT_KEYS)}}}")
             change = self._parse(f"set {key} = {_text(body, 'value')}")
             self.inbox.append(Command(Action.CHANGE, change=change))
-            return f"{key} = {_shown(change.value)} queued"
+            return f"{key} = {shown_value(change.value)} queued"
         changes = [self._parse(f"set controller.{name} = {_text(body, field)}")
                    for name, field in (("Qy", "Qy"), ("Ru", "Ru"), ("horizon", "N"))]
         with self.lock:
@@ -324,7 +324,7 @@ class PanelCalibrator(Calibrator):
             assert section is not None
             old = self.config.controller
             keys = tuple(k for k in ("Qy", "Ru", "horizon") if getattr(old, k) != getattr(section, k)) or ("Qy",)
-            what = "; ".join(f"controller.{k}: {_shown(getattr(old, k))} -> {_shown(getattr(section, k))}" for k in keys)
+            what = "; ".join(f"controller.{k}: {shown_value(getattr(old, k))} -> {shown_value(getattr(section, k))}" for k in keys)
             if not self.session.live_controller or self.firmware is None:
                 self._refuse(t_s, what, f"live controller changes are not supported on --target {self.session.target} "
                              "(the firmware's matrices are in flash); the run goes on with the old design")
