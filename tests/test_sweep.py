@@ -454,3 +454,25 @@ def test_dask_batches_hold_about_half_a_second_of_runs_and_shrink_towards_the_en
     assert sizer.size(100000, 2) == MAX_BATCH
     sizer.observe([{"run_wall_seconds": 0.4}] * 40)   # the Python loop: a task per run
     assert sizer.size(1000, 2) == 1
+
+
+def test_the_progress_bar_redraws_on_a_terminal_and_writes_plain_lines_in_a_log():
+    import io
+
+    from hilbench.sweep.report import ProgressBar
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    for stream in (Terminal(), io.StringIO()):
+        bar = ProgressBar(3, 0, stream=stream)
+        for _ in range(3):
+            bar.add({"outcome": "pass"})
+        bar.close()
+        text = stream.getvalue()
+        if isinstance(stream, Terminal):
+            assert text.startswith("\r[") and text.endswith("\n") and "3/3 done" in text
+        else:   # a log: no carriage returns, one line at the end (the runs took under 10 s)
+            [line] = text.splitlines()
+            assert "\r" not in text and line.startswith("[") and "3/3 done, 0 failed, 0 errors" in line

@@ -14,21 +14,28 @@ from hilbench.sweep.campaign import PASS_METRIC
 from hilbench.sweep.worker import Row
 
 BAR_WIDTH = 24
+LOG_LINE_EVERY_S = 10.0   # not on a terminal: one progress line this often [s], and one at the end
 MAX_LEVELS = 8   # a table or figure axis with more distinct values than this is binned
 
 
 class ProgressBar:
-    """`[#####-----] 412/1000 done, 3 failed, 1 error, 37.1 runs/s, ETA 16 s` on one line, at most
-    five times a second (a newline at the end); `failed` counts failed verdicts, `error` runs
-    that gave no verdict."""
+    """`[#####-----] 412/1000 done, 3 failed, 1 error, 37.1 runs/s, ETA 16 s`: on a terminal one line
+    redrawn at most five times a second (a newline at the end); elsewhere (a log, a pipe) a line
+    every LOG_LINE_EVERY_S and one at the end. `failed` counts failed verdicts, `error` runs that
+    gave no verdict."""
 
     def __init__(self, total: int, skipped: int, stream: TextIO | None = None, enabled: bool = True) -> None:
         self.total, self.skipped = total, skipped
         self.done = self.failed = self.errors = 0
         self.stream = stream or sys.stderr
         self.enabled = enabled
+        # On a terminal the bar redraws itself in place; in a log or a pipe (CI) it is a plain line
+        # now and then, so the log holds a readable history instead of carriage returns.
+        is_tty = getattr(self.stream, "isatty", None)
+        self.on_terminal = bool(is_tty and is_tty())
+        self.every_s = 0.2 if self.on_terminal else LOG_LINE_EVERY_S
         self.started = time.monotonic()
-        self._shown = 0.0
+        self._shown = self.started if not self.on_terminal else 0.0
 
     def add(self, row: Row) -> None:
         self.done += 1
@@ -54,15 +61,16 @@ class ProgressBar:
         if not self.enabled:
             return
         now = time.monotonic()
-        if force or now - self._shown >= 0.2:
+        if force or now - self._shown >= self.every_s:
             self._shown = now
-            self.stream.write("\r" + self.line())
+            self.stream.write("\r" + self.line() if self.on_terminal else self.line() + "\n")
             self.stream.flush()
 
     def close(self) -> None:
         if self.enabled:
             self.show(force=True)
-            self.stream.write("\n")
+            if self.on_terminal:
+                self.stream.write("\n")
             self.stream.flush()
 
 
