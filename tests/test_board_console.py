@@ -280,7 +280,7 @@ def test_a_rigs_board_is_judged_on_its_console_lines_relayed_by_the_shim(config,
     assert (mcu["compute_instructions"] > 0).all()
     assert mcu["compute_s"] == pytest.approx(mcu["compute_instructions"] / 168e6)
     details = "\n".join(result.outcome.details)
-    assert "board console the console relay of transports.shim" in details
+    assert "board console via the relay of transports.shim (" in details
     # the board's answers reach the command logic through the same relay, task lines skipped
     messages = [e.message for e in result.memory.events]
     assert "MPC start -> MPC started" in messages and "MPC stop -> MPC stopped" in messages, messages

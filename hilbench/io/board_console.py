@@ -135,7 +135,7 @@ class RelayLines:
 
     def __init__(self, shim: "SerialShimTransport", transport_name: str) -> None:
         self.shim = shim
-        self.label = f"the console relay of transports.{transport_name} ({shim.url})"
+        self.label = f"via the relay of transports.{transport_name} ({shim.url})"
         self.clock = shim.clock
         self._feed: Feed = lambda data: None
         self._next_poll = self.clock()
