@@ -69,6 +69,21 @@ PULL_PA12 = """
   str r2, [r1, #0x18]      @ BSRR: PA12 low, the trigger
 """   # after a USART2_SETUP (uses r1, r2): the firmware pulls the trigger
 
+
+def udf_after(loops: int) -> str:
+    """Busy-waits `loops` iterations, then executes an undefined instruction at the label `boom`
+    (a UsageFault, escalated to HardFault): a firmware that faults mid-run."""
+    return f"""
+  ldr r3, ={loops}
+1:
+  subs r3, r3, #1
+  bne 1b
+  .type boom, %function
+boom:
+  udf #0
+"""
+
+
 PUTC = """
 .thumb_func
 putc:

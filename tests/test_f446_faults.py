@@ -14,7 +14,7 @@ import pytest
 
 pytest.importorskip("unicorn")
 
-from f446_programs import PULL_PA12, PUTC, USART2_SETUP, build_elf, needs_arm_gcc   # noqa: E402
+from f446_programs import PULL_PA12, PUTC, USART2_SETUP, build_elf, needs_arm_gcc, udf_after   # noqa: E402
 
 from hilbench.assemble import run_scenario   # noqa: E402
 from hilbench.cli import main   # noqa: E402
@@ -47,15 +47,7 @@ def run_elf(config, design, elf: Path, **f446):
 
 
 def test_a_hardfault_mid_run_quotes_the_stacked_pc_and_the_decoded_cfsr(tmp_path, config, design):
-    code = "reset:\n" + SAY_HI_AND_PULL_PA12 + """
-  ldr r3, =4000000
-1:
-  subs r3, r3, #1
-  bne 1b
-  .type boom, %function
-boom:
-  udf #0
-""" + PUTC
+    code = "reset:\n" + SAY_HI_AND_PULL_PA12 + udf_after(4000000) + PUTC
     elf = build_elf(tmp_path, code)
     result, rec = run_elf(config, design, elf)
     reason = result.outcome.reason

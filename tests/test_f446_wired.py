@@ -246,7 +246,7 @@ def test_a_board_fault_ends_the_wired_run_with_one_message_and_the_recording_clo
     the decoded CFSR, PA12 released, the recording closed with status fault."""
     import dataclasses
 
-    from f446_programs import PULL_PA12, PUTC, USART2_SETUP, build_elf
+    from f446_programs import PULL_PA12, PUTC, USART2_SETUP, build_elf, udf_after
 
     from hilbench.record import MemoryRecorder
 
@@ -255,15 +255,7 @@ def test_a_board_fault_ends_the_wired_run_with_one_message_and_the_recording_clo
   bl putc
   movs r0, #10
   bl putc
-""" + PULL_PA12 + """
-  ldr r3, =2000000
-1:
-  subs r3, r3, #1
-  bne 1b
-  .type boom, %function
-boom:
-  udf #0
-""" + PUTC
+""" + PULL_PA12 + udf_after(2000000) + PUTC
     elf = build_elf(tmp_path, code)
     config = load_config(None)
     config = dataclasses.replace(config, f446=dataclasses.replace(config.f446, elf=str(elf)))
