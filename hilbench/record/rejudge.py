@@ -56,7 +56,7 @@ def reevaluate(recording: Recording, config: BenchConfig | None = None) -> Any:
                        emulated_cycles=recording.target == "f446")
     if whole_run is not None:
         verdict.extra["whole_run_sim_wall_s"] = list(whole_run)
-    if not_recorded:
+    if not_recorded and "not_observable" in verdict.extra:   # absent when no plant sample survived either
         verdict.extra["not_recorded"] = verdict.extra.pop("not_observable")
     if recording.damaged:   # `replay --json` says what the verdict could not see
         verdict.extra["damaged_s"] = {stream: [[a, b] for a, b in spans] for stream, spans in recording.damaged.items()}

@@ -279,3 +279,19 @@ def test_part_of_a_run_is_not_timed_with_the_whole_run_s_wall_time(log: Path, in
     assert verdict.metrics["wall_seconds"] == 0 and "real time)" not in report
     assert "4.00 s simulated (wall time not recorded for this part; the whole run: 30.00 s simulated in" in report
     assert verdict.to_dict()["whole_run_sim_wall_s"][0] == pytest.approx(30.0)
+
+
+def test_a_cut_before_any_sample_of_either_stream_is_judged_not_a_traceback(config) -> None:
+    """Damage can leave a killed run's recording with its config but no plant and no MCU row: the
+    verdict is "no samples were recorded", not a KeyError from the MCU checks it never made."""
+    from hilbench.core.status import RunStatus
+    from hilbench.record.rejudge import reevaluate
+    from hilbench.record.replay import Recording
+
+    empty = {"t": np.zeros(0)}
+    recording = Recording(path=Path("cut.rrd"), size_bytes=1, format_version="", info={}, status=RunStatus.ABORTED,
+                          truncated=True, truncation="cut", streams={"plant": dict(empty), "mcu": dict(empty)},
+                          events=[], recorded_verdict=None, chunks=0, config=config)
+    verdict = reevaluate(recording)
+    assert not verdict.passed
+    assert [check.name for check in verdict.checks] == ["recorded"]
