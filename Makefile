@@ -21,8 +21,12 @@ system-deps:
 run: setup
 	$(BIN)/hilbench run
 
+# `make test` runs the suite on every core (pytest-xdist) and leaves out the tests marked slow;
+# CI (.ci/run) sets HILBENCH_SLOW_TESTS=1 and runs those too.
+TEST_MARKS := $(if $(filter 1,$(HILBENCH_SLOW_TESTS)),,-m "not slow")
+
 test: setup system-deps
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n auto --dist worksteal $(TEST_MARKS)
 
 clean:
 	rm -rf $(VENV) build *.egg-info

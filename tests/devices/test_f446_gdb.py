@@ -108,6 +108,7 @@ def test_a_busy_port_exits_2_leaving_nothing_open(capsys, tmp_path):
     assert not (tmp_path / "p.json").exists()
 
 
+@pytest.mark.slow
 @needs_arm
 def test_breakpoints_steps_and_watchpoints_leave_the_recording_bit_identical():
     duration = 1.5

@@ -44,6 +44,7 @@ def _chunks(data: bytes, cuts: list[int]) -> list[bytes]:
 # totals: 2500*20 + 1500*10 + 1500*20 + 1000*20 + 500 = 115 500 decoder/parser inputs.
 
 
+@pytest.mark.slow
 @settings(max_examples=2_500, **FAST)
 @given(st.lists(st.binary(max_size=300), min_size=20, max_size=20), st.lists(st.integers(0, 10_000), max_size=4))
 def test_arbitrary_bytes_never_raise_and_only_crc_valid_payloads_come_out(batch, cuts):
@@ -59,6 +60,7 @@ def test_arbitrary_bytes_never_raise_and_only_crc_valid_payloads_come_out(batch,
 @settings(max_examples=1_500, **FAST)
 @given(st.lists(st.binary(min_size=MIN_PAYLOAD, max_size=MAX_PAYLOAD), min_size=1, max_size=4),
        st.lists(st.lists(st.integers(0, 10_000), max_size=6), min_size=10, max_size=10), st.integers(0, 3))
+@pytest.mark.slow
 def test_valid_frames_survive_any_chunking_and_idle_delimiters(payloads, chunkings, idle):
     wire = b"\x00" * idle + b"".join(encode_frame(p) + b"\x00" * idle for p in payloads)
     for cuts in chunkings:
@@ -72,6 +74,7 @@ def test_valid_frames_survive_any_chunking_and_idle_delimiters(payloads, chunkin
        st.lists(st.lists(st.tuples(st.integers(0, 10_000), st.integers(1, 255)), min_size=1, max_size=3),
                 min_size=20, max_size=20),
        st.booleans())
+@pytest.mark.slow
 def test_damage_is_dropped_and_the_next_frame_still_decodes(bad, good, damages, truncate):
     clean, tail = encode_frame(bad), encode_frame(good)
     for flips in damages:

@@ -17,6 +17,7 @@ def make(target: str, build_dir, *extra: str) -> subprocess.CompletedProcess:
                            *extra], capture_output=True, text=True, timeout=600)
 
 
+@pytest.mark.slow
 def test_unit_tests_pass_under_address_and_undefined_behaviour_sanitizers(tmp_path):
     done = make("test-sanitize", tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
@@ -67,6 +68,7 @@ def test_arm_build_fails_when_it_does_not_fit(tmp_path):
     assert "does not fit the STM32F446" in done.stdout + done.stderr
 
 
+@pytest.mark.slow
 def test_general_inequality_build_passes_the_sanitizers_and_fits(tmp_path):
     """A header with MPC_N_INEQ > 0 compiles the dual path: unit tests under ASan/UBSan, and the ELF fits."""
     from hilbench.config import load_config
@@ -159,6 +161,7 @@ def test_the_designs_memory_estimate_bounds_the_linkers_figures(tmp_path, horizo
     assert ram <= estimate.ram_bytes <= ram + 3 * 1024, (ram, estimate)
 
 
+@pytest.mark.slow
 @arm
 def test_hal_freertos_application_builds_from_the_vendored_sources(tmp_path):
     """`make hal`: the student-style firmware (ST HAL + FreeRTOS) links the project's own app and

@@ -86,6 +86,7 @@ def _stop(proc: subprocess.Popen[bytes]) -> None:
             proc.wait()
 
 
+@pytest.mark.slow
 def test_dask_recipe_and_hilbench_sweep_bind_nothing_beyond_loopback(tmp_path: Path) -> None:
     scheduler_file = tmp_path / "scheduler.json"
     scheduler = _dask("scheduler", "--host", LOOPBACK, "--port", "0", "--dashboard-address", f"{LOOPBACK}:0",

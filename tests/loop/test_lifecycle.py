@@ -261,6 +261,7 @@ def small_disk(tmp_path):
         subprocess.run(["umount", "-l", str(disk)], check=False)
 
 
+@pytest.mark.slow
 def test_full_disk_while_recording_gives_the_verdict_and_one_line(small_disk, tmp_path):
     """As found: `--log` on a 2 MB tmpfs; the verdict and --json come out, exit 1."""
     js = tmp_path / "verdict.json"

@@ -78,6 +78,7 @@ def test_the_tutorials_show_commands():
     assert any("hilbench run" in block for block in _sh_blocks(REPO / "README.md"))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("page", TUTORIAL_PAGES, ids=_page_id)
 def test_every_tutorial_command_runs(page: Path, tmp_path: Path):
     if not (VENV_BIN / "hilbench").exists():

@@ -61,6 +61,7 @@ def _site_files(venv: Path) -> set[str]:
     return {str(p.relative_to(site)) for p in site.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
 
 
+@pytest.mark.slow
 @pytest.mark.wheel
 def test_wheel_installs_into_a_fresh_venv_and_runs(tmp_path):
     started = time.monotonic()

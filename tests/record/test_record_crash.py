@@ -93,6 +93,7 @@ def assert_complete_and_aborted(log: Path, reason: str = "interrupted") -> repla
 
 @pytest.mark.parametrize("sig, loop", [(signal.SIGINT, "python"), (signal.SIGTERM, "python"),
                                        (signal.SIGINT, "compiled")], ids=["SIGINT", "SIGTERM", "SIGINT-compiled"])
+@pytest.mark.slow
 def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_path, sig, loop):
     proc, log = start_run(tmp_path, loop)
     os.kill(proc.pid, sig)
@@ -108,6 +109,7 @@ def test_interrupt_or_terminate_leaves_a_complete_recording_marked_aborted(tmp_p
     assert "recorded verdict: FAIL, the same" in replayed.stdout
 
 
+@pytest.mark.slow
 def test_kill_leaves_a_readable_prefix_that_replay_calls_truncated(tmp_path):
     proc, log = start_run(tmp_path)
     try:

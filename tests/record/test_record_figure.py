@@ -133,6 +133,7 @@ def test_changes_are_marked_on_every_time_axis_and_listed(measurement):
     assert not any("Changes" in t.get_text() for t in plain.subfigs[2].texts)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("suffix, magic", [(".png", b"\x89PNG\r\n\x1a\n"), (".pdf", b"%PDF-"), (".svg", b"<?xml")])
 def test_the_format_follows_the_extension(recording, tmp_path, suffix, magic):
     path = tmp_path / f"figure{suffix}"
@@ -144,6 +145,7 @@ def test_the_format_follows_the_extension(recording, tmp_path, suffix, magic):
     assert sorted(p.name for p in tmp_path.iterdir()) == [path.name]   # no temporary file left
 
 
+@pytest.mark.slow
 def test_the_png_says_what_it_shows_in_its_metadata(recording, measurement, tmp_path):
     path = tmp_path / "figure.png"
     assert main(["replay", str(recording.path), "--png", str(path)]) in (0, 1)

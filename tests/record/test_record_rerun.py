@@ -182,6 +182,7 @@ def test_web_viewer_serves_a_recording_on_loopback_and_stops(recorded):
     assert viewer.process.poll() is not None
 
 
+@pytest.mark.slow
 def test_run_view_streams_live_to_a_loopback_web_viewer_and_stops_it_on_ctrl_c(tmp_path):
     import os
     import signal

@@ -50,6 +50,7 @@ def test_default_run_leaves_a_recording_and_replay_gives_the_same_verdict(run_di
     assert "status: completed" in out.stdout and "stream plant: 30001 rows" in out.stdout
 
 
+@pytest.mark.slow
 def test_replay_csv_is_byte_identical_to_the_run_csv(run_dir, log, tmp_path):
     where, _ = run_dir
     assert main(["replay", str(log), "--csv", str(tmp_path / "replay.csv")]) == EXIT_PASS
@@ -61,6 +62,7 @@ def test_replay_csv_is_byte_identical_to_the_run_csv(run_dir, log, tmp_path):
     assert table["t"][-1] == pytest.approx(30.0)
 
 
+@pytest.mark.slow
 def test_mat_export_is_a_controldesk_like_capture(log, tmp_path):
     path = tmp_path / "capture.mat"
     assert main(["replay", str(log), "--mat", str(path)]) == EXIT_PASS
@@ -79,6 +81,7 @@ def test_mat_export_is_a_controldesk_like_capture(log, tmp_path):
     assert held[10] == rec.streams["mcu"]["u_next_volts"][0] == held[19]
 
 
+@pytest.mark.slow
 def test_png_export_is_an_image(log, tmp_path):
     import matplotlib.image
 
@@ -96,6 +99,7 @@ def test_redrive_with_the_same_controller_matches_exactly(log, capsys):
     assert "redrive: PASS (within 1 DAC code)" in out
 
 
+@pytest.mark.slow
 def test_redrive_with_the_python_oracle_against_the_c_firmware_is_within_one_dac_code(log, capsys):
     """The C firmware (float32) and the Python oracle (float64) keep the parity bound, one DAC code:
     the default tolerance is that bound, in codes, not 1e-6 V."""
@@ -107,6 +111,7 @@ def test_redrive_with_the_python_oracle_against_the_c_firmware_is_within_one_dac
     assert main(["replay", str(log), "--redrive", "--tolerance", "-1"]) == EXIT_USAGE
 
 
+@pytest.mark.slow
 def test_redrive_of_a_changed_design_shows_how_far_it_departs_without_failing(log, capsys):
     """The README's `--redrive --set controller.Qy=20`: a what-if, not a failure."""
     assert main(["replay", str(log), "--redrive", "--set", "controller.Qy=20.0"]) == EXIT_PASS
@@ -119,12 +124,14 @@ def test_redrive_of_a_changed_design_shows_how_far_it_departs_without_failing(lo
             f"{result.max_dac_diff_codes} DAC codes") in out
 
 
+@pytest.mark.slow
 def test_replay_never_writes_into_the_recording(log, tmp_path):
     before = log.read_bytes()
     main(["replay", str(log), "--csv", str(tmp_path / "a.csv")])
     assert log.read_bytes() == before
 
 
+@pytest.mark.slow
 def test_run_refuses_to_overwrite_a_recording_unless_forced(tmp_path):
     path = tmp_path / "keep.rrd"
     path.write_bytes(b"old run")
@@ -184,6 +191,7 @@ def test_a_file_cut_inside_its_header_is_refused(log, tmp_path, capsys):
     _usage_error(["replay", str(path)], capsys, "truncated before the end of its header")
 
 
+@pytest.mark.slow
 def test_a_file_cut_mid_frame_is_read_up_to_the_cut_and_called_truncated(log, tmp_path, capsys):
     data = log.read_bytes()
     path = tmp_path / "cut.rrd"
@@ -293,6 +301,7 @@ def test_a_fifo_or_a_device_is_refused_not_read(tmp_path):
         assert "not a regular file" in out.stderr and out.stderr.count("\n") == 1
 
 
+@pytest.mark.slow
 def test_rerun_log_lines_do_not_reach_the_user(tmp_path):
     """rerun's Rust side logs (ANSI-coloured even into a pipe) when a sink fails, e.g. a viewer that
     went away; hilbench turns that off when it imports rerun (HILBENCH_RERUN_LOG brings it back)."""
@@ -334,6 +343,7 @@ def _damaged_spans(rec, stream: str) -> list[tuple[float, float]]:
     return rec.damaged.get(stream, [])
 
 
+@pytest.mark.slow
 def test_an_intact_recording_says_its_blocks_match_their_checksums(log):
     out = subprocess.run([sys.executable, "-m", "hilbench", "replay", str(log)], capture_output=True, text=True,
                          timeout=120)
@@ -342,6 +352,7 @@ def test_an_intact_recording_says_its_blocks_match_their_checksums(log):
     assert rec.checksums and not rec.is_damaged and not rec.unverified
 
 
+@pytest.mark.slow
 def test_zeroed_64k_in_the_middle_is_reported_as_damaged_time_ranges_and_the_rest_is_kept(log, tmp_path, capsys):
     intact = replay.read_recording(log)
     middle = log.stat().st_size // 2
@@ -364,6 +375,7 @@ def test_zeroed_64k_in_the_middle_is_reported_as_damaged_time_ranges_and_the_res
     _kept_rows_are_the_recorded_ones(rec, intact)
 
 
+@pytest.mark.slow
 def test_one_flipped_bit_in_a_value_drops_exactly_its_block(log, tmp_path, capsys):
     intact = replay.read_recording(log)
     t = intact.streams["plant"]["t"]
@@ -385,6 +397,7 @@ def test_one_flipped_bit_in_a_value_drops_exactly_its_block(log, tmp_path, capsy
     _kept_rows_are_the_recorded_ones(rec, intact)
 
 
+@pytest.mark.slow
 def test_a_destroyed_frame_header_mid_file_loses_that_frame_only(log, tmp_path):
     intact = replay.read_recording(log)
     data = log.read_bytes()
@@ -420,6 +433,7 @@ def test_random_damage_never_yields_altered_rows(log, tmp_path):
         _kept_rows_are_the_recorded_ones(rec, intact)
 
 
+@pytest.mark.slow
 def test_a_half_file_says_what_it_knows(log, tmp_path):
     """Cut in half: the wall time is unknown, not 'infx real time'; the MCU checks of an emulated
     run are not 'not observable on this rig'; controller_ran compares over the time both streams
@@ -553,6 +567,7 @@ def test_events_carry_checksums_too(tmp_path, capsys, monkeypatch):
     assert "integrity: DAMAGED, no signal rows lost" in out and "1 event(s) lost" in out
 
 
+@pytest.mark.slow
 def test_a_flipped_option_byte_in_the_file_header_loses_no_rows(log, tmp_path):
     """The header's option bytes (compression, serializer) say how every frame decodes: damaged,
     they are retried as the writer sets them, and the whole recording is read back."""

@@ -103,6 +103,7 @@ def test_fuzzed_recordings_are_read_or_refused_in_one_line(log: Path, intact: re
     assert "read" in outcomes   # the fuzzing is not all fatal: salvage was exercised
 
 
+@pytest.mark.slow
 def test_the_cli_on_damaged_files_is_one_line_or_a_damaged_summary(log: Path, tmp_path: Path) -> None:
     data = log.read_bytes()
     rng = np.random.default_rng(5)
@@ -132,6 +133,7 @@ sys.stdout.write(done.stdout)
 """
 
 
+@pytest.mark.slow
 def test_a_1_gb_sparse_hole_is_streamed_past_in_bounded_memory(log: Path, intact: replay.Recording,
                                                                  tmp_path: Path) -> None:
     """A recording with a 1 GiB hole between two frames (a sparse file: no disk used) is read
@@ -205,6 +207,7 @@ def _crashing_env(tmp_path: Path, marker: bytes, everywhere: bool = False) -> di
     return env
 
 
+@pytest.mark.slow
 def test_a_decoder_that_aborts_on_one_frame_costs_only_the_child(log: Path, tmp_path: Path) -> None:
     """rerun's decoder replaced by one that aborts the process (SIGABRT, as a Rust panic does)
     whenever the file it reads holds one given data frame: replay drops that frame, reads every
