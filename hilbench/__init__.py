@@ -11,6 +11,8 @@ The public API (docs/reference/python-api.md):
 - `run(config=None, *, set, controller, target, elf, rig, ports, duration, record)`: a `Result`
   (`.passed`, `.checks`, `.metrics`, `.signals`, `.design`, `.recording`, `.status`, `.reason`).
 - `replay(path)`: a recording's `Result`, its verdict re-evaluated.
+- `grade(elfs, battery=None, *, out, engine, workers, scheduler)`: a class's ELFs against a
+  battery of scenarios on the emulated STM32F446 (`hilbench grade`); its rows and report.
 - `ConfigError` (bad input, found before anything runs; exit 2 in the CLI) and `RunFault`.
 
 Importing hilbench is cheap (no numpy or scipy): the API's modules load on first use, so the
@@ -28,10 +30,10 @@ from hilbench.core.errors import ConfigError, HilbenchError, RunFault
 from hilbench.core.version import __version__
 
 if TYPE_CHECKING:   # pragma: no cover
-    from hilbench.front.api import CheckResult, DesignSummary, Result, Signals, load_config, replay, run
+    from hilbench.front.api import CheckResult, DesignSummary, Result, Signals, grade, load_config, replay, run
     from hilbench.control.design import Design
 
-_LAZY = {"load_config", "run", "replay", "Result", "CheckResult", "DesignSummary", "Signals"}
+_LAZY = {"load_config", "run", "replay", "grade", "Result", "CheckResult", "DesignSummary", "Signals"}
 
 
 def design(config: Any = None) -> "Design":
@@ -50,4 +52,4 @@ def __getattr__(name: str) -> Any:
 
 
 __all__ = ["CheckResult", "ConfigError", "DesignSummary", "HilbenchError", "Result", "RunFault", "Signals",
-           "__version__", "design", "load_config", "replay", "run"]
+           "__version__", "design", "grade", "load_config", "replay", "run"]

@@ -446,5 +446,32 @@ def replay(path: PathLike) -> Result:
                   reason=verdict.reason, provenance=dict(recording.info), verdict=verdict)
 
 
-__all__ = ["CheckResult", "DesignSummary", "Result", "RunFault", "Signals", "Stream", "design", "load_config",
-           "replay", "run"]
+def grade(elfs: PathLike | Sequence[PathLike], battery: PathLike | None = None, *, out: PathLike | None = None,
+          engine: str = "local", workers: int | None = None, scheduler: str | None = None,
+          progress: bool = False) -> Any:
+    """`hilbench grade`: every ELF (a folder of them, or files) against every scenario of the
+    battery (default: the packaged lab6_part3.toml) on the emulated STM32F446, into `out`
+    (default grades/<battery name>). Returns a GradeResult: `.rows` (the rows of runs.parquet,
+    one per student x scenario), `.students` (each ELF's sha256s, flash and RAM used),
+    `.passed(student)`, `.report_path`. engine "local" (`workers` processes, default one per
+    core) or "dask" (`scheduler` tcp://HOST:PORT)."""
+    from hilbench.front.grade.run import grade as _grade
+    from hilbench.front.sweep.engines import DaskEngine, LocalEngine
+
+    if engine == "dask":
+        if workers is not None:
+            raise ConfigError("workers: the Dask scheduler's workers run the jobs")
+        chosen: Any = DaskEngine(scheduler or "")
+    elif engine == "local":
+        if scheduler:
+            raise ConfigError("scheduler: only with engine=\"dask\"")
+        if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+            raise ConfigError(f"workers {workers!r}: expected an integer >= 1")
+        chosen = None if workers is None else LocalEngine(workers, log_dir=Path(out) / "workers" if out else None)
+    else:
+        raise ConfigError(f"engine {engine!r}: expected \"local\" or \"dask\"")
+    return _grade(elfs if isinstance(elfs, (str, Path)) else list(elfs), battery, out, chosen, progress=progress)
+
+
+__all__ = ["CheckResult", "DesignSummary", "Result", "RunFault", "Signals", "Stream", "design", "grade",
+           "load_config", "replay", "run"]

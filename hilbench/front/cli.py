@@ -226,6 +226,9 @@ def build_parser() -> argparse.ArgumentParser:
     from hilbench.front.sweep.command import add_parser as add_sweep_parser
 
     add_sweep_parser(sub)
+    from hilbench.front.grade.command import add_parser as add_grade_parser
+
+    add_grade_parser(sub)
     return parser
 
 
@@ -664,7 +667,13 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return cmd_sweep(args)
 
 
-COMMANDS = {"run": _cmd_run, "config": _cmd_config, "init": _cmd_init, "replay": _cmd_replay, "design": _cmd_design,
+def _cmd_grade(args: argparse.Namespace) -> int:
+    from hilbench.front.grade.command import cmd_grade
+
+    return cmd_grade(args)
+
+
+COMMANDS = {"run": _cmd_run, "grade": _cmd_grade, "config": _cmd_config, "init": _cmd_init, "replay": _cmd_replay, "design": _cmd_design,
             "fmu": _cmd_fmu, "ports": _cmd_ports, "sweep": _cmd_sweep}
 
 

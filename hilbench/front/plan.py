@@ -88,8 +88,11 @@ def check_live_run(config: BenchConfig, schedule: Schedule, pace: float | None, 
 def make_plan(config: BenchConfig, *, controller: str | None = None, target: str | None = None,
               rig: "RigConfig | None" = None, duration_s: float | None = None, design: Design | None = None,
               loop: LoopKind | None = None, schedule: Schedule | None = None, pace: float | None = None,
-              panel: bool = False, overrides: tuple[str, ...] = ()) -> RunPlan:
-    """The run plan of one run, every check made and the firmware prepared (see the module's doc)."""
+              panel: bool = False, overrides: tuple[str, ...] = (), prepared: Any = None) -> RunPlan:
+    """The run plan of one run, every check made and the firmware prepared (see the module's doc).
+
+    prepared: what the target's preflight gave an earlier plan of the same firmware (a loaded
+    ELF): not prepared again (`hilbench grade` loads each student's ELF once per worker)."""
     target = target or DEFAULT_TARGET
     if panel and pace is None:
         pace = 1.0   # a person works the panel: wall-clock pace
@@ -100,7 +103,7 @@ def make_plan(config: BenchConfig, *, controller: str | None = None, target: str
     chosen = choose_loop(requested, config, controller if rig is None else BOARD_CONTROLLER, rig, target)
     design = design or design_from_config(config)
     if rig is None:
-        prepared = preflight_target(target, config, design)
+        prepared = prepared if prepared is not None else preflight_target(target, config, design)
         firmware = getattr(prepared, "identity", None)
     else:
         from hilbench.devices.rig.registry import prepare_rig

@@ -46,6 +46,12 @@ def pytest_addoption(parser: pytest.Parser) -> None:
                     help="run against the board on this rig (configs/rigs/*.toml) in real time instead")
     group.addoption("--hil-port", metavar="NAME=URL", action="append", default=[],
                     help="the rig transport's port (NAME=URL, or URL for a rig of one transport; repeatable)")
+    group.addoption("--hil-elf", metavar="ELF", default=None,
+                    help="with --hil-target f446: the STM32F446 ELF hil.run() runs (sets f446.elf), and the ELF "
+                    "--hil-battery grades")
+    group.addoption("--hil-battery", metavar="FILE", default=None,
+                    help="run a grader's battery (a `hilbench grade --battery` file, or `default` for the packaged "
+                    "one) against --hil-elf: one test per scenario, its checks as the grader counts them")
     group.addoption("--hil-record", metavar="DIR", default=None,
                     help="keep each test's rerun recording in DIR (a failure report shows its path)")
     parser.addini("hil_config", "bench TOML for hil_config, relative to the ini file (--hil-config wins)",
@@ -62,6 +68,14 @@ def pytest_configure(config: pytest.Config) -> None:
         raise pytest.UsageError("--hil-rig: the board runs its own firmware; leave out --hil-target")
     if config.getoption("--hil-port") and not config.getoption("--hil-rig"):
         raise pytest.UsageError("--hil-port: only with --hil-rig")
+    elf = config.getoption("--hil-elf")
+    if elf is not None:
+        if config.getoption("--hil-target") != "f446":
+            raise pytest.UsageError("--hil-elf: only with --hil-target f446 (the emulated STM32F446 runs the ELF)")
+        if not Path(elf).is_file():
+            raise pytest.UsageError(f"--hil-elf {elf}: no such file")
+    if config.getoption("--hil-battery") and elf is None:
+        raise pytest.UsageError("--hil-battery: name the ELF it grades with --hil-target f446 --hil-elf ELF")
     record_dir = config.getoption("--hil-record")
     if record_dir:
         _check_record_dir(Path(record_dir))
@@ -128,6 +142,7 @@ class Hil:
         target = opts.getoption("--hil-target")
         self.controller = target if target in CONTROLLER_NAMES else None
         self.target = target if target not in CONTROLLER_NAMES else None
+        self.elf = opts.getoption("--hil-elf")
         self.rig = opts.getoption("--hil-rig")
         self.ports = list(opts.getoption("--hil-port")) or None
         record_dir = opts.getoption("--hil-record")
@@ -155,6 +170,8 @@ class Hil:
                 keywords.setdefault("target", self.target)
             if self.controller is not None:
                 keywords.setdefault("controller", self.controller)
+            if self.elf is not None and keywords.get("target") == "f446":
+                keywords.setdefault("elf", self.elf)
         self._runs += 1
         if "record" not in keywords:
             keywords["record"] = self._recording_path()
@@ -189,6 +206,64 @@ def hil(request: pytest.FixtureRequest, hil_config: "BenchConfig",
         record_property: Callable[[str, object], None]) -> Hil:
     """A factory of runs: `hil.run(...)` takes hilbench.run's keywords and returns its Result."""
     return Hil(request, hil_config, record_property)
+
+
+class BatteryScenario(pytest.Item):
+    """One scenario of a grader's battery against --hil-elf: the grade runner's row, as `hilbench
+    grade` makes it (the same checks counted, the same budget); fails with its one-line reason."""
+
+    def __init__(self, *, context: Any, job: Any, battery: str, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self.context, self.job, self.battery = context, job, battery
+        self.row: dict[str, Any] = {}
+
+    def runtest(self) -> None:
+        from hilbench.front.grade.runner import run_grade_job
+
+        self.row = run_grade_job(self.context, self.job.run_id, self.job.values)
+        for key in ("outcome", "status", "grade_reason", "metric.compute_s_max", "compute_margin"):
+            if key in self.row:
+                self.user_properties.append((f"hil_{key.replace('metric.', '')}", self.row[key]))
+        if self.row.get("outcome") != "pass":
+            raise BatteryScenarioFailed(self.row)
+
+    def repr_failure(self, excinfo: Any, style: Any = None) -> str:
+        if isinstance(excinfo.value, BatteryScenarioFailed):
+            row = excinfo.value.row
+            return (f"scenario {self.name} of {self.battery}: {row.get('outcome')}: "
+                    f"{row.get('grade_reason') or row.get('error')}")
+        return str(super().repr_failure(excinfo))
+
+    def reportinfo(self) -> tuple[str, int, str]:
+        return self.battery, 0, f"battery scenario {self.name}"
+
+
+class BatteryScenarioFailed(Exception):
+    def __init__(self, row: dict[str, Any]) -> None:
+        super().__init__(row.get("grade_reason") or row.get("error"))
+        self.row = row
+
+
+def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config, items: list[pytest.Item]) -> None:
+    """--hil-battery: a test per scenario of the battery, run against --hil-elf."""
+    battery_path = config.getoption("--hil-battery")
+    if not battery_path:
+        return
+    from hilbench.core.errors import ConfigError
+    from hilbench.front.grade.battery import load_battery
+    from hilbench.front.grade.run import context_for_one
+    from hilbench.front.grade.students import describe
+
+    try:
+        battery = load_battery(None if battery_path == "default" else battery_path)
+    except ConfigError as exc:
+        raise pytest.UsageError(f"--hil-battery: {exc}") from None
+    elf = Path(config.getoption("--hil-elf"))
+    context, jobs = context_for_one(battery, describe(elf.stem, elf))
+    for job in jobs:
+        scenario = dict(job.values)["scenario"]
+        items.append(BatteryScenario.from_parent(session, name=f"battery[{scenario}]", context=context, job=job,
+                                                 battery=battery.source))
 
 
 @pytest.hookimpl(hookwrapper=True)

@@ -205,6 +205,9 @@ def _observer_panel(ax: "Axes", state: str, error: tuple[np.ndarray, np.ndarray]
     left off the scale and its peak written instead, so the steady error stays visible."""
     symbol, unit = STATE_SYMBOLS[state], STATE_UNITS[state]
     ax.axhline(0.0, color="0.5", lw=0.7)
+    if error is not None:   # a firmware's own task line says no observer state: NaN samples (--target f446)
+        finite = np.isfinite(error[1])
+        error = (error[0][finite], error[1][finite])
     if error is None or error[1].size == 0:
         ax.set_title(rf"$\hat{{{symbol}}} - {symbol}$  [{unit}]", fontsize=9)
         ax.text(0.5, 0.5, "the MCU stream has no observer estimates (a board without telemetry?)",

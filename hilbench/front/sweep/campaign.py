@@ -126,6 +126,8 @@ class Campaign:
     plot_metric: str
     schedule_text: str = ""          # the schedule of every run, its {NAME} placeholders unfilled; "" none
     schedule_source: str = ""        # where it came from (a file, or "CAMPAIGN: schedule"), for messages
+    runner: str = ""                 # who runs a job ("" the sweep's run_job; worker.py RunContext.runner)
+    payload: str = ""                # the runner's own inputs (JSON text), part of the identity
 
     @property
     def swept_keys(self) -> tuple[str, ...]:
@@ -150,6 +152,8 @@ class Campaign:
                            [[r.key, r.distribution.value, list(r.parameters)] for r in self.random], self.seed_runs]
         if self.schedule_text:   # (a campaign without one keeps the identity it had before schedules)
             held.append(self.schedule_text)
+        if self.runner or self.payload:
+            held += [self.runner, self.payload]
         text = json.dumps(held, default=str)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 

@@ -62,7 +62,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, engine: Engine, progre
     todo = JobQueue((job for job in campaign.iter_jobs() if job.run_id not in done), total - skipped)   # drawn lazily
     context = RunContext(campaign.config_text, campaign.config_source, campaign.fixed,
                          campaign.loop.value if campaign.loop else None, campaign.schedule_text,
-                         campaign.schedule_source)
+                         campaign.schedule_source, campaign.runner, campaign.payload)
     bar = ProgressBar(total, skipped, stream=stream, enabled=progress)
     started = time.monotonic()
     pacer = FlushPacer(started)

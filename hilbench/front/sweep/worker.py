@@ -39,22 +39,39 @@ class RunContext:
     loop: str | None   # LoopKind value, or None: as `hilbench run` picks
     schedule_text: str = ""     # every run's schedule, {NAME} filled from its schedule.NAME values; "" none
     schedule_source: str = ""   # for the schedule's messages
+    # Who runs a job: "" the campaign's run_job; else "package.module:function", a function of
+    # (context, run_id, values) -> Row of its own (`hilbench grade`: hilbench/front/grade/runner.py),
+    # with `payload` (JSON text) for what it needs beyond the config.
+    runner: str = ""
+    payload: str = ""
 
     def to_json(self) -> str:
         return json.dumps({"config_text": self.config_text, "config_source": self.config_source,
                            "fixed": list(self.fixed), "loop": self.loop, "schedule_text": self.schedule_text,
-                           "schedule_source": self.schedule_source})
+                           "schedule_source": self.schedule_source, "runner": self.runner,
+                           "payload": self.payload})
 
     @classmethod
     def from_json(cls, text: str) -> "RunContext":
         d = json.loads(text)
         return cls(d["config_text"], d["config_source"], tuple(d["fixed"]), d["loop"], d["schedule_text"],
-                   d["schedule_source"])
+                   d["schedule_source"], d.get("runner", ""), d.get("payload", ""))
 
 
 _bases: dict[RunContext, dict[str, Any]] = {}
 _designs: dict[str, Any] = {}
 design_builds = 0   # designs this process computed (the cache's misses): tests read it
+
+
+def base_config(context: RunContext) -> dict[str, Any]:
+    """The campaign's bench config as raw TOML with its fixed overrides applied (parsed once per
+    context in a worker); a copy, for the run to change."""
+    return copy.deepcopy(_base(context))
+
+
+def design_of(config: Any) -> Any:
+    """The design of `config`, cached by its hash in this worker."""
+    return _design(config)
 
 
 def _base(context: RunContext) -> dict[str, Any]:
@@ -130,6 +147,12 @@ def run_job(context: RunContext, run_id: int, values: list[tuple[str, Any]] | tu
         row = error_row(run_id, values, f"{type(exc).__name__}: {exc}", schedule_text)
         row["run_wall_seconds"] = time.perf_counter() - started
         return row
+    return verdict_row(run_id, values, verdict, result.design.design_hash, started, schedule_text)
+
+
+def verdict_row(run_id: int, values: Any, verdict: dict[str, Any], design_hash: str, started: float,
+                schedule_text: str | None = None) -> Row:
+    """The row of a run that has a verdict (`verdict`: Verdict.to_dict()); `started` its perf_counter."""
     row: Row = {"run_id": run_id, **dict(values), "outcome": verdict["verdict"], "status": verdict["status"],
                 "reason": verdict["reason"], "error": ""}
     if schedule_text is not None:
@@ -139,26 +162,43 @@ def run_job(context: RunContext, run_id: int, values: list[tuple[str, Any]] | tu
     for check in verdict["checks"]:   # type: ignore[union-attr]
         row[f"check.{check['name']}"] = bool(check["passed"])
     row["faults"] = json.dumps(verdict.get("faults", {}), sort_keys=True)
-    row["design_hash"] = result.design.design_hash
+    row["design_hash"] = design_hash
     row["worker"] = worker_name()
     row["run_wall_seconds"] = time.perf_counter() - started
     row["verdict_json"] = json.dumps(verdict, default=float)
     return row
 
 
+def job_runner(context: RunContext) -> Any:
+    """The function that runs a job of this context: run_job, or the context's own runner."""
+    if not context.runner:
+        return run_job
+    import importlib
+
+    module, _, name = context.runner.partition(":")
+    return getattr(importlib.import_module(module), name)
+
+
 def run_jobs(context: RunContext, jobs: list[tuple[int, Any]]) -> list[Row]:
     """A batch of jobs (a Dask task): their rows, in order."""
-    return [run_job(context, run_id, values) for run_id, values in jobs]
+    runner = job_runner(context)
+    return [runner(context, run_id, values) for run_id, values in jobs]
+
+
+in_local_worker = False   # True in the local engine's worker process (a process of its own per worker)
 
 
 def main(argv: list[str]) -> int:
     """The local engine's worker: context line, then job lines on stdin; rows to the pipe argv[0]."""
     out = os.fdopen(int(argv[0]), "w", encoding="utf-8")
     os.dup2(2, 1)   # anything a run prints goes to the log, never into the rows
+    global in_local_worker
+    in_local_worker = True
     context = RunContext.from_json(sys.stdin.readline())
+    runner = job_runner(context)
     for line in sys.stdin:
         job = json.loads(line)
-        row = run_job(context, job["run_id"], [tuple(v) for v in job["values"]])
+        row = runner(context, job["run_id"], [tuple(v) for v in job["values"]])
         out.write(json.dumps(row) + "\n")
         out.flush()
     return 0
