@@ -40,6 +40,7 @@ nav:
       - Change a running experiment: how-to/live-changes.md
       - The live instrument panel: how-to/panel.md
       - Grade a hand-in: how-to/grading.md
+      - Grade a class: how-to/grade.md
       - Debug a run: how-to/debugging.md
       - Add a transport, target or plant (plugins): how-to/plugins.md
   - Reference:
@@ -48,6 +49,7 @@ nav:
       - Configuration: reference/configuration.md
       - The rig file: reference/rig-file.md
       - The campaign file: reference/campaign-file.md
+      - The battery file: reference/battery-file.md
       - The Python API: reference/python-api.md
       - The serial shim protocol: reference/protocol.md
       - The C firmware: reference/firmware.md

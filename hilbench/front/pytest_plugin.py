@@ -212,9 +212,9 @@ class BatteryScenario(pytest.Item):
     """One scenario of a grader's battery against --hil-elf: the grade runner's row, as `hilbench
     grade` makes it (the same checks counted, the same budget); fails with its one-line reason."""
 
-    def __init__(self, *, context: Any, job: Any, battery: str, **kwargs: Any) -> None:
+    def __init__(self, *, context: Any, job: Any, battery: str, scenario: str, **kwargs: Any) -> None:
         super().__init__(**kwargs)
-        self.context, self.job, self.battery = context, job, battery
+        self.context, self.job, self.battery, self.scenario = context, job, battery, scenario
         self.row: dict[str, Any] = {}
 
     def runtest(self) -> None:
@@ -230,12 +230,12 @@ class BatteryScenario(pytest.Item):
     def repr_failure(self, excinfo: Any, style: Any = None) -> str:
         if isinstance(excinfo.value, BatteryScenarioFailed):
             row = excinfo.value.row
-            return (f"scenario {self.name} of {self.battery}: {row.get('outcome')}: "
+            return (f"scenario {self.scenario} of {self.battery}: {row.get('outcome')}: "
                     f"{row.get('grade_reason') or row.get('error')}")
         return str(super().repr_failure(excinfo))
 
     def reportinfo(self) -> tuple[str, int, str]:
-        return self.battery, 0, f"battery scenario {self.name}"
+        return self.battery, 0, f"battery scenario {self.scenario}"
 
 
 class BatteryScenarioFailed(Exception):
@@ -263,7 +263,7 @@ def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config
     for job in jobs:
         scenario = dict(job.values)["scenario"]
         items.append(BatteryScenario.from_parent(session, name=f"battery[{scenario}]", context=context, job=job,
-                                                 battery=battery.source))
+                                                 battery=battery.source, scenario=scenario))
 
 
 @pytest.hookimpl(hookwrapper=True)

@@ -86,11 +86,12 @@ def summarize(student: Student, rows: Sequence[Row], scenarios: int) -> StudentS
     for row in rows:
         if not reason and row.get("outcome") != Result.PASS:
             reason = f"{row.get(SCENARIO_KEY)}: {row.get('grade_reason') or row.get('error') or row.get('outcome')}"
-    margins = [r.get("compute_margin") for r in rows if isinstance(r.get("compute_margin"), (int, float))]
+    ticked = [r for r in rows if r.get("metric.control_steps", 0) > 0]   # a firmware that never ticked: "-"
+    margins = [r.get("compute_margin") for r in ticked if isinstance(r.get("compute_margin"), (int, float))]
     margins = [m for m in margins if m == m]
     return StudentSummary(student=student, rows=tuple(rows), result=result, passed=outcomes.count(Result.PASS),
-                          reason=reason, compute_s_p50=_nan_max([r.get("metric.compute_s_p50", math.nan) for r in rows]),
-                          compute_s_max=_nan_max([r.get("metric.compute_s_max", math.nan) for r in rows]),
+                          reason=reason, compute_s_p50=_nan_max([r.get("metric.compute_s_p50", math.nan) for r in ticked]),
+                          compute_s_max=_nan_max([r.get("metric.compute_s_max", math.nan) for r in ticked]),
                           margin_min=min(margins) if margins else math.nan)
 
 
@@ -219,10 +220,11 @@ def _student_section(battery: Battery, s: StudentSummary, out_dir: Path) -> str:
         check_table = f"<table>{''.join(checks)}</table>" if checks else "-"
         outcome = str(row.get("outcome"))
         margin = row.get("compute_margin", math.nan)
+        ticked = row.get("metric.control_steps", 0) > 0
         parts.append(
             f"<tr><td>{e(scenario.name)}</td><td class='{e(outcome)}'>{e(outcome)}</td><td>{e(str(row.get('status', '')))}"
-            f"</td><td class='num'>{_us(row.get('metric.compute_s_p50', math.nan))} / "
-            f"{_us(row.get('metric.compute_s_max', math.nan))}</td><td class='num'>{_pct(margin)}</td>"
+            f"</td><td class='num'>{_us(row.get('metric.compute_s_p50', math.nan) if ticked else math.nan)} / "
+            f"{_us(row.get('metric.compute_s_max', math.nan) if ticked else math.nan)}</td><td class='num'>{_pct(margin)}</td>"
             f"<td>{check_table}</td><td class='reason'>{e(str(row.get('grade_reason') or row.get('error') or ''))}"
             "</td></tr>")
     parts.append("</tbody></table></section>")

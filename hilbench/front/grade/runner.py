@@ -241,7 +241,8 @@ def run_grade_job(context: RunContext, run_id: int, values: Any) -> Row:
         row["outcome"], row["grade_reason"] = grade_outcome(verdict, spec.checks)
     metrics = verdict["metrics"]
     period = float(config.controller.T)
-    compute_max = float(metrics.get("compute_s_max", math.nan))
+    ticked = float(metrics.get("control_steps", 0)) > 0   # a firmware that never ticked has no compute time
+    compute_max = float(metrics.get("compute_s_max", math.nan)) if ticked else math.nan
     row["compute_margin"] = 1.0 - compute_max / period if compute_max == compute_max else math.nan
     row["elf_image_sha256"] = image.image_sha256
     row["console_lines"] = watch.console_lines
