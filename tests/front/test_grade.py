@@ -315,3 +315,19 @@ def test_a_grading_on_dask_gives_the_local_engines_outcomes(graded, klass, tmp_p
                                                                         twin["grade_reason"])
         assert row["verdict_json"] and row["worker"].rpartition(":")[2] != str(__import__("os").getpid())
     assert (tmp_path / "dask" / "report.html").is_file()
+
+
+def test_a_run_whose_process_outgrows_its_memory_budget_is_an_error_row(klass):
+    from hilbench.front.grade.runner import resident_mb
+
+    held = resident_mb()
+    assert 20 < held < 4096   # this test process, with numpy and unicorn loaded
+    budget = 256   # the smallest a battery takes
+    tight = klass / "tight.toml"
+    tight.write_text(BATTERY.replace("wall_s = 120", f"wall_s = 120\nmemory_mb = {budget}"))
+    context, jobs = context_for_one(load_battery(tight), describe("student_01", klass / "elfs" / "student_01.elf"))
+    # The run's process outgrows the budget: pages written, so they are resident.
+    ballast = b"\x01" * int((budget - held + 64) * 2**20) if held < budget + 32 else b""
+    row = run_grade_job(context, jobs[0].run_id, jobs[0].values)
+    del ballast
+    assert row["outcome"] == "error" and f"over its memory budget of {budget} MiB" in row["grade_reason"]

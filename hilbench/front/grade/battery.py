@@ -51,7 +51,7 @@ class Budget:
     """What one run of a student's ELF may take before it is that student's error row."""
 
     wall_s: float = 300.0         # wall-clock seconds of one run (the loop's watchdog, and an alarm in a local worker)
-    memory_mb: float = 2048.0     # address space of a local worker process (RLIMIT_AS) [MiB]
+    memory_mb: float = 2048.0     # resident memory of the run's process [MiB] (a local worker's RLIMIT_AS: 4 x this)
     console_lines: int = 20_000   # lines on the ELF's console in one run
     warnings: int = 200           # rule-check warnings (RM0390, the datasheet) in one run
 

@@ -8,9 +8,10 @@ designs the controller once per design hash (worker.py), so a student's scenario
 pay for the run alone.
 
 The ELF is untrusted: whatever it does costs its own row. A run over its budget (wall time, the
-console's lines, rule warnings) is stopped by the loop's watchdog (and, in a local worker, by an
-alarm past the wall time), a worker's address space is bounded (RLIMIT_AS), and anything a run
-raises is the row's error; a worker that dies is the sweep engine's WorkerCrashed row.
+console's lines, rule warnings, the process's resident memory) is stopped by the loop's watchdog
+(and, in a local worker, by an alarm past the wall time), a local worker's address space is
+bounded (RLIMIT_AS, a backstop), and anything a run raises is the row's error; a worker that dies
+is the sweep engine's WorkerCrashed row.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from __future__ import annotations
 import contextlib
 import json
 import math
+import os
 import signal
 import threading
 import time
@@ -97,15 +99,31 @@ def _image(path: str) -> Any:
     return image
 
 
+ADDRESS_SPACE_FACTOR = 4   # a local worker's RLIMIT_AS, in memory budgets: the backstop of the RSS watchdog
+
+
+def resident_mb() -> float:
+    """This process's resident memory [MiB] (/proc/self/statm; elsewhere its peak, ru_maxrss)."""
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+    except (OSError, ValueError, IndexError):
+        import resource
+
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
 def _limit_memory(memory_mb: float) -> None:
-    """A local worker is a process of its own: its address space is bounded, so an ELF that makes
-    the run allocate without end gets a MemoryError (its row), not the machine's memory."""
+    """A local worker is a process of its own: its address space is bounded (ADDRESS_SPACE_FACTOR
+    times the budget: numpy's and the BLAS's thread pools reserve far more address space than they
+    use), so a run that allocates faster than the watchdog looks gets a MemoryError (its row), not
+    the machine's memory. The budget itself is the watchdog's, on the resident memory."""
     global _memory_limited
     if _memory_limited or not worker.in_local_worker:
         return
     import resource
 
-    limit = int(memory_mb * 2**20)
+    limit = int(ADDRESS_SPACE_FACTOR * memory_mb * 2**20)
     soft, hard = resource.getrlimit(resource.RLIMIT_AS)
     if hard != resource.RLIM_INFINITY:
         limit = min(limit, hard)
@@ -143,6 +161,10 @@ class BudgetWatch(Recorder):
                     "lines in one run")
         if self.warnings > self.budget["warnings"]:
             return f"more than {int(self.budget['warnings'])} rule-check warnings in one run (its budget)"
+        rss = resident_mb()
+        if rss > self.budget["memory_mb"]:
+            return (f"the run's process held {rss:.0f} MiB, over its memory budget of "
+                    f"{self.budget['memory_mb']:g} MiB")
         return ""
 
     def progress(self, t_s: float, duration_s: float) -> None:
