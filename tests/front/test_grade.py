@@ -331,3 +331,29 @@ def test_a_run_whose_process_outgrows_its_memory_budget_is_an_error_row(klass):
     row = run_grade_job(context, jobs[0].run_id, jobs[0].values)
     del ballast
     assert row["outcome"] == "error" and f"over its memory budget of {budget} MiB" in row["grade_reason"]
+
+
+def test_a_hostile_hand_in_costs_only_its_own_rows(tmp_path, klass):
+    import os
+    import shutil
+
+    from hilbench.front.grade.students import find_students
+
+    folder = tmp_path / "handins"
+    folder.mkdir()
+    os.mkfifo(folder / "fifo.elf")                        # would block a reader that opens it blindly
+    (folder / "zero.elf").symlink_to("/dev/zero")         # endless
+    (folder / "big.elf").write_bytes(b"\x7fELF" + b"\0" * (65 * 2**20))   # over the ELF size limit
+    (folder / "armless.elf").write_bytes(Path(sys.executable).resolve().read_bytes()[:4096])   # this machine's ELF
+    shutil.copyfile(klass / "elfs" / "late.elf", folder / "late.elf")
+    students = {s.name: s for s in find_students([folder])}
+    assert sorted(students) == ["armless", "big", "fifo", "late", "zero"]
+    assert not students["late"].problem
+    for name, words in (("fifo", "is a FIFO"), ("zero", "is a character device"), ("big", "at most 64 MiB"),
+                        ("armless", "not an STM32F446 firmware")):
+        assert students[name].problem.startswith(f"--elf {folder / name}.elf: ") and words in students[name].problem
+    battery = load_battery(klass / "battery.toml")
+    for name in ("fifo", "zero", "big"):
+        context, jobs = context_for_one(battery, students[name])
+        row = run_grade_job(context, jobs[0].run_id, jobs[0].values)
+        assert row["outcome"] == "error" and row["error"] and row["student"] == name

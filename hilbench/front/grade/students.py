@@ -47,12 +47,14 @@ def find_students(paths: Sequence[str | Path]) -> list[Student]:
     found: dict[str, Path] = {}
     for given in paths:
         path = Path(given)
+        # Whatever is named *.elf is a student's, a FIFO or a link to a device too: the loader
+        # refuses it without reading it whole (core/inputs.py), and that student's rows say why.
         if path.is_dir():
-            elfs = sorted(p for p in path.rglob("*.elf") if p.is_file())
+            elfs = sorted(p for p in path.rglob("*.elf") if not p.is_dir())
             if not elfs:
                 raise ConfigError(f"{path}: no *.elf file in this folder")
             items = [(str(p.relative_to(path).with_suffix("")), p) for p in elfs]
-        elif path.is_file():
+        elif path.exists() or path.is_symlink():
             items = [(path.stem, path)]
         else:
             raise ConfigError(f"{path}: no such ELF file or folder")
@@ -90,7 +92,7 @@ def describe(name: str, path: Path) -> Student:
     """The student's ELF loaded as a run plan would (its checks), with its memory use."""
     from hilbench.devices.f446.elf import load_elf
 
-    elf = path.resolve()
+    elf = path.absolute()
     try:
         image = load_elf(elf)
         flash, ram = memory_used(elf)
