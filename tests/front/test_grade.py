@@ -357,3 +357,18 @@ def test_a_hostile_hand_in_costs_only_its_own_rows(tmp_path, klass):
         context, jobs = context_for_one(battery, students[name])
         row = run_grade_job(context, jobs[0].run_id, jobs[0].values)
         assert row["outcome"] == "error" and row["error"] and row["student"] == name
+
+
+def test_a_workers_runs_of_one_elf_load_it_once(klass):
+    from hilbench.front.grade import runner
+    from hilbench.front.sweep import worker
+
+    elf = klass / "elfs" / "student_02.elf"
+    context, jobs = context_for_one(load_battery(klass / "battery.toml"), describe("student_02", elf))
+    loaded, designed = runner.images_loaded, worker.design_builds
+    rows = [run_grade_job(context, job.run_id, job.values) for job in jobs]
+    assert [r["outcome"] for r in rows] == ["pass", "pass"]
+    assert runner.images_loaded - loaded == 1 and worker.design_builds - designed <= 1   # the plan's ELF and design
+    elf.touch()   # a new version of the file is loaded again
+    run_grade_job(context, jobs[0].run_id, jobs[0].values)
+    assert runner.images_loaded - loaded == 2
