@@ -185,7 +185,7 @@ def test_the_packaged_battery_is_the_handouts_part_3():
     by = {s.name: s for s in battery.scenarios}
     assert "scenario.theta0=0.15" in by["theta0"].set and "faults.robot_scale.mc=1.3" in by["heavy_cart"].set
     assert "push" in by["push"].schedule_text and "scenario.duration=60" in by["long"].set
-    assert "faults.pot_noise_volts=0.005" in by["pot_noise"].set
+    assert "faults.pot_noise_volts=0.002" in by["pot_noise"].set
 
 
 @pytest.mark.parametrize("body, words", [
@@ -372,3 +372,14 @@ def test_a_workers_runs_of_one_elf_load_it_once(klass):
     elf.touch()   # a new version of the file is loaded again
     run_grade_job(context, jobs[0].run_id, jobs[0].values)
     assert runner.images_loaded - loaded == 2
+
+
+@pytest.mark.slow
+def test_the_labs_own_board_firmware_passes_the_packaged_battery(klass):
+    """The packaged battery is one a good hand-in passes: the board ELF of the lab's design
+    (student_01, N = 20), every scenario of lab6_part3.toml at full length (195 s simulated)."""
+    battery = load_battery()
+    context, jobs = context_for_one(battery, describe("student_01", klass / "elfs" / "student_01.elf"))
+    rows = [run_grade_job(context, job.run_id, job.values) for job in jobs]
+    assert [(r["scenario"], r["outcome"], r["grade_reason"]) for r in rows] == \
+        [(s.name, "pass", "") for s in battery.scenarios]

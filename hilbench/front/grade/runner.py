@@ -257,7 +257,9 @@ def run_grade_job(context: RunContext, run_id: int, values: Any) -> Row:
         return row
     row = worker.verdict_row(run_id, values, verdict, result.design.design_hash, started)
     exceeded = watch.exceeded or watch.over()
-    if exceeded:
+    if result.outcome.signum is not None:   # Ctrl-C or SIGTERM, the grader's, not the student's: run it again
+        row.update(outcome="error", error=f"Interrupted: {verdict['reason']}", grade_reason=one_line(verdict["reason"]))
+    elif exceeded:
         row.update(outcome="error", error=f"BudgetExceeded: {exceeded}", grade_reason=f"budget: {exceeded}")
     else:
         row["outcome"], row["grade_reason"] = grade_outcome(verdict, spec.checks)
