@@ -213,11 +213,14 @@ class VerdictConfig:
 F446_START_METHODS = ("console", "trigger")
 F446_READY_WHEN = ("first_output", "boot_delay")
 F446_TIMERS = ("TIM2", "TIM3", "TIM4", "TIM5")
-F446_USARTS = ("USART1", "USART2", "USART6")
+F446_USARTS = ("USART1", "USART2", "USART3", "UART4", "UART5", "USART6")
+
+
+_F446_PORTS = tuple(f"P{port}" for port in "ABCDEFGH")   # GPIOA-H
 
 
 def _pin_name(name: str) -> bool:
-    return len(name) in (3, 4) and name[:2] in ("PA", "PB", "PC") and name[2:].isdigit() and int(name[2:]) < 16
+    return len(name) in (3, 4) and name[:2] in _F446_PORTS and name[2:].isdigit() and int(name[2:]) < 16
 
 
 # The lab's console line of one task tick ("MPC 12: 18981 cycles, 112 us, qp 0"; " (cap)" when the

@@ -23,12 +23,13 @@ from typing import Callable
 
 from unicorn import (UC_ARCH_ARM, UC_ERR_INSN_INVALID, UC_HOOK_MEM_INVALID, UC_MEM_FETCH_UNMAPPED,
                      UC_MEM_WRITE_PROT, UC_MEM_WRITE_UNMAPPED, UC_MODE_MCLASS, UC_MODE_THUMB, UC_PROT_ALL,
-                     UC_PROT_EXEC, UC_PROT_READ, Uc, UcError)
+                     UC_PROT_EXEC, UC_PROT_READ, UC_PROT_WRITE, Uc, UcError)
 from unicorn.arm_const import UC_ARM_REG_LR, UC_ARM_REG_MSP, UC_ARM_REG_PC, UC_ARM_REG_SP, UC_CPU_ARM_CORTEX_M4
 
 from hilbench.core.errors import FirmwareError
 from hilbench.devices.f446.analog import ADC, DAC, ADCCommon
-from hilbench.devices.f446.bus import Bus
+from hilbench.devices.f446.bus import Bus, Peripheral
+from hilbench.devices.f446.crc import CRC
 from hilbench.devices.f446.clocks import FLASH, PWR, RCC, ClockTree
 from hilbench.devices.f446.elf import FirmwareImage
 from hilbench.devices.f446.events import EventQueue
@@ -37,11 +38,13 @@ from hilbench.devices.f446.probe import BoardProbe
 from hilbench.devices.f446.platform import (BASE, FLASH_BASE, FLASH_SIZE, IRQ, PERIPH_BASE, PERIPH_BB, PERIPH_SIZE,
                                         PPB_BASE, PPB_SIZE, SRAM_BASE, SRAM_BB, SRAM_SIZE, SYSMEM_BASE,
                                         SYSMEM_SIZE)
+from hilbench.devices.f446.rtc import RTC
 from hilbench.devices.f446.rules import RuleChecker, RuleId
 from hilbench.devices.f446.system import (BUSFAULT, HARDFAULT, MEMMANAGE, USAGEFAULT, ExceptionModel, FirmwareFault,
                                       SystemSpace, decode_cfsr, exc_name)
 from hilbench.devices.f446.timers import Timer
 from hilbench.devices.f446.usart import USART
+from hilbench.devices.f446.watchdog import IWDG, WWDG
 
 NO_RAISE = 0xFFFF_FFFF_FFFF_FFFF
 HEAP_FUNCTIONS = frozenset(("_sbrk", "_sbrk_r", "sbrk", "malloc", "_malloc_r"))
@@ -99,11 +102,21 @@ class Board:
         self.nvic = ExceptionModel(self)
         self.scs = SystemSpace(self)
         self.bus = Bus(self)
+        self._wiring = {"encoder_timer": encoder_timer, "encoder_pins": encoder_pins, "console_usart": console_usart}
+        self.resets = 0                       # system resets taken (watchdog, SYSRESETREQ)
+        self._reset_request: tuple[int, str] | None = None
+        self._after_run: list[Callable[[], None]] = []
+        self._attach_peripherals(hse_hz, self._wiring)
+        self._reset_cpu()
+
+    def _attach_peripherals(self, hse_hz: float, wiring: dict[str, object], rtc: RTC | None = None) -> None:
+        """The chip's peripherals at their reset values, on the bus (at power-on and at a system
+        reset; `rtc`: the backup domain's RTC, kept over a system reset)."""
         attach = self.bus.attach
         self.rcc: RCC = attach(RCC(self, BASE["RCC"], hse_hz))   # type: ignore[assignment]
         self.pwr: PWR = attach(PWR(self, BASE["PWR"]))   # type: ignore[assignment]
         self.flash: FLASH = attach(FLASH(self, BASE["FLASH"]))   # type: ignore[assignment]
-        self.gpio = [attach(GPIO(self, BASE[f"GPIO{p}"], f"GPIO{p}", i)) for i, p in enumerate("ABC")]
+        self.gpio = [attach(GPIO(self, BASE[f"GPIO{p}"], f"GPIO{p}", i)) for i, p in enumerate("ABCDEFGH")]
         self.syscfg: SYSCFG = attach(SYSCFG(self, BASE["SYSCFG"]))   # type: ignore[assignment]
         self.exti: EXTI = attach(EXTI(self, BASE["EXTI"]))   # type: ignore[assignment]
         # (name, RCC enable bit, counter bits, basic timer)
@@ -114,18 +127,25 @@ class Board:
         adc_common = attach(ADCCommon(self, BASE["ADC_COMMON"]))
         self.adc: ADC = attach(ADC(self, BASE["ADC1"], adc_common))   # type: ignore[arg-type,assignment]
         self.dac: DAC = attach(DAC(self, BASE["DAC"]))   # type: ignore[assignment]
-        # (name, APB bus, RCC enable bit)
-        self.usarts = {name: attach(USART(self, BASE[name], name, IRQ[name], apb, bit, slot))
-                       for slot, (name, apb, bit) in enumerate((("USART1", 2, 4), ("USART2", 1, 17),
-                                                                ("USART6", 2, 5)))}
+        self.crc: CRC = attach(CRC(self, BASE["CRC"]))   # type: ignore[assignment]
+        self.rtc: RTC = attach(rtc) if rtc is not None else attach(RTC(self, BASE["RTC"]))   # type: ignore[assignment]
+        self.iwdg: IWDG = attach(IWDG(self, BASE["IWDG"]))   # type: ignore[assignment]
+        self.wwdg: WWDG = attach(WWDG(self, BASE["WWDG"]))   # type: ignore[assignment]
+        # (name, APB bus, RCC enable bit); the C hook's three fast slots go to USART1/2/6, or to the
+        # console in USART6's place when the console is USART3 or UART4/5 (the others run in Python).
+        slots: dict[str, int] = {"USART1": 0, "USART2": 1, "USART6": 2}
+        if wiring["console_usart"] not in slots:
+            slots[wiring["console_usart"]] = slots.pop("USART6")
+        self.usarts = {name: attach(USART(self, BASE[name], name, IRQ[name], apb, bit, slots.get(name)))
+                       for name, apb, bit in (("USART1", 2, 4), ("USART2", 1, 17), ("USART6", 2, 5),
+                                              ("USART3", 1, 18), ("UART4", 1, 19), ("UART5", 1, 20))}
         self._usart_list = list(self.usarts.values())
-        self.console = self.usarts[console_usart]
+        self.console = self.usarts[wiring["console_usart"]]
         self.console.on_tx = self._console_tx
-        self.encoder_timer: Timer = self.timers[encoder_timer]   # type: ignore[assignment]
-        self.encoder_timer.wire_encoder(encoder_pins)
+        self.encoder_timer: Timer = self.timers[wiring["encoder_timer"]]   # type: ignore[assignment]
+        self.encoder_timer.wire_encoder(wiring["encoder_pins"])
         trig = self.gpio[self.trigger_port]
         trig.set_bench(pull_up=trig.bench_pull_up | 1 << self.trigger_bit)   # type: ignore[attr-defined]
-        self._reset_cpu()
 
     # -- CPU and memory --
 
@@ -302,11 +322,64 @@ class Board:
         st = self.hook_state
         st.flash_ws, st.acr_prften, st.acr_icen, st.acr_dcen = latency, int(prefetch), int(icache), int(dcache)
 
+    def between_runs(self, action: Callable[[], None]) -> None:
+        """Do `action` with the CPU stopped: now between runs, else at the end of the running block
+        (the C hook stops at the next block's start; unicorn's memory map and translation cache
+        must not change under a running block)."""
+        if not self._in_cpu:
+            action()
+            return
+        self._after_run.append(action)
+        st = self.hook_state
+        st.deadline = st.cycles
+
+    _in_cpu = False
+
+    def _flash_write(self, addr: int, size: int, value: int) -> bool:
+        """A store into flash (either alias) while FLASH_CR.PG is set programs it: checked as the
+        FLASH interface does (FLASH.programmed) and written into the image here (unicorn skips a
+        write-protected store its invalid-memory hook handled). False: not programming (a BusFault)."""
+        if not self.flash.value[0x10] & 1:
+            return False
+        offset = addr - FLASH_BASE if addr >= FLASH_BASE else addr
+        self.flash.programmed(offset, size, bytes(self._flash.raw[offset:offset + size]), value)
+        self._flash[offset:offset + size] = (value & ((1 << 8 * size) - 1)).to_bytes(size, "little")
+        self.between_runs(lambda: self._flush_code(offset & ~0xFFF, 0x1000))
+        return True
+
+    def stall_until(self, cycle: int) -> None:
+        """The core waits for the bus (a flash erase or program) until `cycle`: time passes, no
+        instruction runs; interrupts that came meanwhile are taken after it."""
+        def stall() -> None:
+            st = self.hook_state
+            st.cycles = max(st.cycles, cycle)
+        self.between_runs(stall)
+
+    def _flush_code(self, offset: int, size: int) -> None:
+        """Blocks translated from flash bytes that changed are translated again."""
+        self.uc.ctl_remove_cache(FLASH_BASE + offset, FLASH_BASE + offset + size)
+        self.uc.ctl_remove_cache(offset, offset + size)
+
+    def flash_erase(self, offset: int, size: int) -> None:
+        """A sector or mass erase: the bytes read 0xFF from now on, for data reads and code alike."""
+        ctypes.memset(ctypes.addressof(self._flash) + offset, 0xFF, size)
+        self.between_runs(lambda: self._flush_code(offset, size))
+
     def flash_caches_reset(self, icache: bool, dcache: bool) -> None:
         """FLASH_ACR ICRST / DCRST: the ART caches emptied."""
         self.nvic.lib.hb_flash_caches_reset(self.nvic._st, int(icache), int(dcache))
 
     def _on_invalid(self, uc: Uc, access: int, addr: int, size: int, value: int, _: object) -> bool:
+        if access == UC_MEM_WRITE_PROT and (FLASH_BASE <= addr < FLASH_BASE + FLASH_SIZE or addr < FLASH_SIZE):
+            try:
+                if self._flash_write(addr, size, value):
+                    return True
+            except BaseException as exc:   # noqa: BLE001 - raised after the CPU stops
+                if self._callback_error is None:
+                    self._callback_error = exc
+                from hilbench.devices.f446.native import unicorn_library
+                unicorn_library().uc_emu_stop(uc._uch)
+                return True
         pc = uc.reg_read(UC_ARM_REG_PC)
         sp = uc.reg_read(UC_ARM_REG_SP)
         if access == UC_MEM_FETCH_UNMAPPED:
@@ -317,7 +390,7 @@ class Board:
             if SRAM_BASE - 0x1000 <= addr < SRAM_BASE + 0x100 and sp < SRAM_BASE + 0x100:
                 note = f"; SP = {sp:#010x}: a stack overflow below SRAM"
             elif FLASH_BASE <= addr < FLASH_BASE + FLASH_SIZE or addr < FLASH_SIZE:
-                note = " (flash is read-only: programming it is not modelled)"
+                note = " (flash is written only while FLASH_CR.PG is set, after the FLASH_KEYR unlock)"
             self._pending_fault = (BUSFAULT, 1 << 9 | 1 << 15, f"{size}-byte {what} {addr:#010x} (BFAR){note}", pc)
         return False
 
@@ -386,6 +459,80 @@ class Board:
         for t in self.timers.values():
             t.clock_changed()   # type: ignore[attr-defined]
         self.scs.systick.clock_changed()
+        for counter in (getattr(self, "iwdg", None), getattr(self, "wwdg", None)):
+            if counter is not None:
+                counter.clock_changed()
+
+    # -- the system reset --
+
+    def request_reset(self, cause: int, why: str) -> None:
+        """A watchdog or SCB_AIRCR.SYSRESETREQ resets the chip: the CPU stops now and the board
+        resets between runs (`_system_reset`); `cause` is RCC_CSR's flag bit (watchdog.ResetCause)."""
+        if self._reset_request is None:
+            self._reset_request = (cause, why)
+        st = self.hook_state
+        st.deadline = st.cycles
+        from hilbench.devices.f446.native import unicorn_library
+        unicorn_library().uc_emu_stop(self.uc._uch)
+
+    def _system_reset(self) -> None:
+        """The chip's system reset (RM0390 6.1.2): the core restarts from the vector table with SRAM
+        and flash as they are; every peripheral, the NVIC, SCB, SysTick and the core's registers
+        back to their reset values; the backup domain (RCC_BDCR, the RTC, BKPxR) and RCC_CSR's
+        reset flags kept, with the cause's flag and PINRSTF set."""
+        assert self._reset_request is not None
+        cause, _ = self._reset_request
+        self._reset_request = None
+        self.resets += 1
+        for usart in self._usart_list:
+            usart.take_back()
+        old_events = self.events
+        self.events = EventQueue(on_schedule=self._event_scheduled)
+        for cycle, _, event in list(old_events._heap):   # the bench's own events (typed input) survive
+            if event.alive and not isinstance(getattr(event.action, "__self__", None), Peripheral):
+                self.events.schedule(cycle, event.action)
+        st, wires = self.hook_state, self.wires
+        for i in range(8):
+            st.raise_irq[i] = -1
+        for i in range(4):
+            st.enabled[i] = st.pending[i] = st.levels[i] = 0
+        st.pending[4] = 0
+        for n in range(len(st.priority)):
+            st.priority[n] = 0
+        st.n_active, st.prigroup, st.vtor, st.scr, st.fpcar, st.fault, st.waiting = 0, 0, 0, 0, 0, 0, 0
+        st.div0_trap = 0
+        for k in range(len(wires.raise_ft)):
+            wires.raise_ft[k] = -1
+        for k in range(len(wires.us)):
+            wires.us[k].handed = 0
+        self.scs.mpu.value[0x04] = 0
+        self.scs.mpu._install()   # its hooks off: the MPU is disabled at reset
+        listeners = {name: (u.on_tx, u.on_tx_block) for name, u in self.usarts.items()}
+        rtc, csr, bdcr, lse_ready_at = self.rtc, self.rcc.value[0x74], self.rcc.value[0x70], self.rcc.lse_ready_at
+        self.nvic = ExceptionModel(self)
+        self.scs = SystemSpace(self)
+        self.bus = Bus(self)
+        self._attach_peripherals(self.rcc.hse_hz, self._wiring, rtc=rtc)
+        self.rcc.value[0x70], self.rcc.lse_ready_at = bdcr, lse_ready_at
+        self.rcc.value[0x74] = (csr & 0xFE00_0000) | 1 << 26 | 1 << cause
+        if lse_ready_at is not None and lse_ready_at > self.cycles:
+            self.events.schedule(lse_ready_at, rtc.clock_changed)
+        for name, (on_tx, on_tx_block) in listeners.items():
+            self.usarts[name].on_tx, self.usarts[name].on_tx_block = on_tx, on_tx_block
+        self.console.on_tx = self._console_tx
+        self.flash_access_changed(0, False, False, False)
+        self.fp_access_changed()
+        rtc.clock_changed()
+        uc = self.uc
+        from unicorn.arm_const import (UC_ARM_REG_BASEPRI, UC_ARM_REG_CONTROL, UC_ARM_REG_FAULTMASK,
+                                       UC_ARM_REG_PRIMASK, UC_ARM_REG_PSP, UC_ARM_REG_XPSR)
+        for reg, value in ((UC_ARM_REG_CONTROL, 0), (UC_ARM_REG_PRIMASK, 0), (UC_ARM_REG_BASEPRI, 0),
+                           (UC_ARM_REG_FAULTMASK, 0), (UC_ARM_REG_PSP, 0), (UC_ARM_REG_LR, 0xFFFF_FFFF),
+                           (UC_ARM_REG_XPSR, 0x0100_0000)):
+            uc.reg_write(reg, value)
+        self.nvic.changed()
+        self.sleeping = False
+        self._reset_cpu()
 
     def analog_volts(self, channel: int, pin: str | None, at_cycle: float) -> float:
         """The pin's voltage at a cycle (the pot's last value before `at_cycle`; the inputs change per frame)."""
@@ -457,6 +604,10 @@ class Board:
         lib, uch = nvic.lib, uc._uch
         while st.cycles < target:
             events.fire_due(st.cycles)
+            if self._reset_request is not None:
+                self._system_reset()
+                nvic, events = self.nvic, self.events
+                continue
             if st.cycles >= st.raise_next:
                 lib.hb_fire_raises(nvic._st)
             if st.waiting:
@@ -485,6 +636,7 @@ class Board:
             st.last_wfi = 0
             self._pending_fault = None
             wires.gen += 1   # the read cache starts empty: Python may have changed anything
+            self._in_cpu = True
             try:
                 uc.emu_start(self.pc | 1, 0xFFFFFFFE)
                 if self._callback_error is not None:
@@ -497,7 +649,19 @@ class Board:
                 if exc.errno == UC_ERR_INSN_INVALID:
                     self.fault(USAGEFAULT, 1 << 16, "undefined instruction", pc=self.pc_value())
                 self.fault(HARDFAULT, 0, f"unicorn stopped: {exc}", pc=self.pc_value())
+            finally:
+                self._in_cpu = False
             self.pc = lib.hb_run_ended(uch, nvic._st) & ~1
+            if self._after_run:
+                actions, self._after_run = self._after_run, []
+                for action in actions:
+                    action()
+                if st.stop == StopReason.NONE and not st.last_wfi:
+                    continue   # stopped for the action (a memory map change), not by the firmware
+            if self._reset_request is not None:
+                self._system_reset()
+                nvic, events = self.nvic, self.events
+                continue
             if wires.us_tx_full:   # a USART's log of sent characters is nearly full: to their listeners now
                 for usart in self._usart_list:
                     usart.drain_tx()
@@ -521,7 +685,7 @@ class Board:
         for usart in self._usart_list:
             if not usart.handed:
                 usart.settle()
-            elif pending >> usart.slot & 1:
+            elif usart.slot is not None and pending >> usart.slot & 1:
                 usart.drain_tx()
 
     @property

@@ -27,6 +27,14 @@ class Chip(Protocol):
     rcc: Any
     uc: Any
 
+    def request_reset(self, cause: int, why: str) -> None:
+        """A system reset (a watchdog, SYSRESETREQ): `cause` is RCC_CSR's flag bit."""
+        ...
+
+    def between_runs(self, action: Any) -> None:
+        """Run `action` with the CPU stopped (at the end of the running block)."""
+        ...
+
     def pc_hex(self) -> str:
         """The program counter, for messages."""
         ...

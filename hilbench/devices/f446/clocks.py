@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from hilbench.devices.f446.bus import Peripheral, Reg
+from hilbench.devices.f446.platform import IRQ, LSE_HZ, LSI_HZ
 from hilbench.devices.f446.rules import (FLASH_WS_HCLK_MAX_HZ, OVERDRIVE_HCLK_MAX_HZ, VOS_HCLK_MAX_HZ, RuleId)
 
 HSI_HZ = 16_000_000
@@ -40,10 +41,79 @@ class RCC(Peripheral):
             Reg(0x8C, "DCKCFGR"), Reg(0x90, "CKGATENR"), Reg(0x94, "DCKCFGR2"))
     ENABLE_OFFSETS = {"AHB1ENR": 0x30, "AHB2ENR": 0x34, "AHB3ENR": 0x38, "APB1ENR": 0x40, "APB2ENR": 0x44}
 
+    lse_startup_s = 0.1   # LSEON to LSERDY [s] (the datasheet's t_SU(LSE) is up to 2 s; LSEBYP: at once)
+
     def __init__(self, board, base: int, hse_hz: float) -> None:   # type: ignore[no-untyped-def]
         super().__init__(board, base)
         self.hse_hz = int(hse_hz)
         self.tree = self.compute()
+        self.lse_ready_at: int | None = None   # the cycle LSERDY rises (LSEON set), None: LSE off
+
+    # -- the low-speed oscillators and the backup domain (RM0390 6.2.4, 6.2.5, 6.3.20, 6.3.21) --
+
+    def read_BDCR(self) -> int:
+        v = self.value[0x70] & ~2
+        if v & 1 and (v & 4 or self.lse_ready_at is not None and self.board.cycles >= self.lse_ready_at):
+            v |= 2   # LSERDY
+        return v
+
+    def write_BDCR(self, value: int) -> None:
+        old = self.value[0x70]
+        if not self.board.pwr.backup_writable():
+            if (value ^ old) & 0x1_830D:
+                self.board.rules.violate(RuleId.USAGE, f"RCC_BDCR written with PWR_CR.DBP = 0 at PC "
+                                         f"{self.board.pc_hex()}: the backup domain is write protected, the chip "
+                                         "ignores it")
+            return
+        if value >> 16 & 1:   # BDRST: the backup domain back to its reset state
+            self.value[0x70] = 1 << 16
+            self.lse_ready_at = None
+            self.board.rtc._backup_reset()
+            self.board.rtc.clock_changed()
+            return
+        sel_old, sel_new = old >> 8 & 3, value >> 8 & 3
+        if sel_old and sel_new != sel_old:
+            self.board.rules.violate(RuleId.USAGE, f"RCC_BDCR.RTCSEL changed from {sel_old} to {sel_new} at PC "
+                                     f"{self.board.pc_hex()}: only a backup domain reset (BDRST) changes it; the "
+                                     "chip keeps it")
+            value = (value & ~0x300) | sel_old << 8
+        if value & 1 and not old & 1:
+            hz = self.board.hclk_hz
+            self.lse_ready_at = self.board.cycles + (0 if value & 4 else round(self.lse_startup_s * hz))
+            self.board.events.schedule(self.lse_ready_at, self.board.rtc.clock_changed)
+        elif not value & 1:
+            self.lse_ready_at = None
+        self.value[0x70] = value & 0x0000_830D
+        self.board.rtc.clock_changed()
+
+    def write_CSR(self, value: int) -> None:
+        """LSION (LSIRDY follows at once, as the model's other ready bits); RMVF clears the reset flags."""
+        v = (self.value[0x74] & 0xFE00_0000) | (value & 1) | (value & 1) << 1
+        if value >> 24 & 1:
+            v &= 0x00FF_FFFF
+        self.value[0x74] = v
+        self.board.rtc.clock_changed()
+
+    def lse_ready(self) -> bool:
+        return bool(self.read_BDCR() & 2)
+
+    def lsi_ready(self) -> bool:
+        return bool(self.value[0x74] & 2)
+
+    def rtcclk_hz(self) -> float:
+        """RTCCLK (RCC_BDCR.RTCSEL, RTCEN; HSE / RCC_CFGR.RTCPRE), 0 while off or its oscillator is not ready."""
+        bdcr = self.value[0x70]
+        if not bdcr >> 15 & 1:
+            return 0.0
+        sel = bdcr >> 8 & 3
+        if sel == 1:
+            return float(LSE_HZ) if self.lse_ready() else 0.0
+        if sel == 2:
+            return float(LSI_HZ) if self.lsi_ready() else 0.0
+        if sel == 3:
+            pre = self.value[0x08] >> 16 & 31
+            return self.hse_hz / pre if pre >= 2 and self.value[0] >> 17 & 1 else 0.0
+        return 0.0
 
     def enabled(self, register: str, bit: int) -> bool:
         return bool(self.value[self.ENABLE_OFFSETS[register]] >> bit & 1)
@@ -87,6 +157,9 @@ class RCC(Peripheral):
         sws = sw if ready else self.value[0x08] >> 2 & 3
         self.value[0x08] = (value & ~0xC) | (sws << 2)
         self.clock_changed()
+        rtc = getattr(self.board, "rtc", None)
+        if rtc is not None:
+            rtc.clock_changed()   # RTCPRE, or HCLK
 
     def write_DCKCFGR(self, value: int) -> None:
         self.value[0x8C] = value
@@ -159,6 +232,10 @@ class PWR(Peripheral):
     clock = ("APB1ENR", 28)
     regs = (Reg(0x00, "CR", 0x0000_C000), Reg(0x04, "CSR"))
 
+    def backup_writable(self) -> bool:
+        """PWR_CR.DBP: the backup domain (RCC_BDCR, the RTC, BKPxR) accepts writes (RM0390 5.1.2)."""
+        return bool(self.value[0x00] >> 8 & 1)
+
     def overdrive(self) -> bool:
         return self.value[0x00] >> 16 & 3 == 3
 
@@ -167,10 +244,174 @@ class PWR(Peripheral):
         return (self.value[0x04] & ~(7 << 14 | 3 << 16)) | 1 << 14 | (cr >> 16 & 1) << 16 | (cr >> 17 & 1) << 17
 
 
+# The F446's flash sectors (RM0390 table 4): (start offset, size) of sectors 0-7.
+FLASH_SECTORS = tuple((off, size * 1024) for off, size in (
+    (0x0_0000, 16), (0x0_4000, 16), (0x0_8000, 16), (0x0_C000, 16), (0x1_0000, 64), (0x2_0000, 128),
+    (0x4_0000, 128), (0x6_0000, 128)))
+# Erase and program times at x32 parallelism (datasheet DS10693 table 48, typical) [s].
+FLASH_ERASE_S = {16 * 1024: 0.25, 64 * 1024: 0.55, 128 * 1024: 1.0}
+FLASH_MASS_ERASE_S = 8.0
+FLASH_PROGRAM_S = 16e-6
+FLASH_KEYS, FLASH_OPTKEYS = (0x4567_0123, 0xCDEF_89AB), (0x0819_2A3B, 0x4C5D_6E7F)
+# FLASH_SR bits
+EOP, OPERR, WRPERR, PGAERR, PGPERR, PGSERR, BSY = 1, 1 << 1, 1 << 4, 1 << 5, 1 << 6, 1 << 7, 1 << 16
+# FLASH_CR bits
+PG, SER, MER, STRT, EOPIE, ERRIE, LOCK = 1, 1 << 1, 1 << 2, 1 << 16, 1 << 24, 1 << 25, 1 << 31
+
+
 class FLASH(Peripheral):
+    """ACR (the wait states and the ART accelerator) and programming (RM0390 3.6-3.8): the
+    KEYR unlock sequence (0x45670123, 0xCDEF89AB; a wrong key locks CR until reset), CR's PG,
+    SER / SNB, MER, PSIZE, STRT and LOCK, SR's BSY, EOP (with EOPIE) and the errors (PGSERR,
+    PGPERR, PGAERR, WRPERR), sector erase to 0xFF over the sector map above and programming by
+    writes of PSIZE into flash while PG is set, each busy (BSY) for its time in virtual time,
+    with the core stalled meanwhile when it runs from flash (as the chip's bus stalls).
+    OPTKEYR unlocks OPTCR; programming the option bytes (OPTSTRT) is not modelled."""
+
     name = "FLASH"
     regs = (Reg(0x00, "ACR"), Reg(0x04, "KEYR"), Reg(0x08, "OPTKEYR"), Reg(0x0C, "SR"), Reg(0x10, "CR", 0x8000_0000),
             Reg(0x14, "OPTCR", 0x0FFF_AAED))
+
+    def __init__(self, board, base: int) -> None:   # type: ignore[no-untyped-def]
+        super().__init__(board, base)
+        self._key = self._optkey = 0
+        self._keys_broken = False
+        self.busy_until = 0
+        self.programmed_bytes = 0
+        self.erased_sectors: list[int] = []
+
+    # -- programming --
+
+    def _busy(self) -> bool:
+        return self.board.cycles < self.busy_until
+
+    def _done_at(self, seconds: float) -> None:
+        """BSY for `seconds`; the core, fetching from flash, stalls until then (RM0390 3.6.1: a read
+        of flash during an erase or a program stalls the bus), unless it runs from SRAM."""
+        self.busy_until = self.board.cycles + max(1, round(seconds * self.board.hclk_hz))
+        self.board.events.schedule(self.busy_until, self._operation_done)
+        if self.board.pc_value() < 0x2000_0000:
+            self.board.stall_until(self.busy_until)
+
+    def _operation_done(self) -> None:
+        if self.value[0x10] & EOPIE:
+            self.value[0x0C] |= EOP
+        self._line()
+
+    def _line(self) -> None:
+        cr, sr = self.value[0x10], self.value[0x0C]
+        self.board.nvic.set_level(IRQ["FLASH"], bool(cr & EOPIE and sr & EOP or cr & ERRIE and sr & OPERR))
+
+    def read_SR(self) -> int:
+        return self.value[0x0C] | (BSY if self._busy() else 0)
+
+    def write_SR(self, value: int) -> None:   # rc_w1
+        self.value[0x0C] &= ~(value & (EOP | OPERR | WRPERR | PGAERR | PGPERR | PGSERR))
+        self._line()
+
+    def write_KEYR(self, value: int) -> None:
+        if not self.value[0x10] & LOCK:
+            return
+        if not self._keys_broken and value == FLASH_KEYS[self._key]:
+            self._key += 1
+            if self._key == 2:
+                self.value[0x10] &= ~LOCK
+                self._key = 0
+            return
+        self._keys_broken, self._key = True, 0
+        self.board.rules.violate(RuleId.USAGE, f"FLASH_KEYR: {value:#010x} out of the unlock sequence (0x45670123, "
+                                 f"0xCDEF89AB) at PC {self.board.pc_hex()}: the chip answers with a bus error and "
+                                 "locks FLASH_CR until the next reset (the model locks it and goes on)")
+
+    def read_KEYR(self) -> int:
+        return 0
+
+    def write_OPTKEYR(self, value: int) -> None:
+        if value == FLASH_OPTKEYS[self._optkey]:
+            self._optkey += 1
+            if self._optkey == 2:
+                self.value[0x14] &= ~1
+                self._optkey = 0
+        else:
+            self._optkey = 0
+
+    def read_OPTKEYR(self) -> int:
+        return 0
+
+    def write_OPTCR(self, value: int) -> None:
+        if self.value[0x14] & 1:
+            self.board.rules.violate(RuleId.USAGE, f"FLASH_OPTCR written while OPTLOCK is set at PC "
+                                     f"{self.board.pc_hex()}: the chip ignores it")
+            return
+        if value & 2:
+            self.board.rules.violate(RuleId.UNMODELLED, f"unmodelled feature: FLASH_OPTCR.OPTSTRT (option byte "
+                                     f"programming) at PC {self.board.pc_hex()}", effect="ignored")
+        self.value[0x14] = (self.value[0x14] & ~0xFFFF_FFFC) | (value & 0xFFFF_FFFC) | (value & 1)
+
+    def write_CR(self, value: int) -> None:
+        cr = self.value[0x10]
+        if cr & LOCK:
+            if value != cr:
+                self.board.rules.violate(RuleId.USAGE, f"FLASH_CR written while LOCK is set (FLASH_KEYR not unlocked) "
+                                         f"at PC {self.board.pc_hex()}: the chip ignores it")
+            return
+        new = value & 0x8301_037F
+        self.value[0x10] = new & ~STRT
+        if new & STRT:
+            self._start(new)
+        self._line()
+
+    def _error(self, flag: int, what: str) -> None:
+        self.value[0x0C] |= flag
+        self._line()
+        self.board.rules.violate(RuleId.USAGE, f"FLASH: {what} at PC {self.board.pc_hex()}")
+
+    def _start(self, cr: int) -> None:
+        if self._busy():
+            self._error(PGSERR, "STRT while BSY (an operation is in progress): PGSERR")
+            return
+        if cr & MER:
+            if self.value[0x14] >> 16 & 0xFF != 0xFF:
+                self._error(WRPERR, "mass erase with a write-protected sector (OPTCR.nWRP): WRPERR")
+                return
+            self.board.flash_erase(0, sum(size for _, size in FLASH_SECTORS))
+            self.erased_sectors.extend(range(len(FLASH_SECTORS)))
+            self._done_at(FLASH_MASS_ERASE_S)
+            return
+        if cr & SER:
+            snb = cr >> 3 & 15
+            if snb >= len(FLASH_SECTORS):
+                self._error(PGSERR, f"sector erase of SNB = {snb}: the F446 has sectors 0-7")
+                return
+            if not self.value[0x14] >> (16 + snb) & 1:
+                self._error(WRPERR, f"erase of write-protected sector {snb} (OPTCR.nWRP): WRPERR")
+                return
+            start, size = FLASH_SECTORS[snb]
+            self.board.flash_erase(start, size)
+            self.erased_sectors.append(snb)
+            self._done_at(FLASH_ERASE_S[size])
+            return
+        self._error(PGSERR, "STRT with neither SER nor MER: PGSERR")
+
+    def programmed(self, offset: int, size: int, old: bytes, new: int) -> None:
+        """A write of `size` bytes at flash offset `offset` while PG is set (the board stores it)."""
+        psize = 1 << (self.value[0x10] >> 8 & 3)
+        if self._busy():
+            self._error(PGSERR, f"flash write at {0x0800_0000 + offset:#010x} while BSY; the model stores it")
+        elif size != psize and not (psize == 8 and size == 4):   # x64: HAL writes two words
+            self._error(PGPERR, f"{size}-byte flash write at {0x0800_0000 + offset:#010x} with FLASH_CR.PSIZE = "
+                        f"{psize} bytes: PGPERR; the model stores it (the chip does not)")
+        elif offset % size:
+            self._error(PGAERR, f"unaligned flash write at {0x0800_0000 + offset:#010x}: PGAERR; the model stores it")
+        elif any(b != 0xFF for b in old):
+            self.board.rules.violate(RuleId.USAGE, f"FLASH: write at {0x0800_0000 + offset:#010x} over bytes not "
+                                     f"erased ({old.hex()}) at PC {self.board.pc_hex()}: the chip can only clear "
+                                     "bits, the model stores the value")
+        sector = next(i for i, (start, sz) in enumerate(FLASH_SECTORS) if start <= offset < start + sz)
+        if not self.value[0x14] >> (16 + sector) & 1:
+            self._error(WRPERR, f"flash write into write-protected sector {sector}: WRPERR")
+        self.programmed_bytes += size
+        self._done_at(FLASH_PROGRAM_S)
 
     def write_ACR(self, value: int) -> None:
         """LATENCY (wait states), PRFTEN, ICEN, DCEN set the flash timing the core sees (RM0390 3.5);

@@ -1,4 +1,4 @@
-"""f446: GPIO ports A-C (MODER OTYPER OSPEEDR PUPDR IDR ODR BSRR LCKR AFR), EXTI and SYSCFG.
+"""f446: GPIO ports A-H (MODER OTYPER OSPEEDR PUPDR IDR ODR BSRR LCKR AFR), EXTI and SYSCFG.
 
 A pin's level follows from its driver: the MCU's output (push-pull drives both ways, open
 drain only low), else the bench side (a line the bench pulls low, or its pull-up), else the
@@ -12,10 +12,12 @@ writes to them without calling Python and logs each edge for the chip at the oth
 from __future__ import annotations
 
 from hilbench.devices.f446.bus import Peripheral, Reg
+from hilbench.devices.f446.platform import EXTI_LINE, IRQ
 
 GPIO_RESET = {"GPIOA": (0xA800_0000, 0x0C00_0000, 0x6400_0000), "GPIOB": (0x0000_0280, 0x0000_00C0, 0x0000_0100),
-              "GPIOC": (0, 0, 0)}
-EXTI_IRQ = {0: 6, 1: 7, 2: 8, 3: 9, 4: 10, **{n: 23 for n in range(5, 10)}, **{n: 40 for n in range(10, 16)}}
+              **{f"GPIO{p}": (0, 0, 0) for p in "CDEFGH"}}
+EXTI_IRQ = {0: 6, 1: 7, 2: 8, 3: 9, 4: 10, **{n: 23 for n in range(5, 10)}, **{n: 40 for n in range(10, 16)},
+            EXTI_LINE["RTC_ALARM"]: IRQ["RTC_ALARM"], EXTI_LINE["RTC_WKUP"]: IRQ["RTC_WKUP"]}
 
 
 def parse_pin(name: str) -> tuple[int, int]:
@@ -183,6 +185,11 @@ class EXTI(Peripheral):
         edge = self.value[0x08] if level else self.value[0x0C]
         if edge >> pin & 1:
             self._pend(1 << pin)
+
+    def line_edge(self, line: int) -> None:
+        """A peripheral's rising edge on an EXTI line (the RTC's alarm on 17, its wakeup on 22)."""
+        if self.value[0x08] >> line & 1:
+            self._pend(1 << line)
 
     def _pend(self, bits: int) -> None:
         bits &= self.value[0x00]

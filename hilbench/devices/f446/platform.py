@@ -53,3 +53,19 @@ BASE: dict[str, int] = {name: base for base, _, name in F446_MAP}
 # NVIC interrupt numbers (position in the vector table minus 16) of the modelled peripherals.
 IRQ: dict[str, int] = {"TIM2": 28, "TIM3": 29, "TIM4": 30, "TIM5": 50, "TIM6": 54, "TIM7": 55,
                        "USART1": 37, "USART2": 38, "USART6": 71}
+IRQ.update({"USART3": 39, "UART4": 52, "UART5": 53, "WWDG": 0, "FLASH": 4, "RTC_WKUP": 3, "RTC_ALARM": 41})
+
+# EXTI lines wired to peripherals rather than pins (RM0390 12.2.5): the RTC alarms on 17, the
+# RTC wakeup timer on 22 (16 is the PVD, 18 USB OTG FS wakeup, 21 the RTC tamper and time stamp).
+EXTI_LINE: dict[str, int] = {"RTC_ALARM": 17, "RTC_WKUP": 22}
+
+# The RCC enable bit of each peripheral added after the first ones (RM0390 6.3.10-6.3.14):
+# (enable register, bit). The RTC and IWDG have none (the RTC: RCC_BDCR.RTCEN; the IWDG runs on LSI).
+CLOCK: dict[str, tuple[str, int]] = {
+    **{f"GPIO{p}": ("AHB1ENR", i) for i, p in enumerate("ABCDEFGH")},
+    "CRC": ("AHB1ENR", 12), "WWDG": ("APB1ENR", 11), "USART3": ("APB1ENR", 18), "UART4": ("APB1ENR", 19),
+    "UART5": ("APB1ENR", 20), "PWR": ("APB1ENR", 28),
+}
+
+# The low-speed oscillators (RM0390 6.2.4, 6.2.5; the datasheet's typical LSI).
+LSI_HZ, LSE_HZ = 32_000, 32_768

@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING
 
 from hilbench.core.errors import FirmwareError
 from hilbench.devices.f446.bus import Peripheral, Reg
+from hilbench.devices.f446.mpu import MPURegs
 from hilbench.devices.f446.rules import RuleId
 
 if TYPE_CHECKING:
@@ -265,8 +266,7 @@ class SCB(_Block):
         self.value[0x0C] = 0xFA050000 | (value & 0x700)
         self.model.changed()
         if value & 4:
-            raise FirmwareFault(f"the firmware asked for a system reset (SCB_AIRCR.SYSRESETREQ) at PC "
-                                f"{self.board.pc_hex()}")
+            self.board.request_reset(28, f"SCB_AIRCR.SYSRESETREQ at PC {self.board.pc_hex()}")   # SFTRSTF
 
     def _shpr(self, offset: int, value: int) -> None:
         self.value[offset] = value & 0xF0F0F0F0
@@ -491,8 +491,9 @@ class SystemSpace:
         self.fpu = FPURegs(board, 0xE000EF30)
         self.dwt = DWT(board, 0xE0001000)
         self.dbgmcu = DBGMCU(board, 0xE0042000)
-        self.blocks = sorted((self.systick, self.scb, self.debug, self.stir, self.fpu, self.dwt, self.dbgmcu, self.nvic),
-                             key=lambda b: b.size)
+        self.mpu = MPURegs(board, 0xE000ED90)
+        self.blocks = sorted((self.systick, self.scb, self.debug, self.stir, self.fpu, self.dwt, self.dbgmcu, self.nvic,
+                              self.mpu), key=lambda b: b.size)
 
     def _find(self, offset: int) -> tuple[_Block | None, int]:
         addr = 0xE0000000 + offset

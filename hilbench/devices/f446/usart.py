@@ -1,4 +1,4 @@
-"""f446: USART1/2/6 as the reference manual has them, for what a console needs.
+"""f446: USART1/2/3/6 and UART4/5 as the reference manual has them, for what a console needs.
 
 BRR (OVER8 = 0 or 1), the word length and stop bits give the character time. TX: a write to DR
 goes to the shift register at once if it is idle (TXE stays 1), else into DR (TXE = 0); TC is
@@ -67,7 +67,9 @@ class USART(Peripheral):
             Reg(0x14, "CR3"), Reg(0x18, "GTPR"))
 
     def __init__(self, board, base: int, name: str, irq: int, apb: int, clock_bit: int,   # type: ignore[no-untyped-def]
-                 slot: int) -> None:
+                 slot: int | None) -> None:
+        """`slot`: the C hook's fast-path slot (0-2: its character path, read cache and interrupt
+        raise), or None: a USART run wholly in Python, its interrupt line raised by an event."""
         self.clock = ("APB1ENR" if apb == 1 else "APB2ENR", clock_bit)
         super().__init__(board, base, name)
         self.irq, self.apb, self.slot = irq, apb, slot
@@ -93,7 +95,8 @@ class USART(Peripheral):
         self._rc: tuple | None = None   # type: ignore[type-arg]   # the C read cache's arrays (native.Wires)
         self.handed = False                       # the C hook owns the state (hand_over / take_back)
         self.value = _Registers(self, self.value)
-        self._us = board.wires.us[slot]
+        self._us = board.wires.us[slot] if slot is not None else None
+        self._line_event = None                   # slot None: the event that raises the line
         self._lib = library()
         self._tx_at = (ctypes.c_uint64 * 256)()
         self._tx_byte = (ctypes.c_uint8 * 256)()
@@ -187,7 +190,8 @@ class USART(Peripheral):
     def _receive_one(self, cycle: int, byte: int) -> None:
         self.rx_queue.append((cycle, byte))
         wires = self.board.wires
-        wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR's timeline did not know of it
+        if self.slot is not None:
+            wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR's timeline did not know of it
         if len(self.rx_queue) == 1:   # the first on the way: the line rises at its cycle
             self._irq()
 
@@ -249,7 +253,9 @@ class USART(Peripheral):
     def hand_over(self) -> None:
         """Give the character path to the C hook if the configuration is steady."""
         board = self.board
-        if self.handed or not board.fast_usarts or not self.clocked() or not (self.ready(RE) and self.ready(TE)):
+        if self.handed or self.slot is None or not board.fast_usarts or not self.clocked():
+            return
+        if not (self.ready(RE) and self.ready(TE)):
             return
         char = self.char_cycles()
         if char <= 0:
@@ -313,6 +319,8 @@ class USART(Peripheral):
     def drain_tx(self) -> None:
         """Hand the characters the C hook sent to `on_tx`, each at the virtual time its stop bit ended."""
         u = self._us
+        if u is None:
+            return
         if u.overwrites != self._overwrites_seen:
             self._report_overwrites()
         if u.tx_head == u.tx_tail:
@@ -391,7 +399,20 @@ class USART(Peripheral):
             raise_at = idle if raise_at is None else min(raise_at, idle)
         if raise_at != self._raise_at:
             self._raise_at = raise_at
-            nvic.schedule_raise(self.slot, self.irq if raise_at is not None else -1, raise_at or 0)
+            if self.slot is not None:
+                nvic.schedule_raise(self.slot, self.irq if raise_at is not None else -1, raise_at or 0)
+            else:
+                if self._line_event is not None:
+                    self._line_event.cancel()
+                self._line_event = None if raise_at is None else self.board.events.schedule(raise_at, self._line_due)
+
+    def _line_due(self) -> None:
+        """A Python-only USART's line rises now (the character out, one arrived, the idle frame)."""
+        self._line_event = None
+        self._raise_at = None
+        self.rx_catch_up()
+        self.catch_up()
+        self._irq()
 
     def read_SR(self) -> int:
         self.rx_catch_up()
@@ -408,6 +429,8 @@ class USART(Peripheral):
         polling loop is then skipped to the change, and an interrupt handler's SR read costs no
         Python call. A cached read marks SR as read (`rc_seen`), as the ORE/TC clear sequence needs."""
         wires, slot = self.board.wires, self.slot
+        if slot is None:
+            return
         if self._rc is None:
             self._rc = (wires.rc_addr, wires.rc_value[slot], wires.rc_until[slot], wires.rc_gen)
             self._rc[0][slot] = self.base - 0x4000_0000
@@ -447,6 +470,8 @@ class USART(Peripheral):
 
     def _seen(self) -> bool:
         """SR was read since the last DR access (by Python, or answered by the C read cache)."""
+        if self.slot is None:
+            return self.sr_read
         if self._rc_seen is None:
             self._rc_seen = self.board.wires.rc_seen
         seen = self._rc_seen

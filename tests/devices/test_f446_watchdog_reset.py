@@ -1,0 +1,86 @@
+"""Watchdog and software resets on the emulated F446: the firmware restarts from its vector
+table with SRAM kept and the peripherals at their reset values, and RCC_CSR's reset flags say
+why (IWDGRSTF, WWDGRSTF, SFTRSTF with PINRSTF; RMVF clears them), as ST's IWDG and WWDG
+examples check after the reset."""
+
+from __future__ import annotations
+
+from tests.support.f446_hal_programs import build_hal_elf, needs_arm_gcc, run_hal
+
+pytestmark = needs_arm_gcc
+
+KEPT = "(*(volatile uint32_t *)0x2001F000)"   # an SRAM word the startup code does not clear
+
+IWDG_MAIN = r"""
+IWDG_HandleTypeDef hiwdg;
+int main(void) {
+  HAL_Init();
+  if (__HAL_RCC_GET_FLAG(RCC_FLAG_IWDGRST)) {
+    int ok = KEPT == 0xA5A5A5A5 && __HAL_RCC_GET_FLAG(RCC_FLAG_PINRST) && !__HAL_RCC_GET_FLAG(RCC_FLAG_SFTRST)
+             && RCC->APB1ENR == 0 && RCC->AHB1ENR == 0x00100000;   /* clocks back to reset */
+    __HAL_RCC_CLEAR_RESET_FLAGS();
+    report(ok && !__HAL_RCC_GET_FLAG(RCC_FLAG_IWDGRST) ? 1 : 3);
+  }
+  KEPT = 0xA5A5A5A5;
+  __HAL_RCC_GPIOA_CLK_ENABLE(); __HAL_RCC_TIM2_CLK_ENABLE();
+  GPIOA->MODER |= 1 << 10;
+  hiwdg.Instance = IWDG;
+  hiwdg.Init.Prescaler = IWDG_PRESCALER_32;   /* 1 ms a count at 32 kHz */
+  hiwdg.Init.Reload = 250;
+  if (HAL_IWDG_Init(&hiwdg) != HAL_OK) report(2);
+  for (int i = 0; i < 5; ++i) { HAL_Delay(100); HAL_IWDG_Refresh(&hiwdg); }
+  for (;;) { }   /* no more refreshes: reset 251 ms later */
+}
+""".replace("KEPT", KEPT)
+
+
+def test_iwdg_resets_the_chip_and_the_firmware_sees_iwdgrstf(tmp_path):
+    board, result = run_hal(build_hal_elf(tmp_path, IWDG_MAIN, ("iwdg",)), 2)
+    assert result == 1, f"the firmware reported {result}"
+    assert board.resets == 1
+    assert 0.74 < board.cycles / 16e6 < 0.80   # 5 refreshes 100 ms apart, then 251 ms
+
+
+WWDG_MAIN = r"""
+WWDG_HandleTypeDef hwwdg;
+volatile int early;
+void HAL_WWDG_EarlyWakeupCallback(WWDG_HandleTypeDef *h) { early++; }
+void WWDG_IRQHandler(void) { HAL_WWDG_IRQHandler(&hwwdg); }
+int main(void) {
+  HAL_Init();
+  if (__HAL_RCC_GET_FLAG(RCC_FLAG_WWDGRST)) report(KEPT == 1 ? 1 : 3);
+  __HAL_RCC_WWDG_CLK_ENABLE();
+  HAL_NVIC_EnableIRQ(WWDG_IRQn);
+  hwwdg.Instance = WWDG;
+  hwwdg.Init.Prescaler = WWDG_PRESCALER_8;   /* 16 MHz / 4096 / 8: 2.048 ms a count */
+  hwwdg.Init.Window = 0x50;
+  hwwdg.Init.Counter = 0x7F;
+  hwwdg.Init.EWIMode = WWDG_EWI_ENABLE;
+  if (HAL_WWDG_Init(&hwwdg) != HAL_OK) report(2);
+  KEPT = 0;
+  for (;;) { if (early) KEPT = 1; }   /* never refreshed: EWI at 0x40, the reset at 0x3F */
+}
+""".replace("KEPT", KEPT)
+
+
+def test_wwdg_early_wakeup_then_reset_with_wwdgrstf(tmp_path):
+    board, result = run_hal(build_hal_elf(tmp_path, WWDG_MAIN, ("wwdg",)), 1)
+    assert result == 1, f"the firmware reported {result}"
+    assert board.resets == 1
+
+
+SOFT_MAIN = r"""
+int main(void) {
+  HAL_Init();
+  if (__HAL_RCC_GET_FLAG(RCC_FLAG_SFTRST)) report(KEPT == 7 && SysTick->CTRL == 7 && SCB->VTOR == 0 && NVIC->ISER[0] == 0 ? 1 : 3);
+  KEPT = 7;
+  HAL_Delay(10);
+  NVIC_SystemReset();
+}
+""".replace("KEPT", KEPT)
+
+
+def test_nvic_system_reset_restarts_the_firmware_with_sftrstf(tmp_path):
+    board, result = run_hal(build_hal_elf(tmp_path, SOFT_MAIN), 0.5)
+    assert result == 1, f"the firmware reported {result}"
+    assert board.resets == 1
