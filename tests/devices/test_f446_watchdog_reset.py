@@ -70,11 +70,21 @@ def test_wwdg_early_wakeup_then_reset_with_wwdgrstf(tmp_path):
 
 
 SOFT_MAIN = r"""
+volatile uint32_t updates;
+void TIM6_DAC_IRQHandler(void) { TIM6->SR = 0; updates++; }
 int main(void) {
   HAL_Init();
-  if (__HAL_RCC_GET_FLAG(RCC_FLAG_SFTRST)) report(KEPT == 7 && SysTick->CTRL == 7 && SCB->VTOR == 0 && NVIC->ISER[0] == 0 ? 1 : 3);
+  if (__HAL_RCC_GET_FLAG(RCC_FLAG_SFTRST)) {
+    __HAL_RCC_TIM6_CLK_ENABLE();
+    int timer_reset = TIM6->CR1 == 0 && TIM6->CNT == 0 && TIM6->ARR == 0xFFFF && TIM6->DIER == 0;
+    report(KEPT == 7 && SysTick->CTRL == 7 && SCB->VTOR == 0 && NVIC->ISER[1] == 0 && timer_reset ? 1 : 3);
+  }
   KEPT = 7;
+  __HAL_RCC_TIM6_CLK_ENABLE();            /* a timer interrupting at 16 kHz when the reset comes */
+  TIM6->ARR = 999; TIM6->DIER = TIM_DIER_UIE; TIM6->CR1 = TIM_CR1_CEN;
+  HAL_NVIC_EnableIRQ(TIM6_DAC_IRQn);
   HAL_Delay(10);
+  if (updates < 100) report(4);
   NVIC_SystemReset();
 }
 """.replace("KEPT", KEPT)

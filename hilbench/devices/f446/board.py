@@ -503,6 +503,9 @@ class Board:
         st.div0_trap = 0
         for k in range(len(wires.raise_ft)):
             wires.raise_ft[k] = -1
+        for k in range(len(wires.ft_sr)):   # the fast timers are Python's again (new, stopped)
+            wires.ft_sr[k] = wires.ft_uif[k] = wires.ft_uie[k] = 0
+        quadrature = [(g.index, g.quad_mask) for g in self.gpio if g.quad_mask]   # type: ignore[attr-defined]
         for k in range(len(wires.us)):
             wires.us[k].handed = 0
         self.scs.mpu.value[0x04] = 0
@@ -520,6 +523,9 @@ class Board:
         for name, (on_tx, on_tx_block) in listeners.items():
             self.usarts[name].on_tx, self.usarts[name].on_tx_block = on_tx, on_tx_block
         self.console.on_tx = self._console_tx
+        for port, mask in quadrature:   # the bench's wiring of a quadrature output stays
+            pins = [n for n in range(16) if mask >> n & 1]
+            self.gpio[port].wire_quadrature(pins[0], pins[1])   # type: ignore[attr-defined]
         self.flash_access_changed(0, False, False, False)
         self.fp_access_changed()
         rtc.clock_changed()

@@ -38,7 +38,6 @@ class ConsolePty:
 
     def __init__(self, board: "Board", announce: Callable[[str], None]) -> None:
         self.board = board
-        self.usart = board.console
         self.announce = announce
         self.master, self._slave = os.openpty()
         tty.setraw(self._slave)   # bytes as they are: no echo, no CR/LF translation
@@ -93,19 +92,19 @@ class ConsolePty:
             if exc.errno == errno.EIO:
                 return
             raise
-        char = self.usart.char_cycles()
+        char = self.board.console.char_cycles()
         if not data or char <= 0:
             return   # a USART with no baud rate hears nothing (as on the chip)
         board = self.board
         at = max(board.cycles, self._next_rx_cycle)
         for byte in data:
             at += char
-            board.events.schedule(at, lambda b=byte: self.usart.receive(b))
+            board.events.schedule(at, lambda b=byte: self.board.console.receive(b))
         self._next_rx_cycle = at
         self.typed += len(data)
 
     def _set_speed(self) -> None:
-        baud = self.usart.baud()
+        baud = self.board.console.baud()
         if baud <= 0:
             return
         best, constant = termios_speed(baud)
@@ -115,7 +114,7 @@ class ConsolePty:
         attrs[4] = attrs[5] = constant
         termios.tcsetattr(self._slave, termios.TCSANOW, attrs)
         self._baud = best
-        self.announce(f"console: {self.path} at {best} baud (the firmware's {self.usart.name} runs at {baud:.0f})")
+        self.announce(f"console: {self.path} at {best} baud (the firmware's {self.board.console.name} runs at {baud:.0f})")
 
     def close(self) -> None:
         self._flush()
