@@ -21,6 +21,8 @@
 
 from __future__ import annotations
 
+import importlib.util
+
 import collections
 import enum
 import json
@@ -224,6 +226,9 @@ class DaskEngine:
     def __init__(self, scheduler: str, connect_timeout_s: float = 10.0) -> None:
         if not scheduler:
             raise ConfigError("--engine dask: --scheduler tcp://HOST:PORT is required")
+        if importlib.util.find_spec("distributed") is None:   # refused before anything runs, not a traceback mid-run
+            raise ConfigError("--engine dask: the Dask distributed package is not installed "
+                              "(pip install 'hilbench[dask]')")
         self.scheduler = scheduler
         self.connect_timeout_s = connect_timeout_s
 
