@@ -111,7 +111,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--strict", action="store_true", help="--target f446: rule-check warnings (RM0390, the "
                      "datasheet) end the run as faults (sets f446.strict)")
     run.add_argument("--lenient", action="store_true", help="--target f446: an access to a register or feature the "
-                     "model does not implement (DMA, SPI...) is a warning, listed in the report (reads 0, writes "
+                     "model does not implement (SPI, I2C...) is a warning, listed in the report (reads 0, writes "
                      "ignored), instead of ending the run with a message naming it (sets f446.lenient)")
     run.add_argument("--loop", choices=("python", "compiled"), default=None,
                      help="who runs the lockstep tick loop: compiled (one C loop of plant, sensors, emulated MCU and "

@@ -6,8 +6,8 @@ here by `make -C firmware student-<shape>`, and small programs for the pathologi
 - USART IDLE (RM0390 27.6.1): HAL_UARTEx_ReceiveToIdle_IT hears `MPC start` and the run passes;
 - busy-wait and idle skipping: every idle-loop layout is skipped, with exactly the outcome of a
   run that skips nothing (the console bytes and the DAC writes at the same cycles);
-- unmodelled means loud: the ADC started by DMA stops the run at once naming DMA2's register,
-  PC and function; --lenient goes on with the warnings listed;
+- the ADC by DMA (DMA2 stream 0, circular) runs; an unmodelled register still stops the run at
+  once naming it, its PC and function;
 - a firmware writing DR without waiting for TXE is handled in the C hook, warned once with a count;
 - rule warnings are bounded (the same one at the same PC once, with a count; a cap on distinct ones).
 """
@@ -34,7 +34,7 @@ from hilbench.config import load_config  # noqa: E402
 from hilbench.devices.mcu.c_firmware import FIRMWARE_DIR  # noqa: E402
 from hilbench.devices.f446.board import Board  # noqa: E402
 from hilbench.devices.f446.elf import load_elf  # noqa: E402
-from hilbench.devices.f446.rules import MAX_WARNINGS, RuleChecker  # noqa: E402
+from hilbench.devices.f446.rules import MAX_WARNINGS, RuleChecker, UnmodelledAccess  # noqa: E402
 from hilbench.devices.f446.system import FirmwareFault  # noqa: E402
 from hilbench.devices.f446.usart import IDLE, RXNE  # noqa: E402
 from hilbench.record import MemoryRecorder  # noqa: E402
@@ -294,24 +294,30 @@ wait:
 
 # -- unmodelled means loud --
 
-def test_adc_started_by_dma_stops_the_run_at_once_naming_dma2(shapes, tmp_path):
-    out = tmp_path / "v.json"
-    code = main(["run", "--target", "f446", "--elf", str(shapes["adc_dma"]), "--no-log", "--duration", "1",
-                 "--json", str(out)])
-    verdict = json.loads(out.read_text())
-    assert code == 1 and verdict["status"] == "fault"
-    reason = verdict["reason"]
-    assert "DMA2_S0CR" in reason and "DMA2 is not modelled" in reason and "(HAL_DMA_Init)" in reason
-    assert "PC 0x0800" in reason and "--lenient" in reason
-
-
-def test_under_lenient_the_dma_firmware_runs_on_with_its_warnings_listed(shapes, config):
+def test_the_adc_by_dma_shape_runs_with_the_potentiometer_from_dma2(shapes, config):
     rec = MemoryRecorder()
-    result = run_scenario(with_elf(config, shapes["adc_dma"], lenient=True), target="f446", duration_s=0.15,
-                          recorders=[rec])
+    result = run_scenario(with_elf(config, shapes["adc_dma"]), target="f446", duration_s=0.15, recorders=[rec])
+    assert result.outcome.status == "completed", result.outcome.reason
     warnings = [e.message for e in rec.events if e.kind == "warning"]
-    assert any("DMA2_S0CR" in m for m in warnings) and any("DMA2_S0NDTR" in m for m in warnings)
-    assert result.outcome.status == "completed"
+    assert not any("DMA" in m or "unmodelled" in m for m in warnings), warnings
+
+
+def test_an_unmodelled_register_still_stops_the_run_naming_it(tmp_path):
+    code = "reset:\n" + USART2_SETUP + """
+  ldr r1, =0x40023830      @ RCC_AHB1ENR: DMA2
+  ldr r2, [r1]
+  orr r2, r2, #(1 << 22)
+  str r2, [r1]
+  ldr r1, =0x40026400      @ DMA2
+  .type poke, %function
+poke:
+  ldr r2, [r1, #0xd4]      @ past S7FCR: not a DMA register
+done:
+  b done
+"""
+    board = Board(load_elf(build_elf(tmp_path, code)), rules=RuleChecker())
+    with pytest.raises(UnmodelledAccess, match=r"DMA2\+0xd4 .*at PC 0x0800[0-9a-f]+ \(poke\).*--lenient"):
+        board.run_until(100_000)
 
 
 # -- pathological firmwares --

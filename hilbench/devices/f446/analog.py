@@ -22,6 +22,12 @@ T_STAB_S = 3e-6
 RC_SLOT = 3                      # the C read cache's slot for ADC1_SR (0-2: the USARTs' SR)
 RC_STAGES = 4                    # native.RC_STAGES
 NO_EXPIRY = 0xFFFF_FFFF_FFFF_FFFF
+# CR2.EXTSEL -> the regular group's external trigger (RM0390 13.13.3); the modelled ones are the
+# timers' TRGO; the capture/compare events and EXTI11 are not (said when selected).
+EXTSEL = ("TIM1_CC1", "TIM1_CC2", "TIM1_CC3", "TIM2_CC2", "TIM2_CC3", "TIM2_CC4", "TIM2_TRGO", "TIM3_CC1",
+          "TIM3_TRGO", "TIM4_CC4", "TIM5_CC1", "TIM5_CC2", "TIM5_CC3", "TIM8_CC1", "TIM8_TRGO", "EXTI11")
+MODELLED_TRIGGERS = frozenset(("TIM2_TRGO", "TIM3_TRGO"))
+CR2_DMA, CR2_DDS = 1 << 8, 1 << 9
 CHANNEL_PINS = {0: "PA0", 1: "PA1", 2: "PA2", 3: "PA3", 4: "PA4", 5: "PA5", 6: "PA6", 7: "PA7", 8: "PB0", 9: "PB1",
                 10: "PC0", 11: "PC1", 12: "PC2", 13: "PC3", 14: "PC4", 15: "PC5"}
 
@@ -53,6 +59,7 @@ class ADC(Peripheral):
         self.sample_event: Event | None = None
         self.done_event: Event | None = None
         self.sampled_code = 0
+        self._sampling: tuple[int, int, float] = (0, 12, 0.0)   # (channel, bits, cycle) of the conversion under way
         self.conversions = 0
         # Continuous conversion without interrupts or DMA runs "on paper": DR and EOC are computed
         # when read (no event every few microseconds), the same values the event-driven path gives.
@@ -61,6 +68,8 @@ class ADC(Peripheral):
         # SR's value handed to the C read cache (native/f446hooks.c) until Python may change it
         # (HAL_ADC_PollForConversion polls SR thousands of times a second); False: every read here.
         self.cache_sr = True
+        self.injected_event: Event | None = None
+        self.dma_ended = False                   # DDS = 0: the DMA took its last request (until CR2.DMA is set again)
 
     def _sequence(self) -> list[int]:
         v = self.value
@@ -96,7 +105,7 @@ class ADC(Peripheral):
         self.value[0x00] |= 1 << 4    # STRT
         self.position = 0
         cr2 = self.value[0x08]
-        if cr2 >> 1 & 1 and not cr2 >> 8 & 1 and not self.value[0x04] >> 5 & 1:
+        if cr2 >> 1 & 1 and not cr2 & CR2_DMA and not self.value[0x04] >> 5 & 1:
             self.lazy_start, self.lazy_read = float(board.cycles), 0
             return
         self._convert()
@@ -164,6 +173,8 @@ class ADC(Peripheral):
         wires.rc_gen[RC_SLOT] = wires.gen - 1
 
     def _convert(self) -> None:
+        """One conversion: a single event at its end, the voltage taken as it was at the end of the
+        sampling phase (the inputs keep their last change's cycle, so this is exact)."""
         board = self.board
         channel = self._sequence()[self.position]
         adcclk = self.common.adcclk_hz()
@@ -171,16 +182,17 @@ class ADC(Peripheral):
         sample = self._sample_cycles(channel)
         bits = RES_BITS[self.value[0x04] >> 24 & 3]
         now = board.cycles
-        self.sample_event = board.events.schedule(now + round(sample * per_adc), lambda: self._sample(channel, bits))
+        self._sampling = (channel, bits, now + round(sample * per_adc))
         self.done_event = board.events.schedule(now + round((sample + bits) * per_adc), self._done)
 
-    def _sample(self, channel: int, bits: int) -> None:
-        volts = self.board.analog_volts(channel, CHANNEL_PINS.get(channel), self.board.cycles)
+    def _sample(self, channel: int, bits: int, at_cycle: float) -> None:
+        volts = self.board.analog_volts(channel, CHANNEL_PINS.get(channel), at_cycle)
         vref = self.board.vref_volts
         full = (1 << bits) - 1
         self.sampled_code = min(max(round(volts / vref * full), 0), full)
 
     def _done(self) -> None:
+        self._sample(*self._sampling)
         self.conversions += 1
         code = self.sampled_code
         bits = RES_BITS[self.value[0x04] >> 24 & 3]
@@ -196,6 +208,11 @@ class ADC(Peripheral):
             sr |= 1 << 1                 # EOC
         self.value[0x00] = sr
         self._irq()
+        if self.value[0x08] & CR2_DMA and (self.value[0x08] & CR2_DDS or not self.dma_ended):
+            # each conversion's EOC is a request to DMA2 (stream 0 or 4, channel 0), whose DR read clears
+            # it; with DDS = 0 the requests end once a stream stopped taking them (its last transfer)
+            if not self.board.dma_request("ADC1"):
+                self.dma_ended = True
         if not last:
             self.position += 1
             self._convert()
@@ -207,7 +224,8 @@ class ADC(Peripheral):
 
     def _irq(self) -> None:
         sr, cr1 = self.value[0x00], self.value[0x04]
-        self.board.nvic.set_level(ADC_IRQ, bool(sr >> 1 & 1 and cr1 >> 5 & 1) or bool(sr >> 5 & 1 and cr1 >> 26 & 1))
+        self.board.nvic.set_level(ADC_IRQ, bool(sr >> 1 & 1 and cr1 >> 5 & 1) or bool(sr >> 5 & 1 and cr1 >> 26 & 1)
+                                  or bool(sr >> 2 & 1 and cr1 >> 7 & 1))
 
     def _stop(self) -> None:
         if self.lazy_start is not None:
@@ -239,6 +257,10 @@ class ADC(Peripheral):
             self.board.rules.violate(RuleId.UNMODELLED, "ADC1_CR1.EOCIE set while a continuous conversion runs: "
                                      "takes effect at the next SWSTART in the model")
         self.value[0x04] = value
+        if value & (1 << 6 | 1 << 10 | 1 << 11 | 1 << 12 | 1 << 22 | 1 << 23):
+            self.board.rules.violate(RuleId.UNMODELLED, f"ADC1_CR1 = {value:#x} at PC {self.board.pc_hex()}: the analog "
+                                     "watchdog (AWDEN, JAWDEN, AWDIE), JAUTO and discontinuous mode (DISCEN, JDISCEN) "
+                                     "are not modelled")
         self._irq()
 
     def write_CR2(self, value: int) -> None:
@@ -251,11 +273,77 @@ class ADC(Peripheral):
             self.adon_cycle = None
         elif self.lazy_start is not None and not value >> 1 & 1:
             self._stop()   # CONT cleared: the stream ends (the conversion under way is dropped)
-        if value >> 22 & 1 or value >> 28 & 3 or value >> 20 & 3 or value >> 8 & 1:
-            self.board.rules.violate(RuleId.UNMODELLED, f"ADC1_CR2 = {value:#x}: injected channels, external triggers "
-                                     "and DMA are not modelled")
+        if value & CR2_DMA and not old & CR2_DMA:
+            self.dma_ended = False
+        if value & 1 and value >> 20 & 3:
+            self.board.rules.violate(RuleId.UNMODELLED, f"ADC1_CR2.JEXTEN = {value >> 20 & 3} at PC "
+                                     f"{self.board.pc_hex()}: external triggers of the injected group are not "
+                                     "modelled (JSWSTART is)")
+        if value >> 22 & 1:
+            self._start_injected()
+        if value & 1 and value >> 28 & 3 and EXTSEL[value >> 24 & 15] not in MODELLED_TRIGGERS:
+            # looked at with ADON (HAL_ADC_Init passes through other EXTSEL values on its way)
+            self.board.rules.violate(RuleId.UNMODELLED, f"ADC1_CR2.EXTSEL = {value >> 24 & 15} "
+                                     f"({EXTSEL[value >> 24 & 15]}) at PC {self.board.pc_hex()}: this external "
+                                     f"trigger is not modelled (only {', '.join(sorted(MODELLED_TRIGGERS))})")
         if value >> 30 & 1:
             self._start()
+
+    # -- the injected group (RM0390 13.3.8): JSQR, JDRx, JOFRx, JEOC --
+
+    def _injected_sequence(self) -> list[int]:
+        jsqr = self.value[0x38]
+        length = (jsqr >> 20 & 3) + 1
+        return [(jsqr >> 5 * i) & 31 for i in range(4 - length, 4)]   # JSQ(4-JL)..JSQ4
+
+    def _start_injected(self) -> None:
+        """JSWSTART: the injected channels one after the other, each into JDRx less its JOFRx, JEOC at
+        the end (with JEOCIE the ADC interrupt). The model converts them beside a regular conversion
+        under way instead of suspending it."""
+        board = self.board
+        if not self.value[0x08] & 1:
+            board.rules.violate(RuleId.USAGE, f"ADC1_CR2.JSWSTART with ADON = 0 at PC {board.pc_hex()}: ignored")
+            return
+        self.value[0x00] |= 1 << 3    # JSTRT
+        per_adc = board.rcc.tree.hclk_hz / self.common.adcclk_hz()
+        bits = RES_BITS[self.value[0x04] >> 24 & 3]
+        at = float(board.cycles)
+        results = []
+        for rank, channel in enumerate(self._injected_sequence()):
+            sample_at = at + self._sample_cycles(channel) * per_adc
+            at = sample_at + bits * per_adc
+            results.append((rank, channel, sample_at))
+        self.injected_event = board.events.schedule(round(at), lambda: self._injected_done(results, bits))
+
+    def _injected_done(self, results: list[tuple[int, int, float]], bits: int) -> None:
+        full = (1 << bits) - 1
+        for rank, channel, sample_at in results:
+            volts = self.board.analog_volts(channel, CHANNEL_PINS.get(channel), sample_at)
+            code = min(max(round(volts / self.board.vref_volts * full), 0), full) - (self.value[0x14 + 4 * rank] & 0xFFF)
+            if self.value[0x08] >> 11 & 1:
+                code <<= 15 - bits                        # left: the sign in bit 15 (RM0390 13.8)
+            self.value[0x3C + 4 * rank] = code & 0xFFFF   # negative when the offset is larger: sign-extended
+        self.value[0x00] |= 1 << 2    # JEOC
+        self._irq()
+
+    def write_JDR1(self, value: int) -> None:
+        pass   # read-only
+
+    write_JDR2 = write_JDR3 = write_JDR4 = write_JDR1
+
+    def external_trigger(self, source: str) -> None:
+        """A trigger event (a timer's TRGO pulse): starts the regular group if EXTEN selects it (any edge:
+        TRGO is a pulse, so rising, falling and both each start one conversion sequence)."""
+        cr2 = self.value[0x08]
+        if cr2 >> 28 & 3 and cr2 & 1 and EXTSEL[cr2 >> 24 & 15] == source and not (
+                self.done_event is not None and self.done_event.alive):   # a trigger mid-conversion is ignored
+            self._start()
+
+
+# DAC_CR.TSELx -> the channel's trigger (RM0390 14.5.1); 7 is the software trigger.
+DAC_IRQ = 54   # TIM6_DAC: the DAC's underrun shares TIM6's line
+DAC_TSEL = ("TIM6", "TIM8", "TIM7", "TIM5", "TIM2", "TIM4", "EXTI9", "SWTRIG")
+MODELLED_DAC_TRIGGERS = frozenset(("TIM6", "TIM7", "TIM5", "TIM2", "TIM4", "SWTRIG"))
 
 
 class DAC(Peripheral):
@@ -269,6 +357,10 @@ class DAC(Peripheral):
         super().__init__(board, base)
         self.dhr = [0, 0]
         self.writes = 0
+        self.dma_waiting = [False, False]   # a DMA request out, its DHR write not come yet
+
+    def write_SR(self, value: int) -> None:   # DMAUDRx: rc_w1
+        self.value[0x34] &= ~(value & (1 << 13 | 1 << 29))
 
     def volts(self, channel: int) -> float:
         """The channel's output pin voltage (0 V while the channel is off)."""
@@ -278,6 +370,7 @@ class DAC(Peripheral):
 
     def _held(self, channel: int, code: int) -> None:
         self.dhr[channel] = code & 0xFFF
+        self.dma_waiting[channel] = False
         self.writes += 1
         if not self.value[0x00] >> (16 * channel + 2) & 1:   # TEN = 0: DOR follows DHR
             self.value[0x2C + 4 * channel] = self.dhr[channel]
@@ -285,13 +378,33 @@ class DAC(Peripheral):
 
     def write_CR(self, value: int) -> None:
         self.value[0x00] = value & 0x3FFF_3FFF
-        if value & (1 << 6 | 1 << 7 | 1 << 12 | 1 << 13 | 1 << 22 | 1 << 23 | 1 << 28 | 1 << 29):
-            self.board.rules.violate(RuleId.UNMODELLED, f"DAC_CR = {value:#x}: wave generation and DMA not modelled")
+        if value & (1 << 6 | 1 << 7 | 1 << 22 | 1 << 23):
+            self.board.rules.violate(RuleId.UNMODELLED, f"DAC_CR = {value:#x} at PC {self.board.pc_hex()}: wave "
+                                     "generation (WAVEx, noise and triangle) is not modelled")
         for ch in (0, 1):
-            if self.value[0x00] >> (16 * ch + 2) & 1 and (self.value[0x00] >> (16 * ch + 3) & 7) != 7:
-                self.board.rules.violate(RuleId.UNMODELLED, f"DAC channel {ch + 1}: timer trigger (TSEL) not modelled,"
-                                         " only the software trigger")
+            cr = self.value[0x00] >> 16 * ch
+            if cr >> 2 & 1 and DAC_TSEL[cr >> 3 & 7] not in MODELLED_DAC_TRIGGERS:
+                self.board.rules.violate(RuleId.UNMODELLED, f"DAC channel {ch + 1}: trigger TSEL{ch + 1} = "
+                                         f"{cr >> 3 & 7} ({DAC_TSEL[cr >> 3 & 7]}) is not modelled (only the "
+                                         "timers' TRGO and the software trigger)")
         self.board.dac_written(0)
+
+    def timer_trigger(self, timer: str) -> None:
+        """A timer's TRGO: each channel with TEN and TSEL selecting it loads DOR from DHR, and with
+        DMAENx asks the DMA for the next value (RM0390 14.3.8: the request follows the transfer)."""
+        for ch in (0, 1):
+            cr = self.value[0x00] >> 16 * ch
+            if cr & 1 and cr >> 2 & 1 and DAC_TSEL[cr >> 3 & 7] == timer:
+                self.value[0x2C + 4 * ch] = self.dhr[ch]
+                self.board.dac_written(ch)
+                if cr >> 12 & 1:
+                    if self.dma_waiting[ch]:
+                        # the last request not served before this trigger: DMA underrun (RM0390 14.3.9)
+                        self.value[0x34] |= 1 << (13 + 16 * ch)
+                        if cr >> 13 & 1:
+                            self.board.nvic.pend(16 + DAC_IRQ)
+                    self.dma_waiting[ch] = True
+                    self.board.dma_request(f"DAC{ch + 1}")
 
     def write_SWTRIGR(self, value: int) -> None:
         for ch in (0, 1):

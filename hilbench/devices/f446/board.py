@@ -30,11 +30,12 @@ from hilbench.core.errors import FirmwareError
 from hilbench.devices.f446.analog import ADC, DAC, ADCCommon
 from hilbench.devices.f446.bus import Bus
 from hilbench.devices.f446.clocks import FLASH, PWR, RCC, ClockTree
+from hilbench.devices.f446.dma import DMA
 from hilbench.devices.f446.elf import FirmwareImage
 from hilbench.devices.f446.events import EventQueue
 from hilbench.devices.f446.gpio import EXTI, GPIO, SYSCFG, parse_pin
 from hilbench.devices.f446.probe import BoardProbe
-from hilbench.devices.f446.platform import (BASE, FLASH_BASE, FLASH_SIZE, IRQ, PERIPH_BASE, PERIPH_BB, PERIPH_SIZE,
+from hilbench.devices.f446.platform import (BASE, DMA_CLOCK_BIT, FLASH_BASE, FLASH_SIZE, IRQ, PERIPH_BASE, PERIPH_BB, PERIPH_SIZE,
                                         PPB_BASE, PPB_SIZE, SRAM_BASE, SRAM_BB, SRAM_SIZE, SYSMEM_BASE,
                                         SYSMEM_SIZE)
 from hilbench.devices.f446.rules import RuleChecker, RuleId
@@ -103,6 +104,7 @@ class Board:
         self.rcc: RCC = attach(RCC(self, BASE["RCC"], hse_hz))   # type: ignore[assignment]
         self.pwr: PWR = attach(PWR(self, BASE["PWR"]))   # type: ignore[assignment]
         self.flash: FLASH = attach(FLASH(self, BASE["FLASH"]))   # type: ignore[assignment]
+        self._cc_timers: list[Timer] = []   # the timers with capture/compare channels (set below)
         self.gpio = [attach(GPIO(self, BASE[f"GPIO{p}"], f"GPIO{p}", i)) for i, p in enumerate("ABC")]
         self.syscfg: SYSCFG = attach(SYSCFG(self, BASE["SYSCFG"]))   # type: ignore[assignment]
         self.exti: EXTI = attach(EXTI(self, BASE["EXTI"]))   # type: ignore[assignment]
@@ -111,6 +113,7 @@ class Board:
                        for name, bit, bits, basic in (
                            ("TIM2", 0, 32, False), ("TIM3", 1, 16, False), ("TIM4", 2, 16, False),
                            ("TIM5", 3, 32, False), ("TIM6", 4, 16, True), ("TIM7", 5, 16, True))}
+        self._cc_timers = [t for t in self.timers.values() if not t.basic]   # type: ignore[attr-defined]
         adc_common = attach(ADCCommon(self, BASE["ADC_COMMON"]))
         self.adc: ADC = attach(ADC(self, BASE["ADC1"], adc_common))   # type: ignore[arg-type,assignment]
         self.dac: DAC = attach(DAC(self, BASE["DAC"]))   # type: ignore[assignment]
@@ -119,6 +122,7 @@ class Board:
                        for slot, (name, apb, bit) in enumerate((("USART1", 2, 4), ("USART2", 1, 17),
                                                                 ("USART6", 2, 5)))}
         self._usart_list = list(self.usarts.values())
+        self.dmas = [attach(DMA(self, BASE[name], name, DMA_CLOCK_BIT[name])) for name in ("DMA1", "DMA2")]
         self.console = self.usarts[console_usart]
         self.console.on_tx = self._console_tx
         self.encoder_timer: Timer = self.timers[encoder_timer]   # type: ignore[assignment]
@@ -398,6 +402,46 @@ class Board:
             self.rules.violate(RuleId.USAGE, f"ADC1 converts IN{channel}" + (f" ({pin})" if pin else " (internal)")
                                + ": nothing is wired to it in the bench; it reads 0 V")
         return 0.0
+
+    # -- the wiring between peripherals: DMA requests and timer triggers --
+
+    def dma_request(self, source: str) -> bool:
+        """A peripheral's DMA request (`USART2_TX`, `ADC1`, `DAC1`, `TIM6_UP`, ...): True if an enabled
+        stream of DMA1 or DMA2 selects it."""
+        taken = False
+        for dma in self.dmas:
+            taken = dma.request(source) or taken
+        return taken
+
+    def dma_stream_enabled(self, source: str) -> None:
+        """A stream selecting `source` was enabled: a request that is a level (a USART's TXE) is seen now."""
+        usart = self.usarts.get(source.rsplit("_", 1)[0])
+        if usart is not None and source.endswith("_TX"):
+            usart.dma_tx_check()
+
+    def af_level(self, port: int, pin: int, af: int) -> bool | None:
+        """The level a peripheral drives on a pin in alternate-function mode (a timer's OCx), None if none does."""
+        name = f"P{'ABCDEFGH'[port]}{pin}"
+        for timer in self._cc_timers:
+            if timer.value[0x20]:   # some CCxE set
+                level = timer.af_level(name, af)
+                if level is not None:
+                    return level
+        return None
+
+    def af_edge(self, port: int, pin: int, af: int, level: bool) -> None:
+        """A level change on a pin in alternate-function mode: a timer's input capture."""
+        name = f"P{'ABCDEFGH'[port]}{pin}"
+        for timer in self._cc_timers:
+            if timer.value[0x20]:
+                timer.pin_edge(name, af, level)
+
+    def timer_trgo(self, timer: str) -> None:
+        """A timer's TRGO pulse (CR2.MMS): to the ADC's and the DAC's external triggers."""
+        self.adc.external_trigger(f"{timer}_TRGO")
+        self.dac.timer_trigger(timer)
+        for slave in self._cc_timers:
+            slave.slave_trigger(timer)
 
     def dac_written(self, channel: int) -> None:
         if channel == self.dac_channel and self.on_dac_written is not None:

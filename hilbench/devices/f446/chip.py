@@ -26,6 +26,23 @@ class Chip(Protocol):
     wires: Any         # the peripheral fast paths in C (native.py Wires)
     rcc: Any
     uc: Any
+    bus: Any           # bus.py Bus (the DMA's AHB master reaches the peripherals through it)
+
+    def cycles_now(self) -> int:
+        """The clock as the running instruction sees it."""
+        ...
+
+    def dma_request(self, source: str) -> bool:
+        """A peripheral's DMA request; True if a stream serves it."""
+        ...
+
+    def dma_stream_enabled(self, source: str) -> None:
+        """A DMA stream selecting `source` was enabled."""
+        ...
+
+    def timer_trgo(self, timer: str) -> None:
+        """A timer's trigger output pulsed."""
+        ...
 
     def pc_hex(self) -> str:
         """The program counter, for messages."""

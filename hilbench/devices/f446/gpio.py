@@ -37,6 +37,7 @@ class GPIO(Peripheral):
         self.bench_pull_up = 0       # pins the bench side pulls up
         self.bench_low = 0           # pins the bench side drives low
         self.quad_mask = 0           # the quadrature output's pins (their ODR bits are C's)
+        self.edges = [0] * 16        # level changes of each pin since reset (a PWM's or a toggle's count)
         self._levels = self.levels()
 
     # -- the quadrature output (C fast path) --
@@ -85,7 +86,11 @@ class GPIO(Peripheral):
         out = 0
         for pin in range(16):
             bit = 1 << pin
-            if moder >> 2 * pin & 3 == 1 and (not otyper & bit or not odr & bit):
+            mode = moder >> 2 * pin & 3
+            driven = self.board.af_level(self.index, pin, self.af(pin)) if mode == 2 else None
+            if driven is not None and (not otyper & bit or not driven):
+                level = driven    # a peripheral's output (a timer channel) in alternate-function mode
+            elif mode == 1 and (not otyper & bit or not odr & bit):
                 level = bool(odr & bit)
             elif self.bench_low & bit:
                 level = False
@@ -102,9 +107,13 @@ class GPIO(Peripheral):
         if diff:
             self.board.pin_changed(self.index, new)
             exti = self.board.exti
+            moder = self.value[0x00]
             for pin in range(16):
                 if diff >> pin & 1:
+                    self.edges[pin] += 1
                     exti.pin_changed(self.index, pin, bool(new >> pin & 1))
+                    if moder >> 2 * pin & 3 == 2:
+                        self.board.af_edge(self.index, pin, self.af(pin), bool(new >> pin & 1))
 
     def set_bench(self, pull_up: int | None = None, low: int | None = None) -> None:
         if pull_up is not None:
@@ -148,10 +157,12 @@ class GPIO(Peripheral):
     def write_AFRL(self, value: int) -> None:
         self.value[0x20] = value
         self.board.gpio_version += 1
+        self._changed()
 
     def write_AFRH(self, value: int) -> None:
         self.value[0x24] = value
         self.board.gpio_version += 1
+        self._changed()
 
     def write_OTYPER(self, value: int) -> None:
         self.value[0x04] = value & 0xFFFF

@@ -53,3 +53,10 @@ BASE: dict[str, int] = {name: base for base, _, name in F446_MAP}
 # NVIC interrupt numbers (position in the vector table minus 16) of the modelled peripherals.
 IRQ: dict[str, int] = {"TIM2": 28, "TIM3": 29, "TIM4": 30, "TIM5": 50, "TIM6": 54, "TIM7": 55,
                        "USART1": 37, "USART2": 38, "USART6": 71}
+# The DMA streams' interrupts (RM0390 table 38): DMA1 streams 0-6 are 11-17 and stream 7 is 47;
+# DMA2 streams 0-4 are 56-60 and streams 5-7 are 68-70.
+IRQ.update({f"DMA1_Stream{n}": 11 + n for n in range(7)})
+IRQ["DMA1_Stream7"] = 47
+IRQ.update({f"DMA2_Stream{n}": (56 + n if n < 5 else 63 + n) for n in range(8)})
+# The DMA controllers' RCC_AHB1ENR enable bits.
+DMA_CLOCK_BIT: dict[str, int] = {"DMA1": 21, "DMA2": 22}

@@ -20,6 +20,13 @@ from hilbench.devices.f446.bus import Peripheral, Reg
 from hilbench.devices.f446.events import Event
 from hilbench.devices.f446.rules import RuleId
 
+MMS_RESET, MMS_UPDATE = 0, 2   # CR2.MMS: TRGO from UG, from every update event
+SMS_RESET, SMS_GATED, SMS_TRIGGER, SMS_EXTERNAL = 4, 5, 6, 7   # SMCR.SMS slave modes
+# SMCR.TS = ITR0..ITR3: the master timer of each slave (RM0390 table 96, "TIMx internal trigger connection")
+ITR = {"TIM2": ("TIM1", "TIM8", "TIM3", "TIM4"), "TIM3": ("TIM1", "TIM2", "TIM5", "TIM4"),
+       "TIM4": ("TIM1", "TIM2", "TIM3", "TIM8"), "TIM5": ("TIM2", "TIM3", "TIM4", "TIM8")}
+
+UDE = 1 << 8                   # DIER: the update event is a DMA request (TIMx_UP)
 FAST_RAISE_SLOTS = (3, 4)   # raise slots of the C hook for the fast timers (0-2 USARTs, 7 SysTick)
 
 # Encoder inputs: the timer's CH1/CH2 pins and their AF number.
@@ -27,6 +34,19 @@ ENCODER_ROUTES = {"TIM2": ({"PA0": 1, "PA5": 1, "PA15": 1}, {"PA1": 1, "PB3": 1}
                   "TIM3": ({"PA6": 2, "PB4": 2, "PC6": 2}, {"PA7": 2, "PB5": 2, "PC7": 2}),
                   "TIM4": ({"PB6": 2}, {"PB7": 2}),
                   "TIM5": ({"PA0": 2}, {"PA1": 2})}
+
+
+# Each channel's pins and their AF number (datasheet DS10693 table 11), for the output compare and
+# input capture (CH1..CH4).
+CHANNEL_ROUTES: dict[str, tuple[dict[str, int], ...]] = {
+    "TIM2": ({"PA0": 1, "PA5": 1, "PA15": 1}, {"PA1": 1, "PB3": 1}, {"PA2": 1, "PB10": 1}, {"PA3": 1, "PB11": 1}),
+    "TIM3": ({"PA6": 2, "PB4": 2, "PC6": 2}, {"PA7": 2, "PB5": 2, "PC7": 2}, {"PB0": 2, "PC8": 2},
+             {"PB1": 2, "PC9": 2}),
+    "TIM4": ({"PB6": 2}, {"PB7": 2}, {"PB8": 2}, {"PB9": 2}),
+    "TIM5": ({"PA0": 2}, {"PA1": 2}, {"PA2": 2}, {"PA3": 2}),
+}
+# CCMRx.OCxM
+OC_FROZEN, OC_ACTIVE, OC_INACTIVE, OC_TOGGLE, OC_FORCE_LOW, OC_FORCE_HIGH, OC_PWM1, OC_PWM2 = range(8)
 
 
 class Timer(Peripheral):
@@ -42,6 +62,10 @@ class Timer(Peripheral):
                      Reg(0x38, "CCR2"), Reg(0x3C, "CCR3"), Reg(0x40, "CCR4"), Reg(0x48, "DCR"), Reg(0x4C, "DMAR")]
             if name in ("TIM2", "TIM5"):
                 regs.append(Reg(0x50, "OR"))
+        else:
+            # reserved in TIM6/TIM7 (RM0390 19.4.9), reads 0 on the chip: HAL_TIMEx_MasterConfigSynchronization
+            # reads it for every timer
+            regs.append(Reg(0x08, "SMCR"))
         self.regs = tuple(regs)
         self.clock = ("APB1ENR", clock_bit)
         super().__init__(board, base, name)
@@ -55,6 +79,10 @@ class Timer(Peripheral):
         self.wired_pins: tuple[str, str] | None = None
         self._routed_at, self._routed_ok = -1, False
         self.fast: int | None = None              # index of the C fast timer slot while handed over
+        self.oc_ref = [False] * 4                 # OCxREF of each channel
+        self.ccr_active = [0] * 4                 # the compare values in use (CCRx, or its preload at the update)
+        self.cc_events: list[Event | None] = [None] * 4
+        self.toggles = [0] * 4                    # OCxREF changes per channel (a pin's edges when routed)
         self._fast_period = self._fast_updates = 0
 
     # -- the C fast path --
@@ -76,6 +104,10 @@ class Timer(Peripheral):
         cr1 = self.value[0x00]
         if cr1 & 0b1010 or self.value[0x28] != self.psc_active or self.value[0x2C] != self.arr_active:
             return False
+        if self.value[0x04] >> 4 & 7 == MMS_UPDATE or self.value[0x0C] & UDE:
+            return False   # its updates are a trigger output or a DMA request: each an event in Python
+        if any(self._compare_live(ch) for ch in range(4)):
+            return False   # compare matches and outputs are events in Python
         tree = self.board.rcc.tree
         ticks = (self.arr_active + 1) * (self.psc_active + 1) * tree.hclk_hz
         if ticks % tree.tim_apb1_hz:
@@ -133,7 +165,8 @@ class Timer(Peripheral):
         return bool(self.value[0x00] & 1)
 
     def counting_clock(self) -> bool:
-        return self.enabled() and not self.encoder_mode()
+        """The counter counts the timer clock (not the encoder's edges, not a master's TRGO pulses)."""
+        return self.enabled() and not self.encoder_mode() and self.sms() != SMS_EXTERNAL
 
     # -- internal counter --
 
@@ -144,7 +177,7 @@ class Timer(Peripheral):
     def cnt_now(self) -> int:
         if self.encoder_mode():
             return self._encoder_unwrapped() % (self.arr_active + 1) if self.enabled() else self.cnt0
-        if not self.enabled():
+        if not self.enabled() or self.sms() == SMS_EXTERNAL:
             return self.cnt0
         return (self.cnt0 + self._steps(self.board.cycles)) % (self.arr_active + 1)
 
@@ -163,6 +196,7 @@ class Timer(Peripheral):
         if self.update_event is not None:
             self.update_event.cancel()
             self.update_event = None
+        self._schedule_compares()
         if not self.counting_clock():
             return
         tree = self.board.rcc.tree
@@ -179,6 +213,7 @@ class Timer(Peripheral):
         self.update_event = None
         self.cnt0, self.c0 = 0, self.board.cycles
         self._update_event(from_ug=False)
+        self._restart_refs()
         if self.value[0x00] >> 3 & 1:    # OPM: the counter stops at the update event
             self.value[0x00] &= ~1
         self._schedule()
@@ -189,6 +224,14 @@ class Timer(Peripheral):
             return
         self.psc_active = self.value[0x28]
         self.arr_active = self.value[0x2C]
+        if not self.basic:
+            for ch in range(4):
+                self.ccr_active[ch] = self.value[0x34 + 4 * ch]
+        mms = self.value[0x04] >> 4 & 7
+        if mms == MMS_UPDATE or mms == MMS_RESET and from_ug:
+            self.board.timer_trgo(self.name)
+        if self.value[0x0C] & UDE:
+            self.board.dma_request(f"{self.name}_UP")
         if not (from_ug and cr1 >> 2 & 1):   # URS: UG does not set UIF
             self.value[0x10] |= 1
             self._irq()
@@ -200,6 +243,189 @@ class Timer(Peripheral):
     def clock_changed(self) -> None:
         if self.counting_clock():
             self._rebase()
+
+    # -- capture/compare (RM0390 18.3.7-18.3.11): output compare, PWM, input capture --
+
+    def _ccmr(self, ch: int) -> int:
+        return self.value[0x18 + 4 * (ch // 2)] >> 8 * (ch % 2) & 0xFF
+
+    def oc_mode(self, ch: int) -> int:
+        return self._ccmr(ch) >> 4 & 7
+
+    def is_output(self, ch: int) -> bool:
+        return not self.basic and self._ccmr(ch) & 3 == 0
+
+    def _compare_live(self, ch: int) -> bool:
+        """The channel's compare matches matter: an output mode that acts on them, or CCxIE/CCxDE."""
+        if not self.is_output(ch):
+            return False
+        return self.oc_mode(ch) in (OC_ACTIVE, OC_INACTIVE, OC_TOGGLE, OC_PWM1, OC_PWM2) or bool(
+            self.value[0x0C] >> (ch + 1) & 1)
+
+    def _step_cycle(self, k: int) -> int:
+        tree = self.board.rcc.tree
+        return self.c0 + -(-k * (self.psc_active + 1) * tree.hclk_hz // tree.tim_apb1_hz)
+
+    def _schedule_compares(self) -> None:
+        for ch in range(4):
+            event = self.cc_events[ch]
+            if event is not None:
+                event.cancel()
+                self.cc_events[ch] = None
+        if self.basic or not self.counting_clock():
+            return
+        now = self.board.cycles
+        modulus = self.arr_active + 1
+        done = self._steps(now)
+        for ch in range(4):
+            if not self._compare_live(ch):
+                continue
+            target = self.ccr_active[ch]
+            if target > self.arr_active:
+                continue   # never matches (PWM mode 1: always active)
+            k = (target - self.cnt0) % modulus   # the first step after `done` where CNT = CCRx
+            if k <= done:
+                k += ((done - k) // modulus + 1) * modulus
+            self.cc_events[ch] = self.board.events.schedule(max(now, self._step_cycle(k)),
+                                                            lambda ch=ch: self._compare_match(ch))
+
+    def _compare_match(self, ch: int) -> None:
+        """CNT reached CCRx: CCxIF, the output mode's action on OCxREF, the next match a period on."""
+        self.cc_events[ch] = None
+        self.value[0x10] |= 1 << (ch + 1)
+        mode = self.oc_mode(ch)
+        if mode == OC_ACTIVE:
+            self._set_ref(ch, True)
+        elif mode == OC_INACTIVE:
+            self._set_ref(ch, False)
+        elif mode == OC_TOGGLE:
+            self._set_ref(ch, not self.oc_ref[ch])
+        elif mode in (OC_PWM1, OC_PWM2):
+            self._set_ref(ch, mode == OC_PWM2)   # from CNT = CCRx on: PWM1 inactive, PWM2 active
+        self._irq()
+        if self.counting_clock() and self._compare_live(ch):   # the same CNT a period on (an update reschedules)
+            k = self._steps(self.board.cycles) + self.arr_active + 1
+            self.cc_events[ch] = self.board.events.schedule(self._step_cycle(k), lambda: self._compare_match(ch))
+
+    def _restart_refs(self) -> None:
+        """The counter restarted at 0 (an update): PWM mode 1 is active while CNT < CCRx, mode 2 inactive."""
+        for ch in range(4):
+            if self.is_output(ch) and self.oc_mode(ch) in (OC_PWM1, OC_PWM2):
+                active = self.ccr_active[ch] > 0
+                self._set_ref(ch, active if self.oc_mode(ch) == OC_PWM1 else not active)
+
+    def _set_ref(self, ch: int, level: bool) -> None:
+        if self.oc_ref[ch] == level:
+            return
+        self.oc_ref[ch] = level
+        self.toggles[ch] += 1
+        self._output_changed(ch)
+
+    def channel_output(self, ch: int) -> bool | None:
+        """OCx's level as the pin sees it (OCxREF ^ CCxP while CCxE), None while the channel drives nothing."""
+        if not self.is_output(ch):
+            return None
+        ccer = self.value[0x20] >> 4 * ch
+        if not ccer & 1:
+            return None
+        return self.oc_ref[ch] != bool(ccer >> 1 & 1)
+
+    def _output_changed(self, ch: int) -> None:
+        from hilbench.devices.f446.gpio import parse_pin
+        for pin, af in CHANNEL_ROUTES.get(self.name, ({}, {}, {}, {}))[ch].items():
+            port, n = parse_pin(pin)
+            if port < len(self.board.gpio):
+                gpio = self.board.gpio[port]
+                if gpio.mode(n) == 2 and gpio.af(n) == af:
+                    gpio._changed()
+
+    def af_level(self, pin: str, af: int) -> bool | None:
+        """The level this timer drives on `pin` in AF mode `af` (None: not one of its outputs)."""
+        for ch, routes in enumerate(CHANNEL_ROUTES.get(self.name, ())):
+            if routes.get(pin) == af:
+                return self.channel_output(ch)
+        return None
+
+    def pin_edge(self, pin: str, af: int, level: bool) -> None:
+        """A level change on `pin` routed to this timer in AF mode: input capture on its channel."""
+        for ch, routes in enumerate(CHANNEL_ROUTES.get(self.name, ())):
+            if routes.get(pin) != af or self._ccmr(ch) & 3 != 1:   # CCxS = 01: ICx on TIx
+                continue
+            ccer = self.value[0x20] >> 4 * ch
+            if not ccer & 1:
+                continue
+            polarity = (ccer >> 1 & 1) | (ccer >> 3 & 1) << 1      # CCxNP:CCxP
+            if not (polarity == 3 or level == (polarity == 0)):
+                continue
+            if self.value[0x10] >> (ch + 1) & 1:
+                self.value[0x10] |= 1 << (ch + 9)                  # CCxOF: the last capture was not read
+            self.value[0x34 + 4 * ch] = self.cnt_now()
+            self.value[0x10] |= 1 << (ch + 1)
+            self._irq()
+
+    def read_CCR1(self) -> int:
+        return self._read_ccr(0)
+
+    def read_CCR2(self) -> int:
+        return self._read_ccr(1)
+
+    def read_CCR3(self) -> int:
+        return self._read_ccr(2)
+
+    def read_CCR4(self) -> int:
+        return self._read_ccr(3)
+
+    def _read_ccr(self, ch: int) -> int:
+        if not self.is_output(ch):
+            self.value[0x10] &= ~(1 << (ch + 1))   # reading a capture clears CCxIF
+            self._irq()
+        return self.value[0x34 + 4 * ch]
+
+    def write_CCR1(self, value: int) -> None:
+        self._write_ccr(0, value)
+
+    def write_CCR2(self, value: int) -> None:
+        self._write_ccr(1, value)
+
+    def write_CCR3(self, value: int) -> None:
+        self._write_ccr(2, value)
+
+    def write_CCR4(self, value: int) -> None:
+        self._write_ccr(3, value)
+
+    def _write_ccr(self, ch: int, value: int) -> None:
+        self.value[0x34 + 4 * ch] = value & self.top
+        if not self._ccmr(ch) >> 3 & 1:   # OCxPE = 0: the new value is used at once
+            self.ccr_active[ch] = value & self.top
+            self._schedule()
+
+    def write_CCMR1(self, value: int) -> None:
+        self._write_ccmr(0x18, value)
+
+    def write_CCMR2(self, value: int) -> None:
+        self._write_ccmr(0x1C, value)
+
+    def _write_ccmr(self, offset: int, value: int) -> None:
+        self.value[offset] = value & 0xFFFF
+        for ch in ((0, 1) if offset == 0x18 else (2, 3)):
+            ccmr = self._ccmr(ch)
+            if ccmr & 3 == 0:
+                if ccmr >> 7 & 1 or ccmr >> 2 & 1:
+                    self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_CCMR{offset // 4 - 5} = {value:#x} at PC "
+                                             f"{self.board.pc_hex()}: OCxCE (clear on ETRF) and OCxFE (fast enable) "
+                                             "are not modelled")
+                mode = ccmr >> 4 & 7
+                if mode == OC_FORCE_LOW:
+                    self._set_ref(ch, False)
+                elif mode == OC_FORCE_HIGH:
+                    self._set_ref(ch, True)
+                elif mode == OC_FROZEN:
+                    pass
+            elif ccmr & 3 != 1:
+                self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_CCMR{offset // 4 - 5} = {value:#x} at PC "
+                                         f"{self.board.pc_hex()}: channel {ch + 1} captures TI{2 - ch % 2 + 2 * (ch // 2)}"
+                                         " or TRC (CCxS = 10/11): only direct input capture (CCxS = 01) is modelled")
+        self._schedule()
 
     # -- encoder --
 
@@ -282,16 +508,59 @@ class Timer(Peripheral):
                                      "the encoder does not reach it")
 
     def write_SMCR(self, value: int) -> None:
+        if self.basic:
+            if value:
+                self.board.rules.violate(RuleId.USAGE, f"{self.name}+0x8 written ({value:#x}) at PC "
+                                         f"{self.board.pc_hex()}: reserved in a basic timer (no slave mode), ignored")
+            return
         self._rebase()
         self.value[0x08] = value & 0xFFF7
-        if value & 7 not in (0, 1, 2, 3):
-            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_SMCR.SMS = {value & 7}: slave mode not modelled")
+        sms, ts = value & 7, value >> 4 & 7
+        if sms == SMS_GATED or sms in (SMS_RESET, SMS_TRIGGER, SMS_EXTERNAL) and ts > 3 or value & 0xFF00:
+            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_SMCR = {value:#x} (SMS = {sms}, TS = {ts}) at PC "
+                                     f"{self.board.pc_hex()}: only the reset, trigger and external-clock slave "
+                                     "modes on an internal trigger ITR0-3 (another timer's TRGO) and the encoder "
+                                     "modes are modelled (no gated mode, TI1F_ED/TI1FP1/TI2FP2/ETRF triggers, ETR)")
         self._rebase()
+
+    def slave_trigger(self, master: str) -> None:
+        """Another timer's TRGO: the slave mode's action if TS selects it as ITRx (RM0390 18.3.14)."""
+        if self.basic:
+            return
+        sms = self.sms()
+        if sms not in (SMS_RESET, SMS_TRIGGER, SMS_EXTERNAL):
+            return
+        ts = self.value[0x08] >> 4 & 7
+        if ts > 3 or ITR[self.name][ts] != master:
+            return
+        self.value[0x10] |= 1 << 6        # TIF
+        if sms == SMS_RESET:              # the counter restarts with an update event
+            self._leave_fast()
+            self.cnt0, self.c0 = 0, self.board.cycles
+            self._update_event(from_ug=True)
+            self._restart_refs()
+            self._schedule()
+        elif sms == SMS_TRIGGER:          # the counter starts (CEN set by hardware)
+            if not self.enabled():
+                self._rebase()
+                self.value[0x00] |= 1
+                self.c0 = self.board.cycles
+                self._schedule()
+        elif self.enabled():              # external clock mode 1: each trigger is a count
+            self.cnt0 += 1
+            if self.cnt0 > self.arr_active:
+                self.cnt0 = 0
+                self._update_event(from_ug=False)
+                if self.value[0x00] >> 3 & 1:
+                    self.value[0x00] &= ~1
+        self._irq()
 
     def write_CCER(self, value: int) -> None:
         self._rebase()
         self.value[0x20] = value
         self._rebase()
+        for ch in range(4):
+            self._output_changed(ch)
 
     def write_SR(self, value: int) -> None:   # rc_w0
         self.value[0x10] &= value
@@ -299,10 +568,19 @@ class Timer(Peripheral):
 
     def write_DIER(self, value: int) -> None:
         self.value[0x0C] = value & 0x5F5F
-        if value & 0x5E:
-            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_DIER = {value:#x}: only the update interrupt "
-                                     "(UIE) is modelled")
+        if value & 0x5E00 or self.basic and value & 0x5E:
+            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_DIER = {value:#x} at PC {self.board.pc_hex()}: "
+                                     "only the update, capture/compare and trigger interrupts and the update DMA "
+                                     "request (UIE, CCxIE, TIE, UDE) are modelled (no CCxDE/TDE)")
         self._irq()
+
+    def write_CR2(self, value: int) -> None:
+        self.value[0x04] = value & (0x70 if self.basic else 0xF8)
+        mms = value >> 4 & 7
+        if mms not in (MMS_RESET, MMS_UPDATE) or value & 0x88:
+            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_CR2 = {value:#x} at PC {self.board.pc_hex()}: "
+                                     "only TRGO from the reset (UG) and the update event (MMS = 000, 010) is "
+                                     "modelled (no enable, compare or OCxREF trigger, CCDS, TI1S)")
 
     def write_EGR(self, value: int) -> None:
         if value & 1:

@@ -39,6 +39,7 @@ from hilbench.devices.f446.rules import RuleId
 NO_EXPIRY = 0xFFFF_FFFF_FFFF_FFFF
 RC_STAGES = 4   # native.RC_STAGES
 PE, FE, NF, ORE, IDLE, RXNE, TC, TXE = (1 << i for i in range(8))
+DMAT, DMAR = 1 << 7, 1 << 6   # CR3
 UE, M, PCE, TXEIE, TCIE, RXNEIE, IDLEIE, TE, RE, PEIE = 1 << 13, 1 << 12, 1 << 10, 1 << 7, 1 << 6, 1 << 5, 1 << 4, \
     1 << 3, 1 << 2, 1 << 8
 
@@ -97,6 +98,8 @@ class USART(Peripheral):
         self._lib = library()
         self._tx_at = (ctypes.c_uint64 * 256)()
         self._tx_byte = (ctypes.c_uint8 * 256)()
+        self._dma_tx_asked = False               # a TX request (TXE with DMAT) is with the DMA
+        self._dma_tx_wake = None                 # the event at the shift register's end while DMAT waits
 
     # -- timing --
 
@@ -186,6 +189,8 @@ class USART(Peripheral):
 
     def _receive_one(self, cycle: int, byte: int) -> None:
         self.rx_queue.append((cycle, byte))
+        if self.value[0x14] & DMAR:
+            self.board.events.schedule(cycle, self._dma_rx_due)
         wires = self.board.wires
         wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR's timeline did not know of it
         if len(self.rx_queue) == 1:   # the first on the way: the line rises at its cycle
@@ -251,6 +256,8 @@ class USART(Peripheral):
         board = self.board
         if self.handed or not board.fast_usarts or not self.clocked() or not (self.ready(RE) and self.ready(TE)):
             return
+        if dict.__getitem__(self.value, 0x14) & (DMAT | DMAR):
+            return   # its DMA requests are paced in Python, character by character
         char = self.char_cycles()
         if char <= 0:
             return
@@ -472,7 +479,52 @@ class USART(Peripheral):
         self.value[0x00] &= value | ~(RXNE | TC)
         self._irq()
 
+    # -- DMA requests (CR3.DMAT / DMAR, RM0390 27.3.13 and 27.3.14) --
+
+    def dma_tx_check(self) -> None:
+        """With DMAT: a TX request while TXE = 1 (once per TXE), else a look again when the shift register empties."""
+        if not self.value[0x14] & DMAT:
+            return
+        self.catch_up()
+        if self.value[0x00] & TXE:
+            if not self._dma_tx_asked and self.board.dma_request(f"{self.name}_TX"):
+                self._dma_tx_asked = True
+        elif self.shifting is not None and self._dma_tx_wake is None:
+            self._dma_tx_wake = self.board.events.schedule(self.shift_end, self._dma_tx_woken)
+
+    def _dma_tx_woken(self) -> None:
+        self._dma_tx_wake = None
+        self.dma_tx_check()
+        self._irq()
+
+    def _dma_rx_due(self) -> None:
+        """A character's stop bit with DMAR: RXNE is the DMA's request (its DR read clears it)."""
+        if not self.value[0x14] & DMAR:
+            return
+        self.rx_catch_up()
+        if self.value[0x00] & RXNE:
+            self.board.dma_request(f"{self.name}_RX")
+
+    def write_CR3(self, value: int) -> None:
+        old = self.value[0x14]
+        self.value[0x14] = value & 0xFFF
+        if value & ~(DMAT | DMAR | 1) & 0xFFF:
+            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_CR3 = {value:#x} at PC {self.board.pc_hex()}: "
+                                     "only DMAT, DMAR and EIE are modelled (no hardware flow control, IrDA, "
+                                     "smartcard, half duplex, ONEBIT)")
+        if value & DMAR and not old & DMAR:
+            for cycle, _ in self.rx_queue:
+                self.board.events.schedule(max(cycle, self.board.cycles), self._dma_rx_due)
+        if value & DMAT and not old & DMAT:
+            self._dma_tx_asked = False
+            self.dma_tx_check()
+
     def write_DR(self, value: int) -> None:
+        self._dma_tx_asked = False
+        self._write_DR(value)
+        self.dma_tx_check()
+
+    def _write_DR(self, value: int) -> None:
         self.catch_up()
         byte = value & 0x1FF if self.value[0x0C] & M else value & 0xFF
         if self._seen():
