@@ -16,11 +16,11 @@ HSI_HZ = 16_000_000
 
 ADC_ON_TRGO = r"""
 ADC_HandleTypeDef hadc; TIM_HandleTypeDef htim3;
-volatile uint32_t conversions, at[8], value;
+volatile uint32_t conversions, at[8], cnt_at[8], value;
 void ADC_IRQHandler(void) { HAL_ADC_IRQHandler(&hadc); }
 void HAL_ADC_ConvCpltCallback(ADC_HandleTypeDef *h)
 {
-    if (conversions < 8) at[conversions] = DWT->CYCCNT;
+    if (conversions < 8) { at[conversions] = DWT->CYCCNT; cnt_at[conversions] = TIM3->CNT; }
     value = HAL_ADC_GetValue(h);
     conversions++;
 }
@@ -49,6 +49,14 @@ int main(void)
     if (HAL_ADC_ConfigChannel(&hadc, &ch) != HAL_OK) Error_Handler();
     HAL_NVIC_SetPriority(ADC_IRQn, 0, 0); HAL_NVIC_EnableIRQ(ADC_IRQn);
     if (HAL_ADC_Start_IT(&hadc) != HAL_OK) Error_Handler();
+#ifdef USE_CC1
+    {
+        TIM_OC_InitTypeDef oc = {0};
+        oc.OCMode = TIM_OCMODE_PWM1; oc.Pulse = 500; oc.OCPolarity = TIM_OCPOLARITY_HIGH;
+        if (HAL_TIM_PWM_ConfigChannel(&htim3, &oc, TIM_CHANNEL_1) != HAL_OK) Error_Handler();
+        if (HAL_TIM_PWM_Start(&htim3, TIM_CHANNEL_1) != HAL_OK) Error_Handler();
+    }
+#endif
     if (HAL_TIM_Base_Start(&htim3) != HAL_OK) Error_Handler();
     for (;;) __WFI();
 }
@@ -68,6 +76,7 @@ def test_adc_converts_once_per_tim3_trgo_at_the_timer_period(tmp_path):
     assert 47 <= run.word("conversions") <= 50
     at = run.words("at", 8)
     assert {b - a for a, b in zip(at, at[1:])} == {HSI_HZ // 1000}   # one per period, on the period
+    assert all(8 <= cnt <= 20 for cnt in run.words("cnt_at", 8))      # 8.5 us after the update
     assert run.word("value") == round(2.0 / 3.3 * 4095)
 
 
@@ -78,10 +87,21 @@ def test_a_faster_trgo_gives_proportionally_more_conversions(tmp_path):
     assert 195 <= run.word("conversions") <= 200
 
 
+def test_adc_on_a_compare_event_converts_at_cnt_equal_ccr1(tmp_path):
+    run = HalRun(hal_elf(tmp_path, "#define USE_CC1 1\n" + program(trigger="ADC_EXTERNALTRIGCONV_T3_CC1")))
+    run.run(0.02)
+    assert run.word("error_seen") == 0 and run.board.rules.warnings == []
+    at = run.words("at", 8)
+    assert {b - a for a, b in zip(at, at[1:])} == {HSI_HZ // 1000}
+    # the conversion ends (56 + 12) ADC clocks at 8 MHz = 8.5 us after CNT reached CCR1 = 500 (1 us a count)
+    assert all(508 <= cnt <= 520 for cnt in run.words("cnt_at", 8)), run.words("cnt_at", 8)
+    assert 18 <= run.word("conversions") <= 20
+
+
 def test_an_external_trigger_the_model_does_not_have_stops_the_run_naming_it(tmp_path):
     from hilbench.devices.f446.rules import UnmodelledAccess
-    run = HalRun(hal_elf(tmp_path, program(trigger="ADC_EXTERNALTRIGCONV_T1_CC1")))
-    with pytest.raises(UnmodelledAccess, match=r"ADC1_CR2.EXTSEL = 0 \(TIM1_CC1\) at PC 0x0800[0-9a-f]+ \(HAL_ADC_Start_IT\)"):
+    run = HalRun(hal_elf(tmp_path, program(trigger="ADC_EXTERNALTRIGCONV_Ext_IT11")))
+    with pytest.raises(UnmodelledAccess, match=r"ADC1_CR2.EXTSEL = 15 \(EXTI11\) at PC 0x0800[0-9a-f]+ \(HAL_ADC_Start_IT\)"):
         run.run(0.01)
 
 

@@ -201,3 +201,44 @@ def test_a_slave_in_trigger_mode_starts_at_its_masters_first_trgo(tmp_path):
     tim4 = run.board.timers["TIM4"]
     assert tim4.enabled() and tim4.value[0x10] >> 6 & 1    # CEN set by the trigger, TIF
     assert run.board.rules.warnings == []
+
+
+TIM1_PWM = r"""
+TIM_HandleTypeDef htim1;
+volatile uint32_t updates;
+void TIM1_UP_TIM10_IRQHandler(void) { HAL_TIM_IRQHandler(&htim1); }
+void HAL_TIM_PeriodElapsedCallback(TIM_HandleTypeDef *h) { (void)h; updates++; }
+int main(void)
+{
+    GPIO_InitTypeDef g = {0};
+    TIM_OC_InitTypeDef oc = {0};
+    HAL_Init();
+    __HAL_RCC_GPIOA_CLK_ENABLE(); __HAL_RCC_GPIOB_CLK_ENABLE(); __HAL_RCC_TIM1_CLK_ENABLE();
+    g.Pin = GPIO_PIN_8; g.Mode = GPIO_MODE_AF_PP; g.Alternate = GPIO_AF1_TIM1; HAL_GPIO_Init(GPIOA, &g);   /* CH1 */
+    g.Pin = GPIO_PIN_13; HAL_GPIO_Init(GPIOB, &g);                                                          /* CH1N */
+    htim1.Instance = TIM1; htim1.Init.Prescaler = 15; htim1.Init.Period = 999;   /* 1 kHz PWM */
+    htim1.Init.RepetitionCounter = 4;                                           /* an update every 5 periods */
+    if (HAL_TIM_PWM_Init(&htim1) != HAL_OK) Error_Handler();
+    oc.OCMode = TIM_OCMODE_PWM1; oc.Pulse = 300; oc.OCPolarity = TIM_OCPOLARITY_HIGH;
+    oc.OCNPolarity = TIM_OCNPOLARITY_HIGH;
+    if (HAL_TIM_PWM_ConfigChannel(&htim1, &oc, TIM_CHANNEL_1) != HAL_OK) Error_Handler();
+    HAL_NVIC_SetPriority(TIM1_UP_TIM10_IRQn, 0, 0); HAL_NVIC_EnableIRQ(TIM1_UP_TIM10_IRQn);
+    if (HAL_TIM_PWM_Start(&htim1, TIM_CHANNEL_1) != HAL_OK) Error_Handler();
+    if (HAL_TIMEx_PWMN_Start(&htim1, TIM_CHANNEL_1) != HAL_OK) Error_Handler();
+    if (HAL_TIM_Base_Start_IT(&htim1) != HAL_OK) Error_Handler();
+    for (;;) __WFI();
+}
+"""
+
+
+def test_tim1_pwm_drives_ch1_and_its_complement_with_moe_and_updates_every_rcr_plus_one(tmp_path):
+    run = HalRun(hal_elf(tmp_path, TIM1_PWM)).run(0.002)
+    assert run.word("error_seen") == 0 and run.board.rules.warnings == []
+    board = run.board
+    assert pin_high_fraction(run, 0, 8, periods=10) == pytest.approx(0.3, abs=0.03)   # CH1 on PA8
+    assert pin_high_fraction(run, 1, 13, periods=10) == pytest.approx(0.7, abs=0.03)  # CH1N on PB13
+    updates = run.word("updates")
+    board.run_until(board.cycles + 50 * 1000 * US)
+    assert run.word("updates") - updates == 10                 # 50 periods, RCR = 4: one update in 5
+    board.timers["TIM1"].value[0x44] &= ~(1 << 15)             # MOE off (as a break would): no output
+    assert board.timers["TIM1"].af_level("PA8", 1) is None

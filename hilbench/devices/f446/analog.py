@@ -22,11 +22,12 @@ T_STAB_S = 3e-6
 RC_SLOT = 3                      # the C read cache's slot for ADC1_SR (0-2: the USARTs' SR)
 RC_STAGES = 4                    # native.RC_STAGES
 NO_EXPIRY = 0xFFFF_FFFF_FFFF_FFFF
-# CR2.EXTSEL -> the regular group's external trigger (RM0390 13.13.3); the modelled ones are the
-# timers' TRGO; the capture/compare events and EXTI11 are not (said when selected).
+# CR2.EXTSEL -> the regular group's external trigger (RM0390 13.13.3); all but EXTI11 are modelled
+# (a CCx event is the channel's compare match, so the channel must be in an output-compare or PWM
+# mode or have CCxIE set for the timer to look at it).
 EXTSEL = ("TIM1_CC1", "TIM1_CC2", "TIM1_CC3", "TIM2_CC2", "TIM2_CC3", "TIM2_CC4", "TIM2_TRGO", "TIM3_CC1",
           "TIM3_TRGO", "TIM4_CC4", "TIM5_CC1", "TIM5_CC2", "TIM5_CC3", "TIM8_CC1", "TIM8_TRGO", "EXTI11")
-MODELLED_TRIGGERS = frozenset(("TIM2_TRGO", "TIM3_TRGO"))
+MODELLED_TRIGGERS = frozenset(EXTSEL[:15])
 CR2_DMA, CR2_DDS = 1 << 8, 1 << 9
 CHANNEL_PINS = {0: "PA0", 1: "PA1", 2: "PA2", 3: "PA3", 4: "PA4", 5: "PA5", 6: "PA6", 7: "PA7", 8: "PB0", 9: "PB1",
                 10: "PC0", 11: "PC1", 12: "PC2", 13: "PC3", 14: "PC4", 15: "PC5"}

@@ -113,6 +113,12 @@ class Board:
                        for name, bit, bits, basic in (
                            ("TIM2", 0, 32, False), ("TIM3", 1, 16, False), ("TIM4", 2, 16, False),
                            ("TIM5", 3, 32, False), ("TIM6", 4, 16, True), ("TIM7", 5, 16, True))}
+        for name, bit in (("TIM1", 0), ("TIM8", 1)):   # the advanced timers on APB2
+            self.timers[name] = attach(Timer(self, BASE[name], name, IRQ[f"{name}_UP_TIM{10 if name == 'TIM1' else 13}"],
+                                             bit, 16, False, apb=2, advanced_irqs=(
+                                                 IRQ[f"{name}_BRK_TIM{9 if name == 'TIM1' else 12}"],
+                                                 IRQ[f"{name}_TRG_COM_TIM{11 if name == 'TIM1' else 14}"],
+                                                 IRQ[f"{name}_CC"])))
         self._cc_timers = [t for t in self.timers.values() if not t.basic]   # type: ignore[attr-defined]
         adc_common = attach(ADCCommon(self, BASE["ADC_COMMON"]))
         self.adc: ADC = attach(ADC(self, BASE["ADC1"], adc_common))   # type: ignore[arg-type,assignment]

@@ -58,5 +58,8 @@ IRQ: dict[str, int] = {"TIM2": 28, "TIM3": 29, "TIM4": 30, "TIM5": 50, "TIM6": 5
 IRQ.update({f"DMA1_Stream{n}": 11 + n for n in range(7)})
 IRQ["DMA1_Stream7"] = 47
 IRQ.update({f"DMA2_Stream{n}": (56 + n if n < 5 else 63 + n) for n in range(8)})
+# TIM1/TIM8: the update, capture/compare, trigger/commutation and break lines (shared with TIM9-TIM14).
+IRQ.update({"TIM1_UP_TIM10": 25, "TIM1_CC": 27, "TIM1_TRG_COM_TIM11": 26, "TIM1_BRK_TIM9": 24,
+            "TIM8_UP_TIM13": 44, "TIM8_CC": 46, "TIM8_TRG_COM_TIM14": 45, "TIM8_BRK_TIM12": 43})
 # The DMA controllers' RCC_AHB1ENR enable bits.
 DMA_CLOCK_BIT: dict[str, int] = {"DMA1": 21, "DMA2": 22}

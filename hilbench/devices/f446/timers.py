@@ -1,4 +1,4 @@
-"""f446: TIM2-TIM5 (general purpose, TIM2/TIM5 32-bit) and TIM6/TIM7 (basic).
+"""f446: TIM1/TIM8 (advanced), TIM2-TIM5 (general purpose, TIM2/TIM5 32-bit) and TIM6/TIM7 (basic).
 
 Up-counting from the APB1 timer clock through the prescaler; the update event (overflow or UG)
 sets UIF, loads the preloaded PSC (and ARR if ARPE) and raises the interrupt with UIE. Encoder
@@ -24,7 +24,8 @@ MMS_RESET, MMS_UPDATE = 0, 2   # CR2.MMS: TRGO from UG, from every update event
 SMS_RESET, SMS_GATED, SMS_TRIGGER, SMS_EXTERNAL = 4, 5, 6, 7   # SMCR.SMS slave modes
 # SMCR.TS = ITR0..ITR3: the master timer of each slave (RM0390 table 96, "TIMx internal trigger connection")
 ITR = {"TIM2": ("TIM1", "TIM8", "TIM3", "TIM4"), "TIM3": ("TIM1", "TIM2", "TIM5", "TIM4"),
-       "TIM4": ("TIM1", "TIM2", "TIM3", "TIM8"), "TIM5": ("TIM2", "TIM3", "TIM4", "TIM8")}
+       "TIM4": ("TIM1", "TIM2", "TIM3", "TIM8"), "TIM5": ("TIM2", "TIM3", "TIM4", "TIM8"),
+       "TIM1": ("TIM5", "TIM2", "TIM3", "TIM4"), "TIM8": ("TIM1", "TIM2", "TIM4", "TIM5")}
 
 UDE = 1 << 8                   # DIER: the update event is a DMA request (TIMx_UP)
 FAST_RAISE_SLOTS = (3, 4)   # raise slots of the C hook for the fast timers (0-2 USARTs, 7 SysTick)
@@ -44,16 +45,25 @@ CHANNEL_ROUTES: dict[str, tuple[dict[str, int], ...]] = {
              {"PB1": 2, "PC9": 2}),
     "TIM4": ({"PB6": 2}, {"PB7": 2}, {"PB8": 2}, {"PB9": 2}),
     "TIM5": ({"PA0": 2}, {"PA1": 2}, {"PA2": 2}, {"PA3": 2}),
+    "TIM1": ({"PA8": 1}, {"PA9": 1}, {"PA10": 1}, {"PA11": 1}),
+    "TIM8": ({"PC6": 3}, {"PC7": 3}, {"PC8": 3}, {"PC9": 3}),
+}
+# TIM1/TIM8's complementary outputs CH1N-CH3N
+COMPLEMENTARY_ROUTES: dict[str, tuple[dict[str, int], ...]] = {
+    "TIM1": ({"PA7": 1, "PB13": 1}, {"PB0": 1, "PB14": 1}, {"PB1": 1, "PB15": 1}, {}),
+    "TIM8": ({"PA5": 3, "PA7": 3}, {"PB0": 3, "PB14": 3}, {"PB1": 3, "PB15": 3}, {}),
 }
 # CCMRx.OCxM
 OC_FROZEN, OC_ACTIVE, OC_INACTIVE, OC_TOGGLE, OC_FORCE_LOW, OC_FORCE_HIGH, OC_PWM1, OC_PWM2 = range(8)
 
 
 class Timer(Peripheral):
-    """TIM2-TIM7 (basic = TIM6/TIM7: no SMCR, CCMR, CCER, CCR)."""
+    """TIM1-TIM8 (basic = TIM6/TIM7: no SMCR, CCMR, CCER, CCR; advanced = TIM1/TIM8: RCR, BDTR, the
+    complementary outputs and four interrupt lines)."""
 
     def __init__(self, board, base: int, name: str, irq: int, clock_bit: int, bits: int = 16,   # type: ignore[no-untyped-def]
-                 basic: bool = False) -> None:
+                 basic: bool = False, apb: int = 1, advanced_irqs: tuple[int, int, int] | None = None) -> None:
+        """advanced_irqs: TIM1/TIM8's (break, trigger/commutation, capture/compare) lines; `irq` is the update's."""
         top = (1 << bits) - 1
         regs = [Reg(0x00, "CR1"), Reg(0x04, "CR2"), Reg(0x0C, "DIER"), Reg(0x10, "SR"), Reg(0x14, "EGR"),
                 Reg(0x24, "CNT"), Reg(0x28, "PSC"), Reg(0x2C, "ARR", top if not basic else 0xFFFF)]
@@ -62,12 +72,18 @@ class Timer(Peripheral):
                      Reg(0x38, "CCR2"), Reg(0x3C, "CCR3"), Reg(0x40, "CCR4"), Reg(0x48, "DCR"), Reg(0x4C, "DMAR")]
             if name in ("TIM2", "TIM5"):
                 regs.append(Reg(0x50, "OR"))
+            if advanced_irqs is not None:
+                regs += [Reg(0x30, "RCR"), Reg(0x44, "BDTR")]
         else:
             # reserved in TIM6/TIM7 (RM0390 19.4.9), reads 0 on the chip: HAL_TIMEx_MasterConfigSynchronization
             # reads it for every timer
             regs.append(Reg(0x08, "SMCR"))
         self.regs = tuple(regs)
-        self.clock = ("APB1ENR", clock_bit)
+        self.clock = ("APB1ENR" if apb == 1 else "APB2ENR", clock_bit)
+        self.apb = apb
+        self.advanced = advanced_irqs is not None
+        self.brk_irq, self.trg_irq, self.cc_irq = advanced_irqs or (irq, irq, irq)
+        self.repetitions_left = 0                 # TIM1/TIM8: overflows before the next update event (RCR)
         super().__init__(board, base, name)
         self.irq, self.bits, self.basic, self.top = irq, bits, basic, top
         self.psc_active = 0
@@ -106,13 +122,15 @@ class Timer(Peripheral):
             return False
         if self.value[0x04] >> 4 & 7 == MMS_UPDATE or self.value[0x0C] & UDE:
             return False   # its updates are a trigger output or a DMA request: each an event in Python
+        if self.advanced and self.value[0x30]:
+            return False   # a repetition counter: not every overflow is an update
         if any(self._compare_live(ch) for ch in range(4)):
             return False   # compare matches and outputs are events in Python
         tree = self.board.rcc.tree
         ticks = (self.arr_active + 1) * (self.psc_active + 1) * tree.hclk_hz
-        if ticks % tree.tim_apb1_hz:
+        if ticks % self._timclk_hz(tree):
             return False
-        period = ticks // tree.tim_apb1_hz
+        period = ticks // self._timclk_hz(tree)
         wires = self.board.wires
         used = {t.fast for t in self.board.timers.values() if t is not self}
         free = [k for k in range(len(FAST_RAISE_SLOTS)) if k not in used]
@@ -127,7 +145,7 @@ class Timer(Peripheral):
         # CNT as cnt_now() computes it, from the anchors (they stay put while C has the timer).
         wires.ft_cnt[k] = self.base + 0x24 - 0x4000_0000
         wires.ft_cnt0[k], wires.ft_c0[k] = self.cnt0, self.c0
-        wires.ft_num[k], wires.ft_den[k] = tree.tim_apb1_hz, tree.hclk_hz
+        wires.ft_num[k], wires.ft_den[k] = self._timclk_hz(tree), tree.hclk_hz
         wires.ft_div[k], wires.ft_mod[k] = self.psc_active + 1, self.arr_active + 1
         slot = FAST_RAISE_SLOTS[k]
         wires.raise_ft[slot] = k
@@ -168,11 +186,14 @@ class Timer(Peripheral):
         """The counter counts the timer clock (not the encoder's edges, not a master's TRGO pulses)."""
         return self.enabled() and not self.encoder_mode() and self.sms() != SMS_EXTERNAL
 
+    def _timclk_hz(self, tree) -> int:   # type: ignore[no-untyped-def]
+        return tree.tim_apb1_hz if self.apb == 1 else tree.tim_apb2_hz
+
     # -- internal counter --
 
     def _steps(self, now: int) -> int:
         tree = self.board.rcc.tree
-        return ((now - self.c0) * tree.tim_apb1_hz // tree.hclk_hz) // (self.psc_active + 1)
+        return ((now - self.c0) * self._timclk_hz(tree) // tree.hclk_hz) // (self.psc_active + 1)
 
     def cnt_now(self) -> int:
         if self.encoder_mode():
@@ -204,7 +225,7 @@ class Timer(Peripheral):
         if steps <= 0:
             steps = self.arr_active + 1
         ticks = steps * (self.psc_active + 1)
-        cycle = self.c0 + -(-ticks * tree.hclk_hz // tree.tim_apb1_hz)
+        cycle = self.c0 + -(-ticks * tree.hclk_hz // self._timclk_hz(tree))
         if self._enter_fast(cycle):
             return
         self.update_event = self.board.events.schedule(cycle, self._overflow)
@@ -212,7 +233,12 @@ class Timer(Peripheral):
     def _overflow(self) -> None:
         self.update_event = None
         self.cnt0, self.c0 = 0, self.board.cycles
-        self._update_event(from_ug=False)
+        if self.advanced and self.repetitions_left > 0:
+            self.repetitions_left -= 1       # RCR: this overflow is not an update event
+        else:
+            if self.advanced:
+                self.repetitions_left = self.value[0x30] & 0xFF
+            self._update_event(from_ug=False)
         self._restart_refs()
         if self.value[0x00] >> 3 & 1:    # OPM: the counter stops at the update event
             self.value[0x00] &= ~1
@@ -238,7 +264,15 @@ class Timer(Peripheral):
 
     def _irq(self) -> None:
         dier, sr = self.value[0x0C], self.read_SR()
-        self.board.nvic.set_level(self.irq, bool(dier & sr & 0x5F))
+        if not self.advanced:
+            self.board.nvic.set_level(self.irq, bool(dier & sr & 0x5F))
+            return
+        on = dier & sr
+        nvic = self.board.nvic
+        nvic.set_level(self.irq, bool(on & 1))            # TIMx_UP
+        nvic.set_level(self.cc_irq, bool(on & 0x1E))      # TIMx_CC
+        nvic.set_level(self.trg_irq, bool(on & 0x60))     # TIMx_TRG_COM
+        nvic.set_level(self.brk_irq, bool(on & 0x80))     # TIMx_BRK
 
     def clock_changed(self) -> None:
         if self.counting_clock():
@@ -264,7 +298,7 @@ class Timer(Peripheral):
 
     def _step_cycle(self, k: int) -> int:
         tree = self.board.rcc.tree
-        return self.c0 + -(-k * (self.psc_active + 1) * tree.hclk_hz // tree.tim_apb1_hz)
+        return self.c0 + -(-k * (self.psc_active + 1) * tree.hclk_hz // self._timclk_hz(tree))
 
     def _schedule_compares(self) -> None:
         for ch in range(4):
@@ -303,6 +337,7 @@ class Timer(Peripheral):
         elif mode in (OC_PWM1, OC_PWM2):
             self._set_ref(ch, mode == OC_PWM2)   # from CNT = CCRx on: PWM1 inactive, PWM2 active
         self._irq()
+        self.board.adc.external_trigger(f"{self.name}_CC{ch + 1}")
         if self.counting_clock() and self._compare_live(ch):   # the same CNT a period on (an update reschedules)
             k = self._steps(self.board.cycles) + self.arr_active + 1
             self.cc_events[ch] = self.board.events.schedule(self._step_cycle(k), lambda: self._compare_match(ch))
@@ -321,18 +356,25 @@ class Timer(Peripheral):
         self.toggles[ch] += 1
         self._output_changed(ch)
 
-    def channel_output(self, ch: int) -> bool | None:
-        """OCx's level as the pin sees it (OCxREF ^ CCxP while CCxE), None while the channel drives nothing."""
+    def channel_output(self, ch: int, complementary: bool = False) -> bool | None:
+        """OCx's level as the pin sees it (OCxREF ^ CCxP while CCxE; TIM1/TIM8: only with BDTR.MOE, and
+        OCxN = !OCxREF ^ CCxNP while CCxNE, without dead time), None while the channel drives nothing."""
         if not self.is_output(ch):
             return None
         ccer = self.value[0x20] >> 4 * ch
+        if self.advanced and not self.value[0x44] >> 15 & 1:
+            return None   # MOE = 0: the outputs are off (their off-state levels are not modelled)
+        if complementary:
+            return None if not ccer >> 2 & 1 else (not self.oc_ref[ch]) != bool(ccer >> 3 & 1)
         if not ccer & 1:
             return None
         return self.oc_ref[ch] != bool(ccer >> 1 & 1)
 
     def _output_changed(self, ch: int) -> None:
         from hilbench.devices.f446.gpio import parse_pin
-        for pin, af in CHANNEL_ROUTES.get(self.name, ({}, {}, {}, {}))[ch].items():
+        pins = dict(CHANNEL_ROUTES.get(self.name, ({}, {}, {}, {}))[ch])
+        pins.update(COMPLEMENTARY_ROUTES.get(self.name, ({}, {}, {}, {}))[ch])
+        for pin, af in pins.items():
             port, n = parse_pin(pin)
             if port < len(self.board.gpio):
                 gpio = self.board.gpio[port]
@@ -344,6 +386,9 @@ class Timer(Peripheral):
         for ch, routes in enumerate(CHANNEL_ROUTES.get(self.name, ())):
             if routes.get(pin) == af:
                 return self.channel_output(ch)
+        for ch, routes in enumerate(COMPLEMENTARY_ROUTES.get(self.name, ())):
+            if routes.get(pin) == af:
+                return self.channel_output(ch, complementary=True)
         return None
 
     def pin_edge(self, pin: str, af: int, level: bool) -> None:
@@ -583,6 +628,11 @@ class Timer(Peripheral):
                                      "modelled (no enable, compare or OCxREF trigger, CCDS, TI1S)")
 
     def write_EGR(self, value: int) -> None:
+        if value & 0xFE:
+            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_EGR = {value:#x} at PC {self.board.pc_hex()}: "
+                                     "only UG is modelled (no CCxG, COMG, TG, BG)")
+        if value & 1 and self.advanced:
+            self.repetitions_left = self.value[0x30] & 0xFF
         if value & 1:
             self.cnt0, self.c0 = 0, self.board.cycles
             if self.encoder_edges is not None:
@@ -596,6 +646,18 @@ class Timer(Peripheral):
             self._rebase()
             self.arr_active = self.value[0x2C]
             self._schedule()
+
+    def write_RCR(self, value: int) -> None:
+        self.value[0x30] = value & 0xFF   # loaded into the repetition counter at the next update event
+
+    def write_BDTR(self, value: int) -> None:
+        self.value[0x44] = value & 0xFFFF
+        if value & (1 << 12 | 1 << 14) or value & 0xFF:
+            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_BDTR = {value:#x} at PC {self.board.pc_hex()}: "
+                                     "the break input (BKE, AOE) and dead time (DTG) are not modelled (MOE, OSSR, "
+                                     "OSSI and LOCK are accepted)")
+        for ch in range(4):
+            self._output_changed(ch)
 
     def write_PSC(self, value: int) -> None:
         self.value[0x28] = value & 0xFFFF   # loaded at the next update event
