@@ -242,3 +242,44 @@ def test_tim1_pwm_drives_ch1_and_its_complement_with_moe_and_updates_every_rcr_p
     assert run.word("updates") - updates == 10                 # 50 periods, RCR = 4: one update in 5
     board.timers["TIM1"].value[0x44] &= ~(1 << 15)             # MOE off (as a break would): no output
     assert board.timers["TIM1"].af_level("PA8", 1) is None
+
+
+ONE_PULSE = r"""
+TIM_HandleTypeDef htim3;
+int main(void)
+{
+    GPIO_InitTypeDef g = {0};
+    TIM_OnePulse_InitTypeDef op = {0};
+    HAL_Init();
+    __HAL_RCC_GPIOB_CLK_ENABLE(); __HAL_RCC_TIM3_CLK_ENABLE();
+    g.Pin = GPIO_PIN_4 | GPIO_PIN_5; g.Mode = GPIO_MODE_AF_PP; g.Alternate = GPIO_AF2_TIM3;
+    HAL_GPIO_Init(GPIOB, &g);                                                    /* CH1 out PB4, CH2 in PB5 */
+    htim3.Instance = TIM3; htim3.Init.Prescaler = 15; htim3.Init.Period = 999;   /* 1 us a count */
+    if (HAL_TIM_OnePulse_Init(&htim3, TIM_OPMODE_SINGLE) != HAL_OK) Error_Handler();
+    op.OCMode = TIM_OCMODE_PWM2; op.Pulse = 300; op.OCPolarity = TIM_OCPOLARITY_HIGH;
+    op.ICPolarity = TIM_ICPOLARITY_RISING; op.ICSelection = TIM_ICSELECTION_DIRECTTI;
+    if (HAL_TIM_OnePulse_ConfigChannel(&htim3, &op, TIM_CHANNEL_1, TIM_CHANNEL_2) != HAL_OK) Error_Handler();
+    if (HAL_TIM_OnePulse_Start(&htim3, TIM_CHANNEL_1) != HAL_OK) Error_Handler();
+    for (;;) __WFI();                        /* the counter starts at a rising edge of PB5 (TI2FP2) */
+}
+"""
+
+
+def test_one_pulse_mode_gives_one_pulse_a_delay_after_the_trigger_edge(tmp_path):
+    run = HalRun(hal_elf(tmp_path, ONE_PULSE)).run(0.002)
+    assert run.word("error_seen") == 0 and run.board.rules.warnings == []
+    board = run.board
+    gpiob, tim3 = board.gpio[1], board.timers["TIM3"]
+    gpiob.set_bench(low=1 << 5)
+    board.run_until(board.cycles + 1000)
+    edges = gpiob.edges[4]                    # (PB4 reset: AF with a pull-up, NJTRST; low once CC1E drives it)
+    assert not tim3.enabled() and not gpiob.levels() >> 4 & 1   # waiting for the trigger
+    gpiob.set_bench(low=0, pull_up=1 << 5)                    # TI2FP2 rises: the counter starts
+    edge = board.cycles
+    board.run_until(edge + 299 * US)
+    assert not gpiob.levels() >> 4 & 1                        # the delay: CNT < CCR1 = 300
+    board.run_until(edge + 302 * US)
+    assert gpiob.levels() >> 4 & 1                            # the pulse, PWM mode 2: CNT >= 300
+    board.run_until(edge + 1100 * US)
+    assert not gpiob.levels() >> 4 & 1 and gpiob.edges[4] - edges == 2   # it ended at the update
+    assert not tim3.enabled()                                 # OPM: the counter stopped

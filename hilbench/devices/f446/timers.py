@@ -392,7 +392,15 @@ class Timer(Peripheral):
         return None
 
     def pin_edge(self, pin: str, af: int, level: bool) -> None:
-        """A level change on `pin` routed to this timer in AF mode: input capture on its channel."""
+        """A level change on `pin` routed to this timer in AF mode: input capture on its channel, and
+        the slave mode's trigger from TI1F_ED (either edge of TI1), TI1FP1 or TI2FP2 (CCxP's edge)."""
+        sms, ts = self.sms(), self.value[0x08] >> 4 & 7
+        if sms in (SMS_RESET, SMS_TRIGGER, SMS_EXTERNAL) and ts in (4, 5, 6):
+            ch = 1 if ts == 6 else 0
+            if CHANNEL_ROUTES.get(self.name, ({}, {}))[ch].get(pin) == af:
+                rising_wanted = not self.value[0x20] >> (4 * ch + 1) & 1
+                if ts == 4 or level == rising_wanted:
+                    self._slave_action(sms)
         for ch, routes in enumerate(CHANNEL_ROUTES.get(self.name, ())):
             if routes.get(pin) != af or self._ccmr(ch) & 3 != 1:   # CCxS = 01: ICx on TIx
                 continue
@@ -561,7 +569,7 @@ class Timer(Peripheral):
         self._rebase()
         self.value[0x08] = value & 0xFFF7
         sms, ts = value & 7, value >> 4 & 7
-        if sms == SMS_GATED or sms in (SMS_RESET, SMS_TRIGGER, SMS_EXTERNAL) and ts > 3 or value & 0xFF00:
+        if sms == SMS_GATED or sms in (SMS_RESET, SMS_TRIGGER, SMS_EXTERNAL) and ts == 7 or value & 0xFF00:
             self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_SMCR = {value:#x} (SMS = {sms}, TS = {ts}) at PC "
                                      f"{self.board.pc_hex()}: only the reset, trigger and external-clock slave "
                                      "modes on an internal trigger ITR0-3 (another timer's TRGO) and the encoder "
@@ -578,6 +586,10 @@ class Timer(Peripheral):
         ts = self.value[0x08] >> 4 & 7
         if ts > 3 or ITR[self.name][ts] != master:
             return
+        self._slave_action(sms)
+
+    def _slave_action(self, sms: int) -> None:
+        """TRGI came: reset, start or count (SMS = 100, 110, 111), and TIF."""
         self.value[0x10] |= 1 << 6        # TIF
         if sms == SMS_RESET:              # the counter restarts with an update event
             self._leave_fast()
