@@ -69,3 +69,13 @@ CLOCK: dict[str, tuple[str, int]] = {
 
 # The low-speed oscillators (RM0390 6.2.4, 6.2.5; the datasheet's typical LSI).
 LSI_HZ, LSE_HZ = 32_000, 32_768
+# The DMA streams' interrupts (RM0390 table 38): DMA1 streams 0-6 are 11-17 and stream 7 is 47;
+# DMA2 streams 0-4 are 56-60 and streams 5-7 are 68-70.
+IRQ.update({f"DMA1_Stream{n}": 11 + n for n in range(7)})
+IRQ["DMA1_Stream7"] = 47
+IRQ.update({f"DMA2_Stream{n}": (56 + n if n < 5 else 63 + n) for n in range(8)})
+# TIM1/TIM8: the update, capture/compare, trigger/commutation and break lines (shared with TIM9-TIM14).
+IRQ.update({"TIM1_UP_TIM10": 25, "TIM1_CC": 27, "TIM1_TRG_COM_TIM11": 26, "TIM1_BRK_TIM9": 24,
+            "TIM8_UP_TIM13": 44, "TIM8_CC": 46, "TIM8_TRG_COM_TIM14": 45, "TIM8_BRK_TIM12": 43})
+# The DMA controllers' RCC_AHB1ENR enable bits.
+DMA_CLOCK_BIT: dict[str, int] = {"DMA1": 21, "DMA2": 22}
