@@ -10,14 +10,24 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from typing import Any, Mapping, Protocol, Sequence
 from xml.etree import ElementTree
 
 from hilbench.core.outputs import replaced_atomically
 from hilbench.core.status import RunStatus
 
-if TYPE_CHECKING:   # pragma: no cover
-    from hilbench.front.api import Result
+
+class JudgedRun(Protocol):
+    """What a JUnit file is written from: `hilbench.Result` is one (named here by its shape, so
+    the API above this module and the grader beside it both use it without a circle)."""
+
+    checks: Mapping[str, Any]
+    status: Any
+    reason: str
+    provenance: Mapping[str, Any]
+    metrics: Mapping[str, Any]
+
+    def table(self) -> str: ...
 
 
 def add_testsuite(root: ElementTree.Element, suite: str, checks: Sequence[Mapping[str, Any]], status: str,
@@ -52,7 +62,7 @@ def add_testsuite(root: ElementTree.Element, suite: str, checks: Sequence[Mappin
     return node
 
 
-def junit_tree(result: "Result", suite: str) -> ElementTree.ElementTree:
+def junit_tree(result: JudgedRun, suite: str) -> ElementTree.ElementTree:
     checks = [{"name": name, "value": c.value, "limit": c.limit, "passed": c.passed, "judged": c.judged,
                "description": c.description} for name, c in result.checks.items()]
     root = ElementTree.Element("testsuites")
@@ -62,7 +72,7 @@ def junit_tree(result: "Result", suite: str) -> ElementTree.ElementTree:
     return ElementTree.ElementTree(root)
 
 
-def write_junit(path: str | Path, result: "Result", suite: str = "hilbench") -> None:
+def write_junit(path: str | Path, result: JudgedRun, suite: str = "hilbench") -> None:
     """Written whole beside `path` and renamed over it: a full disk leaves no partial XML (a CI
     job reading it would take half a report for a report)."""
     write_tree(path, junit_tree(result, suite))
