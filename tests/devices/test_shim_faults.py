@@ -105,7 +105,9 @@ def test_corrupt_and_out_of_order_frames_are_counted_not_fatal(config, design, f
 
 
 def test_cli_fault_exits_non_zero_naming_the_port(config, design, capsys):
-    with board(config, design, unplug_after=200) as b:
+    # Unplugged 20 ticks in: a loaded machine's real-time loop skips ticks, and a 1 s run may
+    # send far fewer than its 1000, so the fault must come early enough to land whatever the load.
+    with board(config, design, unplug_after=20) as b:
         rc = main(["run", "--rig", str(SHIM_RIG), "--port", b.url, "--duration", "1"])
     out = capsys.readouterr().out
     assert rc == 1
