@@ -804,7 +804,6 @@ static uint32_t flash_fetch(hb_state *st, uint32_t address, uint32_t size, uint3
     const uint32_t ws = st->flash_ws;
     uint32_t stall = 0;
     const uint32_t lines = last - first + 1u;
-    const uint32_t per_line = cost / lines;
     st->blk_first_line = first;
     st->blk_lines = lines < FETCH_LOG ? lines : FETCH_LOG;
     for (uint32_t line = first; line <= last; ++line) {
@@ -816,6 +815,8 @@ static uint32_t flash_fetch(hb_state *st, uint32_t address, uint32_t size, uint3
         if (st->acr_icen && icache_lookup(st, line)) continue;
         st->icache_misses++;
         if (st->acr_prften && sequential && line == prev + 1u) {
+            /* a divide costs tens of host cycles: only here, and not for the common one-line block */
+            const uint32_t per_line = lines == 1u ? cost : cost / lines;
             stall += ws + 1u > per_line ? ws + 1u - per_line : 0u;   /* the prefetch ran alongside */
         } else {
             stall += ws;
