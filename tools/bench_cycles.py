@@ -13,7 +13,11 @@
    status bits the port polls preset), taking turns R times; the median wall times and their
    ratio (unicorn alone / emulator; the aim is >= 0.60), and unicorn alone with one memory hook
    that nothing triggers (the emulator's MMIO hook is one: it keeps PC exact at a peripheral
-   access, for the rule warnings and a CYCCNT read mid-block).
+   access, for the rule warnings and a CYCCNT read mid-block), with an empty C block hook (the
+   floor of any per-block cycle accounting) and with flash data reads seen through a virtual-TLB
+   alias instead of a memory hook (tools/bench_unicorn_probes.c). The emulator is timed both from
+   the start of its run (like unicorn alone, whose mapping is not timed) and with the board's
+   construction.
 
     .venv/bin/python tools/bench_cycles.py [--rounds 3] [--iterations 60] [--skip-speed]
 """
@@ -21,7 +25,10 @@
 from __future__ import annotations
 
 import argparse
+import ctypes
+import os
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -47,14 +54,33 @@ def kernel_table(tmp: Path) -> None:
     print(f"worst kernel off the TRM by {100 * worst:.1f} % (aim: within 10 %)")
 
 
-def unicorn_alone(elf: Path, memory_hook: bool = False) -> float:
+def build_probes(tmp: Path) -> ctypes.CDLL:
+    """tools/bench_unicorn_probes.c built against the unicorn wheel's libunicorn.so.2."""
+    from hilbench.mcu.f446.native import _unicorn_dirs
+
+    include, lib_dir = _unicorn_dirs()
+    out = tmp / "libbench_unicorn_probes.so"
+    subprocess.run(["cc", "-O2", "-shared", "-fPIC", "-Wall", "-Wextra", "-Werror", f"-I{include}",
+                    str(ROOT / "tools" / "bench_unicorn_probes.c"), "-o", str(out), f"-L{lib_dir}",
+                    "-l:libunicorn.so.2", f"-Wl,-rpath,{lib_dir}"], check=True)
+    lib = ctypes.CDLL(str(out))
+    lib.probe_block_hook.argtypes = [ctypes.c_void_p]
+    lib.probe_flash_alias.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+    lib.probe_alias_reads.restype = lib.probe_tlb_fills.restype = ctypes.c_uint64
+    return lib
+
+
+def unicorn_alone(elf: Path, memory_hook: bool = False, probes: ctypes.CDLL | None = None,
+                  block_hook: bool = False, flash_alias: bool = False, count_flash_reads: list[int] | None = None) -> float:
     """Wall seconds of the ELF on unicorn with no hooks, from reset to portable_fini; `memory_hook`:
     with one memory hook on an address nothing touches (what any memory hook costs by itself:
-    unicorn then takes its slow path for every load and store)."""
+    unicorn then takes its slow path for every load and store); `block_hook`: with an empty C block
+    hook; `flash_alias`: data reads from flash through the virtual-TLB alias (both from `probes`);
+    `count_flash_reads`: a memory hook on the flash counts its data reads into it (slow path)."""
     import struct
 
     from unicorn import UC_ARCH_ARM, UC_HOOK_MEM_READ, UC_HOOK_MEM_WRITE, UC_MODE_MCLASS, UC_MODE_THUMB, UC_PROT_ALL, Uc
-    from unicorn.arm_const import UC_ARM_REG_MSP, UC_ARM_REG_SP, UC_CPU_ARM_CORTEX_M4
+    from unicorn.arm_const import UC_ARM_REG_MSP, UC_ARM_REG_PC, UC_ARM_REG_SP, UC_CPU_ARM_CORTEX_M4
 
     from hilbench.mcu.f446.elf import FLASH_BASE, FLASH_SIZE, SRAM_BASE, SRAM_SIZE, load_elf
 
@@ -62,13 +88,12 @@ def unicorn_alone(elf: Path, memory_hook: bool = False) -> float:
     end = next(addr for addr, name in image.symbols.items() if name == "portable_fini")
     uc = Uc(UC_ARCH_ARM, UC_MODE_THUMB | UC_MODE_MCLASS)
     uc.ctl_set_cpu_model(UC_CPU_ARM_CORTEX_M4)
-    uc.mem_map(FLASH_BASE, FLASH_SIZE, UC_PROT_ALL)
-    uc.mem_map(0, FLASH_SIZE, UC_PROT_ALL)
+    flash = ctypes.create_string_buffer(image.flash, FLASH_SIZE)
+    uc.mem_map_ptr(FLASH_BASE, FLASH_SIZE, UC_PROT_ALL, ctypes.addressof(flash))
+    uc.mem_map_ptr(0, FLASH_SIZE, UC_PROT_ALL, ctypes.addressof(flash))
     uc.mem_map(SRAM_BASE, SRAM_SIZE, UC_PROT_ALL)
     uc.mem_map(0x4000_0000, 0x8_0000, UC_PROT_ALL)
     uc.mem_map(0xE000_0000, 0x10_0000, UC_PROT_ALL)
-    uc.mem_write(FLASH_BASE, image.flash)
-    uc.mem_write(0, image.flash)
     uc.mem_write(0x4002_3800, struct.pack("<I", 1 << 25))      # RCC_CR.PLLRDY
     uc.mem_write(0x4002_3808, struct.pack("<I", 2 << 2))       # RCC_CFGR.SWS = PLL
     uc.mem_write(0x4000_4400, struct.pack("<I", 0xC0))         # USART2_SR: TXE, TC
@@ -77,16 +102,30 @@ def unicorn_alone(elf: Path, memory_hook: bool = False) -> float:
     uc.reg_write(UC_ARM_REG_SP, sp)
     if memory_hook:
         uc.hook_add(UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE, lambda *_: None, begin=0x6000_0000, end=0x6000_000F)
+    if block_hook and probes is not None and probes.probe_block_hook(uc._uch) != 0:
+        raise RuntimeError("unicorn: the probe's block hook failed")
+    if flash_alias and probes is not None and probes.probe_flash_alias(uc._uch, ctypes.addressof(flash)) != 0:
+        raise RuntimeError("unicorn: the probe's flash alias failed")
+    if count_flash_reads is not None:
+        def count(*_: object) -> None:
+            count_flash_reads[0] += 1
+        uc.hook_add(UC_HOOK_MEM_READ, count, begin=FLASH_BASE, end=FLASH_BASE + FLASH_SIZE - 1)
+        uc.hook_add(UC_HOOK_MEM_READ, count, begin=0, end=FLASH_SIZE - 1)
     t0 = time.perf_counter()
     uc.emu_start(reset | 1, end & ~1)
-    return time.perf_counter() - t0
+    elapsed = time.perf_counter() - t0
+    if uc.reg_read(UC_ARM_REG_PC) & ~1 != end & ~1:
+        raise RuntimeError(f"{elf}: unicorn alone stopped at {uc.reg_read(UC_ARM_REG_PC):#x}, not portable_fini")
+    return elapsed
 
 
 def emulator(elf: Path) -> tuple[float, float]:
-    """Wall seconds of the ELF on the emulated F446 until its report is out; its CoreMark/MHz."""
+    """Wall seconds of the ELF on the emulated F446 until its report is out: from the start of its
+    run, and with the board's construction."""
+    timing: dict[str, float] = {}
     t0 = time.perf_counter()
-    report = run_coremark(elf)
-    return time.perf_counter() - t0, report.coremark_per_mhz
+    run_coremark(elf, timing=timing)
+    return timing["run_s"], time.perf_counter() - t0
 
 
 def main() -> None:
@@ -113,16 +152,34 @@ def main() -> None:
             return
         print(f"\n== speed on CoreMark (ART on), {args.rounds} rounds taking turns")
         elf = build_coremark(tmp, art=True, iterations=args.iterations)
-        alone, hooked, ours = [], [], []
+        probes = build_probes(tmp)
+        flash_reads = [0]
+        unicorn_alone(elf, count_flash_reads=flash_reads)
+        unicorn_alone(elf, probes=probes, flash_alias=True)
+        aliased = probes.probe_alias_reads()
+        print(f"  CoreMark's data reads from flash: {flash_reads[0]} by a memory hook, {aliased} through the "
+              f"virtual-TLB alias ({probes.probe_tlb_fills()} TLB fills)")
+        times: dict[str, list[float]] = {k: [] for k in ("alone", "hooked", "block", "alias", "run", "built")}
         for _ in range(args.rounds):
-            alone.append(unicorn_alone(elf))
-            hooked.append(unicorn_alone(elf, memory_hook=True))
-            ours.append(emulator(elf)[0])
-        a, h, o = statistics.median(alone), statistics.median(hooked), statistics.median(ours)
-        print(f"  unicorn alone, no hooks: median {a:.2f} s; with one idle memory hook: {h:.2f} s; "
-              f"emulated F446: median {o:.2f} s")
-        print(f"  emulator speed / unicorn's own: {a / o:.2f} (aim: >= 0.60); an idle memory hook alone: {a / h:.2f}")
-
+            times["alone"].append(unicorn_alone(elf))
+            times["hooked"].append(unicorn_alone(elf, memory_hook=True))
+            times["block"].append(unicorn_alone(elf, probes=probes, block_hook=True))
+            times["alias"].append(unicorn_alone(elf, probes=probes, flash_alias=True, block_hook=True))
+            run_s, built_s = emulator(elf)
+            times["run"].append(run_s)
+            times["built"].append(built_s)
+        m = {k: statistics.median(v) for k, v in times.items()}
+        a = m["alone"]
+        print(f"  load average {os.getloadavg()[0]:.1f}; medians of {args.rounds} rounds, wall s (unicorn alone / it):")
+        for key, label in (("alone", "unicorn alone, no hooks"),
+                           ("hooked", "unicorn + one idle memory hook"),
+                           ("block", "unicorn + an empty C block hook"),
+                           ("alias", "unicorn + empty block hook + flash data reads by virtual-TLB alias"),
+                           ("run", "emulated F446, from the start of its run"),
+                           ("built", "emulated F446, with the board's construction")):
+            print(f"  {label:70s} {m[key]:6.3f} s  {a / m[key]:5.2f}")
+        print(f"  emulator speed / unicorn's own: {a / m['run']:.2f} from the run's start, {a / m['built']:.2f} "
+              f"with construction (aim: >= 0.60)")
 
 if __name__ == "__main__":
     main()

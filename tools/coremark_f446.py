@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 import subprocess
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -76,9 +77,10 @@ def parse_report(text: str) -> CoreMarkReport:
                           number("Iterations/Sec"), crcs_ok)
 
 
-def run_coremark(elf: Path, max_seconds: float = 5.0) -> CoreMarkReport:
+def run_coremark(elf: Path, max_seconds: float = 5.0, timing: dict[str, float] | None = None) -> CoreMarkReport:
     """Run the ELF on the emulated F446 until it prints `CoreMark done` (at most `max_seconds` of
-    virtual time); its report."""
+    virtual time); its report. `timing` gets "run_s": the wall seconds from the start of the run
+    (the board built) to the report."""
     from hilbench.mcu.f446.board import Board
     from hilbench.mcu.f446.elf import load_elf
     from hilbench.mcu.f446.rules import RuleChecker
@@ -87,8 +89,11 @@ def run_coremark(elf: Path, max_seconds: float = 5.0) -> CoreMarkReport:
     out = bytearray()
     board.on_console = out.append
     step = HCLK_HZ // 20
+    t0 = time.perf_counter()
     while b"CoreMark done" not in out and board.cycles < max_seconds * HCLK_HZ:
         board.run_until(board.cycles + step)
+    if timing is not None:
+        timing["run_s"] = time.perf_counter() - t0
     text = out.decode(errors="replace")
     if "CoreMark done" not in text:
         raise RuntimeError(f"{elf}: CoreMark did not finish within {max_seconds} s of virtual time:\n{text}")
