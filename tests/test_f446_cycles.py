@@ -158,3 +158,20 @@ def test_a_flash_load_inside_an_it_block_leaves_no_it_state_behind(tmp_path):
         board = Board(load_elf(elf))
         board.run_until(200_000)   # a leaked IT state: a UsageFault (undefined instruction) here
         assert struct.unpack("<I", board.uc.mem_read(0x2000_0004, 4))[0] == 1000
+
+
+def test_the_benchmarks_virtual_tlb_alias_sees_every_data_read_from_flash(tmp_path):
+    """tools/bench_cycles.py's claim that flash data reads can be seen without a memory hook (which
+    would put every load and store on unicorn's slow path): its alias counts what a hook counts."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+    from bench_cycles import build_probes, unicorn_alone
+    from coremark_f446 import build_coremark
+
+    elf = build_coremark(tmp_path, art=True, iterations=1)
+    probes = build_probes(tmp_path)
+    hooked = [0]
+    unicorn_alone(elf, count_flash_reads=hooked)
+    before = probes.probe_alias_reads()
+    unicorn_alone(elf, probes=probes, flash_alias=True)
+    assert hooked[0] > 100   # literal pools and CoreMark's constant tables
+    assert probes.probe_alias_reads() - before == hooked[0]
