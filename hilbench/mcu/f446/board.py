@@ -162,14 +162,14 @@ class Board:
         uc.mem_map_ptr(SYSMEM_BASE, SYSMEM_SIZE, UC_PROT_READ, ctypes.addressof(self._sysmem))
         self._mmio_keep: list[object] = []
         self._callback_error: BaseException | None = None
-        self._mmio_map(PERIPH_BB, PERIPH_SIZE * 32, self._pbb_read, self._pbb_write)
+        self._mmio_map(PERIPH_BB, PERIPH_SIZE * 32, self._pbb_read, self._pbb_write, exact_pc=True)
         self._mmio_map(SRAM_BB, SRAM_SIZE * 32, self._sbb_read, self._sbb_write)
-        self._mmio_map(PPB_BASE, PPB_SIZE, self._ppb_read, self._ppb_write)
+        self._mmio_map(PPB_BASE, PPB_SIZE, self._ppb_read, self._ppb_write, exact_pc=True)
         from hilbench.mcu.f446.native import attach
         st = self.hook_state = attach(uc)   # the C block and interrupt hooks (native/f446hooks.c)
         from hilbench.mcu.f446.native import Wires
         self.wires = Wires()   # the peripheral fast paths in C (fast timers, a quadrature output)
-        self._mmio_map(PERIPH_BASE, PERIPH_SIZE, self._periph_read, self._periph_write, wired=True)
+        self._mmio_map(PERIPH_BASE, PERIPH_SIZE, self._periph_read, self._periph_write, wired=True, exact_pc=True)
         if bss_end_ok(self.image) and not any(name in HEAP_FUNCTIONS for name in self.image.symbols.values()):
             self.wires.ram_live_end = self.image.bss_end - SRAM_BASE   # no heap: .bss and the stack are all that lives
         st.fp_off = 1
@@ -188,9 +188,12 @@ class Board:
             st.deadline = max(cycle, st.cycles)
 
     def _mmio_map(self, base: int, size: int, read: Callable[..., int], write: Callable[..., None],
-                  wired: bool = False) -> None:
+                  wired: bool = False, exact_pc: bool = False) -> None:
         """uc_mmio_map through unicorn's C API with plain ctypes callbacks (the binding's wrappers cost
-        two Python calls per access); an exception in a model stops the CPU and is raised after it."""
+        two Python calls per access); an exception in a model stops the CPU and is raised after it.
+        `exact_pc`: the region gets no permissions, so that every access calls the C protection hook
+        first (native/f446hooks.c on_mmio_access), which makes unicorn set PC to the accessing
+        instruction without slowing the program's other loads and stores."""
         from hilbench.mcu.f446.native import MMIO_READ, MMIO_WRITE, unicorn_library
 
         lib = unicorn_library()
@@ -223,6 +226,8 @@ class Board:
             err = lib.uc_mmio_map(uch, base, size, read_fn, None, write_fn, None)
         if err != 0:
             raise FirmwareError(f"unicorn: uc_mmio_map({base:#010x}, {size:#x}) failed (error {err})")
+        if exact_pc and lib.uc_mem_protect(uch, base, size, 0) != 0:
+            raise FirmwareError(f"unicorn: uc_mem_protect({base:#010x}, {size:#x}) failed")
 
     def _reset_cpu(self) -> None:
         sp, reset = struct.unpack_from("<II", self.image.flash, 0)

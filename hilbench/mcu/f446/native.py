@@ -172,6 +172,8 @@ def unicorn_library() -> ctypes.CDLL:
                                     MMIO_WRITE, ctypes.c_void_p]
         lib.uc_mmio_map.restype = ctypes.c_int
         lib.uc_emu_stop.argtypes = [ctypes.c_void_p]
+        lib.uc_mem_protect.argtypes = [ctypes.c_void_p, ctypes.c_uint64, ctypes.c_size_t, ctypes.c_uint32]
+        lib.uc_mem_protect.restype = ctypes.c_int
         _unicorn = lib
     return _unicorn
 

@@ -984,16 +984,59 @@ uint32_t hb_run_ended(uc_engine *uc, hb_state *st)
 
 size_t hb_state_size(void) { return sizeof(hb_state); }
 
-/* A memory hook on the MMIO ranges does nothing but makes unicorn keep PC exact at each access
- * there, so a rule warning names the instruction that touched the register. */
-static void on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
+/* The MMIO regions are mapped with no permissions (board.py), so unicorn calls this protection hook
+ * on every access there before the region's callback: a protection hook makes unicorn restore the
+ * instruction's exact state (PC for the rule warnings and a CYCCNT read mid-block) like a memory
+ * hook does, but unlike UC_HOOK_MEM_READ/WRITE it does not send every other load and store of the
+ * program through unicorn's slow path. Returning true lets the access go on to the callback. */
+static bool on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
 {
     (void)size; (void)value;
     hb_state *st = (hb_state *)user;
     keep_itstate(uc);   /* a conditional access inside an IT block (see keep_itstate) */
     /* A loop that touches a peripheral is not a pure busy wait; reads of the peripheral region
      * are counted by wired_read unless the read cache answered them. */
-    if (type != UC_MEM_READ || !st->wires || address < 0x40000000u || address >= 0x40080000u) st->changes++;
+    if (type != UC_MEM_READ_PROT || !st->wires || address < 0x40000000u || address >= 0x40080000u) st->changes++;
+    return true;
+}
+
+/* Data reads from flash without a memory hook: in the virtual-TLB mode, a TLB fill maps a data load
+ * from a flash page (or its boot alias) to FLASH_DATA_ALIAS, an MMIO view of the same bytes whose
+ * callback prices the read (on_flash_read), and an instruction fetch to the flash itself with
+ * execute permission only, so a data read never hits a fetch's TLB entry. Everything else maps to
+ * itself with every permission (the regions' own permissions still apply). */
+#define FLASH_DATA_ALIAS 0x100000000ull
+#define FLASH_BYTES 0x80000u
+
+static int in_flash_space(uint64_t address)
+{
+    return (address >= 0x08000000u && address < 0x08000000u + FLASH_BYTES) || address < FLASH_BYTES;
+}
+
+static bool on_tlb_fill(uc_engine *uc, uint64_t address, uc_mem_type type, uc_tlb_entry *entry, void *user)
+{
+    (void)user;
+    keep_itstate(uc);   /* the fill restored the instruction's state too */
+    entry->paddr = address;
+    entry->perms = UC_PROT_ALL;
+    if (in_flash_space(address)) {
+        if (type == UC_MEM_READ) {
+            entry->paddr = FLASH_DATA_ALIAS + (address & (FLASH_BYTES - 1u));
+            entry->perms = UC_PROT_READ;
+        } else {
+            entry->perms = type == UC_MEM_WRITE ? UC_PROT_WRITE : UC_PROT_EXEC;
+        }
+    }
+    return true;
+}
+
+static uint64_t flash_data_read(uc_engine *uc, uint64_t offset, unsigned size, void *user)
+{
+    hb_state *st = (hb_state *)user;
+    uint64_t value = 0;
+    if (st->flash && offset + size <= st->flash_size) memcpy(&value, (const uint8_t *)st->flash + offset, size);
+    on_flash_read(uc, UC_MEM_READ, 0x08000000u + offset, (int)size, 0, st);
+    return value;
 }
 
 static const int loop_reg_ids[LOOP_REGS] = {
@@ -1164,12 +1207,13 @@ int hb_attach(uc_engine *uc, hb_state *st)
     static const uint64_t ranges[3][2] = {{0x40000000u, 0x4007FFFFu}, {0x42000000u, 0x43FFFFFFu},
                                           {0xE0000000u, 0xE00FFFFFu}};
     for (int i = 0; i < 3 && err == UC_ERR_OK; ++i) {
-        err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE, (void *)on_mmio_access, st,
+        err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ_PROT | UC_HOOK_MEM_WRITE_PROT, (void *)on_mmio_access, st,
                           ranges[i][0], ranges[i][1]);
     }
     /* Data reads from flash (and its boot alias): their wait states and the ART data cache. */
-    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ, (void *)on_flash_read, st, 0x08000000u, 0x0807FFFFu);
-    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ, (void *)on_flash_read, st, 0u, 0x0007FFFFu);
+    if (err == UC_ERR_OK) err = uc_ctl(uc, UC_CTL_WRITE(UC_CTL_TLB_TYPE, 1), UC_TLB_VIRTUAL);
+    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_TLB_FILL, (void *)on_tlb_fill, st, 1, 0);
+    if (err == UC_ERR_OK) err = uc_mmio_map(uc, FLASH_DATA_ALIAS, FLASH_BYTES, flash_data_read, st, NULL, NULL);
 
     return (int)err;
 }
