@@ -175,3 +175,28 @@ def test_the_benchmarks_virtual_tlb_alias_sees_every_data_read_from_flash(tmp_pa
     unicorn_alone(elf, probes=probes, flash_alias=True)
     assert hooked[0] > 100   # literal pools and CoreMark's constant tables
     assert probes.probe_alias_reads() - before == hooked[0]
+
+
+def test_a_warning_names_the_exact_instruction_in_the_middle_of_a_block(tmp_path):
+    """No memory hook keeps PC in step any more (it would slow every load and store): the MMIO
+    regions' protection hook does, for a register access after other loads and stores of its block
+    and after an access to the same page (so no TLB fill, which also restores PC, comes between)."""
+    body = """  ldr r0, =0x20001000
+  ldr r1, =0x4000042C      @ TIM3_ARR, its clock (RCC_APB1ENR bit 1) off
+  ldr r2, =1234
+  str r2, [r0]
+  ldr r3, [r1, #-8]        @ TIM3_CNT first: the page is in unicorn's TLB after it
+  str r3, [r0, #4]
+.global poke
+.type poke, %function
+poke:
+  str r2, [r1]
+  ldr r3, [r0, #4]
+  str r3, [r0, #8]"""
+    elf = build(tmp_path, "poke", program(body))
+    image = load_elf(elf)
+    poke = next(addr for addr, name in image.symbols.items() if name == "poke") & ~1
+    board = Board(image)
+    board.run_until(100_000)
+    warned = [m for m in board.rules.warnings if "TIM3_ARR write" in m]
+    assert warned and f"PC {poke:#010x}" in warned[0], (hex(poke), warned)

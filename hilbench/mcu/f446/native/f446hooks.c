@@ -1004,7 +1004,7 @@ static bool on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, in
  * from a flash page (or its boot alias) to FLASH_DATA_ALIAS, an MMIO view of the same bytes whose
  * callback prices the read (on_flash_read), and an instruction fetch to the flash itself with
  * execute permission only, so a data read never hits a fetch's TLB entry. Everything else maps to
- * itself with every permission (the regions' own permissions still apply). */
+ * itself (the regions' own permissions still apply). */
 #define FLASH_DATA_ALIAS 0x100000000ull
 #define FLASH_BYTES 0x80000u
 
@@ -1018,14 +1018,15 @@ static bool on_tlb_fill(uc_engine *uc, uint64_t address, uc_mem_type type, uc_tl
     (void)user;
     keep_itstate(uc);   /* the fill restored the instruction's state too */
     entry->paddr = address;
-    entry->perms = UC_PROT_ALL;
-    if (in_flash_space(address)) {
-        if (type == UC_MEM_READ) {
-            entry->paddr = FLASH_DATA_ALIAS + (address & (FLASH_BYTES - 1u));
-            entry->perms = UC_PROT_READ;
-        } else {
-            entry->perms = type == UC_MEM_WRITE ? UC_PROT_WRITE : UC_PROT_EXEC;
-        }
+    /* A data access gets no execute permission and a fetch no data ones: unicorn never marks a
+     * page dirty in a TLB entry that may also fetch, so with both every store to it would take the
+     * slow path (notdirty_write) for good, not just the first one after code was translated there. */
+    entry->perms = type == UC_MEM_FETCH ? UC_PROT_EXEC : UC_PROT_READ | UC_PROT_WRITE;
+    if (in_flash_space(address) && type == UC_MEM_READ) {
+        entry->paddr = FLASH_DATA_ALIAS + (address & (FLASH_BYTES - 1u));
+        entry->perms = UC_PROT_READ;
+    } else if (in_flash_space(address) && type == UC_MEM_WRITE) {
+        entry->perms = UC_PROT_WRITE;   /* refused by the flash's own permissions; no read through it */
     }
     return true;
 }
