@@ -12,10 +12,10 @@
    alone with no hooks (flash, SRAM and the peripheral space mapped as plain memory, the few
    status bits the port polls preset), taking turns R times; the median wall times and their
    ratio (unicorn alone / emulator; the aim is >= 0.60), and unicorn alone with one memory hook
-   that nothing triggers (the emulator's MMIO hook is one: it keeps PC exact at a peripheral
-   access, for the rule warnings and a CYCCNT read mid-block), with an empty C block hook (the
-   floor of any per-block cycle accounting) and with flash data reads seen through a virtual-TLB
-   alias instead of a memory hook (tools/bench_unicorn_probes.c). The emulator is timed both from
+   that nothing triggers (what the emulator's MMIO and flash data hooks cost before they became a
+   protection hook and a virtual-TLB alias), with an empty C block hook (the floor of any
+   per-block cycle accounting) and with flash data reads seen through the virtual-TLB alias the
+   emulator uses (tools/bench_unicorn_probes.c). The emulator is timed both from
    the start of its run (like unicorn alone, whose mapping is not timed) and with the board's
    construction.
 

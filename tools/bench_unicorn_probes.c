@@ -1,5 +1,6 @@
-/* Probes for tools/bench_cycles.py: what unicorn costs with the pieces a hook-free F446 emulator
- * would need, measured beside unicorn alone on the same ELF (not used by the emulator).
+/* Probes for tools/bench_cycles.py: what unicorn costs with the pieces of the F446 emulator's
+ * hooks, measured beside unicorn alone on the same ELF (the emulator's own code is
+ * hilbench/mcu/f446/native/f446hooks.c; this is the same flash alias reduced to itself).
  *
  * - probe_block_hook: an empty C block hook, the floor for any per-block cycle accounting.
  * - probe_flash_alias: data reads from flash seen without a memory hook. In the virtual-TLB mode
