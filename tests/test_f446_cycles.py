@@ -1,5 +1,5 @@
 """The emulated F446's clock counts cycles as the Cortex-M4 spends them: hand-written kernels timed
-with DWT CYCCNT against the TRM's figures (tests/f446_cycle_kernels.py), the flash wait states
+with DWT CYCCNT against the TRM's figures (tools/f446_cycle_kernels.py), the flash wait states
 FLASH_ACR sets with the ART accelerator on and off, CYCCNT read exactly in the middle of a
 translation block, and CoreMark's own figure."""
 
@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 pytest.importorskip("unicorn")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))   # the kernels, CoreMark, the benchmark
 
 from f446_cycle_kernels import (ACR_0WS, ACR_ART_OFF_5WS, ACR_ART_ON_5WS, Kernel, build,  # noqa: E402
                                 have_arm_gcc, kernels, measure, program)
@@ -117,7 +118,6 @@ def test_cyccnt_runs_with_the_board_clock_that_every_timer_counts(tmp_path):
 
 
 def test_coremark_reports_a_trm_priced_figure_and_less_with_the_art_off(tmp_path):
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
     from coremark_f446 import build_coremark, run_coremark
 
     on = run_coremark(build_coremark(tmp_path, art=True, iterations=10))
@@ -163,7 +163,6 @@ def test_a_flash_load_inside_an_it_block_leaves_no_it_state_behind(tmp_path):
 def test_the_benchmarks_virtual_tlb_alias_sees_every_data_read_from_flash(tmp_path):
     """tools/bench_cycles.py's claim that flash data reads can be seen without a memory hook (which
     would put every load and store on unicorn's slow path): its alias counts what a hook counts."""
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
     from bench_cycles import build_probes, unicorn_alone
     from coremark_f446 import build_coremark
 

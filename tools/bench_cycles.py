@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Benchmark: the emulated STM32F446's cycle clock against the Cortex-M4 TRM, and its speed.
 
-1. Kernels (tests/f446_cycle_kernels.py, built with arm-none-eabi-gcc): each one's cycles by
+1. Kernels (tools/f446_cycle_kernels.py, built with arm-none-eabi-gcc): each one's cycles by
    DWT CYCCNT on the emulator beside the TRM's typical figure worked out by hand (and RM0390's
    flash wait states for the flash-bound ones), the ratio, and what a one-cycle-per-instruction
    clock (the emulator before this model) showed.
@@ -36,7 +36,6 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "tools"))
 
 from coremark_f446 import HCLK_HZ, build_coremark, run_coremark  # noqa: E402
