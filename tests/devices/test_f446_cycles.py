@@ -119,7 +119,6 @@ def test_cyccnt_runs_with_the_board_clock_that_every_timer_counts(tmp_path):
 
 
 def test_coremark_reports_a_trm_priced_figure_and_less_with_the_art_off(tmp_path):
-    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
     from coremark_f446 import build_coremark, run_coremark
 
     on = run_coremark(build_coremark(tmp_path, art=True, iterations=10))
@@ -160,3 +159,44 @@ def test_a_flash_load_inside_an_it_block_leaves_no_it_state_behind(tmp_path):
         board = Board(load_elf(elf))
         board.run_until(200_000)   # a leaked IT state: a UsageFault (undefined instruction) here
         assert struct.unpack("<I", board.uc.mem_read(0x2000_0004, 4))[0] == 1000
+
+
+def test_the_benchmarks_virtual_tlb_alias_sees_every_data_read_from_flash(tmp_path):
+    """tools/bench_cycles.py's claim that flash data reads can be seen without a memory hook (which
+    would put every load and store on unicorn's slow path): its alias counts what a hook counts."""
+    from bench_cycles import build_probes, unicorn_alone
+    from coremark_f446 import build_coremark
+
+    elf = build_coremark(tmp_path, art=True, iterations=1)
+    probes = build_probes(tmp_path)
+    hooked = [0]
+    unicorn_alone(elf, count_flash_reads=hooked)
+    before = probes.probe_alias_reads()
+    unicorn_alone(elf, probes=probes, flash_alias=True)
+    assert hooked[0] > 100   # literal pools and CoreMark's constant tables
+    assert probes.probe_alias_reads() - before == hooked[0]
+
+
+def test_a_warning_names_the_exact_instruction_in_the_middle_of_a_block(tmp_path):
+    """No memory hook keeps PC in step any more (it would slow every load and store): the MMIO
+    regions' protection hook does, for a register access after other loads and stores of its block
+    and after an access to the same page (so no TLB fill, which also restores PC, comes between)."""
+    body = """  ldr r0, =0x20001000
+  ldr r1, =0x4000042C      @ TIM3_ARR, its clock (RCC_APB1ENR bit 1) off
+  ldr r2, =1234
+  str r2, [r0]
+  ldr r3, [r1, #-8]        @ TIM3_CNT first: the page is in unicorn's TLB after it
+  str r3, [r0, #4]
+.global poke
+.type poke, %function
+poke:
+  str r2, [r1]
+  ldr r3, [r0, #4]
+  str r3, [r0, #8]"""
+    elf = build(tmp_path, "poke", program(body))
+    image = load_elf(elf)
+    poke = next(addr for addr, name in image.symbols.items() if name == "poke") & ~1
+    board = Board(image)
+    board.run_until(100_000)
+    warned = [m for m in board.rules.warnings if "TIM3_ARR write" in m]
+    assert warned and f"PC {poke:#010x}" in warned[0], (hex(poke), warned)

@@ -866,7 +866,6 @@ static uint32_t flash_fetch(hb_state *st, uint32_t address, uint32_t size, uint3
     const uint32_t ws = st->flash_ws;
     uint32_t stall = 0;
     const uint32_t lines = last - first + 1u;
-    const uint32_t per_line = cost / lines;
     st->blk_first_line = first;
     st->blk_lines = lines < FETCH_LOG ? lines : FETCH_LOG;
     for (uint32_t line = first; line <= last; ++line) {
@@ -878,6 +877,8 @@ static uint32_t flash_fetch(hb_state *st, uint32_t address, uint32_t size, uint3
         if (st->acr_icen && icache_lookup(st, line)) continue;
         st->icache_misses++;
         if (st->acr_prften && sequential && line == prev + 1u) {
+            /* a divide costs tens of host cycles: only here, and not for the common one-line block */
+            const uint32_t per_line = lines == 1u ? cost : cost / lines;
             stall += ws + 1u > per_line ? ws + 1u - per_line : 0u;   /* the prefetch ran alongside */
         } else {
             stall += ws;
@@ -1050,23 +1051,67 @@ uint32_t hb_run_ended(uc_engine *uc, hb_state *st)
 
 size_t hb_state_size(void) { return sizeof(hb_state); }
 
-/* A memory hook on the MMIO ranges does nothing but makes unicorn keep PC exact at each access
- * there, so a rule warning names the instruction that touched the register. */
-static void on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
+/* The MMIO regions are mapped with no permissions (board.py), so unicorn calls this protection hook
+ * on every access there before the region's callback: a protection hook makes unicorn restore the
+ * instruction's exact state (PC for the rule warnings and a CYCCNT read mid-block) like a memory
+ * hook does, but unlike UC_HOOK_MEM_READ/WRITE it does not send every other load and store of the
+ * program through unicorn's slow path. Returning true lets the access go on to the callback. */
+static bool on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
 {
     (void)size; (void)value;
     hb_state *st = (hb_state *)user;
     keep_itstate(uc);   /* a conditional access inside an IT block (see keep_itstate) */
     /* A loop that touches a peripheral is not a pure busy wait; reads of the peripheral region
      * are counted by wired_read unless the read cache answered them. */
-    if (type == UC_MEM_READ && address >= 0x40000000u && address < 0x60000000u) st->periph_reads++;
-    if (type != UC_MEM_READ || !st->wires) { st->changes++; return; }
-    if (address >= 0x40000000u && address < 0x40080000u) return;
+    if (type == UC_MEM_READ_PROT && address >= 0x40000000u && address < 0x60000000u) st->periph_reads++;
+    if (type != UC_MEM_READ_PROT || !st->wires) { st->changes++; return true; }
+    if (address >= 0x40000000u && address < 0x40080000u) return true;
     /* The NVIC's and the SCB's registers change only with an exception's state (which counts as
      * a change itself) or a write: a read of them (an RTOS's critical section asserting ICSR's
      * VECTACTIVE) is part of a pure busy wait. SysTick's and the DWT's counters run with time. */
-    if ((address >= 0xE000E100u && address < 0xE000E500u) || (address >= 0xE000ED00u && address < 0xE000ED90u)) return;
+    if ((address >= 0xE000E100u && address < 0xE000E500u) || (address >= 0xE000ED00u && address < 0xE000ED90u)) return true;
     st->changes++;
+    return true;
+}
+
+/* Data reads from flash without a memory hook: in the virtual-TLB mode, a TLB fill maps a data load
+ * from a flash page (or its boot alias) to FLASH_DATA_ALIAS, an MMIO view of the same bytes whose
+ * callback prices the read (on_flash_read), and an instruction fetch to the flash itself with
+ * execute permission only, so a data read never hits a fetch's TLB entry. Everything else maps to
+ * itself (the regions' own permissions still apply). */
+#define FLASH_DATA_ALIAS 0x100000000ull
+#define FLASH_BYTES 0x80000u
+
+static int in_flash_space(uint64_t address)
+{
+    return (address >= 0x08000000u && address < 0x08000000u + FLASH_BYTES) || address < FLASH_BYTES;
+}
+
+static bool on_tlb_fill(uc_engine *uc, uint64_t address, uc_mem_type type, uc_tlb_entry *entry, void *user)
+{
+    (void)user;
+    keep_itstate(uc);   /* the fill restored the instruction's state too */
+    entry->paddr = address;
+    /* A data access gets no execute permission and a fetch no data ones: unicorn never marks a
+     * page dirty in a TLB entry that may also fetch, so with both every store to it would take the
+     * slow path (notdirty_write) for good, not just the first one after code was translated there. */
+    entry->perms = type == UC_MEM_FETCH ? UC_PROT_EXEC : UC_PROT_READ | UC_PROT_WRITE;
+    if (in_flash_space(address) && type == UC_MEM_READ) {
+        entry->paddr = FLASH_DATA_ALIAS + (address & (FLASH_BYTES - 1u));
+        entry->perms = UC_PROT_READ;
+    } else if (in_flash_space(address) && type == UC_MEM_WRITE) {
+        entry->perms = UC_PROT_WRITE;   /* refused by the flash's own permissions; no read through it */
+    }
+    return true;
+}
+
+static uint64_t flash_data_read(uc_engine *uc, uint64_t offset, unsigned size, void *user)
+{
+    hb_state *st = (hb_state *)user;
+    uint64_t value = 0;
+    if (st->flash && offset + size <= st->flash_size) memcpy(&value, (const uint8_t *)st->flash + offset, size);
+    on_flash_read(uc, UC_MEM_READ, 0x08000000u + offset, (int)size, 0, st);
+    return value;
 }
 
 static const int loop_reg_ids[LOOP_REGS] = {
@@ -1431,12 +1476,13 @@ int hb_attach(uc_engine *uc, hb_state *st)
     static const uint64_t ranges[3][2] = {{0x40000000u, 0x4007FFFFu}, {0x42000000u, 0x43FFFFFFu},
                                           {0xE0000000u, 0xE00FFFFFu}};
     for (int i = 0; i < 3 && err == UC_ERR_OK; ++i) {
-        err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE, (void *)on_mmio_access, st,
+        err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ_PROT | UC_HOOK_MEM_WRITE_PROT, (void *)on_mmio_access, st,
                           ranges[i][0], ranges[i][1]);
     }
     /* Data reads from flash (and its boot alias): their wait states and the ART data cache. */
-    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ, (void *)on_flash_read, st, 0x08000000u, 0x0807FFFFu);
-    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ, (void *)on_flash_read, st, 0u, 0x0007FFFFu);
+    if (err == UC_ERR_OK) err = uc_ctl(uc, UC_CTL_WRITE(UC_CTL_TLB_TYPE, 1), UC_TLB_VIRTUAL);
+    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_TLB_FILL, (void *)on_tlb_fill, st, 1, 0);
+    if (err == UC_ERR_OK) err = uc_mmio_map(uc, FLASH_DATA_ALIAS, FLASH_BYTES, flash_data_read, st, NULL, NULL);
 
     return (int)err;
 }
