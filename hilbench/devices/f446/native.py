@@ -22,9 +22,12 @@ NUM_EXC = 160
 
 class BlockInfo(ctypes.Structure):
     _fields_ = [("addr", ctypes.c_uint32), ("size", ctypes.c_uint16), ("count", ctypes.c_uint16),
-                ("fp_at", ctypes.c_int16), ("wfi", ctypes.c_uint16), ("cost", ctypes.c_uint16),
-                ("n_div", ctypes.c_uint8), ("refill", ctypes.c_uint8), ("div_at", ctypes.c_int16 * 8),
-                ("div_rd", ctypes.c_uint8 * 8)]
+                ("fp_at", ctypes.c_int16), ("cost", ctypes.c_uint16), ("wfi", ctypes.c_uint8),
+                ("n_div", ctypes.c_uint8), ("refill", ctypes.c_uint8), ("lines", ctypes.c_uint8)]
+
+
+class BlockDivs(ctypes.Structure):
+    _fields_ = [("div_at", ctypes.c_int16 * 8), ("div_rd", ctypes.c_uint8 * 8)]
 
 
 LOOP_SLOTS, LOOP_WORDS = 2048, 17 + 33
@@ -57,8 +60,7 @@ class HookState(ctypes.Structure):
                 ("raise_next", ctypes.c_uint64), ("sleeps_in_hook", ctypes.c_uint64),
                 ("prev_block", ctypes.c_uint32), ("changes", ctypes.c_uint64), ("n_verifying", ctypes.c_int32),
                 ("ff_loops", ctypes.c_uint64), ("ff_cycles", ctypes.c_uint64), ("sram", ctypes.c_void_p),
-                ("sram_copy", ctypes.c_void_p), ("sram_size", ctypes.c_uint32), ("loops", LoopInfo * LOOP_SLOTS),
-                ("cache", BlockInfo * CACHE_SLOTS), ("wires", ctypes.c_void_p),
+                ("sram_copy", ctypes.c_void_p), ("sram_size", ctypes.c_uint32), ("wires", ctypes.c_void_p),
                 ("flash", ctypes.c_void_p), ("flash_size", ctypes.c_uint32), ("flash_pad", ctypes.c_uint32),
                 # cycle timing: the running block (CYCCNT mid-block), the flash interface (FLASH_ACR)
                 ("next_seq", ctypes.c_uint32), ("blk_addr", ctypes.c_uint32), ("blk_size", ctypes.c_uint32),
@@ -81,7 +83,9 @@ class HookState(ctypes.Structure):
                 ("ppb_pad", ctypes.c_uint32), ("ppb_fast_accesses", ctypes.c_uint64),
                 ("verify_next_seq", ctypes.c_uint32), ("verify_fetch_line", ctypes.c_uint32),
                 ("verify_icache", (ctypes.c_uint32 * 4) * 16), ("verify_dcache", ctypes.c_uint32 * 8),
-                ("periph_reads", ctypes.c_uint64), ("verify_periph_reads", ctypes.c_uint64)]
+                ("periph_reads", ctypes.c_uint64), ("verify_periph_reads", ctypes.c_uint64),
+                ("loops", LoopInfo * LOOP_SLOTS), ("cache", BlockInfo * CACHE_SLOTS),
+                ("cache_divs", BlockDivs * CACHE_SLOTS)]
 
 
 FT_SLOTS, QW_RING, RC_SLOTS, RC_STAGES = 2, 8192, 4, 4

@@ -33,18 +33,26 @@ enum { FAULT_NONE = 0, FAULT_EXC_RETURN = 1, FAULT_STACK = 2, FAULT_SVC = 3, FAU
 #define DIV_SLOTS 8
 #define FETCH_LOG 64
 
+/* A translated block as the block hook prices it: 16 bytes, so the hook's lookup at every block
+ * touches one small entry (its divides, rare, live apart in block_divs). */
 typedef struct {
     uint32_t addr;     /* block start | 1 when used */
     uint16_t size;
     uint16_t count;    /* instructions */
     int16_t fp_at;     /* offset of the first FP instruction, -1: none */
-    uint16_t wfi;      /* the block ends with WFI or WFE */
     uint16_t cost;     /* cycles of its instructions by the Cortex-M4 TRM (see price_code), a divide at 1 */
+    uint8_t wfi;       /* the block ends with WFI or WFE */
     uint8_t n_div;     /* SDIV/UDIV in it (up to DIV_SLOTS priced by their quotients at run time) */
     uint8_t refill;    /* pipeline refill P when it is a branch target: 2, 3 for an unaligned 32-bit first instruction */
+    uint8_t lines;     /* the flash lines it spans (0: not in flash, LINES_MANY: that many or more) */
+} block_info;
+
+#define LINES_MANY 255u
+
+typedef struct {
     int16_t div_at[DIV_SLOTS];   /* the divides' offsets */
     uint8_t div_rd[DIV_SLOTS];   /* their destination registers | 0x10 when signed */
-} block_info;
+} block_divs;
 
 /* Loop heads: an open-addressing table keyed by the exact address (linear probing, never an
  * eviction by a colliding head), emptied whole when it is LOOP_FILL_MAX full (a firmware that
@@ -120,8 +128,6 @@ typedef struct {
     const uint8_t *sram;          /* the SRAM's host memory (mem_map_ptr) and a copy of it */
     uint8_t *sram_copy;
     uint32_t sram_size;
-    loop_info loops[LOOP_SLOTS];
-    block_info cache[CACHE_SLOTS];
     struct hb_wires *wires;       /* the peripheral fast paths (hb_wires below), NULL: none */
     const uint8_t *flash;         /* the flash's host memory (mem_map_ptr at 0x08000000 and the boot alias at 0) */
     uint32_t flash_size;
@@ -186,6 +192,11 @@ typedef struct {
      * head's iteration began: a loop that polls a peripheral register is the firmware's own work,
      * not the core idling (the chip-observed task's busy time ends only at an idle, idle_at). */
     uint64_t periph_reads, verify_periph_reads;
+    /* The tables last: the fields above, which the block hook reads at every block, stay together
+     * in a few cache lines instead of on both sides of 1.6 MB of tables. */
+    loop_info loops[LOOP_SLOTS];
+    block_info cache[CACHE_SLOTS];
+    block_divs cache_divs[CACHE_SLOTS];   /* cache[i]'s divides */
 } hb_state;
 
 /* The peripheral fast paths' state (see the comment at wired_read below). */
@@ -732,7 +743,9 @@ static void settle_divides(uc_engine *uc, hb_state *st, uint32_t upto)
 }
 
 /* The TRM cycles of the block's instructions before offset `upto` (all of them: upto >= size). */
-static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block_info *b)
+static int flash_line(uint32_t address, uint32_t *line);
+
+static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block_info *b, block_divs *d)
 {
     uint32_t i = 0, cycles = 0;
     int prev_ls = 0, prev_load = 0, prev_rt = -1, prev_reg_store = 0, divides = 0;
@@ -748,8 +761,8 @@ static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block
         }
         if (c.div && divides++ >= DIV_SLOTS) c.cycles = 7;   /* past the slots: the middle of 2-12 */
         if (b && c.div && b->n_div < DIV_SLOTS) {
-            b->div_at[b->n_div] = (int16_t)i;
-            b->div_rd[b->n_div] = (uint8_t)(c.rt | (c.div == 1 ? 0x10 : 0));
+            d->div_at[b->n_div] = (int16_t)i;
+            d->div_rd[b->n_div] = (uint8_t)(c.rt | (c.div == 1 ? 0x10 : 0));
             b->n_div++;
         }
         if (b && i == 0) b->refill = (uint8_t)(wide && (b->addr & 2u) ? 3 : 2);
@@ -760,7 +773,7 @@ static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block
     return cycles;
 }
 
-static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b)
+static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b, block_divs *d)
 {
     uint8_t code[4096];
     uint32_t n = size < sizeof code ? size : (uint32_t)sizeof code;
@@ -771,6 +784,12 @@ static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b
     b->wfi = 0;
     b->n_div = 0;
     b->refill = 2;
+    b->lines = 0;
+    uint32_t first = 0, last = 0;
+    if (flash_line((uint32_t)address, &first)) {
+        if (!flash_line((uint32_t)address + size - 1u, &last) || last < first) last = first;
+        b->lines = (uint8_t)(last - first + 1u < LINES_MANY ? last - first + 1u : LINES_MANY);
+    }
     if (uc_mem_read(uc, address, code, n) != UC_ERR_OK) {
         b->count = (uint16_t)(size / 2u);
         b->cost = b->count;
@@ -795,7 +814,7 @@ static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b
         b->count++;
     }
     b->wfi = (hw == 0xBF30u || hw == 0xBF20u);
-    const uint32_t cost = price_code(code, n, n, b);
+    const uint32_t cost = price_code(code, n, n, b, d);
     b->cost = (uint16_t)(cost > 0xFFFFu ? 0xFFFFu : cost);
 }
 
@@ -817,25 +836,24 @@ static int flash_line(uint32_t address, uint32_t *line)
     return 0;
 }
 
-static int icache_lookup(hb_state *st, uint32_t line)
+/* Look the line up and leave it most recent: a hit moves it to the front of its set, a miss
+ * evicts the least recent way (the last) and puts it at the front, which is icache_fill. The
+ * compare and the shift are branch-free (a block hook runs this at every new line). */
+static inline int icache_access(hb_state *st, uint32_t line)
 {
     uint32_t *set = st->icache[line & 15u];
     const uint32_t key = line + 1u;
-    for (int w = 0; w < 4; ++w) {
-        if (set[w] == key) {
-            for (int k = w; k > 0; --k) set[k] = set[k - 1];
-            set[0] = key;
-            return 1;
-        }
-    }
-    return 0;
-}
-
-static void icache_fill(hb_state *st, uint32_t line)
-{
-    uint32_t *set = st->icache[line & 15u];
-    set[3] = set[2]; set[2] = set[1]; set[1] = set[0];
-    set[0] = line + 1u;
+    if (set[0] == key) return 1;   /* already the most recent: nothing moves */
+    const uint32_t s0 = set[0], s1 = set[1], s2 = set[2], s3 = set[3];
+    const uint32_t h0 = s0 == key, h1 = s1 == key, h2 = s2 == key, h3 = s3 == key;
+    const uint32_t hit = h0 | h1 | h2 | h3;
+    /* the way that leaves: the hit one, or the last on a miss; the ways before it move one back */
+    const uint32_t w = h0 ? 0u : h1 ? 1u : h2 ? 2u : 3u;
+    set[3] = w >= 3u ? s2 : s3;
+    set[2] = w >= 2u ? s1 : s2;
+    set[1] = w >= 1u ? s0 : s1;
+    set[0] = key;
+    return (int)hit;
 }
 
 static int dcache_access(hb_state *st, uint32_t line)
@@ -857,33 +875,55 @@ void hb_flash_caches_reset(hb_state *st, int icache, int dcache)
     st->fetch_line = 0xFFFFFFFFu;
 }
 
-/* The wait states of fetching the block's lines; `cost` its cycles (spread over its lines). */
-static uint32_t flash_fetch(hb_state *st, uint32_t address, uint32_t size, uint32_t cost, int branched)
+/* One new line's wait states (the core leaves `prev` for it); `per_line` the cycles the previous
+ * line's instructions took while the prefetch read this one. */
+static inline uint32_t line_stall(hb_state *st, uint32_t line, uint32_t prev, int sequential, uint32_t per_line)
 {
-    uint32_t first = 0, last = 0;
-    if (!flash_line(address, &first)) { st->fetch_line = 0xFFFFFFFFu; return 0; }
-    if (!flash_line(address + size - 1u, &last) || last < first) last = first;
+    st->fetch_line = line;
+    if (st->acr_icen) {
+        if (icache_access(st, line)) return 0;
+    }
+    st->icache_misses++;
     const uint32_t ws = st->flash_ws;
+    if (st->acr_prften && sequential && line == prev + 1u) {
+        return ws + 1u > per_line ? ws + 1u - per_line : 0u;   /* the prefetch ran alongside */
+    }
+    return ws;
+}
+
+/* The wait states of fetching the block's lines (`lines` of them from its block_info, 0: not in
+ * flash); `cost` its cycles (spread over its lines). */
+static uint32_t flash_fetch(hb_state *st, uint32_t address, uint32_t size, uint32_t lines, uint32_t cost, int branched)
+{
+    if (!lines) { st->fetch_line = 0xFFFFFFFFu; return 0; }
+    const uint32_t first = (address & 0x7FFFFu) >> 4;
+    if (lines == 1u) {
+        /* The common one-line block: CYCCNT mid-block sees its one line's wait states, blk_fetch
+         * (blk_lines 0: no per-line log to keep). */
+        st->blk_lines = 0;
+        if (first == st->fetch_line) return 0;
+        const uint32_t stall = line_stall(st, first, st->fetch_line, !branched, cost);
+        st->fetch_stall_cycles += stall;
+        return stall;
+    }
+    if (lines == LINES_MANY) {
+        uint32_t last = 0;
+        if (!flash_line(address + size - 1u, &last) || last < first) last = first;
+        lines = last - first + 1u;
+    }
+    const uint32_t last = first + lines - 1u;
+    /* The prefetch's cover: the block's cycles per line (a divide costs tens of host cycles: a
+     * shift for the common two-line block, a divide only when a longer one needs it). */
+    uint32_t per_line = lines == 2u ? cost >> 1 : 0xFFFFFFFFu;
     uint32_t stall = 0;
-    const uint32_t lines = last - first + 1u;
     st->blk_first_line = first;
     st->blk_lines = lines < FETCH_LOG ? lines : FETCH_LOG;
     for (uint32_t line = first; line <= last; ++line) {
-        if (line - first < FETCH_LOG) st->fetch_cum[line - first] = (uint16_t)(stall > 0xFFFFu ? 0xFFFFu : stall);
-        if (line == st->fetch_line) continue;
-        const int sequential = !branched || line != first;
-        const uint32_t prev = st->fetch_line;
-        st->fetch_line = line;
-        if (st->acr_icen && icache_lookup(st, line)) continue;
-        st->icache_misses++;
-        if (st->acr_prften && sequential && line == prev + 1u) {
-            /* a divide costs tens of host cycles: only here, and not for the common one-line block */
-            const uint32_t per_line = lines == 1u ? cost : cost / lines;
-            stall += ws + 1u > per_line ? ws + 1u - per_line : 0u;   /* the prefetch ran alongside */
-        } else {
-            stall += ws;
+        if (line != st->fetch_line) {
+            const int sequential = !branched || line != first;
+            if (per_line == 0xFFFFFFFFu && st->acr_prften && sequential && line == st->fetch_line + 1u) per_line = cost / lines;
+            stall += line_stall(st, line, st->fetch_line, sequential, per_line);
         }
-        if (st->acr_icen) icache_fill(st, line);
         if (line - first < FETCH_LOG) st->fetch_cum[line - first] = (uint16_t)(stall > 0xFFFFu ? 0xFFFFu : stall);
     }
     st->fetch_stall_cycles += stall;
@@ -939,7 +979,7 @@ uint64_t hb_cycles_now(uc_engine *uc, hb_state *st)
     if (st->blk_fetch && flash_line(pc, &line) && line - st->blk_first_line < st->blk_lines) {
         fetched = st->fetch_cum[line - st->blk_first_line];
     }
-    return st->blk_start + fetched + price_code(code, n, off, NULL) + st->blk_dyn;
+    return st->blk_start + fetched + price_code(code, n, off, NULL, NULL) + st->blk_dyn;
 }
 
 static void stop_before(uc_engine *uc, hb_state *st, uint64_t address, int why)
@@ -959,9 +999,10 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
         st->resume_inside = 0;
         return;
     }
-    block_info *b = &st->cache[((uint32_t)address >> 1) & (CACHE_SLOTS - 1u)];
+    const uint32_t slot = ((uint32_t)address >> 1) & (CACHE_SLOTS - 1u);
+    block_info *b = &st->cache[slot];
     if (b->addr != ((uint32_t)address | 1u) || b->size != size) {
-        decode(uc, address, size, b);
+        decode(uc, address, size, b, &st->cache_divs[slot]);
     }
     if (st->fp_off && b->fp_at >= 0) {
         st->fault_pc = (uint32_t)address + (uint32_t)b->fp_at;
@@ -1010,7 +1051,7 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
     if (branched) { extra += b->refill; st->refills++; }
     const uint64_t refill = extra;
     st->blk_fetch = 0;
-    if (st->flash_ws) st->blk_fetch = flash_fetch(st, (uint32_t)address, size, b->cost, branched);
+    if (st->flash_ws) st->blk_fetch = flash_fetch(st, (uint32_t)address, size, b->lines, b->cost, branched);
     extra += st->blk_fetch;
     if (st->div_pending) settle_divides(uc, st, 0xFFFFFFFFu);   /* the last block's divides */
     st->blk_addr = (uint32_t)address;
@@ -1021,8 +1062,8 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
     st->n_div = b->n_div;
     if (b->n_div) {
         st->div_pending = (1 << b->n_div) - 1;
-        memcpy(st->div_at, b->div_at, sizeof st->div_at);
-        memcpy(st->div_rd, b->div_rd, sizeof st->div_rd);
+        memcpy(st->div_at, st->cache_divs[slot].div_at, sizeof st->div_at);
+        memcpy(st->div_rd, st->cache_divs[slot].div_rd, sizeof st->div_rd);
     }
     st->next_seq = (uint32_t)address + size;
     st->cycles += extra + b->cost;
