@@ -23,6 +23,9 @@
 enum { STOP_NONE = 0, STOP_DEADLINE = 1, STOP_EXCEPTION = 2, STOP_SLEEP = 3, STOP_NOCP = 4, STOP_FAULT = 5 };
 enum { FAULT_NONE = 0, FAULT_EXC_RETURN = 1, FAULT_STACK = 2, FAULT_SVC = 3, FAULT_INTR = 4, FAULT_DIV0 = 5 };
 
+#define LIKELY(x) __builtin_expect(!!(x), 1)
+#define UNLIKELY(x) __builtin_expect(!!(x), 0)
+
 #define CACHE_SLOTS 16384u   /* power of two */
 #define XPSR_IT 0x0600FC00u  /* EPSR.ICI/IT */
 #define NUM_EXC 160
@@ -773,7 +776,7 @@ static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block
     return cycles;
 }
 
-static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b, block_divs *d)
+__attribute__((noinline)) static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b, block_divs *d)
 {
     uint8_t code[4096];
     uint32_t n = size < sizeof code ? size : (uint32_t)sizeof code;
@@ -995,24 +998,24 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address);
 static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
 {
     hb_state *st = (hb_state *)user;
-    if (st->resume_inside) {
+    if (UNLIKELY(st->resume_inside)) {
         st->resume_inside = 0;
         return;
     }
     const uint32_t slot = ((uint32_t)address >> 1) & (CACHE_SLOTS - 1u);
     block_info *b = &st->cache[slot];
-    if (b->addr != ((uint32_t)address | 1u) || b->size != size) {
+    if (UNLIKELY(b->addr != ((uint32_t)address | 1u) || b->size != size)) {
         decode(uc, address, size, b, &st->cache_divs[slot]);
     }
-    if (st->fp_off && b->fp_at >= 0) {
+    if (UNLIKELY(st->fp_off && b->fp_at >= 0)) {
         st->fault_pc = (uint32_t)address + (uint32_t)b->fp_at;
         stop_before(uc, st, address, STOP_NOCP);
         return;
     }
-    if (st->cycles >= st->raise_next) {
+    if (UNLIKELY(st->cycles >= st->raise_next)) {
         hb_fire_raises(st);
     }
-    if (b->wfi && b->size == 2 && !(st->waiting && hb_wakes(uc, st))) {
+    if (UNLIKELY(b->wfi) && b->size == 2 && !(st->waiting && hb_wakes(uc, st))) {
         /* A block that is only WFI/WFE: if the next thing to happen is a line the hook raises
          * itself before the CPU's deadline, sleep here to it instead of halting the CPU (which ends
          * the emulation run). The exception, if it may preempt, is taken at the next block. */
@@ -1030,7 +1033,7 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
             return;
         }
     }
-    if (st->waiting && takeable(uc, st)) {
+    if (UNLIKELY(st->waiting) && takeable(uc, st)) {
         /* The exception goes first: this block has not run and is its return address. */
         uint32_t vector = hb_take(uc, st, (uint32_t)address);
         if (!vector) {
@@ -1045,7 +1048,7 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
         find_busy_wait(uc, st, (uint32_t)address);
     }
     st->prev_block = (uint32_t)address;
-    if (b->fp_at >= 0 && st->wires) st->wires->fp_blocks++;
+    if (UNLIKELY(b->fp_at >= 0) && st->wires) st->wires->fp_blocks++;
     const int branched = (uint32_t)address != st->next_seq;
     uint64_t extra = 0;
     if (branched) { extra += b->refill; st->refills++; }
@@ -1053,14 +1056,14 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
     st->blk_fetch = 0;
     if (st->flash_ws) st->blk_fetch = flash_fetch(st, (uint32_t)address, size, b->lines, b->cost, branched);
     extra += st->blk_fetch;
-    if (st->div_pending) settle_divides(uc, st, 0xFFFFFFFFu);   /* the last block's divides */
+    if (UNLIKELY(st->div_pending)) settle_divides(uc, st, 0xFFFFFFFFu);   /* the last block's divides */
     st->blk_addr = (uint32_t)address;
     st->blk_size = size;
     st->blk_valid = 1;
     st->blk_start = st->cycles + refill;   /* the fetch wait states come line by line (hb_cycles_now) */
     st->blk_dyn = 0;
     st->n_div = b->n_div;
-    if (b->n_div) {
+    if (UNLIKELY(b->n_div)) {
         st->div_pending = (1 << b->n_div) - 1;
         memcpy(st->div_at, st->cache_divs[slot].div_at, sizeof st->div_at);
         memcpy(st->div_rd, st->cache_divs[slot].div_rd, sizeof st->div_rd);
@@ -1069,7 +1072,7 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
     st->cycles += extra + b->cost;
     st->blocks++;
     st->last_wfi = b->wfi;
-    if (st->cycles >= st->deadline) {
+    if (UNLIKELY(st->cycles >= st->deadline)) {
         st->stop = STOP_DEADLINE;
         uc_emu_stop(uc);
     }
