@@ -147,6 +147,36 @@ def test_each_idle_loop_layout_is_skipped_with_the_outcome_of_not_skipping(shape
     assert fast.cycles == slow.cycles
 
 
+@pytest.mark.parametrize("shape", ("native_idle_hook", "rtos2_idle_hook"))
+def test_an_idle_hook_loop_is_skipped_again_within_three_iterations_of_each_wake(shapes, shape):
+    # An interrupt or a task switch leaves the ART caches in another LRU order and some of the idle
+    # loop's lines evicted: the first iteration back costs more than the loop's period, and the one
+    # after it starts from another fetch state. The check looks again at once at each of those
+    # visits instead of a watch period later, so each skip costs about one iteration after the
+    # cut's remainder and one verified iteration (4 hook calls a skip when it looked later).
+    from elftools.elf.elffile import ELFFile
+    from unicorn import UC_HOOK_CODE
+
+    with open(shapes[shape], "rb") as f:
+        hook = next(s["st_value"] & ~1 for s in ELFFile(f).get_section_by_name(".symtab").iter_symbols()
+                    if s.name == "vApplicationIdleHook")
+    board = Board(load_elf(shapes[shape]), rules=RuleChecker())
+    calls = [0]
+    board.uc.hook_add(UC_HOOK_CODE, lambda uc, address, size, user: calls.__setitem__(0, calls[0] + 1),
+                      begin=hook, end=hook)
+    board.run_until(round(0.03 * HCLK))
+    char = board.console.char_cycles()
+    board.console.receive_block(board.cycles + char, char, b"MPC start\r")
+    board.run_until(round(0.1 * HCLK))
+    st = board.hook_state
+    calls_before, skips_before = calls[0], st.ff_loops
+    board.run_until(round(0.2 * HCLK))
+    skips = st.ff_loops - skips_before
+    assert skips > 300                                  # the kernel tick, the HAL tick, the console
+    assert (calls[0] - calls_before) / skips < 3.5, (calls[0] - calls_before, skips)
+    assert st.ff_cycles > 0.9 * st.cycles
+
+
 @pytest.mark.parametrize("shape", ("rtos2_idle", "native_idle_hook", "receive_to_idle"))
 def test_icsr_in_c_gives_the_outcome_of_the_python_model(shapes, shape):
     fast, text, dac, _ = _run_typed(shapes[shape], skip=True)

@@ -1357,15 +1357,19 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
         l->since = now;
         l->checked = 0;
         stop_verifying(st, l);
-        if (!(l->armed && l->known && l->known_period && period > l->known_period)) {
+        /* The first iteration after the cut cost more than its own period: the handler's code
+         * evicted some of the loop's lines from the ART cache or the prefetch, which this
+         * iteration brought back. Look once more at once, at the next visit. */
+        const int again = was_speculative == 1 && l->known && l->known_period && period > l->known_period;
+        if (!again && !(l->armed && l->known && l->known_period && period > l->known_period)) {
             l->period = period;
             return;
         }
         /* A busy wait cut (by an interrupt, a task switch), back at its head for the first time
-         * since: look at once, expecting its own period (a wrong guess costs one look per skip and
-         * leaves it known). */
+         * since: look at once, expecting its own period (a wrong guess costs one or two looks per
+         * skip and leaves it known). */
         l->armed = 0;
-        l->speculative = 1;
+        l->speculative = again ? 2u : 1u;
         period = l->period = l->known_period;
     }
     if (!polled && !l->known && now - l->since < LOOP_WATCH_CYCLES + LOOP_WATCH_ITERATIONS * period) return;
@@ -1403,7 +1407,19 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
         begin_verify(uc, st, l, now, period, regs[13]);
         return;
     }
-    if (st->changes == l->changes_at && fetch_same(st) && sram_same(st, live_sp(uc, st, regs[13]))) {
+    const int quiet = st->changes == l->changes_at && sram_same(st, live_sp(uc, st, regs[13]));
+    if (quiet && !fetch_same(st)) {
+        /* The registers and memory repeat but the fetch state does not: an interrupt or a task
+         * switch left the ART caches in another LRU order (its handler's lines among the loop's),
+         * which one iteration of the loop settles. This iteration's cost came from that other
+         * state, so it proves nothing about the next ones: verify the next one, from here, at
+         * once (not one watch visit later). */
+        st->ff_misses[1]++;
+        stop_verifying(st, l);
+        begin_verify(uc, st, l, now, period, regs[13]);
+        return;
+    }
+    if (quiet) {
         uint64_t wake = st->deadline < st->raise_next ? st->deadline : st->raise_next;
         /* A register value changes at a cycle and every read from then on sees it. The verified
          * iteration read its registers at cycles after `since`; one that changes after its read
