@@ -73,6 +73,22 @@ def test_the_default_pattern_leaves_other_lines(line):
     assert TelemetryParser(COMMON_TELEMETRY_PATTERN, 5).parse(line, 168e6) is None
 
 
+def test_a_tick_whose_core_is_still_busy_at_the_run_end_counts_with_its_busy_time_so_far():
+    from types import SimpleNamespace
+
+    from hilbench.devices.f446.telemetry import TaskObserver
+
+    task = TaskObserver(SimpleNamespace(idle_at=0))
+    task.start(origin_cycle=1000, period_cycles=10_000)
+    task.dac_written(1000)
+    task.st.idle_at = 3000                       # the first tick's core idled
+    task.dac_written(11_000)                     # the last one is still busy (printing) at the end
+    task.finish(14_500)
+    first, last = task.closed
+    assert (first.busy_cycles, last.busy_cycles) == (2000, 3500)
+    assert task.count == 2 and task.never_idled == 0
+
+
 def test_a_student_firmware_in_its_own_words_passes_with_no_option(own_words, capsys, tmp_path):
     code = main(["run", "--target", "f446", "--elf", str(own_words), "--no-log", "--duration", "2.5",
                  "--json", str(tmp_path / "v.json")])

@@ -147,6 +147,14 @@ def test_each_idle_loop_layout_is_skipped_with_the_outcome_of_not_skipping(shape
     assert fast.cycles == slow.cycles
 
 
+def test_the_last_tick_of_a_blocking_printf_counts_though_it_is_still_printing_at_the_end(shapes, config):
+    # printf_float's task is busy about 4.3 ms a tick (the float formatted, then sent blocking at
+    # 115200); a 1 s run ends 3.5 ms after its 100th DAC write, with that tick's line still going out.
+    result = run_scenario(with_elf(config, shapes["printf_float"]), target="f446", duration_s=1.0)
+    ran = next(c for c in result.verdict.checks if c.name == "controller_ran")
+    assert ran.passed and ran.value == 100, ran
+
+
 @pytest.mark.parametrize("shape", ("native_idle_hook", "rtos2_idle_hook"))
 def test_an_idle_hook_loop_is_skipped_again_within_three_iterations_of_each_wake(shapes, shape):
     # An interrupt or a task switch leaves the ART caches in another LRU order and some of the idle

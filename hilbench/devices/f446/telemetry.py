@@ -85,10 +85,14 @@ class TaskObserver:
         self.closed.append(tick)
 
     def finish(self, now_cycle: int) -> None:
-        """The run's end: the current tick is closed as far as it got."""
+        """The run's end: the current tick is closed as far as it got. Its DAC write happened, so it
+        counts; a core still busy at the end (a blocking printf of the last period still sending)
+        gives its busy time up to the end, the most the run saw (not a tick that never idled: no
+        next tick began)."""
         cur = self.current
         if cur is not None:
             self.settle()
-            if cur.busy_cycles is not None:
-                self.closed.append(cur)
+            if cur.busy_cycles is None:
+                cur.busy_cycles = max(0, now_cycle - cur.start_cycle)
+            self.closed.append(cur)
             self.current = None
