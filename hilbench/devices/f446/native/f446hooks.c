@@ -23,6 +23,9 @@
 enum { STOP_NONE = 0, STOP_DEADLINE = 1, STOP_EXCEPTION = 2, STOP_SLEEP = 3, STOP_NOCP = 4, STOP_FAULT = 5 };
 enum { FAULT_NONE = 0, FAULT_EXC_RETURN = 1, FAULT_STACK = 2, FAULT_SVC = 3, FAULT_INTR = 4, FAULT_DIV0 = 5 };
 
+#define LIKELY(x) __builtin_expect(!!(x), 1)
+#define UNLIKELY(x) __builtin_expect(!!(x), 0)
+
 #define CACHE_SLOTS 16384u   /* power of two */
 #define XPSR_IT 0x0600FC00u  /* EPSR.ICI/IT */
 #define NUM_EXC 160
@@ -33,18 +36,26 @@ enum { FAULT_NONE = 0, FAULT_EXC_RETURN = 1, FAULT_STACK = 2, FAULT_SVC = 3, FAU
 #define DIV_SLOTS 8
 #define FETCH_LOG 64
 
+/* A translated block as the block hook prices it: 16 bytes, so the hook's lookup at every block
+ * touches one small entry (its divides, rare, live apart in block_divs). */
 typedef struct {
     uint32_t addr;     /* block start | 1 when used */
     uint16_t size;
     uint16_t count;    /* instructions */
     int16_t fp_at;     /* offset of the first FP instruction, -1: none */
-    uint16_t wfi;      /* the block ends with WFI or WFE */
     uint16_t cost;     /* cycles of its instructions by the Cortex-M4 TRM (see price_code), a divide at 1 */
+    uint8_t wfi;       /* the block ends with WFI or WFE */
     uint8_t n_div;     /* SDIV/UDIV in it (up to DIV_SLOTS priced by their quotients at run time) */
     uint8_t refill;    /* pipeline refill P when it is a branch target: 2, 3 for an unaligned 32-bit first instruction */
+    uint8_t lines;     /* the flash lines it spans (0: not in flash, LINES_MANY: that many or more) */
+} block_info;
+
+#define LINES_MANY 255u
+
+typedef struct {
     int16_t div_at[DIV_SLOTS];   /* the divides' offsets */
     uint8_t div_rd[DIV_SLOTS];   /* their destination registers | 0x10 when signed */
-} block_info;
+} block_divs;
 
 /* Loop heads: an open-addressing table keyed by the exact address (linear probing, never an
  * eviction by a colliding head), emptied whole when it is LOOP_FILL_MAX full (a firmware that
@@ -120,8 +131,6 @@ typedef struct {
     const uint8_t *sram;          /* the SRAM's host memory (mem_map_ptr) and a copy of it */
     uint8_t *sram_copy;
     uint32_t sram_size;
-    loop_info loops[LOOP_SLOTS];
-    block_info cache[CACHE_SLOTS];
     struct hb_wires *wires;       /* the peripheral fast paths (hb_wires below), NULL: none */
     const uint8_t *flash;         /* the flash's host memory (mem_map_ptr at 0x08000000 and the boot alias at 0) */
     uint32_t flash_size;
@@ -186,6 +195,11 @@ typedef struct {
      * head's iteration began: a loop that polls a peripheral register is the firmware's own work,
      * not the core idling (the chip-observed task's busy time ends only at an idle, idle_at). */
     uint64_t periph_reads, verify_periph_reads;
+    /* The tables last: the fields above, which the block hook reads at every block, stay together
+     * in a few cache lines instead of on both sides of 1.6 MB of tables. */
+    loop_info loops[LOOP_SLOTS];
+    block_info cache[CACHE_SLOTS];
+    block_divs cache_divs[CACHE_SLOTS];   /* cache[i]'s divides */
 } hb_state;
 
 /* The peripheral fast paths' state (see the comment at wired_read below). */
@@ -732,7 +746,9 @@ static void settle_divides(uc_engine *uc, hb_state *st, uint32_t upto)
 }
 
 /* The TRM cycles of the block's instructions before offset `upto` (all of them: upto >= size). */
-static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block_info *b)
+static int flash_line(uint32_t address, uint32_t *line);
+
+static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block_info *b, block_divs *d)
 {
     uint32_t i = 0, cycles = 0;
     int prev_ls = 0, prev_load = 0, prev_rt = -1, prev_reg_store = 0, divides = 0;
@@ -748,8 +764,8 @@ static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block
         }
         if (c.div && divides++ >= DIV_SLOTS) c.cycles = 7;   /* past the slots: the middle of 2-12 */
         if (b && c.div && b->n_div < DIV_SLOTS) {
-            b->div_at[b->n_div] = (int16_t)i;
-            b->div_rd[b->n_div] = (uint8_t)(c.rt | (c.div == 1 ? 0x10 : 0));
+            d->div_at[b->n_div] = (int16_t)i;
+            d->div_rd[b->n_div] = (uint8_t)(c.rt | (c.div == 1 ? 0x10 : 0));
             b->n_div++;
         }
         if (b && i == 0) b->refill = (uint8_t)(wide && (b->addr & 2u) ? 3 : 2);
@@ -760,7 +776,7 @@ static uint32_t price_code(const uint8_t *code, uint32_t n, uint32_t upto, block
     return cycles;
 }
 
-static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b)
+__attribute__((noinline)) static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b, block_divs *d)
 {
     uint8_t code[4096];
     uint32_t n = size < sizeof code ? size : (uint32_t)sizeof code;
@@ -771,6 +787,12 @@ static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b
     b->wfi = 0;
     b->n_div = 0;
     b->refill = 2;
+    b->lines = 0;
+    uint32_t first = 0, last = 0;
+    if (flash_line((uint32_t)address, &first)) {
+        if (!flash_line((uint32_t)address + size - 1u, &last) || last < first) last = first;
+        b->lines = (uint8_t)(last - first + 1u < LINES_MANY ? last - first + 1u : LINES_MANY);
+    }
     if (uc_mem_read(uc, address, code, n) != UC_ERR_OK) {
         b->count = (uint16_t)(size / 2u);
         b->cost = b->count;
@@ -795,7 +817,7 @@ static void decode(uc_engine *uc, uint64_t address, uint32_t size, block_info *b
         b->count++;
     }
     b->wfi = (hw == 0xBF30u || hw == 0xBF20u);
-    const uint32_t cost = price_code(code, n, n, b);
+    const uint32_t cost = price_code(code, n, n, b, d);
     b->cost = (uint16_t)(cost > 0xFFFFu ? 0xFFFFu : cost);
 }
 
@@ -817,25 +839,24 @@ static int flash_line(uint32_t address, uint32_t *line)
     return 0;
 }
 
-static int icache_lookup(hb_state *st, uint32_t line)
+/* Look the line up and leave it most recent: a hit moves it to the front of its set, a miss
+ * evicts the least recent way (the last) and puts it at the front, which is icache_fill. The
+ * compare and the shift are branch-free (a block hook runs this at every new line). */
+static inline int icache_access(hb_state *st, uint32_t line)
 {
     uint32_t *set = st->icache[line & 15u];
     const uint32_t key = line + 1u;
-    for (int w = 0; w < 4; ++w) {
-        if (set[w] == key) {
-            for (int k = w; k > 0; --k) set[k] = set[k - 1];
-            set[0] = key;
-            return 1;
-        }
-    }
-    return 0;
-}
-
-static void icache_fill(hb_state *st, uint32_t line)
-{
-    uint32_t *set = st->icache[line & 15u];
-    set[3] = set[2]; set[2] = set[1]; set[1] = set[0];
-    set[0] = line + 1u;
+    if (set[0] == key) return 1;   /* already the most recent: nothing moves */
+    const uint32_t s0 = set[0], s1 = set[1], s2 = set[2], s3 = set[3];
+    const uint32_t h0 = s0 == key, h1 = s1 == key, h2 = s2 == key, h3 = s3 == key;
+    const uint32_t hit = h0 | h1 | h2 | h3;
+    /* the way that leaves: the hit one, or the last on a miss; the ways before it move one back */
+    const uint32_t w = h0 ? 0u : h1 ? 1u : h2 ? 2u : 3u;
+    set[3] = w >= 3u ? s2 : s3;
+    set[2] = w >= 2u ? s1 : s2;
+    set[1] = w >= 1u ? s0 : s1;
+    set[0] = key;
+    return (int)hit;
 }
 
 static int dcache_access(hb_state *st, uint32_t line)
@@ -857,32 +878,55 @@ void hb_flash_caches_reset(hb_state *st, int icache, int dcache)
     st->fetch_line = 0xFFFFFFFFu;
 }
 
-/* The wait states of fetching the block's lines; `cost` its cycles (spread over its lines). */
-static uint32_t flash_fetch(hb_state *st, uint32_t address, uint32_t size, uint32_t cost, int branched)
+/* One new line's wait states (the core leaves `prev` for it); `per_line` the cycles the previous
+ * line's instructions took while the prefetch read this one. */
+static inline uint32_t line_stall(hb_state *st, uint32_t line, uint32_t prev, int sequential, uint32_t per_line)
 {
-    uint32_t first = 0, last = 0;
-    if (!flash_line(address, &first)) { st->fetch_line = 0xFFFFFFFFu; return 0; }
-    if (!flash_line(address + size - 1u, &last) || last < first) last = first;
+    st->fetch_line = line;
+    if (st->acr_icen) {
+        if (icache_access(st, line)) return 0;
+    }
+    st->icache_misses++;
     const uint32_t ws = st->flash_ws;
+    if (st->acr_prften && sequential && line == prev + 1u) {
+        return ws + 1u > per_line ? ws + 1u - per_line : 0u;   /* the prefetch ran alongside */
+    }
+    return ws;
+}
+
+/* The wait states of fetching the block's lines (`lines` of them from its block_info, 0: not in
+ * flash); `cost` its cycles (spread over its lines). */
+static uint32_t flash_fetch(hb_state *st, uint32_t address, uint32_t size, uint32_t lines, uint32_t cost, int branched)
+{
+    if (!lines) { st->fetch_line = 0xFFFFFFFFu; return 0; }
+    const uint32_t first = (address & 0x7FFFFu) >> 4;
+    if (lines == 1u) {
+        /* The common one-line block: CYCCNT mid-block sees its one line's wait states, blk_fetch
+         * (blk_lines 0: no per-line log to keep). */
+        st->blk_lines = 0;
+        if (first == st->fetch_line) return 0;
+        const uint32_t stall = line_stall(st, first, st->fetch_line, !branched, cost);
+        st->fetch_stall_cycles += stall;
+        return stall;
+    }
+    if (lines == LINES_MANY) {
+        uint32_t last = 0;
+        if (!flash_line(address + size - 1u, &last) || last < first) last = first;
+        lines = last - first + 1u;
+    }
+    const uint32_t last = first + lines - 1u;
+    /* The prefetch's cover: the block's cycles per line (a divide costs tens of host cycles: a
+     * shift for the common two-line block, a divide only when a longer one needs it). */
+    uint32_t per_line = lines == 2u ? cost >> 1 : 0xFFFFFFFFu;
     uint32_t stall = 0;
-    const uint32_t lines = last - first + 1u;
-    const uint32_t per_line = cost / lines;
     st->blk_first_line = first;
     st->blk_lines = lines < FETCH_LOG ? lines : FETCH_LOG;
     for (uint32_t line = first; line <= last; ++line) {
-        if (line - first < FETCH_LOG) st->fetch_cum[line - first] = (uint16_t)(stall > 0xFFFFu ? 0xFFFFu : stall);
-        if (line == st->fetch_line) continue;
-        const int sequential = !branched || line != first;
-        const uint32_t prev = st->fetch_line;
-        st->fetch_line = line;
-        if (st->acr_icen && icache_lookup(st, line)) continue;
-        st->icache_misses++;
-        if (st->acr_prften && sequential && line == prev + 1u) {
-            stall += ws + 1u > per_line ? ws + 1u - per_line : 0u;   /* the prefetch ran alongside */
-        } else {
-            stall += ws;
+        if (line != st->fetch_line) {
+            const int sequential = !branched || line != first;
+            if (per_line == 0xFFFFFFFFu && st->acr_prften && sequential && line == st->fetch_line + 1u) per_line = cost / lines;
+            stall += line_stall(st, line, st->fetch_line, sequential, per_line);
         }
-        if (st->acr_icen) icache_fill(st, line);
         if (line - first < FETCH_LOG) st->fetch_cum[line - first] = (uint16_t)(stall > 0xFFFFu ? 0xFFFFu : stall);
     }
     st->fetch_stall_cycles += stall;
@@ -938,7 +982,7 @@ uint64_t hb_cycles_now(uc_engine *uc, hb_state *st)
     if (st->blk_fetch && flash_line(pc, &line) && line - st->blk_first_line < st->blk_lines) {
         fetched = st->fetch_cum[line - st->blk_first_line];
     }
-    return st->blk_start + fetched + price_code(code, n, off, NULL) + st->blk_dyn;
+    return st->blk_start + fetched + price_code(code, n, off, NULL, NULL) + st->blk_dyn;
 }
 
 static void stop_before(uc_engine *uc, hb_state *st, uint64_t address, int why)
@@ -954,23 +998,24 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address);
 static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
 {
     hb_state *st = (hb_state *)user;
-    if (st->resume_inside) {
+    if (UNLIKELY(st->resume_inside)) {
         st->resume_inside = 0;
         return;
     }
-    block_info *b = &st->cache[((uint32_t)address >> 1) & (CACHE_SLOTS - 1u)];
-    if (b->addr != ((uint32_t)address | 1u) || b->size != size) {
-        decode(uc, address, size, b);
+    const uint32_t slot = ((uint32_t)address >> 1) & (CACHE_SLOTS - 1u);
+    block_info *b = &st->cache[slot];
+    if (UNLIKELY(b->addr != ((uint32_t)address | 1u) || b->size != size)) {
+        decode(uc, address, size, b, &st->cache_divs[slot]);
     }
-    if (st->fp_off && b->fp_at >= 0) {
+    if (UNLIKELY(st->fp_off && b->fp_at >= 0)) {
         st->fault_pc = (uint32_t)address + (uint32_t)b->fp_at;
         stop_before(uc, st, address, STOP_NOCP);
         return;
     }
-    if (st->cycles >= st->raise_next) {
+    if (UNLIKELY(st->cycles >= st->raise_next)) {
         hb_fire_raises(st);
     }
-    if (b->wfi && b->size == 2 && !(st->waiting && hb_wakes(uc, st))) {
+    if (UNLIKELY(b->wfi) && b->size == 2 && !(st->waiting && hb_wakes(uc, st))) {
         /* A block that is only WFI/WFE: if the next thing to happen is a line the hook raises
          * itself before the CPU's deadline, sleep here to it instead of halting the CPU (which ends
          * the emulation run). The exception, if it may preempt, is taken at the next block. */
@@ -988,7 +1033,7 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
             return;
         }
     }
-    if (st->waiting && takeable(uc, st)) {
+    if (UNLIKELY(st->waiting) && takeable(uc, st)) {
         /* The exception goes first: this block has not run and is its return address. */
         uint32_t vector = hb_take(uc, st, (uint32_t)address);
         if (!vector) {
@@ -1003,31 +1048,31 @@ static void on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user)
         find_busy_wait(uc, st, (uint32_t)address);
     }
     st->prev_block = (uint32_t)address;
-    if (b->fp_at >= 0 && st->wires) st->wires->fp_blocks++;
+    if (UNLIKELY(b->fp_at >= 0) && st->wires) st->wires->fp_blocks++;
     const int branched = (uint32_t)address != st->next_seq;
     uint64_t extra = 0;
     if (branched) { extra += b->refill; st->refills++; }
     const uint64_t refill = extra;
     st->blk_fetch = 0;
-    if (st->flash_ws) st->blk_fetch = flash_fetch(st, (uint32_t)address, size, b->cost, branched);
+    if (st->flash_ws) st->blk_fetch = flash_fetch(st, (uint32_t)address, size, b->lines, b->cost, branched);
     extra += st->blk_fetch;
-    if (st->div_pending) settle_divides(uc, st, 0xFFFFFFFFu);   /* the last block's divides */
+    if (UNLIKELY(st->div_pending)) settle_divides(uc, st, 0xFFFFFFFFu);   /* the last block's divides */
     st->blk_addr = (uint32_t)address;
     st->blk_size = size;
     st->blk_valid = 1;
     st->blk_start = st->cycles + refill;   /* the fetch wait states come line by line (hb_cycles_now) */
     st->blk_dyn = 0;
     st->n_div = b->n_div;
-    if (b->n_div) {
+    if (UNLIKELY(b->n_div)) {
         st->div_pending = (1 << b->n_div) - 1;
-        memcpy(st->div_at, b->div_at, sizeof st->div_at);
-        memcpy(st->div_rd, b->div_rd, sizeof st->div_rd);
+        memcpy(st->div_at, st->cache_divs[slot].div_at, sizeof st->div_at);
+        memcpy(st->div_rd, st->cache_divs[slot].div_rd, sizeof st->div_rd);
     }
     st->next_seq = (uint32_t)address + size;
     st->cycles += extra + b->cost;
     st->blocks++;
     st->last_wfi = b->wfi;
-    if (st->cycles >= st->deadline) {
+    if (UNLIKELY(st->cycles >= st->deadline)) {
         st->stop = STOP_DEADLINE;
         uc_emu_stop(uc);
     }
@@ -1050,23 +1095,67 @@ uint32_t hb_run_ended(uc_engine *uc, hb_state *st)
 
 size_t hb_state_size(void) { return sizeof(hb_state); }
 
-/* A memory hook on the MMIO ranges does nothing but makes unicorn keep PC exact at each access
- * there, so a rule warning names the instruction that touched the register. */
-static void on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
+/* The MMIO regions are mapped with no permissions (board.py), so unicorn calls this protection hook
+ * on every access there before the region's callback: a protection hook makes unicorn restore the
+ * instruction's exact state (PC for the rule warnings and a CYCCNT read mid-block) like a memory
+ * hook does, but unlike UC_HOOK_MEM_READ/WRITE it does not send every other load and store of the
+ * program through unicorn's slow path. Returning true lets the access go on to the callback. */
+static bool on_mmio_access(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t value, void *user)
 {
     (void)size; (void)value;
     hb_state *st = (hb_state *)user;
     keep_itstate(uc);   /* a conditional access inside an IT block (see keep_itstate) */
     /* A loop that touches a peripheral is not a pure busy wait; reads of the peripheral region
      * are counted by wired_read unless the read cache answered them. */
-    if (type == UC_MEM_READ && address >= 0x40000000u && address < 0x60000000u) st->periph_reads++;
-    if (type != UC_MEM_READ || !st->wires) { st->changes++; return; }
-    if (address >= 0x40000000u && address < 0x40080000u) return;
+    if (type == UC_MEM_READ_PROT && address >= 0x40000000u && address < 0x60000000u) st->periph_reads++;
+    if (type != UC_MEM_READ_PROT || !st->wires) { st->changes++; return true; }
+    if (address >= 0x40000000u && address < 0x40080000u) return true;
     /* The NVIC's and the SCB's registers change only with an exception's state (which counts as
      * a change itself) or a write: a read of them (an RTOS's critical section asserting ICSR's
      * VECTACTIVE) is part of a pure busy wait. SysTick's and the DWT's counters run with time. */
-    if ((address >= 0xE000E100u && address < 0xE000E500u) || (address >= 0xE000ED00u && address < 0xE000ED90u)) return;
+    if ((address >= 0xE000E100u && address < 0xE000E500u) || (address >= 0xE000ED00u && address < 0xE000ED90u)) return true;
     st->changes++;
+    return true;
+}
+
+/* Data reads from flash without a memory hook: in the virtual-TLB mode, a TLB fill maps a data load
+ * from a flash page (or its boot alias) to FLASH_DATA_ALIAS, an MMIO view of the same bytes whose
+ * callback prices the read (on_flash_read), and an instruction fetch to the flash itself with
+ * execute permission only, so a data read never hits a fetch's TLB entry. Everything else maps to
+ * itself (the regions' own permissions still apply). */
+#define FLASH_DATA_ALIAS 0x100000000ull
+#define FLASH_BYTES 0x80000u
+
+static int in_flash_space(uint64_t address)
+{
+    return (address >= 0x08000000u && address < 0x08000000u + FLASH_BYTES) || address < FLASH_BYTES;
+}
+
+static bool on_tlb_fill(uc_engine *uc, uint64_t address, uc_mem_type type, uc_tlb_entry *entry, void *user)
+{
+    (void)user;
+    keep_itstate(uc);   /* the fill restored the instruction's state too */
+    entry->paddr = address;
+    /* A data access gets no execute permission and a fetch no data ones: unicorn never marks a
+     * page dirty in a TLB entry that may also fetch, so with both every store to it would take the
+     * slow path (notdirty_write) for good, not just the first one after code was translated there. */
+    entry->perms = type == UC_MEM_FETCH ? UC_PROT_EXEC : UC_PROT_READ | UC_PROT_WRITE;
+    if (in_flash_space(address) && type == UC_MEM_READ) {
+        entry->paddr = FLASH_DATA_ALIAS + (address & (FLASH_BYTES - 1u));
+        entry->perms = UC_PROT_READ;
+    } else if (in_flash_space(address) && type == UC_MEM_WRITE) {
+        entry->perms = UC_PROT_WRITE;   /* refused by the flash's own permissions; no read through it */
+    }
+    return true;
+}
+
+static uint64_t flash_data_read(uc_engine *uc, uint64_t offset, unsigned size, void *user)
+{
+    hb_state *st = (hb_state *)user;
+    uint64_t value = 0;
+    if (st->flash && offset + size <= st->flash_size) memcpy(&value, (const uint8_t *)st->flash + offset, size);
+    on_flash_read(uc, UC_MEM_READ, 0x08000000u + offset, (int)size, 0, st);
+    return value;
 }
 
 static const int loop_reg_ids[LOOP_REGS] = {
@@ -1268,15 +1357,19 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
         l->since = now;
         l->checked = 0;
         stop_verifying(st, l);
-        if (!(l->armed && l->known && l->known_period && period > l->known_period)) {
+        /* The first iteration after the cut cost more than its own period: the handler's code
+         * evicted some of the loop's lines from the ART cache or the prefetch, which this
+         * iteration brought back. Look once more at once, at the next visit. */
+        const int again = was_speculative == 1 && l->known && l->known_period && period > l->known_period;
+        if (!again && !(l->armed && l->known && l->known_period && period > l->known_period)) {
             l->period = period;
             return;
         }
         /* A busy wait cut (by an interrupt, a task switch), back at its head for the first time
-         * since: look at once, expecting its own period (a wrong guess costs one look per skip and
-         * leaves it known). */
+         * since: look at once, expecting its own period (a wrong guess costs one or two looks per
+         * skip and leaves it known). */
         l->armed = 0;
-        l->speculative = 1;
+        l->speculative = again ? 2u : 1u;
         period = l->period = l->known_period;
     }
     if (!polled && !l->known && now - l->since < LOOP_WATCH_CYCLES + LOOP_WATCH_ITERATIONS * period) return;
@@ -1314,7 +1407,19 @@ static void find_busy_wait(uc_engine *uc, hb_state *st, uint32_t address)
         begin_verify(uc, st, l, now, period, regs[13]);
         return;
     }
-    if (st->changes == l->changes_at && fetch_same(st) && sram_same(st, live_sp(uc, st, regs[13]))) {
+    const int quiet = st->changes == l->changes_at && sram_same(st, live_sp(uc, st, regs[13]));
+    if (quiet && !fetch_same(st)) {
+        /* The registers and memory repeat but the fetch state does not: an interrupt or a task
+         * switch left the ART caches in another LRU order (its handler's lines among the loop's),
+         * which one iteration of the loop settles. This iteration's cost came from that other
+         * state, so it proves nothing about the next ones: verify the next one, from here, at
+         * once (not one watch visit later). */
+        st->ff_misses[1]++;
+        stop_verifying(st, l);
+        begin_verify(uc, st, l, now, period, regs[13]);
+        return;
+    }
+    if (quiet) {
         uint64_t wake = st->deadline < st->raise_next ? st->deadline : st->raise_next;
         /* A register value changes at a cycle and every read from then on sees it. The verified
          * iteration read its registers at cycles after `since`; one that changes after its read
@@ -1431,12 +1536,13 @@ int hb_attach(uc_engine *uc, hb_state *st)
     static const uint64_t ranges[3][2] = {{0x40000000u, 0x4007FFFFu}, {0x42000000u, 0x43FFFFFFu},
                                           {0xE0000000u, 0xE00FFFFFu}};
     for (int i = 0; i < 3 && err == UC_ERR_OK; ++i) {
-        err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE, (void *)on_mmio_access, st,
+        err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ_PROT | UC_HOOK_MEM_WRITE_PROT, (void *)on_mmio_access, st,
                           ranges[i][0], ranges[i][1]);
     }
     /* Data reads from flash (and its boot alias): their wait states and the ART data cache. */
-    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ, (void *)on_flash_read, st, 0x08000000u, 0x0807FFFFu);
-    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_MEM_READ, (void *)on_flash_read, st, 0u, 0x0007FFFFu);
+    if (err == UC_ERR_OK) err = uc_ctl(uc, UC_CTL_WRITE(UC_CTL_TLB_TYPE, 1), UC_TLB_VIRTUAL);
+    if (err == UC_ERR_OK) err = uc_hook_add(uc, &hook, UC_HOOK_TLB_FILL, (void *)on_tlb_fill, st, 1, 0);
+    if (err == UC_ERR_OK) err = uc_mmio_map(uc, FLASH_DATA_ALIAS, FLASH_BYTES, flash_data_read, st, NULL, NULL);
 
     return (int)err;
 }
