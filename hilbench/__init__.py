@@ -11,6 +11,8 @@ The public API (docs/reference/python-api.md):
 - `run(config=None, *, set, controller, target, elf, rig, ports, duration, record)`: a `Result`
   (`.passed`, `.checks`, `.metrics`, `.signals`, `.design`, `.recording`, `.status`, `.reason`).
 - `replay(path)`: a recording's `Result`, its verdict re-evaluated.
+- `chip_run(elf, *, seconds, board, presses, pins, trace_pins, vcd, ...)`: the emulated STM32F446
+  on its own (`hilbench chip run`); a `ChipRunResult` (`.outcome`, `.console`, `.pins`, `.message`).
 - `ConfigError` (bad input, found before anything runs; exit 2 in the CLI) and `RunFault`.
 
 Importing hilbench is cheap (no numpy or scipy): the API's modules load on first use, so the
@@ -42,6 +44,10 @@ def design(config: Any = None) -> "Design":
 
 
 def __getattr__(name: str) -> Any:
+    if name == "chip_run":
+        from hilbench.front.chip import chip_run
+
+        return chip_run
     if name in _LAZY:
         from hilbench.front import api
 
@@ -50,4 +56,4 @@ def __getattr__(name: str) -> Any:
 
 
 __all__ = ["CheckResult", "ConfigError", "DesignSummary", "HilbenchError", "Result", "RunFault", "Signals",
-           "__version__", "design", "load_config", "replay", "run"]
+           "__version__", "chip_run", "design", "load_config", "replay", "run"]

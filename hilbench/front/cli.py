@@ -1,4 +1,4 @@
-"""Command line: `hilbench run | replay | design | fmu build | fmu info | ports`. It only wires: parse
+"""Command line: `hilbench run | replay | design | fmu build | fmu info | ports | chip run`. It only wires: parse
 arguments, call assemble/design/replay, print.
 
 Exit codes: 0 pass (or success), 1 a run that failed its verdict or ended in a fault,
@@ -226,6 +226,9 @@ def build_parser() -> argparse.ArgumentParser:
     from hilbench.front.sweep.command import add_parser as add_sweep_parser
 
     add_sweep_parser(sub)
+    from hilbench.front.chip import add_parser as add_chip_parser
+
+    add_chip_parser(sub)
     return parser
 
 
@@ -664,8 +667,15 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return cmd_sweep(args)
 
 
+def _cmd_chip(args: argparse.Namespace) -> int:
+    from hilbench.front.chip import cmd_chip
+
+    return cmd_chip(args)
+
+
 COMMANDS = {"run": _cmd_run, "config": _cmd_config, "init": _cmd_init, "replay": _cmd_replay, "design": _cmd_design,
-            "fmu": _cmd_fmu, "ports": _cmd_ports, "sweep": _cmd_sweep}
+            "fmu": _cmd_fmu, "ports": _cmd_ports, "sweep": _cmd_sweep,
+            "chip": _cmd_chip}
 
 
 MESSAGE_MAX_CHARS = 4000

@@ -134,6 +134,8 @@ class Board:
         uc.ctl_set_cpu_model(UC_CPU_ARM_CORTEX_M4)
         self._flash = ctypes.create_string_buffer(self.image.flash, FLASH_SIZE)
         self._sram = ctypes.create_string_buffer(SRAM_SIZE)
+        for address, data in self.image.sram_segments:   # what a debugger's load writes into SRAM
+            ctypes.memmove(ctypes.addressof(self._sram) + address - SRAM_BASE, data, len(data))
         sysmem = bytearray(SYSMEM_SIZE)
         struct.pack_into("<III", sysmem, 0x7A10, 0x0033_0021, 0x3335_4711, 0x2036_3038)   # unique ID
         struct.pack_into("<H", sysmem, 0x7A22, FLASH_SIZE // 1024)                       # flash size in KB

@@ -3,7 +3,7 @@
 A peripheral is a class with a register table (offset, name, reset value) and, for registers
 with behaviour, `read_<NAME>` / `write_<NAME>` methods. A register not in the table, or a
 peripheral the model does not implement, is an unmodelled access: it ends the run with one
-message naming the peripheral, the register (RM0390's name where regnames.py knows it), the
+message naming the peripheral, the register (its RM0390 name, from the chip's register table in regnames.py), the
 address, the PC and its function; under --lenient it is a rule warning instead (the read
 returns 0 and the write is ignored, as the warning says, never silently).
 """
@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Callable
 
-from hilbench.devices.f446.regnames import WHAT_IT_IS, register_name
+from hilbench.devices.f446.regnames import WHAT_IT_IS, register_label
 from hilbench.devices.f446.platform import F446_MAP, PERIPH_BASE, PERIPH_SIZE, map_name  # noqa: F401 (the bus's names)
 from hilbench.devices.f446.rules import RuleId
 
@@ -108,8 +108,7 @@ class Peripheral:
 
     def _unmodelled(self, what: str, offset: int, size: int) -> None:
         addr = self.base + offset
-        name = register_name(self.name, offset)
-        reg = f"{self.name}_{name}" if name else f"{self.name}+{offset:#x}"
+        reg = register_label(self.name, addr)
         self.board.rules.violate(RuleId.UNMODELLED, f"unmodelled register: {size}-byte {what} of {reg} ({addr:#010x}, "
                                  f"not a register of the model's {self.name}) at PC {self.board.pc_hex()}",
                                  effect="read as 0" if what == "read" else "ignored")
@@ -155,9 +154,7 @@ class Bus:
     def _nothing(self, what: str, offset: int, size: int) -> None:
         addr = PERIPH_BASE + offset
         name = map_name(addr)
-        base = next((b for b, _, n in F446_MAP if n == name), addr)
-        reg_name = register_name(name, addr - base)
-        reg = f"{name}_{reg_name}" if reg_name else f"{name}+{addr - base:#x}"
+        reg = register_label(name, addr)
         where = f"{name} is not modelled" + (f": {WHAT_IT_IS[name]}" if name in WHAT_IT_IS else "") \
             if name != "reserved" else "a reserved address"
         self.board.rules.violate(RuleId.UNMODELLED, f"unmodelled peripheral: {size}-byte {what} of {reg} "

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING
 from hilbench.core.errors import FirmwareError
 from hilbench.devices.f446.bus import Peripheral, Reg
 from hilbench.devices.f446.rules import RuleId
+from hilbench.devices.f446.regnames import register_at
 
 if TYPE_CHECKING:
     from hilbench.devices.f446.chip import Chip
@@ -516,6 +517,8 @@ class SystemSpace:
         block.bus_write(rel, size, value)
 
     def _nothing(self, what: str, addr: int, size: int) -> None:
-        self.board.rules.violate(RuleId.UNMODELLED, f"unmodelled register: {size}-byte {what} of {addr:#010x} "
-                                 f"(system control space, not modelled) at PC {self.board.pc_hex()}",
+        found = register_at(addr)
+        reg = f"{found[0]}_{found[1]} ({addr:#010x}" if found else f"{addr:#010x} (no register there"
+        self.board.rules.violate(RuleId.UNMODELLED, f"unmodelled register: {size}-byte {what} of {reg}; "
+                                 f"system control space, not modelled) at PC {self.board.pc_hex()}",
                                  effect="read as 0" if what == "read" else "ignored")
