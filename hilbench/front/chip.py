@@ -40,7 +40,7 @@ exit codes:
 
 
 def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
-    from hilbench.devices.f446.standalone import BOARDS, DEFAULT_BOARD, DEFAULT_PRESS_S, DEFAULT_SECONDS
+    from hilbench.devices.f446.boards import BOARDS, DEFAULT_BOARD, DEFAULT_PRESS_S, DEFAULT_SECONDS
 
     chip = sub.add_parser("chip", help="the emulated STM32F446 on its own: run an ELF as a board on a desk")
     chip_sub = chip.add_subparsers(dest="chip_command", required=True)
@@ -87,7 +87,8 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
 
 
 def _result_lines(result: "ChipRunResult") -> list[str]:
-    from hilbench.devices.f446.standalone import BOARDS, ChipOutcome
+    from hilbench.devices.f446.boards import BOARDS
+    from hilbench.devices.f446.standalone import ChipOutcome
 
     title = BOARDS[result.board].title
     lines = [f"chip: {title}, {result.seconds_run:.3f} of {result.seconds:g} s of virtual time in "
@@ -121,7 +122,8 @@ def _result_lines(result: "ChipRunResult") -> list[str]:
 
 
 def cmd_chip(args: argparse.Namespace) -> int:
-    from hilbench.devices.f446.standalone import parse_level, parse_press, run_chip
+    from hilbench.devices.f446.boards import parse_level, parse_press
+    from hilbench.devices.f446.standalone import run_chip
     from hilbench.devices.f446.target import require_unicorn
 
     require_unicorn()
@@ -164,7 +166,8 @@ def chip_run(elf: "str | Path", *, seconds: float = 3.0, board: str = "nucleo-f4
 
     presses: "PC13@1.0" or "PC13@1.0:0.2"; pins: "PA0=1"; console: "none" (default: the output
     is in the result's `console`), "-", "pty" or a file path. Raises ConfigError on bad input."""
-    from hilbench.devices.f446.standalone import parse_level, parse_press, run_chip
+    from hilbench.devices.f446.boards import parse_level, parse_press
+    from hilbench.devices.f446.standalone import run_chip
 
     return run_chip(elf, seconds=seconds, board=board, console=console, console_usart=console_usart,
                     presses=[parse_press(p) for p in presses], pins=dict(parse_level(p) for p in pins),
