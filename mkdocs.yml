@@ -34,6 +34,7 @@ nav:
   - How-to guides:
       - Write your own test: how-to/own-test.md
       - Run your own ELF: how-to/own-elf.md
+      - Run an ELF on the emulated board alone: how-to/chip.md
       - Use an FMU as the plant: how-to/fmu-plant.md
       - Run against a real board: how-to/real-rig.md
       - Run a campaign: how-to/campaign.md
@@ -52,6 +53,7 @@ nav:
       - The serial shim protocol: reference/protocol.md
       - The C firmware: reference/firmware.md
       - The F446 model: reference/f446-model.md
+      - ST's examples on the F446 model: reference/st-examples.md
       - Recordings and MF4: reference/recordings.md
   - Explanation:
       - Architecture: explanation/architecture.md

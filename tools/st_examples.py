@@ -151,7 +151,9 @@ def _resolve(uri: str, project_loc: Path) -> Path | None:
             base = base.parent
         return base / m.group(2)
     m = re.match(r"PROJECT_LOC/(.*)", uri)
-    return project_loc / m.group(1) if m else None
+    if m:
+        return project_loc / m.group(1)
+    return Path(uri) if uri.startswith("/") else None
 
 
 @dataclass
@@ -323,13 +325,18 @@ def judge(example: str, board: str, rule: dict[str, object], run: dict) -> Outco
     return Outcome(example, board, "pass", "", wall)
 
 
-def run_one(example: str, src: Path, work: Path, cache: Path, table: dict, timeout_s: float) -> Outcome:   # type: ignore[type-arg]
+def run_one(example: str, src: Path, work: Path, cache: Path, table: dict, timeout_s: float,   # type: ignore[type-arg]
+            judge_only: bool = False) -> Outcome:
     parts = example.split("/")
     board = BOARD_FOLDERS[parts[1]]
     rule = table.get(example, {})
     if "needs" in rule:
         return Outcome(example, board, "needs-other", str(rule["needs"]))
     out = work / "build" / example.replace("/", "+")
+    if judge_only:
+        if not (out / "run.json").is_file():
+            return Outcome(example, board, "fail", "not run yet (run without --judge-only)")
+        return judge(example, board, rule, json.loads((out / "run.json").read_text()))
     elf, err = build(src / example, out, cache)
     if elf is None:
         return Outcome(example, board, "build-error", err[:200])
@@ -382,6 +389,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--jobs", type=int, default=2, metavar="N", help="examples built and run at once (default 2)")
     ap.add_argument("--timeout", type=float, default=60.0, metavar="S",
                     help="wall-clock limit of one run (default 60): past it, a hang")
+    ap.add_argument("--judge-only", action="store_true",
+                    help="judge the runs already in --work again (after a change to tools/st_examples.toml): "
+                    "no build, no run")
     ap.add_argument("--markdown", metavar="FILE", help="also write the score and table as Markdown")
     ap.add_argument("--json", metavar="FILE", help="also write the results as JSON")
     args = ap.parse_args(argv)
@@ -406,7 +416,10 @@ def main(argv: list[str] | None = None) -> int:
         print("st_examples: error: no example matches --only", file=sys.stderr)
         return 2
     with ThreadPoolExecutor(args.jobs) as pool:
-        outcomes = list(pool.map(lambda e: run_one(e, src, work, cache, table, args.timeout), chosen))
+        outcomes = []
+        for o in pool.map(lambda e: run_one(e, src, work, cache, table, args.timeout, args.judge_only), chosen):
+            outcomes.append(o)
+            print(f"[{len(outcomes)}/{len(chosen)}] {o.example}: {o.result}", file=sys.stderr, flush=True)
     width = max(len(o.example) for o in outcomes)
     for o in outcomes:
         print(f"{o.example:<{width}}  {o.result:<11}  {o.detail}")
