@@ -106,34 +106,56 @@ def export(repo: Path, commit: str, paths: list[str], dest: Path) -> int:
     return missing
 
 
-def prepare_sources(mirrors: Path, work: Path) -> Path:
-    """CubeF4's boards and drivers with each submodule whose mirror is there, once, into work/src."""
-    src = work / "src"
-    if (src / "VERSIONS.json").is_file():
-        return src
-    cube = mirrors / CUBE / "repo"
-    if not (cube / "HEAD").is_file():
-        raise Bad(f"--mirrors {mirrors}: no {CUBE}/repo there (a bare git mirror of STM32CubeF4)")
-    head = git(cube, "rev-parse", "HEAD").stdout.decode().strip()
-    tmp = work / "src.tmp"
-    shutil.rmtree(tmp, ignore_errors=True)
-    missing = export(cube, head, CUBE_PATHS, tmp)
-    versions: dict[str, object] = {"STM32CubeF4": head, "missing_blobs": missing, "submodules": {}}
+def _submodules(cube: Path, mirrors: Path) -> list[tuple[str, Path]]:
+    """(path in CubeF4, its mirror) of every submodule whose mirror is in --mirrors."""
+    found = []
     modules = git(cube, "show", "HEAD:.gitmodules").stdout.decode()
     for path, url in re.findall(r"path\s*=\s*(\S+)\s*\n\s*url\s*=\s*(\S+)", modules):
         name = url.rstrip("/").removesuffix(".git").split("/")[-1]
         # GitHub treats - and _ alike in a name; the mirrors use the repository's own spelling.
-        repo = next((mirrors / f"STMicroelectronics+{n}" / "repo" for n in (name, name.replace("_", "-"))
-                     if (mirrors / f"STMicroelectronics+{n}" / "repo" / "HEAD").is_file()), None)
-        if repo is None:
-            continue
-        entry = git(cube, "ls-tree", head, path).stdout.decode().split()
-        recorded = entry[2] if len(entry) >= 3 and entry[1] == "commit" else None
-        have = recorded is not None and git(repo, "cat-file", "-e", f"{recorded}^{{commit}}").returncode == 0
-        commit = recorded if have else git(repo, "rev-parse", "HEAD").stdout.decode().strip()
-        lacks = export(repo, commit, [], tmp / path)
-        versions["submodules"][path] = {"mirror": name, "recorded": recorded, "used": commit,   # type: ignore[index]
-                                        "missing_blobs": lacks}
+        for n in (name, name.replace("_", "-")):
+            repo = mirrors / f"STMicroelectronics+{n}" / "repo"
+            if (repo / "HEAD").is_file():
+                found.append((path, repo))
+                break
+    return found
+
+
+def _export_submodule(cube: Path, head: str, path: str, repo: Path, dest: Path) -> dict[str, object]:
+    """One submodule at the commit CubeF4 records (else the mirror's newest, noted)."""
+    entry = git(cube, "ls-tree", head, path).stdout.decode().split()
+    recorded = entry[2] if len(entry) >= 3 and entry[1] == "commit" else None
+    have = recorded is not None and git(repo, "cat-file", "-e", f"{recorded}^{{commit}}").returncode == 0
+    commit = recorded if have else git(repo, "rev-parse", "HEAD").stdout.decode().strip()
+    lacks = export(repo, commit, [], dest / path)
+    return {"mirror": repo.parent.name, "recorded": recorded, "used": commit, "missing_blobs": lacks}
+
+
+def prepare_sources(mirrors: Path, work: Path) -> Path:
+    """CubeF4's boards and drivers with each submodule whose mirror is there, once, into work/src
+    (a submodule whose mirror arrived later is added on the next run)."""
+    cube = mirrors / CUBE / "repo"
+    if not (cube / "HEAD").is_file():
+        raise Bad(f"--mirrors {mirrors}: no {CUBE}/repo there (a bare git mirror of STM32CubeF4)")
+    src = work / "src"
+    stamp = src / "VERSIONS.json"
+    if stamp.is_file():
+        versions = json.loads(stamp.read_text())
+        added = False
+        for path, repo in _submodules(cube, mirrors):
+            if path not in versions["submodules"]:
+                versions["submodules"][path] = _export_submodule(cube, versions["STM32CubeF4"], path, repo, src)
+                added = True
+        if added:
+            stamp.write_text(json.dumps(versions, indent=1))
+        return src
+    head = git(cube, "rev-parse", "HEAD").stdout.decode().strip()
+    tmp = work / "src.tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    missing = export(cube, head, CUBE_PATHS, tmp)
+    versions = {"STM32CubeF4": head, "missing_blobs": missing, "submodules": {}}
+    for path, repo in _submodules(cube, mirrors):
+        versions["submodules"][path] = _export_submodule(cube, head, path, repo, tmp)
     (tmp / "VERSIONS.json").write_text(json.dumps(versions, indent=1))
     shutil.rmtree(src, ignore_errors=True)
     tmp.rename(src)
@@ -288,10 +310,11 @@ def judge(example: str, board: str, rule: dict[str, object], run: dict) -> Outco
     message = (run.get("message") or "").replace("firmware fault: ", "")
     wall = float(run.get("wall_s") or 0.0)
     if outcome == "unmodelled":
-        m = re.search(r"of (\S+) \(", message)
+        message = message.split("; the bench stops rather")[0]
+        m = re.search(r"(read|write) of (\S+) \(", message)
         where = re.search(r"at PC (0x[0-9a-f]+ \([^)]*\))", message)
-        return Outcome(example, board, "unmodelled", f"{m.group(1) if m else message[:80]}"
-                       f"{' at ' + where.group(1) if where else ''}", wall)
+        what = f"{m.group(2)} ({m.group(1)})" if m else re.sub(r" \(?at PC .*", "", message)[:100]
+        return Outcome(example, board, "unmodelled", what + (f" at {where.group(1)}" if where else ""), wall)
     if outcome in ("fault", "rule"):
         return Outcome(example, board, "fault", message[:160], wall)
     if outcome == "timeout":
@@ -303,8 +326,11 @@ def judge(example: str, board: str, rule: dict[str, object], run: dict) -> Outco
         problems.append(f"reached {run['error_handler']}")
     pins = {**{p["label"]: p for p in run["pins"].values()}, **run["pins"]}
     for name in rule.get("on", []):   # type: ignore[union-attr]
-        if pins.get(name, {}).get("level") != 1:
+        pin = pins.get(name, {})
+        if pin.get("level") != 1:
             problems.append(f"{name} not on")
+        elif pin.get("driver") not in ("mcu", None):   # high by its pull: an output the model does not drive
+            problems.append(f"{name} high only by its {pin.get('driver')} ({pin.get('mode')}: not driven)")
     for name in rule.get("off", []):   # type: ignore[union-attr]
         if pins.get(name, {}).get("level") != 0:
             problems.append(f"{name} on")

@@ -106,7 +106,10 @@ def _result_lines(result: "ChipRunResult") -> list[str]:
             continue
         span = (f", first {trace.first_change_s:.6f} s, last {trace.last_change_s:.6f} s"
                 if trace.first_change_s is not None else "")
-        lines.append(f"  pin {name}: level {trace.level}, {trace.toggles} toggles{span}")
+        how = f"{trace.mode}, driven by the MCU" if trace.driver == "mcu" else (
+            f"{trace.mode}, {'held by the bench (the board, --pin, --press)' if trace.driver == 'bench' else trace.driver}: the chip does "
+            "not drive it")
+        lines.append(f"  pin {name}: level {trace.level} ({how}), {trace.toggles} toggles{span}")
     for name, text in result.usarts.items():
         if name != result.console_usart:
             lines.append(f"  {name} (not the console) sent {len(text)} bytes: {text[:60]!r}")

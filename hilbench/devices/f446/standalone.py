@@ -53,6 +53,24 @@ class PinTrace:
     first_change_s: float | None = None
     last_change_s: float | None = None
     note: str = ""
+    mode: str = ""                       # at the end: input, output, AF<n> or analog (GPIOx_MODER, AFR)
+    driver: str = ""                     # what sets its level: the MCU's output, the bench, a pull, nothing
+
+
+def pin_state(gpio: object, pin: int) -> tuple[str, str]:
+    """(mode, driver) of a pin: a pin in an alternate function is not driven by the model's
+    peripherals, so its level is its pull's (said, so a timer output that never moves is seen)."""
+    mode_bits = gpio.mode(pin)   # type: ignore[attr-defined]
+    mode = ("input", "output", f"AF{gpio.af(pin)}", "analog")[mode_bits]   # type: ignore[attr-defined]
+    bit = 1 << pin
+    if mode_bits == 1:
+        open_drain = gpio.value[0x04] & bit   # type: ignore[attr-defined]
+        if not open_drain or not gpio.odr() & bit:   # type: ignore[attr-defined]
+            return mode, "mcu"
+    if gpio.bench_low & bit or gpio.bench_pull_up & bit:   # type: ignore[attr-defined]
+        return mode, "bench"
+    pull = gpio.value[0x0C] >> 2 * pin & 3   # type: ignore[attr-defined]
+    return mode, {1: "pull-up", 2: "pull-down"}.get(pull, "floating")
 
 
 @dataclass
@@ -390,6 +408,10 @@ def run_chip(elf: "str | Path | FirmwareImage", *, seconds: float = DEFAULT_SECO
             gdb_server.close()
         if console == "-":
             console_stream.flush()
+    for name, trace in traces.items():
+        port, pin = parse_pin(name, "--trace-pins")
+        if port < len(chip.gpio):
+            trace.mode, trace.driver = pin_state(chip.gpio[port], pin)
     return ChipRunResult(
         elf=str(image.path), board=board, outcome=outcome, seconds=seconds, seconds_run=end_s,
         wall_s=time.monotonic() - started, console_usart=usart_name,
