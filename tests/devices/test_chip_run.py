@@ -41,7 +41,7 @@ def test_led_toggle_is_judged_by_its_toggles_and_the_vcd_has_each_change(program
     assert data["outcome"] == "ran" and data["board"] == "nucleo-f446re" and led["label"] == "LD2"
     # HAL_Delay(100) waits 101 ms (HAL adds a tick): ~19 toggles in 2 s after GPIO init's edges
     assert 18 <= led["toggles"] <= 24
-    assert re.search(r"pin PA5 \(LD2\): level [01], \d+ toggles", err)
+    assert re.search(r"pin PA5 \(LD2\): level [01] \(output, driven by the MCU\), \d+ toggles", err)
     text = vcd.read_text()
     assert "$timescale 1 ns $end" in text and "$var wire 1 ! PA5_LD2 $end" in text
     times = [int(t) for t in re.findall(r"^#(\d+)$", text, flags=re.M)]
@@ -87,6 +87,13 @@ def test_button_presses_reach_the_exti_handler(programs, tmp_path):
     assert led.toggles == 2 and abs(led.first_change_s - 1.0) < 1e-3 and abs(led.last_change_s - 2.0) < 1e-3
     # NUCLEO-64: B1 pulls PC13 up, a press takes it low: 2 presses, 4 edges, released at 2.3 s
     assert button.toggles == 4 and button.level == 1 and abs(button.last_change_s - 2.3) < 1e-3
+    assert (led.mode, led.driver) == ("output", "mcu") and (button.mode, button.driver) == ("input", "bench")
+
+
+def test_a_pin_in_an_alternate_function_is_said_to_be_undriven(programs):
+    # USART2 TX on PA2 (AF7, pull-up): the model's USART does not drive the pin, and says so
+    pin = hilbench.chip_run(programs["printf"], seconds=0.2, trace_pins=["PA2"]).pins["PA2"]
+    assert (pin.mode, pin.driver, pin.level) == ("AF7", "pull-up", 1)
 
 
 def test_nucleo_144_presses_the_button_high_and_names_its_leds(programs):
