@@ -364,7 +364,7 @@ done:
     board.run_until(400_000)
     rules = board.rules
     first = rules.warnings[0]
-    assert "USB_OTG_HS+0x0" in first and "(again)" in first and rules.counts[first] == 1000
+    assert "USB_OTG_HS_GOTGCTL" in first and "(again)" in first and rules.counts[first] == 1000   # named, not +0x0
     assert len(rules.warnings) == MAX_WARNINGS
     assert sum(rules.counts.values()) + rules.suppressed == 1000 + 4096
     assert rules.report_lines(limit=5)[-1].startswith("... and")
