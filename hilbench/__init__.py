@@ -31,6 +31,7 @@ from hilbench.core.version import __version__
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.front.api import CheckResult, DesignSummary, Result, Signals, load_config, replay, run
+    from hilbench.front.chip import chip_run
     from hilbench.control.design import Design
 
 _LAZY = {"load_config", "run", "replay", "Result", "CheckResult", "DesignSummary", "Signals"}
