@@ -360,11 +360,16 @@ def run_one(example: str, src: Path, work: Path, cache: Path, table: dict, timeo
         return Outcome(example, board, "needs-other", str(rule["needs"]))
     out = work / "build" / example.replace("/", "+")
     if judge_only:
+        if (out / "build-error.txt").is_file():
+            return Outcome(example, board, "build-error", (out / "build-error.txt").read_text()[:200])
         if not (out / "run.json").is_file():
             return Outcome(example, board, "fail", "not run yet (run without --judge-only)")
         return judge(example, board, rule, json.loads((out / "run.json").read_text()))
+    (out / "build-error.txt").unlink(missing_ok=True)
     elf, err = build(src / example, out, cache)
     if elf is None:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "build-error.txt").write_text(err)
         return Outcome(example, board, "build-error", err[:200])
     pins = [str(p) for p in rule.get("pins", [])]
     cmd = [sys.executable, "-m", "hilbench", "chip", "run", str(elf), "--board", board, "--seconds", f"{SECONDS:g}",
