@@ -60,6 +60,13 @@ def test_uart_printf_goes_to_stdout_and_the_report_to_stderr(programs, capsys):
     assert "chip: NUCLEO-F446RE" in err and "ran without a fault" in err and "UART Printf" not in err
 
 
+def test_another_console_usart_is_the_console(programs, capsys):
+    # printf.elf prints on USART2; with USART1 as the console, USART2's bytes are "not the console"
+    assert main(["chip", "run", str(programs["printf"]), "--seconds", "0.3", "--console-usart", "usart1"]) == 0
+    out, err = capsys.readouterr()
+    assert "UART Printf" not in out and "USART2 (not the console) sent 111 bytes" in err
+
+
 def test_console_to_a_file_and_the_api_result(programs, tmp_path):
     console = tmp_path / "console.txt"
     result = hilbench.chip_run(programs["printf"], seconds=0.5, console=str(console))
@@ -130,6 +137,7 @@ def test_a_console_the_chip_model_lacks_is_said(programs, capsys):
     (["--json", "-"], "--json -: stdout carries the console"),
     (["--vcd", "/nonexistent/x.vcd"], "no such folder"),
     (["--strict", "--lenient"], "--strict and --lenient: choose one"),
+    (["--console-usart", "USART9"], "--console-usart USART9: not a USART of this chip model"),
 ])
 def test_bad_input_exits_2_before_anything_runs(programs, capsys, args, message):
     assert main(["chip", "run", str(programs["blink"]), *args]) == 2

@@ -220,6 +220,9 @@ def run_chip(elf: "str | Path | FirmwareImage", *, seconds: float = DEFAULT_SECO
                               f"{'/'.join(chr(65 + i) for i in range(ports))}); see docs/reference/f446-model.md")
 
     # -- the console and the other USARTs --
+    if console_usart is not None and console_usart.upper() not in chip.usarts:
+        raise ConfigError(f"--console-usart {console_usart}: not a USART of this chip model (it has "
+                          f"{', '.join(chip.usarts)})")
     console_file: IO[str] | None = None
     if console not in ("-", "pty", "none"):
         try:
