@@ -111,7 +111,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--strict", action="store_true", help="--target f446: rule-check warnings (RM0390, the "
                      "datasheet) end the run as faults (sets f446.strict)")
     run.add_argument("--lenient", action="store_true", help="--target f446: an access to a register or feature the "
-                     "model does not implement (DMA, SPI...) is a warning, listed in the report (reads 0, writes "
+                     "model does not implement (SPI, I2C...) is a warning, listed in the report (reads 0, writes "
                      "ignored), instead of ending the run with a message naming it (sets f446.lenient)")
     run.add_argument("--loop", choices=("python", "compiled"), default=None,
                      help="who runs the lockstep tick loop: compiled (one C loop of plant, sensors, emulated MCU and "
@@ -226,6 +226,9 @@ def build_parser() -> argparse.ArgumentParser:
     from hilbench.front.sweep.command import add_parser as add_sweep_parser
 
     add_sweep_parser(sub)
+    from hilbench.front.grade.command import add_parser as add_grade_parser
+
+    add_grade_parser(sub)
     from hilbench.front.chip import add_parser as add_chip_parser
 
     add_chip_parser(sub)
@@ -667,15 +670,20 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return cmd_sweep(args)
 
 
+def _cmd_grade(args: argparse.Namespace) -> int:
+    from hilbench.front.grade.command import cmd_grade
+
+    return cmd_grade(args)
+
+
 def _cmd_chip(args: argparse.Namespace) -> int:
     from hilbench.front.chip import cmd_chip
 
     return cmd_chip(args)
 
 
-COMMANDS = {"run": _cmd_run, "config": _cmd_config, "init": _cmd_init, "replay": _cmd_replay, "design": _cmd_design,
-            "fmu": _cmd_fmu, "ports": _cmd_ports, "sweep": _cmd_sweep,
-            "chip": _cmd_chip}
+COMMANDS = {"run": _cmd_run, "grade": _cmd_grade, "config": _cmd_config, "init": _cmd_init, "replay": _cmd_replay, "design": _cmd_design,
+            "fmu": _cmd_fmu, "ports": _cmd_ports, "sweep": _cmd_sweep, "chip": _cmd_chip}
 
 
 MESSAGE_MAX_CHARS = 4000

@@ -119,9 +119,10 @@ def test_held_pin_level(programs):
 def test_a_console_the_chip_model_lacks_is_said(programs, capsys):
     from hilbench.devices.f446.platform import IRQ
 
-    if "USART3" in IRQ:
-        pytest.skip("this chip model has USART3")
     result = hilbench.chip_run(programs["printf"], seconds=0.3, board="nucleo-f446ze")
+    if "USART3" in IRQ:   # the model has the NUCLEO-144's console: nothing to say, USART2's bytes kept apart
+        assert not result.notes and result.console == "" and "UART Printf Example" in result.usarts["USART2"]
+        return
     assert any("USART3 (PD8/PD9), which this chip model does not have" in n for n in result.notes)
     assert "USART3 (PD8/PD9)" in capsys.readouterr().err
     assert "UART Printf Example" in result.usarts["USART2"]   # what the firmware did send is in the result
@@ -177,20 +178,19 @@ def test_gdb_server_serves_the_standalone_board(programs):
 
 @needs_arm_as
 def test_an_unmodelled_register_is_named_from_the_chip_s_register_table(tmp_path, capsys):
-    # RTC_ISR (0x4000280C) and the MPU's CTRL behind the model's SCB (0xE000ED94): names, not offsets
+    # SPI1_CR2 (0x40013004) and CAN1_MSR (0x40006404): peripherals the model lacks, named, not offsets
     elf = build_elf(tmp_path, """
 reset:
-  ldr r0, =0x4000280C
+  ldr r0, =0x40013004
   ldr r1, [r0]
-  ldr r0, =0xE000ED94
+  ldr r0, =0x40006404
   ldr r1, [r0]
   b .
 """)
     assert main(["chip", "run", str(elf), "--lenient", "--seconds", "0.01"]) == 0
     err = capsys.readouterr().err
-    assert re.search(r"of (RTC_ISR|RTC_\w+) \(0x4000280c", err), err
-    assert "SCB_MPU_CTRL (0xe000ed94" in err or "MPU_CTRL (0xe000ed94" in err
-    assert not re.search(r"RTC\+0x|SCB\+0x", err)
+    assert "of SPI1_CR2 (0x40013004" in err and "of CAN1_MSR (0x40006404" in err, err
+    assert not re.search(r"SPI1\+0x|CAN1\+0x", err)
     assert re.search(r"at PC 0x080001[0-9a-f]{2} \(reset\)", err)
 
 

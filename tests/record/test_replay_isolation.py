@@ -103,6 +103,7 @@ def test_fuzzed_recordings_are_read_or_refused_in_one_line(log: Path, intact: re
     assert "read" in outcomes   # the fuzzing is not all fatal: salvage was exercised
 
 
+@pytest.mark.slow
 def test_the_cli_on_damaged_files_is_one_line_or_a_damaged_summary(log: Path, tmp_path: Path) -> None:
     data = log.read_bytes()
     rng = np.random.default_rng(5)
@@ -132,6 +133,7 @@ sys.stdout.write(done.stdout)
 """
 
 
+@pytest.mark.slow
 def test_a_1_gb_sparse_hole_is_streamed_past_in_bounded_memory(log: Path, intact: replay.Recording,
                                                                  tmp_path: Path) -> None:
     """A recording with a 1 GiB hole between two frames (a sparse file: no disk used) is read
@@ -205,6 +207,7 @@ def _crashing_env(tmp_path: Path, marker: bytes, everywhere: bool = False) -> di
     return env
 
 
+@pytest.mark.slow
 def test_a_decoder_that_aborts_on_one_frame_costs_only_the_child(log: Path, tmp_path: Path) -> None:
     """rerun's decoder replaced by one that aborts the process (SIGABRT, as a Rust panic does)
     whenever the file it reads holds one given data frame: replay drops that frame, reads every
@@ -279,3 +282,19 @@ def test_part_of_a_run_is_not_timed_with_the_whole_run_s_wall_time(log: Path, in
     assert verdict.metrics["wall_seconds"] == 0 and "real time)" not in report
     assert "4.00 s simulated (wall time not recorded for this part; the whole run: 30.00 s simulated in" in report
     assert verdict.to_dict()["whole_run_sim_wall_s"][0] == pytest.approx(30.0)
+
+
+def test_a_cut_before_any_sample_of_either_stream_is_judged_not_a_traceback(config) -> None:
+    """Damage can leave a killed run's recording with its config but no plant and no MCU row: the
+    verdict is "no samples were recorded", not a KeyError from the MCU checks it never made."""
+    from hilbench.core.status import RunStatus
+    from hilbench.record.rejudge import reevaluate
+    from hilbench.record.replay import Recording
+
+    empty = {"t": np.zeros(0)}
+    recording = Recording(path=Path("cut.rrd"), size_bytes=1, format_version="", info={}, status=RunStatus.ABORTED,
+                          truncated=True, truncation="cut", streams={"plant": dict(empty), "mcu": dict(empty)},
+                          events=[], recorded_verdict=None, chunks=0, config=config)
+    verdict = reevaluate(recording)
+    assert not verdict.passed
+    assert [check.name for check in verdict.checks] == ["recorded"]

@@ -1,4 +1,4 @@
-"""f446: GPIO ports A-C (MODER OTYPER OSPEEDR PUPDR IDR ODR BSRR LCKR AFR), EXTI and SYSCFG.
+"""f446: GPIO ports A-H (MODER OTYPER OSPEEDR PUPDR IDR ODR BSRR LCKR AFR), EXTI and SYSCFG.
 
 A pin's level follows from its driver: the MCU's output (push-pull drives both ways, open
 drain only low), else the bench side (a line the bench pulls low, or its pull-up), else the
@@ -12,10 +12,12 @@ writes to them without calling Python and logs each edge for the chip at the oth
 from __future__ import annotations
 
 from hilbench.devices.f446.bus import Peripheral, Reg
+from hilbench.devices.f446.platform import EXTI_LINE, IRQ
 
 GPIO_RESET = {"GPIOA": (0xA800_0000, 0x0C00_0000, 0x6400_0000), "GPIOB": (0x0000_0280, 0x0000_00C0, 0x0000_0100),
-              "GPIOC": (0, 0, 0)}
-EXTI_IRQ = {0: 6, 1: 7, 2: 8, 3: 9, 4: 10, **{n: 23 for n in range(5, 10)}, **{n: 40 for n in range(10, 16)}}
+              **{f"GPIO{p}": (0, 0, 0) for p in "CDEFGH"}}
+EXTI_IRQ = {0: 6, 1: 7, 2: 8, 3: 9, 4: 10, **{n: 23 for n in range(5, 10)}, **{n: 40 for n in range(10, 16)},
+            EXTI_LINE["RTC_ALARM"]: IRQ["RTC_ALARM"], EXTI_LINE["RTC_WKUP"]: IRQ["RTC_WKUP"]}
 
 
 def parse_pin(name: str) -> tuple[int, int]:
@@ -37,6 +39,7 @@ class GPIO(Peripheral):
         self.bench_pull_up = 0       # pins the bench side pulls up
         self.bench_low = 0           # pins the bench side drives low
         self.quad_mask = 0           # the quadrature output's pins (their ODR bits are C's)
+        self.edges = [0] * 16        # level changes of each pin since reset (a PWM's or a toggle's count)
         self._levels = self.levels()
 
     # -- the quadrature output (C fast path) --
@@ -85,7 +88,11 @@ class GPIO(Peripheral):
         out = 0
         for pin in range(16):
             bit = 1 << pin
-            if moder >> 2 * pin & 3 == 1 and (not otyper & bit or not odr & bit):
+            mode = moder >> 2 * pin & 3
+            driven = self.board.af_level(self.index, pin, self.af(pin)) if mode == 2 else None
+            if driven is not None and (not otyper & bit or not driven):
+                level = driven    # a peripheral's output (a timer channel) in alternate-function mode
+            elif mode == 1 and (not otyper & bit or not odr & bit):
                 level = bool(odr & bit)
             elif self.bench_low & bit:
                 level = False
@@ -102,9 +109,13 @@ class GPIO(Peripheral):
         if diff:
             self.board.pin_changed(self.index, new)
             exti = self.board.exti
+            moder = self.value[0x00]
             for pin in range(16):
                 if diff >> pin & 1:
+                    self.edges[pin] += 1
                     exti.pin_changed(self.index, pin, bool(new >> pin & 1))
+                    if moder >> 2 * pin & 3 == 2:
+                        self.board.af_edge(self.index, pin, self.af(pin), bool(new >> pin & 1))
 
     def set_bench(self, pull_up: int | None = None, low: int | None = None) -> None:
         if pull_up is not None:
@@ -148,10 +159,12 @@ class GPIO(Peripheral):
     def write_AFRL(self, value: int) -> None:
         self.value[0x20] = value
         self.board.gpio_version += 1
+        self._changed()
 
     def write_AFRH(self, value: int) -> None:
         self.value[0x24] = value
         self.board.gpio_version += 1
+        self._changed()
 
     def write_OTYPER(self, value: int) -> None:
         self.value[0x04] = value & 0xFFFF
@@ -183,6 +196,11 @@ class EXTI(Peripheral):
         edge = self.value[0x08] if level else self.value[0x0C]
         if edge >> pin & 1:
             self._pend(1 << pin)
+
+    def line_edge(self, line: int) -> None:
+        """A peripheral's rising edge on an EXTI line (the RTC's alarm on 17, its wakeup on 22)."""
+        if self.value[0x08] >> line & 1:
+            self._pend(1 << line)
 
     def _pend(self, bits: int) -> None:
         bits &= self.value[0x00]

@@ -53,3 +53,29 @@ BASE: dict[str, int] = {name: base for base, _, name in F446_MAP}
 # NVIC interrupt numbers (position in the vector table minus 16) of the modelled peripherals.
 IRQ: dict[str, int] = {"TIM2": 28, "TIM3": 29, "TIM4": 30, "TIM5": 50, "TIM6": 54, "TIM7": 55,
                        "USART1": 37, "USART2": 38, "USART6": 71}
+IRQ.update({"USART3": 39, "UART4": 52, "UART5": 53, "WWDG": 0, "FLASH": 4, "RTC_WKUP": 3, "RTC_ALARM": 41})
+
+# EXTI lines wired to peripherals rather than pins (RM0390 12.2.5): the RTC alarms on 17, the
+# RTC wakeup timer on 22 (16 is the PVD, 18 USB OTG FS wakeup, 21 the RTC tamper and time stamp).
+EXTI_LINE: dict[str, int] = {"RTC_ALARM": 17, "RTC_WKUP": 22}
+
+# The RCC enable bit of each peripheral added after the first ones (RM0390 6.3.10-6.3.14):
+# (enable register, bit). The RTC and IWDG have none (the RTC: RCC_BDCR.RTCEN; the IWDG runs on LSI).
+CLOCK: dict[str, tuple[str, int]] = {
+    **{f"GPIO{p}": ("AHB1ENR", i) for i, p in enumerate("ABCDEFGH")},
+    "CRC": ("AHB1ENR", 12), "WWDG": ("APB1ENR", 11), "USART3": ("APB1ENR", 18), "UART4": ("APB1ENR", 19),
+    "UART5": ("APB1ENR", 20), "PWR": ("APB1ENR", 28),
+}
+
+# The low-speed oscillators (RM0390 6.2.4, 6.2.5; the datasheet's typical LSI).
+LSI_HZ, LSE_HZ = 32_000, 32_768
+# The DMA streams' interrupts (RM0390 table 38): DMA1 streams 0-6 are 11-17 and stream 7 is 47;
+# DMA2 streams 0-4 are 56-60 and streams 5-7 are 68-70.
+IRQ.update({f"DMA1_Stream{n}": 11 + n for n in range(7)})
+IRQ["DMA1_Stream7"] = 47
+IRQ.update({f"DMA2_Stream{n}": (56 + n if n < 5 else 63 + n) for n in range(8)})
+# TIM1/TIM8: the update, capture/compare, trigger/commutation and break lines (shared with TIM9-TIM14).
+IRQ.update({"TIM1_UP_TIM10": 25, "TIM1_CC": 27, "TIM1_TRG_COM_TIM11": 26, "TIM1_BRK_TIM9": 24,
+            "TIM8_UP_TIM13": 44, "TIM8_CC": 46, "TIM8_TRG_COM_TIM14": 45, "TIM8_BRK_TIM12": 43})
+# The DMA controllers' RCC_AHB1ENR enable bits.
+DMA_CLOCK_BIT: dict[str, int] = {"DMA1": 21, "DMA2": 22}

@@ -1,4 +1,4 @@
-"""f446: USART1/2/6 as the reference manual has them, for what a console needs.
+"""f446: USART1/2/3/6 and UART4/5 as the reference manual has them, for what a console needs.
 
 BRR (OVER8 = 0 or 1), the word length and stop bits give the character time. TX: a write to DR
 goes to the shift register at once if it is idle (TXE stays 1), else into DR (TXE = 0); TC is
@@ -39,6 +39,7 @@ from hilbench.devices.f446.rules import RuleId
 NO_EXPIRY = 0xFFFF_FFFF_FFFF_FFFF
 RC_STAGES = 4   # native.RC_STAGES
 PE, FE, NF, ORE, IDLE, RXNE, TC, TXE = (1 << i for i in range(8))
+DMAT, DMAR = 1 << 7, 1 << 6   # CR3
 UE, M, PCE, TXEIE, TCIE, RXNEIE, IDLEIE, TE, RE, PEIE = 1 << 13, 1 << 12, 1 << 10, 1 << 7, 1 << 6, 1 << 5, 1 << 4, \
     1 << 3, 1 << 2, 1 << 8
 
@@ -67,7 +68,9 @@ class USART(Peripheral):
             Reg(0x14, "CR3"), Reg(0x18, "GTPR"))
 
     def __init__(self, board, base: int, name: str, irq: int, apb: int, clock_bit: int,   # type: ignore[no-untyped-def]
-                 slot: int) -> None:
+                 slot: int | None) -> None:
+        """`slot`: the C hook's fast-path slot (0-2: its character path, read cache and interrupt
+        raise), or None: a USART run wholly in Python, its interrupt line raised by an event."""
         self.clock = ("APB1ENR" if apb == 1 else "APB2ENR", clock_bit)
         super().__init__(board, base, name)
         self.irq, self.apb, self.slot = irq, apb, slot
@@ -93,10 +96,13 @@ class USART(Peripheral):
         self._rc: tuple | None = None   # type: ignore[type-arg]   # the C read cache's arrays (native.Wires)
         self.handed = False                       # the C hook owns the state (hand_over / take_back)
         self.value = _Registers(self, self.value)
-        self._us = board.wires.us[slot]
+        self._us = board.wires.us[slot] if slot is not None else None
+        self._line_event = None                   # slot None: the event that raises the line
         self._lib = library()
         self._tx_at = (ctypes.c_uint64 * 256)()
         self._tx_byte = (ctypes.c_uint8 * 256)()
+        self._dma_tx_asked = False               # a TX request (TXE with DMAT) is with the DMA
+        self._dma_tx_wake = None                 # the event at the shift register's end while DMAT waits
 
     # -- timing --
 
@@ -186,8 +192,11 @@ class USART(Peripheral):
 
     def _receive_one(self, cycle: int, byte: int) -> None:
         self.rx_queue.append((cycle, byte))
+        if self.value[0x14] & DMAR:
+            self.board.events.schedule(cycle, self._dma_rx_due)
         wires = self.board.wires
-        wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR's timeline did not know of it
+        if self.slot is not None:
+            wires.rc_gen[self.slot] = wires.gen - 1   # the cached SR's timeline did not know of it
         if len(self.rx_queue) == 1:   # the first on the way: the line rises at its cycle
             self._irq()
 
@@ -249,8 +258,12 @@ class USART(Peripheral):
     def hand_over(self) -> None:
         """Give the character path to the C hook if the configuration is steady."""
         board = self.board
-        if self.handed or not board.fast_usarts or not self.clocked() or not (self.ready(RE) and self.ready(TE)):
+        if self.handed or self.slot is None or not board.fast_usarts or not self.clocked():
             return
+        if not (self.ready(RE) and self.ready(TE)):
+            return
+        if dict.__getitem__(self.value, 0x14) & (DMAT | DMAR):
+            return   # its DMA requests are paced in Python, character by character
         char = self.char_cycles()
         if char <= 0:
             return
@@ -313,6 +326,8 @@ class USART(Peripheral):
     def drain_tx(self) -> None:
         """Hand the characters the C hook sent to `on_tx`, each at the virtual time its stop bit ended."""
         u = self._us
+        if u is None:
+            return
         if u.overwrites != self._overwrites_seen:
             self._report_overwrites()
         if u.tx_head == u.tx_tail:
@@ -391,7 +406,20 @@ class USART(Peripheral):
             raise_at = idle if raise_at is None else min(raise_at, idle)
         if raise_at != self._raise_at:
             self._raise_at = raise_at
-            nvic.schedule_raise(self.slot, self.irq if raise_at is not None else -1, raise_at or 0)
+            if self.slot is not None:
+                nvic.schedule_raise(self.slot, self.irq if raise_at is not None else -1, raise_at or 0)
+            else:
+                if self._line_event is not None:
+                    self._line_event.cancel()
+                self._line_event = None if raise_at is None else self.board.events.schedule(raise_at, self._line_due)
+
+    def _line_due(self) -> None:
+        """A Python-only USART's line rises now (the character out, one arrived, the idle frame)."""
+        self._line_event = None
+        self._raise_at = None
+        self.rx_catch_up()
+        self.catch_up()
+        self._irq()
 
     def read_SR(self) -> int:
         self.rx_catch_up()
@@ -408,6 +436,8 @@ class USART(Peripheral):
         polling loop is then skipped to the change, and an interrupt handler's SR read costs no
         Python call. A cached read marks SR as read (`rc_seen`), as the ORE/TC clear sequence needs."""
         wires, slot = self.board.wires, self.slot
+        if slot is None:
+            return
         if self._rc is None:
             self._rc = (wires.rc_addr, wires.rc_value[slot], wires.rc_until[slot], wires.rc_gen)
             self._rc[0][slot] = self.base - 0x4000_0000
@@ -447,6 +477,8 @@ class USART(Peripheral):
 
     def _seen(self) -> bool:
         """SR was read since the last DR access (by Python, or answered by the C read cache)."""
+        if self.slot is None:
+            return self.sr_read
         if self._rc_seen is None:
             self._rc_seen = self.board.wires.rc_seen
         seen = self._rc_seen
@@ -472,7 +504,52 @@ class USART(Peripheral):
         self.value[0x00] &= value | ~(RXNE | TC)
         self._irq()
 
+    # -- DMA requests (CR3.DMAT / DMAR, RM0390 27.3.13 and 27.3.14) --
+
+    def dma_tx_check(self) -> None:
+        """With DMAT: a TX request while TXE = 1 (once per TXE), else a look again when the shift register empties."""
+        if not self.value[0x14] & DMAT:
+            return
+        self.catch_up()
+        if self.value[0x00] & TXE:
+            if not self._dma_tx_asked and self.board.dma_request(f"{self.name}_TX"):
+                self._dma_tx_asked = True
+        elif self.shifting is not None and self._dma_tx_wake is None:
+            self._dma_tx_wake = self.board.events.schedule(self.shift_end, self._dma_tx_woken)
+
+    def _dma_tx_woken(self) -> None:
+        self._dma_tx_wake = None
+        self.dma_tx_check()
+        self._irq()
+
+    def _dma_rx_due(self) -> None:
+        """A character's stop bit with DMAR: RXNE is the DMA's request (its DR read clears it)."""
+        if not self.value[0x14] & DMAR:
+            return
+        self.rx_catch_up()
+        if self.value[0x00] & RXNE:
+            self.board.dma_request(f"{self.name}_RX")
+
+    def write_CR3(self, value: int) -> None:
+        old = self.value[0x14]
+        self.value[0x14] = value & 0xFFF
+        if value & ~(DMAT | DMAR | 1) & 0xFFF:
+            self.board.rules.violate(RuleId.UNMODELLED, f"{self.name}_CR3 = {value:#x} at PC {self.board.pc_hex()}: "
+                                     "only DMAT, DMAR and EIE are modelled (no hardware flow control, IrDA, "
+                                     "smartcard, half duplex, ONEBIT)")
+        if value & DMAR and not old & DMAR:
+            for cycle, _ in self.rx_queue:
+                self.board.events.schedule(max(cycle, self.board.cycles), self._dma_rx_due)
+        if value & DMAT and not old & DMAT:
+            self._dma_tx_asked = False
+            self.dma_tx_check()
+
     def write_DR(self, value: int) -> None:
+        self._dma_tx_asked = False
+        self._write_DR(value)
+        self.dma_tx_check()
+
+    def _write_DR(self, value: int) -> None:
         self.catch_up()
         byte = value & 0x1FF if self.value[0x0C] & M else value & 0xFF
         if self._seen():
