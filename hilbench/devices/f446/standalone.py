@@ -58,11 +58,16 @@ class PinTrace:
 
 
 def pin_state(gpio: object, pin: int) -> tuple[str, str]:
-    """(mode, driver) of a pin: a pin in an alternate function is not driven by the model's
-    peripherals, so its level is its pull's (said, so a timer output that never moves is seen)."""
+    """(mode, driver) of a pin: a pin in an alternate function is driven only where the model's
+    peripheral drives it (a timer channel's output); otherwise its level is its pull's (said, so an
+    output the model does not generate is seen)."""
     mode_bits = gpio.mode(pin)   # type: ignore[attr-defined]
     mode = ("input", "output", f"AF{gpio.af(pin)}", "analog")[mode_bits]   # type: ignore[attr-defined]
     bit = 1 << pin
+    board = gpio.board   # type: ignore[attr-defined]
+    if mode_bits == 2 and hasattr(board, "af_level") and \
+            board.af_level(gpio.index, pin, gpio.af(pin)) is not None:   # type: ignore[attr-defined]
+        return mode, "mcu"
     if mode_bits == 1:
         open_drain = gpio.value[0x04] & bit   # type: ignore[attr-defined]
         if not open_drain or not gpio.odr() & bit:   # type: ignore[attr-defined]
