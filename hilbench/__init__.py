@@ -13,6 +13,8 @@ The public API (docs/reference/python-api.md):
 - `replay(path)`: a recording's `Result`, its verdict re-evaluated.
 - `grade(elfs, battery=None, *, out, engine, workers, scheduler)`: a class's ELFs against a
   battery of scenarios on the emulated STM32F446 (`hilbench grade`); its rows and report.
+- `chip_run(elf, *, seconds, board, presses, pins, trace_pins, vcd, ...)`: the emulated STM32F446
+  on its own (`hilbench chip run`); a `ChipRunResult` (`.outcome`, `.console`, `.pins`, `.message`).
 - `ConfigError` (bad input, found before anything runs; exit 2 in the CLI) and `RunFault`.
 
 Importing hilbench is cheap (no numpy or scipy): the API's modules load on first use, so the
@@ -31,6 +33,7 @@ from hilbench.core.version import __version__
 
 if TYPE_CHECKING:   # pragma: no cover
     from hilbench.front.api import CheckResult, DesignSummary, Result, Signals, grade, load_config, replay, run
+    from hilbench.front.chip import chip_run
     from hilbench.control.design import Design
 
 _LAZY = {"load_config", "run", "replay", "grade", "Result", "CheckResult", "DesignSummary", "Signals"}
@@ -44,6 +47,10 @@ def design(config: Any = None) -> "Design":
 
 
 def __getattr__(name: str) -> Any:
+    if name == "chip_run":
+        from hilbench.front.chip import chip_run
+
+        return chip_run
     if name in _LAZY:
         from hilbench.front import api
 
@@ -52,4 +59,4 @@ def __getattr__(name: str) -> Any:
 
 
 __all__ = ["CheckResult", "ConfigError", "DesignSummary", "HilbenchError", "Result", "RunFault", "Signals",
-           "__version__", "design", "grade", "load_config", "replay", "run"]
+           "__version__", "chip_run", "design", "grade", "load_config", "replay", "run"]
