@@ -1,6 +1,6 @@
 """Benchmark: how fast interrupt- and DMA-driven HAL programs run on the emulated STM32F446.
 
-Each program (small C files on ST's HAL, built as tests/support/f446_hal.py builds them) runs
+Each program (small C files on ST's HAL, built as tools/f446_hal.py builds them) runs
 for --seconds of virtual time (default 3); the table gives the wall time, its ratio to real time
 and the interrupts taken. Programs: a TIM2 update interrupt at 1 kHz toggling PA5 with a
 HAL_Delay loop in main, the ADC on TIM3's TRGO at 1 kHz with its EOC interrupt, the ADC in
@@ -18,9 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from tests.support.f446_hal import HalRun, hal_elf  # noqa: E402
+from f446_hal import HalRun, hal_elf  # noqa: E402  (tools/ is on the path: this script's folder)
 
 TIMER_IT = r"""
 TIM_HandleTypeDef htim2;

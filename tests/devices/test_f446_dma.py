@@ -5,13 +5,20 @@ Data move per beat at the cycles they would, not all at once."""
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import pytest
 
 pytest.importorskip("unicorn")
 
-from tests.support.f446_hal import HalRun, hal_elf, needs_arm_gcc_c   # noqa: E402
+from tests.support.f446_programs import needs_arm_gcc   # noqa: E402
 
-pytestmark = needs_arm_gcc_c
+# The HAL programs' builder is the periphery benchmark's too (tools/bench_f446_periph.py).
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from f446_hal import HalRun, hal_elf   # noqa: E402
+
+pytestmark = needs_arm_gcc
 
 HSI_HZ = 16_000_000
 CYCCNT_ON = """

@@ -5,22 +5,23 @@ and one C file of the test's own.
 
 `hal_elf(tmp_path, source)` compiles `source` (a whole main.c: it includes "stm32f4xx_hal.h") and
 links it with the HAL objects, which are compiled once per source tree into
-build/test-hal/<hash>/ (git-ignored) and shared by every test. `run_board(elf, seconds)` runs
-it on an emulated board and returns the board and the console text.
+build/test-hal/<hash>/ (git-ignored) and shared by every test and benchmark. `HalRun(elf)` runs
+it on an emulated board: its console text and the firmware's globals.
+
+In tools/ because a benchmark (tools/bench_f446_periph.py) builds these programs too, and tools
+do not import the tests; the tests put tools/ on their path, as for tools/f446_cycle_kernels.py.
 """
 
 from __future__ import annotations
 
 import hashlib
 import os
-import shutil
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-import pytest
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[1]
 FW = REPO / "firmware"
 TP = FW / "third_party"
 HAL_DIR = TP / "stm32f4xx-hal-driver"
@@ -32,8 +33,6 @@ ARCH = ["-mcpu=cortex-m4", "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard"]
 CFLAGS = ARCH + ["-std=gnu11", "-O2", "-g", "-ffunction-sections", "-fdata-sections", "-DSTM32F446xx",
                  "-DUSE_HAL_DRIVER", f"-I{CONF_DIR}", f"-I{HAL_DIR / 'Inc'}", f"-I{DEV_DIR / 'Include'}",
                  f"-I{TP / 'CMSIS_5' / 'CMSIS' / 'Core' / 'Include'}"]
-
-needs_arm_gcc_c = pytest.mark.skipif(shutil.which("arm-none-eabi-gcc") is None, reason="arm-none-eabi-gcc missing")
 
 # What every test program shares: the HAL's tick from SysTick, an Error_Handler that says so on
 # the console's pin-less flag (a global the test reads), the console on USART2 at 115200.
