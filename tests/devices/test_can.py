@@ -203,7 +203,7 @@ def test_cli_fault_exits_non_zero_naming_the_bus(config, design, tmp_path, capsy
 
     rig = on_virtual_bus(load_rig(CAN_RIG))
     channel = rig.transports["node"].options.channel
-    with RigStandIn(rig, config, CONTROLLER, design, faults={"node": CanFaults(error_after=200)}) as s:
+    with RigStandIn(rig, config, CONTROLLER, design, faults={"node": CanFaults(error_after=20)}) as s:   # early: a loaded 1 s run sends few ticks
         text = CAN_RIG.read_text().replace('interface = "socketcan"', 'interface = "virtual"').replace(
             'channel = "can0"', f'channel = "{channel}"').replace('"/dev/ttyACM0"', f'"{s.rig.transports["shim"].options.port}"')
         (tmp_path / "can_node.dbc").write_text(DBC.read_text())

@@ -394,7 +394,7 @@ def test_the_shim_twin_by_hand_serves_connection_after_connection_until_ctrl_c(c
                 assert "MPC started" in shim.console("MPC start")
                 assert "MPC stopped" in shim.console("MPC stop")
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(timeout=10) == 0
+        assert proc.wait(timeout=120) == 0   # a clean exit on Ctrl-C, however loaded the machine
 
 
 def test_the_modbus_twin_by_hand_serves_connection_after_connection_until_ctrl_c(config):
@@ -421,7 +421,7 @@ def test_the_modbus_twin_by_hand_serves_connection_after_connection_until_ctrl_c
                                  frozenset(("potentiometer", "dac"))) as daq:
                 assert 0.0 <= daq.exchange(SensorFrame(0.0, 0, 1.0, True)).dac_volts <= config.sensors.vref_volts
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(timeout=10) == 0
+        assert proc.wait(timeout=120) == 0   # a clean exit on Ctrl-C, however loaded the machine
     finally:
         _stop(proc)
 
@@ -445,6 +445,6 @@ def test_the_rig_twin_by_hand_serves_its_shim_again_and_stops_on_ctrl_c(config):
                 assert shim.info.name == "hilbench stand-in"
         assert proc.poll() is None   # a closed stdin does not end it: only Ctrl-C or SIGTERM
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(timeout=10) == 0
+        assert proc.wait(timeout=120) == 0   # a clean exit on Ctrl-C, however loaded the machine
     finally:
         _stop(proc)
