@@ -204,7 +204,8 @@ def test_adc_sr_from_the_read_cache_gives_the_outcome_of_the_python_model(shapes
     assert text == text_slow
     assert dac == dac_slow and len(dac) >= 15
     assert fast.cycles == slow.cycles
-    assert fast.wires.cached_reads >= slow.wires.cached_reads + 20   # a cached SR poll in each of the 20 control ticks
+    # A cached SR poll in every control tick but the first, whose conversion the Python model starts.
+    assert fast.wires.cached_reads >= slow.wires.cached_reads + len(dac) - 1
 
 
 def test_icsr_read_and_write_in_c_match_the_scb_model(tmp_path):
