@@ -94,3 +94,43 @@ def test_nvic_system_reset_restarts_the_firmware_with_sftrstf(tmp_path):
     board, result = run_hal(build_hal_elf(tmp_path, SOFT_MAIN), 0.5)
     assert result == 1, f"the firmware reported {result}"
     assert board.resets == 1
+
+
+FAULT_UNDER_IWDG_MAIN = r"""
+IWDG_HandleTypeDef hiwdg;
+#define IN_HANDLER (*(volatile uint32_t *)0x2001F004)   /* kept over the reset, as KEPT is */
+void HardFault_Handler(void) { IN_HANDLER = 1; for (;;) { } }   /* as CubeMX writes it: no refresh */
+int main(void) {
+  HAL_Init();
+  if (__HAL_RCC_GET_FLAG(RCC_FLAG_IWDGRST)) report(KEPT == 0x5A && IN_HANDLER == 1 ? 1 : 3);
+  hiwdg.Instance = IWDG;
+  hiwdg.Init.Prescaler = IWDG_PRESCALER_32;
+  hiwdg.Init.Reload = 100;
+  if (HAL_IWDG_Init(&hiwdg) != HAL_OK) report(2);
+  KEPT = 0x5A; IN_HANDLER = 0;
+  *(volatile uint32_t *)0xA0001000 = 1;   /* ST's IWDG example: a write where nothing is, on purpose */
+  report(4);
+}
+""".replace("KEPT", KEPT)
+
+
+def test_a_fault_with_the_iwdg_running_enters_the_firmwares_handler_and_the_watchdog_resets(tmp_path):
+    """As the chip does: the fault is the firmware's handler's, and the watchdog's reset its
+    recovery (ST's IWDG_Example); the fault is a warning naming it, not the end of the run."""
+    from hilbench.devices.f446.rules import RuleChecker
+
+    rules = RuleChecker()
+    board, result = run_hal(build_hal_elf(tmp_path, FAULT_UNDER_IWDG_MAIN, ("iwdg",)), 1, rules=rules)
+    assert result == 1, f"the firmware reported {result}"
+    assert board.resets == 1
+    assert any("BusFault" in w and "taken by the firmware's" in w and "main" in w for w in rules.warnings), rules.warnings
+
+
+def test_a_fault_with_no_watchdog_still_ends_the_run(tmp_path):
+    import pytest
+
+    from hilbench.devices.f446.system import FirmwareFault
+
+    main = FAULT_UNDER_IWDG_MAIN.replace("if (HAL_IWDG_Init(&hiwdg) != HAL_OK) report(2);", "")
+    with pytest.raises(FirmwareFault, match=r"0xa0001000"):
+        run_hal(build_hal_elf(tmp_path, main, ("iwdg",)), 1)

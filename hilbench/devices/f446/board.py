@@ -68,6 +68,10 @@ class HookFault:
     NONE, EXC_RETURN, STACK, SVC, INTR, DIV0 = range(6)
 
 
+class FaultTaken(Exception):
+    """Inside `run_until`: a fault was pended for the firmware's own handler (`Board.fault`)."""
+
+
 class Board:
     """An STM32F446 with the lab's wiring, running one firmware image."""
 
@@ -426,6 +430,14 @@ class Board:
         hfsr = scb.value[0x2C]
         msg = (f"{head} at PC {pc:#010x} ({self.image.function_at(pc)}): {detail}; CFSR = {cfsr:#010x} "
                f"({decode_cfsr(cfsr)})" + (f", HFSR = {hfsr:#010x} (FORCED)" if hfsr >> 30 & 1 else ""))
+        taken = HARDFAULT if escalated or forced else kind
+        if (self.iwdg.running or self.wwdg.running) and taken not in self.nvic.active:   # not a lockup
+            # A watchdog runs: the firmware's recovery is its reset (ST's IWDG and WWDG examples fault
+            # on purpose), so the core enters the firmware's handler, as it does, and the run goes on.
+            self.rules.violate(RuleId.FAULT_TO_HANDLER, f"{msg}; taken by the firmware's {exc_name(taken)} handler")
+            self.nvic.pend(taken)
+            self.pc = pc   # the stacked return address: the faulting instruction
+            raise FaultTaken(msg)
         self.fault_message = msg
         raise FirmwareFault(f"firmware fault: {msg}")
 
@@ -663,6 +675,14 @@ class Board:
 
     def run_until(self, target: int) -> None:
         """Run the firmware until the virtual clock reaches `target` cycles."""
+        while True:
+            try:
+                self._run_until(target)
+                return
+            except FaultTaken:
+                continue   # the fault is pending: the loop enters its handler
+
+    def _run_until(self, target: int) -> None:
         uc, nvic, events, st, wires, probes = self.uc, self.nvic, self.events, self.hook_state, self.wires, self.probes
         lib, uch = nvic.lib, uc._uch
         while st.cycles < target:

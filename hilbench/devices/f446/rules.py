@@ -33,6 +33,7 @@ class RuleId(Enum):
     CLOCK_OFF = "clock_off"
     UNMODELLED = "unmodelled"
     USAGE = "usage"
+    FAULT_TO_HANDLER = "fault_to_handler"
 
 
 @dataclass(frozen=True)
@@ -57,6 +58,8 @@ RULES: dict[RuleId, Rule] = {r.id: r for r in (
     Rule(RuleId.CLOCK_OFF, "RM0390 6.3", "a peripheral's register is touched only with its RCC clock enabled"),
     Rule(RuleId.UNMODELLED, "hilbench f446", "every register the firmware touches is modelled"),
     Rule(RuleId.USAGE, "RM0390", "a peripheral used the way the reference manual allows"),
+    Rule(RuleId.FAULT_TO_HANDLER, "ARM DDI 0403 (ARMv7-M), B1.5",
+         "a fault with a watchdog running enters the firmware's own handler, as the core does: the watchdog's reset is the recovery"),
 )}
 
 # Flash wait states (RM0390 table 5): the highest HCLK for 0, 1, 2, ... WS at 2.7-3.6 V.
