@@ -537,6 +537,9 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         print(verdict.report())
         if recording.recorded_verdict is None:
             print("recorded verdict: none (the run did not finish); re-evaluated from the recorded signals")
+            if recording.is_damaged:   # a verdict of what survived is no verdict of the run
+                print("the recording is damaged: the re-evaluated verdict covers only its intact rows")
+                code = EXIT_FAIL
         elif recording.is_damaged:
             print(f"recorded verdict: {str(recording.recorded_verdict.get('verdict', '?')).upper()}; not compared: "
                   f"the recording is damaged, the re-evaluated verdict covers only its intact rows")

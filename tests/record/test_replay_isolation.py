@@ -298,3 +298,16 @@ def test_a_cut_before_any_sample_of_either_stream_is_judged_not_a_traceback(conf
     verdict = reevaluate(recording)
     assert not verdict.passed
     assert [check.name for check in verdict.checks] == ["recorded"]
+
+
+def test_a_damaged_recording_that_lost_its_verdict_never_exits_0(intact: replay.Recording, monkeypatch, capsys) -> None:
+    """Damage can take the verdict event with most of the rows: what survives may re-evaluate as
+    a pass (one plant row, 200 MCU rows), which is no verdict of the run: exit 1, and it says so."""
+    import dataclasses
+
+    from hilbench.front.cli import main
+
+    damaged = dataclasses.replace(intact, recorded_verdict=None, damaged={"plant": [(0.0, 29.0)]})
+    monkeypatch.setattr(replay, "read_recording", lambda path: damaged)
+    assert main(["replay", str(intact.path)]) == EXIT_FAIL
+    assert "the recording is damaged" in capsys.readouterr().out
