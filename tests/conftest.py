@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import functools
 import os
+import signal
 import subprocess
 import tempfile
 import threading
@@ -17,6 +18,13 @@ from tests.support.processes import children_of
 from hilbench.config import BenchConfig, load_config
 from hilbench.control import Design, design_from_config
 
+
+# A shell starts a background job (`make test &`, nohup, a CI runner's job) with SIGINT ignored, and
+# an ignored signal stays ignored through every exec: the twins and runs the tests Ctrl-C would
+# then never see it. The suite runs as if typed at a terminal: Ctrl-C is Python's KeyboardInterrupt
+# here, and so SIG_DFL in every child (a caught signal is reset at exec).
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 # CI runs the property tests on a fixed set of examples (the same every run), so its verdict
 # does not depend on the draw; developers' runs keep drawing new ones.
