@@ -37,20 +37,11 @@ def cmd_grade(args: argparse.Namespace) -> int:
     from hilbench.front.grade.battery import load_battery
     from hilbench.front.grade.report import summarize
     from hilbench.front.grade.run import grade
-    from hilbench.front.sweep.engines import DaskEngine, LocalEngine
+    from hilbench.front.sweep.command import engine_from_args
 
     battery = load_battery(args.battery)
     out = Path(args.out) if args.out else Path("grades") / battery.name
-    if args.workers is not None and args.workers < 1:
-        raise ConfigError(f"--workers {args.workers}: expected an integer >= 1")
-    if args.engine == "dask":
-        if args.workers is not None:
-            raise ConfigError("--workers: the Dask scheduler's workers run the jobs (start them with dask worker)")
-        engine = DaskEngine(args.scheduler or "")
-    else:
-        if args.scheduler:
-            raise ConfigError("--scheduler: only with --engine dask")
-        engine = LocalEngine(args.workers, log_dir=out / "workers")
+    engine = engine_from_args(args, out)
     print(f"hilbench grade: battery {battery.name} ({battery.source}), {len(battery.scenarios)} scenarios "
           f"({', '.join(s.name for s in battery.scenarios)}), {engine.describe()}, into {out}", flush=True)
     result = grade(args.elfs, battery, out, engine, progress=not args.no_progress)

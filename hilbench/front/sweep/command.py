@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import argparse
 import sys
 from pathlib import Path
@@ -27,14 +29,14 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sweep.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
 
 
-def cmd_sweep(args: argparse.Namespace) -> int:
-    from hilbench.front.sweep.campaign import load_campaign
+if TYPE_CHECKING:   # pragma: no cover
     from hilbench.front.sweep.engines import DaskEngine, LocalEngine
-    from hilbench.front.sweep.report import robustness_figure, yield_table
-    from hilbench.front.sweep.run import run_campaign
 
-    campaign = load_campaign(args.campaign)
-    out = Path(args.out) if args.out else Path("sweeps") / campaign.name
+
+def engine_from_args(args: argparse.Namespace, out: Path) -> "LocalEngine | DaskEngine":
+    """The engine --engine, --scheduler and --workers ask for (`hilbench sweep` and `hilbench grade`)."""
+    from hilbench.front.sweep.engines import DaskEngine, LocalEngine
+
     if args.workers is not None and args.workers < 1:
         raise ConfigError(f"--workers {args.workers}: expected an integer >= 1")
     if args.engine == "dask":
@@ -45,6 +47,17 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         if args.scheduler:
             raise ConfigError("--scheduler: only with --engine dask")
         engine = LocalEngine(args.workers, log_dir=out / "workers")
+    return engine
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from hilbench.front.sweep.campaign import load_campaign
+    from hilbench.front.sweep.report import robustness_figure, yield_table
+    from hilbench.front.sweep.run import run_campaign
+
+    campaign = load_campaign(args.campaign)
+    out = Path(args.out) if args.out else Path("sweeps") / campaign.name
+    engine = engine_from_args(args, out)
     if args.png and (campaign.plot_x is None or campaign.plot_y is None):
         raise ConfigError(f"--png: {campaign.source} sweeps fewer than two keys; name [plot] x and y")
     schedule = f", schedule {campaign.schedule_source}" if campaign.schedule_text else ""
