@@ -6,7 +6,6 @@ import argparse
 import sys
 from pathlib import Path
 
-from hilbench.core.errors import ConfigError
 
 EXIT_DONE, EXIT_ERRORS = 0, 1
 
